@@ -1,0 +1,25 @@
+"""Exception types shared by every layer (leaf module)."""
+
+from __future__ import annotations
+
+
+class TetherdynError(Exception):
+    """Base class of every error tetherdyn raises on purpose."""
+
+
+class InputError(TetherdynError, ValueError):
+    """A user input is invalid.
+
+    The message always names the field (a dotted key path such as
+    ``environment.waves.height``), the offending value and what is allowed.
+    """
+
+    def __init__(self, field: str, value: object, allowed: str) -> None:
+        self.field = field
+        self.value = value
+        self.allowed = allowed
+        super().__init__(f"{field}: {value!r}: {allowed}")
+
+
+class ConvergenceError(TetherdynError, RuntimeError):
+    """A solver did not converge; the message gives time and place."""
