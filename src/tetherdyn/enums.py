@@ -30,3 +30,98 @@ class CurrentKind(IntEnum):
     UNIFORM = 1
     POWER_LAW = 2
     PIECEWISE_LINEAR = 3
+
+
+class SpectrumKind(IntEnum):
+    """Wave spectrum of an irregular sea."""
+
+    JONSWAP = 0
+    PIERSON_MOSKOWITZ = 1
+
+
+class IntegrationScheme(IntEnum):
+    """Fixed-step scheme of the buoy (and any first-order) time integration."""
+
+    HEUN = 0  # modified Euler predictor-corrector (thesis 3.47-3.48)
+    ABM4 = 1  # Adams-Bashforth-Moulton 4 predictor-corrector (thesis 3.53-3.54)
+    RK4 = 2  # classical Runge-Kutta 4 (reference)
+
+
+class BuoyShape(IntEnum):
+    """Axisymmetric hull shape of a buoy (closed forms, or a piecewise-linear profile)."""
+
+    SPHERE = 0
+    SPHEROID = 1
+    CYLINDER = 2
+    PROFILE = 3
+
+
+class Hydrostatics(IntEnum):
+    """Buoyancy model: thesis axial immersion + waterplane moment, or exact inclined volume."""
+
+    AXIAL = 0
+    EXACT = 1
+
+
+class LoadIntegration(IntEnum):
+    """Where the buoy's drag / fluid-inertia loads are evaluated."""
+
+    POINT = 0  # at the centre of buoyancy (thesis A.6, A.7)
+    STRIPS = 1  # integrated in strips along the wetted length (thesis 2.7-2.8, C.14-C.19)
+
+
+class AddedMassScaling(IntEnum):
+    """Whether the added-mass matrix scales with the instantaneous wetted volume."""
+
+    CONSTANT = 0
+    WETTED = 1  # thesis A.3: rho V_wet(t) C_A
+
+
+class LoadFrame(IntEnum):
+    """Frame in which a concentrated load's direction is fixed."""
+
+    GLOBAL = 0
+    BODY = 1
+
+
+class LoadTime(IntEnum):
+    """Time dependence of a concentrated load (thesis 2.2.4)."""
+
+    CONSTANT = 0
+    SINUSOIDAL = 1
+    TABLE = 2
+
+
+class StrainLaw(IntEnum):
+    """Constitutive law eps(T) of a mooring line (cable kernels)."""
+
+    ELASTIC = 0  # T = EA eps
+    POLYNOMIAL = 1  # T = c1 eps + c2 eps^2 + c3 eps^3 (thesis cubic)
+    TABLE = 2  # piecewise-linear (strain, tension) table
+
+
+class LineEndKind(IntEnum):
+    """How one end of a mooring line is driven (cable time loop)."""
+
+    FIXED = 0
+    SINUSOIDAL = 1
+    TABULATED_MOTION = 2
+    FORCE = 3
+    TABULATED_FORCE = 4
+    EXTERNAL = 5  # position handed step by step by the coupling layer
+
+
+class LineBoundary(IntEnum):
+    """Boundary-condition type of one line end as the step kernel sees it."""
+
+    POSITION = 0  # r(end) prescribed [m]
+    FORCE = 1  # external force applied to the line end prescribed [N]
+
+
+class LineEventKind(IntEnum):
+    """Kinds of numerical events recorded by the cable solver."""
+
+    NO_CONVERGENCE = 1  # Newton did not reach the tolerance; best iterate kept
+    SLACK_START = 2  # |T| fell below the slack threshold somewhere on the line
+    SLACK_END = 3  # the line is taut again
+    NON_FINITE = 4  # a non-finite value was met; the previous state was kept

@@ -4,39 +4,75 @@ Every physics kernel that needs the sea (cable, buoy, coupled loop) receives an 
 
     env = (ipar, rpar, comp, fourier, current)
 
-* ``ipar``  int64[4]: ``[wave_kind, stretching, current_kind, n_fourier]``
-  (codes of :mod:`tetherdyn.enums`).
-* ``rpar``  float64[16]: ``[depth, g, rho, ramp_duration, cos_heading, sin_heading,
-  fourier_k, fourier_c, fourier_omega, fourier_ubar, current_cos, current_sin,
-  current_speed, current_exponent, current_reference_depth, phase_x0]``.
-* ``comp``  float64[n, 6]: linear components ``amp [m], omega [rad/s], k [1/m], phase [rad],
-  cos(dir), sin(dir)`` (dir = direction of travel, from +x counter-clockwise).
-* ``fourier`` float64[m, 2]: stream-function / Stokes Fourier coefficients
-  (column 0: velocity coefficients, column 1: elevation coefficients), see
-  :mod:`tetherdyn.waves.streamfunction`.
-* ``current`` float64[p, 2]: piecewise-linear current profile ``z [m], speed [m/s]``.
+* ``ipar`` int64[4]: ``[wave_kind, stretching, current_kind, n_fourier]`` (codes of
+  :mod:`tetherdyn.enums`: :class:`~tetherdyn.enums.WaveKind`,
+  :class:`~tetherdyn.enums.Stretching`, :class:`~tetherdyn.enums.CurrentKind`; ``n_fourier`` =
+  number of harmonics N of a Fourier wave).
+* ``rpar`` float64[16], indices named by the module constants:
+  ``DEPTH`` h [m], ``G`` [m/s^2], ``RHO`` [kg/m^3], ``RAMP`` ramp duration [s],
+  ``COS_H, SIN_H`` heading of a Fourier wave, ``F_K`` [1/m], ``F_OMEGA`` [rad/s],
+  ``F_PHASE`` [rad], ``F_C`` celerity [m/s] of a Fourier wave, ``C_COS, C_SIN`` current
+  heading, ``C_SPEED`` surface current speed [m/s], ``C_EXP`` power-law exponent [-]
+  (indices 14-15 spare, zero).
+* ``comp`` float64[n, 6]: linear components ``amp [m], omega [rad/s], k [1/m], phase [rad],
+  cos(dir), sin(dir)`` (dir = direction of travel, from +x counter-clockwise);
+  :math:`\\eta = \\sum a\\cos(k(x\\cos\\beta+y\\sin\\beta) - \\omega t + \\varphi)`.
+  Empty unless ``wave_kind == LINEAR_SUM``.
+* ``fourier`` float64[N+1, 2]: Fourier wave coefficients, column 0 velocity ``B_j`` [m/s],
+  column 1 elevation ``E_j`` [m] (see :mod:`tetherdyn.waves.fourier_kernels`). Empty unless
+  ``wave_kind == FOURIER``.
+* ``current`` float64[p, 2]: piecewise-linear current table ``z [m], speed [m/s]``.
 
 The tuple is built by :func:`tetherdyn.waves.environment.make_environment` (Python) and never
 changes during a run. Kernels call the functions below with scalars and get scalars or tuples,
 so no small arrays are allocated in inner loops.
 
-Conventions: z up from the still-water level, seabed at ``z = -depth``; fluid velocity and
-acceleration are zero above the instantaneous free surface (the point is in air).
+Conventions: z up from the still-water level, seabed at ``z = -depth``. Fluid velocity and
+acceleration are zero above the instantaneous free surface (the point is in air). A point below
+the seabed by more than ``1e-9 (1 + depth)`` m raises ``ValueError("point below the seabed")``
+(callers clip to the seabed themselves); points within that tolerance are evaluated at the
+seabed.
+
+Kinematics above the still-water level for linear waves (``ipar[1]``):
+
+* WHEELER (default): the linear profile is evaluated at
+  :math:`z' = (z-\\eta)h/(h+\\eta)` (Wheeler 1970), so the free surface maps to ``z' = 0``.
+* EXTRAPOLATION: below z = 0 the linear profile; for :math:`0 < z \\le \\eta` the first-order
+  Taylor extrapolation :math:`u(z) = u(0) + z\\,\\partial u/\\partial z(0)`.
+* NONE: the linear profile evaluated at the actual z up to the free surface (it grows like
+  :math:`e^{kz}` above z = 0).
+
+Fourier (stream-function, Stokes-5) waves are exact solutions up to their free surface and are
+never stretched. The amplitude ramp :math:`R(t)` multiplies the elevation and the wave velocity;
+the local acceleration is :math:`\\dot R u + R\\,\\partial u/\\partial t` including the time
+derivative of the stretched coordinate (so it is exactly the time derivative of the velocity
+returned at a fixed point).
 """
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from tetherdyn._jit import njit
+from tetherdyn.current.profile import profile_speed
+from tetherdyn.waves.fourier_kernels import fourier_elevation, fourier_velocity
+from tetherdyn.waves.linear_kernels import (
+    linear_elevation,
+    linear_gradient,
+    linear_surface,
+    linear_velocity,
+)
 
 DEPTH, G, RHO, RAMP, COS_H, SIN_H = 0, 1, 2, 3, 4, 5
-F_K, F_C, F_OMEGA, F_UBAR = 6, 7, 8, 9
-C_COS, C_SIN, C_SPEED, C_EXP, C_REF = 10, 11, 12, 13, 14
+F_K, F_OMEGA, F_PHASE, F_C = 6, 7, 8, 9
+C_COS, C_SIN, C_SPEED, C_EXP = 10, 11, 12, 13
 N_RPAR = 16
+WAVE_KIND, STRETCHING, CURRENT_KIND, N_FOURIER = 0, 1, 2, 3
 N_IPAR = 4
+
+# Integer codes (mirrors of tetherdyn.enums, as plain ints for the kernels).
+_LINEAR_SUM, _FOURIER = 1, 2
+_WHEELER, _EXTRAPOLATION = 0, 1
 
 
 def empty_env(depth: float, rho: float, g: float) -> tuple:
@@ -50,6 +86,11 @@ def empty_env(depth: float, rho: float, g: float) -> tuple:
         Water density [kg/m^3].
     g : float
         Gravitational acceleration [m/s^2].
+
+    Returns
+    -------
+    tuple
+        ``(ipar, rpar, comp, fourier, current)``, see the module docstring.
     """
     ipar = np.zeros(N_IPAR, dtype=np.int64)
     rpar = np.zeros(N_RPAR)
@@ -63,87 +104,234 @@ def empty_env(depth: float, rho: float, g: float) -> tuple:
 def ramp(rpar, t):
     """Half-cosine amplitude ramp from rest and its time derivative.
 
-    .. math:: R(t) = \\tfrac12 (1 - \\cos(\\pi t / T_r)),\\; 0 \\le t < T_r;\\quad R = 1 \\text{ after}
+    .. math:: R(t) = \\tfrac12 (1 - \\cos(\\pi t / T_r)),\\; 0 \\le t < T_r;\\quad
+              R = 0,\\; t < 0;\\quad R = 1,\\; t \\ge T_r
 
-    Returns ``(R, dR/dt)`` [-, 1/s].
+    Returns ``(R, dR/dt)`` [-, 1/s]; no ramp (R = 1) when ``T_r <= 0``.
     """
     tr = rpar[RAMP]
     if tr <= 0.0 or t >= tr:
         return 1.0, 0.0
     if t <= 0.0:
         return 0.0, 0.0
-    return 0.5 * (1.0 - math.cos(math.pi * t / tr)), 0.5 * math.pi / tr * math.sin(math.pi * t / tr)
+    return (0.5 * (1.0 - np.cos(np.pi * t / tr)),
+            0.5 * np.pi / tr * np.sin(np.pi * t / tr))
 
 
 @njit
-def _linear_elevation(comp, x, y, t):
-    eta = 0.0
-    for j in range(comp.shape[0]):
-        th = comp[j, 2] * (x * comp[j, 4] + y * comp[j, 5]) - comp[j, 1] * t + comp[j, 3]
-        eta += comp[j, 0] * math.cos(th)
-    return eta
+def _fourier_theta(rpar, x, y, t):
+    return rpar[F_K] * (x * rpar[COS_H] + y * rpar[SIN_H]) - rpar[F_OMEGA] * t + rpar[F_PHASE]
 
 
 @njit
 def elevation(env, x, y, t):
-    """Free-surface elevation eta(x, y, t) [m] above the still-water level, ramp included."""
-    ipar, rpar, comp = env[0], env[1], env[2]
-    if ipar[0] == 0:
+    """Free-surface elevation :math:`\\eta(x, y, t)` [m] above the still-water level.
+
+    Parameters
+    ----------
+    env : tuple
+        Packed environment.
+    x, y : float
+        Horizontal position [m].
+    t : float
+        Time [s].
+
+    Returns
+    -------
+    float
+        Elevation [m], ramp included.
+    """
+    ipar, rpar = env[0], env[1]
+    kind = ipar[WAVE_KIND]
+    if kind == 0:
         return 0.0
     r, _ = ramp(rpar, t)
-    return r * _linear_elevation(comp, x, y, t)
+    if kind == _LINEAR_SUM:
+        return r * linear_elevation(env[2], x, y, t)
+    eta, _ = fourier_elevation(env[3], ipar[N_FOURIER], _fourier_theta(rpar, x, y, t))
+    return r * eta
 
 
 @njit
-def _depth_ratios(k, z, h):
-    """cosh(k(z+h))/sinh(kh) and sinh(k(z+h))/sinh(kh), overflow-free for any kh."""
-    e2 = math.exp(-2.0 * k * h)
-    ez = math.exp(k * z)
-    ezz = math.exp(-k * (z + 2.0 * h))
-    den = 1.0 - e2
-    return (ez + ezz) / den, (ez - ezz) / den
-
-
-@njit
-def _current(rpar, ipar, z):
-    kind = ipar[2]
+def slope(env, x, y, t):
+    """Free-surface slope ``(d eta/dx, d eta/dy)`` [-], ramp included."""
+    ipar, rpar = env[0], env[1]
+    kind = ipar[WAVE_KIND]
     if kind == 0:
         return 0.0, 0.0
-    s = rpar[C_SPEED]
-    return s * rpar[C_COS], s * rpar[C_SIN]
+    r, _ = ramp(rpar, t)
+    if kind == _LINEAR_SUM:
+        _, _, ex, ey = linear_surface(env[2], x, y, t)
+        return r * ex, r * ey
+    _, deta = fourier_elevation(env[3], ipar[N_FOURIER], _fourier_theta(rpar, x, y, t))
+    dk = r * deta * rpar[F_K]
+    return dk * rpar[COS_H], dk * rpar[SIN_H]
+
+
+@njit
+def _check_depth(h, z):
+    if z < -h:
+        if z < -h - 1e-9 * (1.0 + h):
+            raise ValueError("point below the seabed")
+        return -h
+    return z
+
+
+@njit
+def _linear_point(env, x, y, z, t, full):
+    """Ramped, stretched linear field: (wet, v(3), a_local(3), grad(9) row-major du_i/dx_j)."""
+    ipar, rpar, comp = env[0], env[1], env[2]
+    h = rpar[DEPTH]
+    r, dr = ramp(rpar, t)
+    eta0, et0, ex0, ey0 = linear_surface(comp, x, y, t)
+    eta = r * eta0
+    if z > eta:
+        return (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    mode = ipar[STRETCHING]
+    gxx = gxy = gyy = 0.0
+    if mode == _EXTRAPOLATION and z > 0.0:
+        ux, uy, uz, tx, ty, tz, zx, zy, zz = linear_velocity(comp, x, y, 0.0, t, h)
+        (gxx, gxy, gyy, ztx, zty, ztz, qxx, qxy, qyy, qzx,
+         qzy) = linear_gradient(comp, x, y, 0.0, t, h)
+        vx, vy, vz = ux + z * zx, uy + z * zy, uz + z * zz
+        ax = dr * vx + r * (tx + z * ztx)
+        ay = dr * vy + r * (ty + z * zty)
+        az = dr * vz + r * (tz + z * ztz)
+        return (1.0, r * vx, r * vy, r * vz, ax, ay, az,
+                r * (gxx + z * qxx), r * (gxy + z * qxy), r * zx,
+                r * (gxy + z * qxy), r * (gyy + z * qyy), r * zy,
+                r * (zx + z * qzx), r * (zy + z * qzy), r * zz)
+    if mode == _WHEELER:
+        zs = (z - eta) * h / (h + eta)
+        dzs_dz = h / (h + eta)
+        dzs_deta = -h * (z + h) / ((h + eta) * (h + eta))
+    else:
+        zs = z
+        dzs_dz = 1.0
+        dzs_deta = 0.0
+    ux, uy, uz, tx, ty, tz, zx, zy, zz = linear_velocity(comp, x, y, zs, t, h)
+    dzs_dt = dzs_deta * (dr * eta0 + r * et0)
+    ax = dr * ux + r * (tx + zx * dzs_dt)
+    ay = dr * uy + r * (ty + zy * dzs_dt)
+    az = dr * uz + r * (tz + zz * dzs_dt)
+    if full:
+        gxx, gxy, gyy, _, _, _, _, _, _, _, _ = linear_gradient(comp, x, y, zs, t, h)
+    sx = dzs_deta * r * ex0  # d zs / dx at fixed z
+    sy = dzs_deta * r * ey0
+    return (1.0, r * ux, r * uy, r * uz, ax, ay, az,
+            r * (gxx + zx * sx), r * (gxy + zx * sy), r * zx * dzs_dz,
+            r * (gxy + zy * sx), r * (gyy + zy * sy), r * zy * dzs_dz,
+            r * (zx + zz * sx), r * (zy + zz * sy), r * zz * dzs_dz)
+
+
+@njit
+def _fourier_point(env, x, y, z, t, full):
+    """Ramped Fourier wave field: (wet, v(3), a_local(3), grad(9) row-major du_i/dx_j)."""
+    ipar, rpar, four = env[0], env[1], env[3]
+    h = rpar[DEPTH]
+    nf = ipar[N_FOURIER]
+    r, dr = ramp(rpar, t)
+    th = _fourier_theta(rpar, x, y, t)
+    eta, _ = fourier_elevation(four, nf, th)
+    if z > r * eta:
+        return (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    cb, sb = rpar[COS_H], rpar[SIN_H]
+    uh, w, uht, wt, uhs, uhz = fourier_velocity(four, nf, rpar[F_K], rpar[F_OMEGA], th, z, h,
+                                                full)
+    ah = dr * uh + r * uht
+    gs, gz = r * uhs, r * uhz
+    return (1.0, r * uh * cb, r * uh * sb, r * w, ah * cb, ah * sb, dr * w + r * wt,
+            gs * cb * cb, gs * cb * sb, gz * cb,
+            gs * cb * sb, gs * sb * sb, gz * sb,
+            gz * cb, gz * sb, -gs)
+
+
+@njit
+def _point(env, x, y, z, t, full):
+    ipar, rpar = env[0], env[1]
+    h = rpar[DEPTH]
+    z = _check_depth(h, z)
+    kind = ipar[WAVE_KIND]
+    if kind == _LINEAR_SUM:
+        res = _linear_point(env, x, y, z, t, full)
+    elif kind == _FOURIER:
+        res = _fourier_point(env, x, y, z, t, full)
+    else:
+        wet = 1.0 if z <= 0.0 else 0.0
+        res = (wet, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+               0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    return res, z
 
 
 @njit
 def fluid_kinematics(env, x, y, z, t):
     """Fluid velocity and local acceleration at a point, waves plus current.
 
-    Returns ``(ux, uy, uz, ax, ay, az)`` [m/s, m/s^2]; ``a`` is the local derivative
-    :math:`\\partial u / \\partial t` (ramp included). Zero above the free surface.
+    .. math:: \\mathbf u = R(t)\\,\\mathbf u_w + \\mathbf U_c(z),\\qquad
+              \\mathbf a = \\partial \\mathbf u/\\partial t = \\dot R\\,\\mathbf u_w
+              + R\\,\\partial \\mathbf u_w/\\partial t
+
+    Parameters
+    ----------
+    env : tuple
+        Packed environment.
+    x, y, z : float
+        Position [m], z up from the still-water level, z >= -depth.
+    t : float
+        Time [s].
+
+    Returns
+    -------
+    tuple of 6 floats
+        ``(ux, uy, uz)`` [m/s] and the local acceleration ``(ax, ay, az)`` [m/s^2]; all zero
+        above the instantaneous free surface. The steady current adds no local acceleration.
+
+    Raises
+    ------
+    ValueError
+        If z is below the seabed (beyond a 1e-9 (1 + depth) m tolerance).
     """
-    ipar, rpar, comp = env[0], env[1], env[2]
-    h = rpar[DEPTH]
-    ux = uy = uz = ax = ay = az = 0.0
-    if ipar[0] != 0:
-        r, dr = ramp(rpar, t)
-        eta = r * _linear_elevation(comp, x, y, t)
-        if z > eta:
-            return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
-        zs = (z - eta) * h / (h + eta)  # Wheeler stretching
-        for j in range(comp.shape[0]):
-            a, w, k = comp[j, 0], comp[j, 1], comp[j, 2]
-            cd, sd = comp[j, 4], comp[j, 5]
-            th = k * (x * cd + y * sd) - w * t + comp[j, 3]
-            ch, sh = _depth_ratios(k, zs, h)
-            c, s = math.cos(th), math.sin(th)
-            uh = a * w * ch * c
-            uv = a * w * sh * s
-            ah = a * w * w * ch * s
-            av = -a * w * w * sh * c
-            ux += r * uh * cd + dr * uh / w * 0.0
-            uy += r * uh * sd
-            uz += r * uv
-            ax += r * ah * cd + dr * uh * cd
-            ay += r * ah * sd + dr * uh * sd
-            az += r * av + dr * uv
-    cx, cy = _current(rpar, ipar, z)
-    return ux + cx, uy + cy, uz, ax, ay, az
+    res, zc = _point(env, x, y, z, t, False)
+    if res[0] == 0.0:
+        return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    ipar, rpar = env[0], env[1]
+    u, _ = profile_speed(ipar[CURRENT_KIND], rpar[C_SPEED], rpar[C_EXP], rpar[DEPTH], env[4], zc)
+    return (res[1] + u * rpar[C_COS], res[2] + u * rpar[C_SIN], res[3],
+            res[4], res[5], res[6])
+
+
+@njit
+def fluid_total_acceleration(env, x, y, z, t):
+    """Material (total) fluid acceleration at a point, waves plus current.
+
+    .. math:: \\frac{D\\mathbf u}{Dt} = \\frac{\\partial\\mathbf u}{\\partial t}
+              + (\\mathbf u\\cdot\\nabla)\\mathbf u
+
+    with :math:`\\mathbf u` the total (wave + current) velocity field returned by
+    :func:`fluid_kinematics` and its analytic gradient (stretching and ramp included). For
+    Fourier waves this is the exact acceleration of the nonlinear solution; for linear waves
+    it is the convective term of the same (linear, stretched) field, which is second order in
+    the wave steepness and not a consistent second-order theory.
+
+    Returns
+    -------
+    tuple of 3 floats
+        ``(ax, ay, az)`` [m/s^2]; zero above the free surface.
+    """
+    res, zc = _point(env, x, y, z, t, True)
+    if res[0] == 0.0:
+        return 0.0, 0.0, 0.0
+    ipar, rpar = env[0], env[1]
+    u, du = profile_speed(ipar[CURRENT_KIND], rpar[C_SPEED], rpar[C_EXP], rpar[DEPTH], env[4], zc)
+    cc, sc = rpar[C_COS], rpar[C_SIN]
+    vx = res[1] + u * cc
+    vy = res[2] + u * sc
+    vz = res[3]
+    gxz = res[9] + du * cc
+    gyz = res[12] + du * sc
+    ax = res[4] + res[7] * vx + res[8] * vy + gxz * vz
+    ay = res[5] + res[10] * vx + res[11] * vy + gyz * vz
+    az = res[6] + res[13] * vx + res[14] * vy + res[15] * vz
+    return ax, ay, az

@@ -1,0 +1,263 @@
+"""End conditions of a mooring line (three conditions at each end, MODEL.md section 1).
+
+Each end of a line is, independently, one of
+
+* :class:`FixedEnd` -- stationary (anchor), :math:`\\mathbf r = \\mathbf r_A` (thesis 2.18);
+* :class:`SinusoidalMotion` -- prescribed motion
+  :math:`\\mathbf r(t) = \\mathbf c + \\mathbf A \\sin(2\\pi t/T_p + \\varphi)` in any direction;
+* :class:`TabulatedMotion` -- prescribed positions, linearly interpolated in time (held
+  constant outside the table);
+* :class:`ForceEnd` -- prescribed external force :math:`\\mathbf F` applied **to the line end**
+  by whatever it is attached to (constant or tabulated in time). At the start end (s = 0) this
+  means :math:`\\mathbf T(0) = -\\mathbf F`, at the terminal end (s = L)
+  :math:`\\mathbf T(L) = +\\mathbf F`;
+* :class:`ExternalEnd` -- the position is handed to the step kernel by the coupling layer.
+
+:func:`encode_end` maps an end to the integer code of :class:`tetherdyn.enums.LineEndKind`, a
+parameter vector ``par`` (8 floats) and a time table ``tab`` (n x 4: time, x, y, z), which the
+kernel :func:`end_condition` evaluates at any time.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from tetherdyn._jit import njit
+from tetherdyn.enums import LineBoundary, LineEndKind
+from tetherdyn.errors import InputError
+
+__all__ = [
+    "End",
+    "ExternalEnd",
+    "FixedEnd",
+    "ForceEnd",
+    "SinusoidalMotion",
+    "TabulatedMotion",
+    "encode_end",
+    "end_condition",
+]
+
+
+def _vec3(name: str, value: ArrayLike) -> NDArray[np.float64]:
+    v = np.asarray(value, dtype=np.float64)
+    if v.shape != (3,) or not np.all(np.isfinite(v)):
+        raise InputError(name, value, "a finite 3-vector")
+    return v
+
+
+def _table(name: str, times: ArrayLike, values: ArrayLike) -> tuple[NDArray, NDArray]:
+    t = np.asarray(times, dtype=np.float64).ravel()
+    v = np.asarray(values, dtype=np.float64)
+    if t.size < 1 or v.shape != (t.size, 3) or not (np.all(np.isfinite(t))
+                                                   and np.all(np.isfinite(v))):
+        raise InputError(name, values, "finite times (n,) and values (n, 3)")
+    if np.any(np.diff(t) <= 0.0):
+        raise InputError(name + ".times", times, "strictly increasing times [s]")
+    return t, v
+
+
+@dataclass(frozen=True, eq=False)
+class FixedEnd:
+    """Stationary end (anchor) at ``position`` [m], shape (3,)."""
+
+    position: ArrayLike
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "position", _vec3("end.position", self.position))
+
+    def position_at(self, t: float) -> NDArray[np.float64]:
+        """Position at time t [m]."""
+        return np.array(self.position, dtype=np.float64)
+
+
+@dataclass(frozen=True, eq=False)
+class SinusoidalMotion:
+    """Prescribed harmonic motion :math:`\\mathbf c + \\mathbf A \\sin(2\\pi t / T_p + \\varphi)`.
+
+    Parameters
+    ----------
+    center : array_like
+        Mean position c [m], shape (3,).
+    amplitude : array_like
+        Amplitude vector A [m], shape (3,) (any direction).
+    period : float
+        Period T_p [s], > 0.
+    phase : float, optional
+        Phase phi [rad].
+    """
+
+    center: ArrayLike
+    amplitude: ArrayLike
+    period: float
+    phase: float = 0.0
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "center", _vec3("end.center", self.center))
+        object.__setattr__(self, "amplitude", _vec3("end.amplitude", self.amplitude))
+        if not (math.isfinite(self.period) and self.period > 0.0):
+            raise InputError("end.period", self.period, "a period > 0 [s]")
+        if not math.isfinite(self.phase):
+            raise InputError("end.phase", self.phase, "a finite phase [rad]")
+
+    def position_at(self, t: float) -> NDArray[np.float64]:
+        """Position at time t [m]."""
+        c = np.asarray(self.center)
+        a = np.asarray(self.amplitude)
+        return c + a * math.sin(2.0 * math.pi * t / self.period + self.phase)
+
+
+@dataclass(frozen=True, eq=False)
+class TabulatedMotion:
+    """Prescribed positions ``positions[i]`` [m] at ``times[i]`` [s], linear in between."""
+
+    times: ArrayLike
+    positions: ArrayLike
+
+    def __post_init__(self) -> None:
+        t, v = _table("end.positions", self.times, self.positions)
+        object.__setattr__(self, "times", t)
+        object.__setattr__(self, "positions", v)
+
+    def position_at(self, t: float) -> NDArray[np.float64]:
+        """Position at time t [m] (held constant outside the table)."""
+        tt = np.asarray(self.times)
+        p = np.asarray(self.positions)
+        return np.array([np.interp(t, tt, p[:, k]) for k in range(3)])
+
+
+@dataclass(frozen=True, eq=False)
+class ForceEnd:
+    """Prescribed external force applied to the line end [N].
+
+    Parameters
+    ----------
+    force : array_like
+        Constant force, shape (3,), or a table of forces, shape (n, 3), with ``times``.
+    times : array_like or None, optional
+        Times of a force table [s], shape (n,), strictly increasing.
+    """
+
+    force: ArrayLike
+    times: ArrayLike | None = None
+
+    def __post_init__(self) -> None:
+        if self.times is None:
+            object.__setattr__(self, "force", _vec3("end.force", self.force))
+        else:
+            t, v = _table("end.force", self.times, self.force)
+            object.__setattr__(self, "times", t)
+            object.__setattr__(self, "force", v)
+
+    def force_at(self, t: float) -> NDArray[np.float64]:
+        """External force on the line end at time t [N]."""
+        f = np.asarray(self.force)
+        if self.times is None:
+            return np.array(f, dtype=np.float64)
+        tt = np.asarray(self.times)
+        return np.array([np.interp(t, tt, f[:, k]) for k in range(3)])
+
+
+@dataclass(frozen=True, eq=False)
+class ExternalEnd:
+    """End whose position the coupling layer hands to :func:`~tetherdyn.cable.step.line_step`.
+
+    ``position`` [m] is its position for statics and at t = 0.
+    """
+
+    position: ArrayLike
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "position", _vec3("end.position", self.position))
+
+    def position_at(self, t: float) -> NDArray[np.float64]:
+        """Initial position [m]."""
+        return np.array(self.position, dtype=np.float64)
+
+
+End = FixedEnd | SinusoidalMotion | TabulatedMotion | ForceEnd | ExternalEnd
+
+
+def encode_end(end: End, name: str = "end") -> tuple[int, NDArray[np.float64], NDArray[np.float64]]:
+    """Kernel encoding of an end: ``(LineEndKind code, par (8,), tab (n, 4))``.
+
+    ``par`` holds ``[cx, cy, cz, ax, ay, az, period, phase]`` for a sinusoid, the position or
+    force in ``par[0:3]`` otherwise; ``tab`` rows are ``(t, x, y, z)`` for tables.
+    """
+    par = np.zeros(8)
+    tab = np.zeros((1, 4))
+    if isinstance(end, FixedEnd | ExternalEnd):
+        par[0:3] = np.asarray(end.position)
+        code = LineEndKind.FIXED if isinstance(end, FixedEnd) else LineEndKind.EXTERNAL
+    elif isinstance(end, SinusoidalMotion):
+        par[0:3] = np.asarray(end.center)
+        par[3:6] = np.asarray(end.amplitude)
+        par[6] = end.period
+        par[7] = end.phase
+        code = LineEndKind.SINUSOIDAL
+    elif isinstance(end, TabulatedMotion):
+        tab = np.column_stack((end.times, end.positions))
+        code = LineEndKind.TABULATED_MOTION
+    elif isinstance(end, ForceEnd):
+        if end.times is None:
+            par[0:3] = np.asarray(end.force)
+            code = LineEndKind.FORCE
+        else:
+            tab = np.column_stack((end.times, end.force))
+            code = LineEndKind.TABULATED_FORCE
+    else:
+        raise InputError(name, end, "a FixedEnd, SinusoidalMotion, TabulatedMotion, ForceEnd "
+                         "or ExternalEnd")
+    return int(code), par, np.ascontiguousarray(tab)
+
+
+@njit
+def _interp_tab(tab, t):
+    n = tab.shape[0]
+    if t <= tab[0, 0] or n == 1:
+        return tab[0, 1], tab[0, 2], tab[0, 3]
+    if t >= tab[n - 1, 0]:
+        return tab[n - 1, 1], tab[n - 1, 2], tab[n - 1, 3]
+    lo = 0
+    hi = n - 1
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if tab[mid, 0] <= t:
+            lo = mid
+        else:
+            hi = mid
+    f = (t - tab[lo, 0]) / (tab[hi, 0] - tab[lo, 0])
+    return (tab[lo, 1] + f * (tab[hi, 1] - tab[lo, 1]),
+            tab[lo, 2] + f * (tab[hi, 2] - tab[lo, 2]),
+            tab[lo, 3] + f * (tab[hi, 3] - tab[lo, 3]))
+
+
+@njit
+def end_condition(code, par, tab, t):
+    """Boundary condition of an encoded end at time t.
+
+    Returns ``(bc, x, y, z)``: ``bc`` a :class:`~tetherdyn.enums.LineBoundary` code (0 position
+    [m], 1 external force on the line end [N]) and the 3-vector. An EXTERNAL end returns its
+    stored position ``par[0:3]`` (the coupling layer overrides it).
+    """
+    if code == 1:  # SINUSOIDAL
+        sn = math.sin(2.0 * math.pi * t / par[6] + par[7])
+        return 0, par[0] + par[3] * sn, par[1] + par[4] * sn, par[2] + par[5] * sn
+    if code == 2:  # TABULATED_MOTION
+        x, y, z = _interp_tab(tab, t)
+        return 0, x, y, z
+    if code == 3:  # FORCE
+        return 1, par[0], par[1], par[2]
+    if code == 4:  # TABULATED_FORCE
+        x, y, z = _interp_tab(tab, t)
+        return 1, x, y, z
+    return 0, par[0], par[1], par[2]  # FIXED, EXTERNAL
+
+
+# keep the enum values and the literal codes of the kernel in step
+assert LineEndKind.SINUSOIDAL == 1 and LineEndKind.TABULATED_MOTION == 2
+assert LineEndKind.FORCE == 3 and LineEndKind.TABULATED_FORCE == 4
+assert LineBoundary.POSITION == 0 and LineBoundary.FORCE == 1

@@ -1,0 +1,218 @@
+"""Right-hand side of the cable's spatial ODE at one point and time level (kernel).
+
+For :math:`\\mathbf y = (\\mathbf r, \\mathbf T)` (position [m], internal tension vector [N],
+pointing along increasing s) the direct-integration method integrates in the unstretched
+arc length s (thesis 2.9-2.10, MODEL.md section 1):
+
+.. math::
+
+   \\frac{d\\mathbf r}{ds} &= (1 + \\varepsilon(T))\\, \\frac{\\mathbf T}{\\max(T, T_f)} \\\\
+   \\frac{d\\mathbf T}{ds} &= m\\,\\mathbf a + w\\,\\mathbf e_z - (1+\\varepsilon)\\,\\mathbf f_h
+        - \\mathbf f_b
+
+with the hydrodynamic force per unit stretched length
+
+.. math::
+
+   \\mathbf f_h = a_1 |\\mathbf q_n| \\mathbf q_n + a_2 |q_t| \\mathbf q_t
+      + a_{3n} \\dot{\\mathbf u}_n - a_{4n} \\mathbf a_n + a_{3t} \\dot{\\mathbf u}_t
+      - a_{4t} \\mathbf a_t,
+
+:math:`a_1 = \\tfrac12\\rho d C_{Dn}`, :math:`a_2 = \\tfrac12 \\rho\\pi d C_{Dt}`,
+:math:`a_{3n} = \\rho A (1 + C_{An})`, :math:`a_{4n} = \\rho A C_{An}`,
+:math:`a_{3t} = a_{4t} = \\rho A C_{At}` (the tangential Froude-Krylov term is neglected as in the
+thesis; with :math:`C_{At} = 0` these are exactly the thesis's a1-a4), :math:`\\mathbf q = \\mathbf u
+- \\mathbf v` and the seabed foundation force :math:`\\mathbf f_b` per unit unstretched length
+(:class:`~tetherdyn.cable.properties.Seabed`).
+
+Velocity and acceleration are not states: at every evaluation point e (every RK4 stage point)
+they follow from the position by the Newmark-like relations (thesis 2.15, MODEL.md), with
+:math:`\\gamma = (1-\\alpha)/\\alpha` and the history :math:`(\\mathbf r^n, \\mathbf v^n,
+\\mathbf a^n)` stored at that point:
+
+.. math::
+
+   \\mathbf v = \\frac{\\mathbf r - \\mathbf r^n}{\\alpha\\Delta t} - \\gamma \\mathbf v^n, \\qquad
+   \\mathbf a = \\frac{\\mathbf v - \\mathbf v^n}{\\alpha\\Delta t} - \\gamma \\mathbf a^n.
+
+Slack: the tangent uses :math:`\\max(T, T_f)` with a floor :math:`T_f` (a small fraction of the
+line weight, ``rp[P_TFLOOR]``), so where :math:`T < T_f` the stretched length element
+:math:`|d\\mathbf r/ds| = (1+\\varepsilon) T/T_f < 1`: a slack line may crumple but never carries
+compression, and nothing divides by zero.
+
+Packed line properties ``rp`` (float64) and ``ip`` (int64) use the index constants below;
+:mod:`tetherdyn.cable.pack` fills them.
+"""
+
+from __future__ import annotations
+
+import math
+
+from tetherdyn._jit import njit
+from tetherdyn.waves.field import DEPTH, fluid_kinematics
+
+# ---- float properties rp[...] -------------------------------------------------------------
+P_L, P_M, P_W, P_D = 0, 1, 2, 3
+P_A1, P_A2, P_A3N, P_A4N, P_A3T, P_A4T = 4, 5, 6, 7, 8, 9
+P_EA, P_C1, P_C2, P_C3, P_EMAX = 10, 11, 12, 13, 14
+P_KBED, P_CBED, P_MU, P_VREF, P_TANSLOPE, P_BEDDEPTH = 15, 16, 17, 18, 19, 20
+P_TFLOOR, P_LREF, P_TREF, P_TSLACK = 21, 22, 23, 24
+N_RP = 26
+# ---- integer properties ip[...] -----------------------------------------------------------
+I_LAW, I_NINT, I_NSUB, I_NSEG, I_BED = 0, 1, 2, 3, 4
+N_IP = 6
+
+
+@njit
+def strain(rp, ip, table, t):
+    """Strain eps(T) [-] of the packed law at tension magnitude ``t >= 0`` [N].
+
+    ELASTIC: T/EA. POLYNOMIAL: the root of c1 e + c2 e^2 + c3 e^3 = T on [0, e_max] by
+    safeguarded Newton (monotone law, checked on input), linear continuation beyond e_max.
+    TABLE: inverse linear interpolation of ``table`` (rows (strain, tension)), continued with the
+    last slope.
+    """
+    law = ip[I_LAW]
+    if t <= 0.0:
+        return 0.0
+    if law == 0:
+        return t / rp[P_EA]
+    if law == 1:
+        c1, c2, c3, em = rp[P_C1], rp[P_C2], rp[P_C3], rp[P_EMAX]
+        tmax = c1 * em + c2 * em * em + c3 * em * em * em
+        if t >= tmax:
+            return em + (t - tmax) / (c1 + 2.0 * c2 * em + 3.0 * c3 * em * em)
+        lo = 0.0
+        hi = em
+        e = min(t / c1, em)
+        for _ in range(60):
+            f = c1 * e + c2 * e * e + c3 * e * e * e - t
+            if f > 0.0:
+                hi = e
+            else:
+                lo = e
+            df = c1 + 2.0 * c2 * e + 3.0 * c3 * e * e
+            en = e - f / df
+            if not (lo < en < hi):
+                en = 0.5 * (lo + hi)
+            if abs(en - e) <= 1e-15 * (1.0 + e):
+                return en
+            e = en
+        return e
+    n = table.shape[0]
+    if t >= table[n - 1, 1]:
+        sl = (table[n - 1, 1] - table[n - 2, 1]) / (table[n - 1, 0] - table[n - 2, 0])
+        return table[n - 1, 0] + (t - table[n - 1, 1]) / sl
+    lo = 0
+    hi = n - 1
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if table[mid, 1] <= t:
+            lo = mid
+        else:
+            hi = mid
+    f = (t - table[lo, 1]) / (table[hi, 1] - table[lo, 1])
+    return table[lo, 0] + f * (table[hi, 0] - table[lo, 0])
+
+
+@njit
+def newmark_va(hist, e, rx, ry, rz, adt, gam):
+    """Velocity and acceleration at evaluation point ``e`` from its position (thesis 2.15).
+
+    ``hist[e]`` = (r^n, v^n, a^n) [m, m/s, m/s^2]; ``adt`` = alpha dt [s]; ``gam`` = gamma.
+    Returns ``(vx, vy, vz, ax, ay, az)``.
+    """
+    vx = (rx - hist[e, 0]) / adt - gam * hist[e, 3]
+    vy = (ry - hist[e, 1]) / adt - gam * hist[e, 4]
+    vz = (rz - hist[e, 2]) / adt - gam * hist[e, 5]
+    ax = (vx - hist[e, 3]) / adt - gam * hist[e, 6]
+    ay = (vy - hist[e, 4]) / adt - gam * hist[e, 7]
+    az = (vz - hist[e, 5]) / adt - gam * hist[e, 8]
+    return vx, vy, vz, ax, ay, az
+
+
+@njit
+def line_rhs(rp, ip, table, env, hist, e, dynamic, adt, gam, t, rx, ry, rz, tx, ty, tz):
+    """dy/ds of the cable ODE (thesis 2.9-2.10, module docstring) at one evaluation point.
+
+    Parameters
+    ----------
+    rp, ip, table : ndarray
+        Packed line properties (:mod:`tetherdyn.cable.pack`).
+    env : tuple
+        Packed environment (:mod:`tetherdyn.waves.field`).
+    hist : ndarray
+        Newmark history (n_eval, 9): r^n, v^n, a^n at every evaluation point [m, m/s, m/s^2].
+    e : int
+        Index of this evaluation point in ``hist``.
+    dynamic : int
+        0: statics (v = a = 0, fluid velocity at time ``t`` -- pass an environment without
+        waves for a current-only statics), 1: dynamics.
+    adt, gam : float
+        alpha dt [s] and gamma = (1 - alpha)/alpha [-].
+    t : float
+        Time level t_{n+1} [s].
+    rx, ry, rz, tx, ty, tz : float
+        Position [m] and tension vector [N] at the point.
+
+    Returns
+    -------
+    tuple of 6 float
+        dr/ds [-] and dT/ds [N/m].
+    """
+    tm = math.sqrt(tx * tx + ty * ty + tz * tz)
+    den = max(tm, rp[P_TFLOOR])
+    eps = strain(rp, ip, table, tm)
+    s1 = 1.0 + eps
+    f1 = s1 / den
+    if dynamic != 0:
+        vx, vy, vz, ax, ay, az = newmark_va(hist, e, rx, ry, rz, adt, gam)
+    else:
+        vx = vy = vz = ax = ay = az = 0.0
+    # unit tangent for the load decomposition (zero vector if T == 0: isotropic loads)
+    if tm > 0.0:
+        ex, ey, ez = tx / tm, ty / tm, tz / tm
+    else:
+        ex = ey = ez = 0.0
+    depth = env[1][DEPTH]
+    ux, uy, uz, dux, duy, duz = fluid_kinematics(env, rx, ry, max(rz, -depth), t)
+    qx, qy, qz = ux - vx, uy - vy, uz - vz
+    qt = qx * ex + qy * ey + qz * ez
+    qnx, qny, qnz = qx - qt * ex, qy - qt * ey, qz - qt * ez
+    qn = math.sqrt(qnx * qnx + qny * qny + qnz * qnz)
+    dut = dux * ex + duy * ey + duz * ez
+    at = ax * ex + ay * ey + az * ez
+    a1, a2 = rp[P_A1] * qn, rp[P_A2] * abs(qt)
+    a3n, a4n, a3t, a4t = rp[P_A3N], rp[P_A4N], rp[P_A3T], rp[P_A4T]
+    ftan = a2 * qt + a3t * dut - a4t * at  # tangential part, along e
+    fx = a1 * qnx + a3n * (dux - dut * ex) - a4n * (ax - at * ex) + ftan * ex
+    fy = a1 * qny + a3n * (duy - dut * ey) - a4n * (ay - at * ey) + ftan * ey
+    fz = a1 * qnz + a3n * (duz - dut * ez) - a4n * (az - at * ez) + ftan * ez
+    m = rp[P_M]
+    dtx = m * ax - s1 * fx
+    dty = m * ay - s1 * fy
+    dtz = m * az + rp[P_W] - s1 * fz
+    if ip[I_BED] != 0:
+        tsl = rp[P_TANSLOPE]
+        zb = -rp[P_BEDDEPTH] + tsl * rx
+        if rz < zb:
+            c = 1.0 / math.sqrt(1.0 + tsl * tsl)
+            nx, nz = -tsl * c, c  # outward seabed normal
+            pen = (zb - rz) * c
+            vn = vx * nx + vz * nz
+            fn = rp[P_KBED] * pen - rp[P_CBED] * vn
+            if fn > 0.0:
+                bx, by, bz = fn * nx, 0.0, fn * nz
+                mu = rp[P_MU]
+                if mu > 0.0:
+                    sx, sy, sz = vx - vn * nx, vy, vz - vn * nz
+                    sv = math.sqrt(sx * sx + sy * sy + sz * sz)
+                    if sv > 0.0:
+                        ff = mu * fn * math.tanh(sv / rp[P_VREF]) / sv
+                        bx -= ff * sx
+                        by -= ff * sy
+                        bz -= ff * sz
+                dtx -= bx
+                dty -= by
+                dtz -= bz
+    return f1 * tx, f1 * ty, f1 * tz, dtx, dty, dtz

@@ -1,0 +1,276 @@
+"""Time-domain simulation of one mooring line with prescribed ends (Python API).
+
+:func:`prepare_line` compiles a line for a given time step into the ``props``/``state``/``work``
+arrays of :func:`tetherdyn.cable.step.line_step` (what the coupling layer needs), starting from
+static equilibrium; :func:`simulate_line` runs the compiled time loop
+:func:`tetherdyn.cable.step.run_line` and packages a :class:`~tetherdyn.cable.results.LineRun`.
+
+Time discretization: Newmark-like relations with integration control alpha (thesis 2.15,
+MODEL.md section 1; alpha = 1/2 trapezoidal, second order, no numerical damping; alpha > 1/2
+damps, first order at alpha = 1). Each step is a nonlinear BVP in s solved by multiple shooting
+(:mod:`tetherdyn.cable.shooting`) on a layout chosen for this dt (:mod:`tetherdyn.cable.pack`).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from tetherdyn.cable.ends import End, ExternalEnd, encode_end
+from tetherdyn.cable.pack import growth_rates, interval_stats, make_layout, pack, set_tension_scale
+from tetherdyn.cable.properties import LineType, Seabed
+from tetherdyn.cable.results import LineEvent, LineRun, LineStatics
+from tetherdyn.cable.shooting import CONVERGED, init_history_static, make_work
+from tetherdyn.cable.statics import (
+    end_value,
+    kernel_env,
+    solve_on_layout,
+    static_env,
+    static_layout_solve,
+    validate_line,
+)
+from tetherdyn.cable.step import EV_NO_CONVERGENCE, EV_NON_FINITE, EV_SLACK_END, EV_SLACK_START, run_line
+from tetherdyn.errors import ConvergenceError, InputError
+
+__all__ = ["PreparedLine", "prepare_line", "simulate_line"]
+
+#: Contact margin of the dynamic layout, as a fraction of the line length [-]: intervals whose
+#: lowest node is closer than this to the seabed get the foundation's substeps.
+CONTACT_MARGIN = 0.1
+#: Safety factor on the static tension in the growth-rate estimate of the dynamic layout [-].
+TENSION_SAFETY = 0.5
+MAX_EVENTS = 1000
+
+_EVENT_NAMES = {EV_NO_CONVERGENCE: "no_convergence", EV_SLACK_START: "slack_start",
+                EV_SLACK_END: "slack_end", EV_NON_FINITE: "non_finite"}
+
+
+class PreparedLine:
+    """A line compiled for a time step: ``props``, ``state``, ``work`` and the statics.
+
+    Attributes
+    ----------
+    props : tuple
+        Packed line (:mod:`tetherdyn.cable.pack`).
+    state : tuple
+        ``(hist, ynode, yprev, y)`` of :func:`tetherdyn.cable.step.line_step`.
+    work : tuple
+        Newton scratch arrays.
+    statics : LineStatics
+        The initial state on this layout.
+    """
+
+    def __init__(self, props: tuple, state: tuple, work: tuple, statics: LineStatics) -> None:
+        self.props = props
+        self.state = state
+        self.work = work
+        self.statics = statics
+
+
+def _check_dyn(dt: float, duration: float, alpha: float, tol: float, max_iter: int) -> None:
+    if not (math.isfinite(dt) and dt > 0.0):
+        raise InputError("dt", dt, "a time step > 0 [s]")
+    if not (math.isfinite(duration) and duration >= 0.0):
+        raise InputError("duration", duration, "a duration >= 0 [s]")
+    if not (0.5 <= alpha <= 1.0):
+        raise InputError("alpha", alpha, "an integration control in [0.5, 1] (alpha < 0.5 is "
+                         "unstable, thesis 2.15)")
+    if not (tol > 0.0 and math.isfinite(tol)):
+        raise InputError("tol", tol, "a tolerance > 0")
+    if not (isinstance(max_iter, int | np.integer) and max_iter >= 1):
+        raise InputError("max_iter", max_iter, "an integer >= 1")
+
+
+def prepare_line(
+    line_type: LineType,
+    length: float,
+    env: object,
+    start: End,
+    end: End,
+    dt: float,
+    n_points: int = 41,
+    alpha: float = 0.5,
+    seabed: Seabed | None = None,
+    initial: LineStatics | None = None,
+    n_segments: int | None = None,
+    substeps: int | None = None,
+) -> PreparedLine:
+    """Compile a line for time step ``dt``, at rest in static equilibrium (or ``initial``).
+
+    The layout (substeps and segments) is derived from the static tension (times
+    :data:`TENSION_SAFETY`) and seabed contact (within :data:`CONTACT_MARGIN` L); the statics is
+    then re-solved on that layout so the initial state is an exact discrete equilibrium (no
+    spurious start transient). With ``initial`` given, its shape is interpolated onto the layout
+    instead and taken as the state at rest (it need not be an equilibrium).
+
+    Parameters are those of :func:`simulate_line`; ``substeps`` forces that many RK4 substeps in
+    every interval (e.g. to keep the spatial discretization fixed across time steps).
+    """
+    envk = kernel_env(env)
+    validate_line(line_type, length, envk, start, end, n_points, seabed)
+    if not (math.isfinite(dt) and dt > 0.0):
+        raise InputError("dt", dt, "a time step > 0 [s]")
+    if not (0.5 <= alpha <= 1.0):
+        raise InputError("alpha", alpha, "an integration control in [0.5, 1]")
+    if n_segments is not None and not (1 <= int(n_segments) <= n_points - 1):
+        raise InputError("n_segments", n_segments, f"an integer in [1, {n_points - 1}] or None")
+    if substeps is not None and not (isinstance(substeps, int | np.integer) and substeps >= 1):
+        raise InputError("substeps", substeps, "an integer >= 1 or None")
+    length = float(length)
+    code0, v0 = end_value(start, 0.0)
+    code1, v1 = end_value(end, 0.0)
+    props_s, ynode_s, st, its, res = static_layout_solve(
+        line_type, length, envk, code0, v0, code1, v1, int(n_points), seabed, 1e-10, 100,
+        None, "catenary")
+    if st != CONVERGED and initial is None:
+        raise ConvergenceError(f"initial statics did not converge (residual {res:.3g})")
+    if initial is not None:
+        if not isinstance(initial, LineStatics):
+            raise InputError("initial", initial, "a LineStatics or None")
+        src_s = initial.node_s if initial.node_s.size else initial.s
+        src_y = (initial.node_state if initial.node_s.size
+                 else np.column_stack((initial.position, initial.tension_vector)))
+        if abs(src_s[-1] - length) > 1e-9 * length:
+            raise InputError("initial", "LineStatics", f"a state of a line of length {length} m")
+        ynode_s = np.column_stack([np.interp(props_s[3], src_s, src_y[:, c]) for c in range(6)])
+    rp = props_s[0]
+    tmin, contact = interval_stats(props_s, ynode_s, seabed, CONTACT_MARGIN * length)
+    lam = growth_rates(rp, TENSION_SAFETY * tmin, contact, float(dt), float(alpha))
+    # the foundation substeps of the statics are kept as a minimum
+    n_sub_s = np.diff(props_s[5]).astype(np.int64)
+    sub_s, seg, outn, _ = make_layout(length, n_points, lam, n_segments, substeps,
+                                      None if substeps is not None else n_sub_s)
+    props = pack(rp, props_s[1], props_s[2], sub_s, seg, outn)
+    yi = np.column_stack([np.interp(sub_s, props_s[3], ynode_s[:, c]) for c in range(6)])
+    env_s = static_env(envk)
+    if initial is None:
+        yi, st, its2, res = solve_on_layout(props, env_s, yi, code0, v0, code1, v1, 1e-10, 100)
+        if st != CONVERGED:
+            raise ConvergenceError(f"initial statics on the dynamic layout did not converge "
+                                   f"(residual {res:.3g})")
+        its += its2
+    set_tension_scale(props[0], max(float(np.max(np.linalg.norm(yi[:, 3:6], axis=1))),
+                                    abs(rp[2]) * length))
+    n_nodes = sub_s.size
+    hist = np.zeros((4 * (n_nodes - 1) + 1, 9))
+    ynode = np.ascontiguousarray(yi)
+    init_history_static(props, env_s, ynode, hist)
+    state = (hist, ynode, ynode.copy(), np.zeros((seg.size, 6)))
+    from tetherdyn.cable.statics import statics_result
+
+    stat = statics_result(props, ynode, CONVERGED if initial is None else st, its, res,
+                          seabed is not None)
+    return PreparedLine(props, state, make_work(props), stat)
+
+
+def simulate_line(
+    line_type: LineType,
+    length: float,
+    env: object,
+    start: End,
+    end: End,
+    dt: float,
+    duration: float,
+    n_points: int = 41,
+    alpha: float = 0.5,
+    seabed: Seabed | None = None,
+    initial: LineStatics | None = None,
+    output_interval: float | None = None,
+    n_segments: int | None = None,
+    tol: float = 1e-3,
+    max_iter: int = 50,
+    substeps: int | None = None,
+) -> LineRun:
+    """Simulate one line in the time domain with prescribed end conditions.
+
+    Parameters
+    ----------
+    line_type : LineType
+        Line properties.
+    length : float
+        Unstretched length L [m].
+    env : tuple or Environment
+        Packed environment (waves and current) or an object with ``.kernel``.
+    start, end : End
+        End conditions (fixed, sinusoidal or tabulated motion, force); ``ExternalEnd`` is only
+        for the coupling layer (:func:`prepare_line` + :func:`~tetherdyn.cable.step.line_step`).
+    dt : float
+        Time step [s], > 0.
+    duration : float
+        Simulated time [s]; ``round(duration/dt)`` steps.
+    n_points : int, optional
+        Output/integration points along the line, >= 3.
+    alpha : float, optional
+        Integration control in [0.5, 1] (thesis 2.15; 0.5 = trapezoidal).
+    seabed : Seabed or None, optional
+        Seabed contact.
+    initial : LineStatics or None, optional
+        Initial state at rest; default: static equilibrium solved first.
+    output_interval : float or None, optional
+        Interval between stored shapes [s] (rounded to whole steps); default every step.
+    n_segments : int or None, optional
+        Number of shooting segments; default automatic (:mod:`tetherdyn.cable.pack`).
+    tol : float, optional
+        Scaled Newton tolerance (thesis: 0.001).
+    max_iter : int, optional
+        Newton iteration limit per step (thesis: 50).
+    substeps : int or None, optional
+        Fixed number of RK4 substeps per interval (default automatic).
+
+    Returns
+    -------
+    LineRun
+        Tensions at both ends [N], shapes, iterations, residuals and events.
+    """
+    envk = kernel_env(env)
+    _check_dyn(float(dt), float(duration), float(alpha), float(tol), max_iter)
+    for name, e in (("start", start), ("end", end)):
+        if isinstance(e, ExternalEnd):
+            raise InputError(name, e, "a prescribed end; ExternalEnd needs the coupling layer "
+                             "(prepare_line + line_step)")
+    if output_interval is not None and not (output_interval > 0.0):
+        raise InputError("output_interval", output_interval, "an interval > 0 [s] or None")
+    prep = prepare_line(line_type, length, envk, start, end, float(dt), n_points, float(alpha),
+                        seabed, initial, n_segments, substeps)
+    n_steps = int(round(duration / dt))
+    out_every = 1 if output_interval is None else max(1, int(round(output_interval / dt)))
+    n_out = n_steps // out_every + 1
+    npt = prep.props[5].size
+    nt = n_steps + 1
+    t_start = np.zeros((nt, 3))
+    t_end = np.zeros((nt, 3))
+    iters = np.zeros(nt, dtype=np.int64)
+    resid = np.zeros(nt)
+    stat = np.zeros(nt, dtype=np.int64)
+    shp = np.zeros((n_out, npt, 3))
+    sht = np.zeros((n_out, npt))
+    shv = np.zeros((n_out, npt, 3))
+    ev_t = np.zeros(MAX_EVENTS)
+    ev_s = np.zeros(MAX_EVENTS)
+    ev_k = np.zeros(MAX_EVENTS, dtype=np.int64)
+    ev_v = np.zeros(MAX_EVENTS)
+    c0, p0, tb0 = encode_end(start, "start")
+    c1, p1, tb1 = encode_end(end, "end")
+    n_ev = run_line(prep.props, envk, prep.state, prep.work, float(dt), float(alpha), n_steps,
+                    c0, p0, tb0, c1, p1, tb1, float(tol), int(max_iter), out_every, t_start,
+                    t_end, iters, resid, stat, shp, sht, shv, ev_t, ev_s, ev_k, ev_v)
+    events = []
+    for i in range(min(int(n_ev), MAX_EVENTS)):
+        kind = _EVENT_NAMES.get(int(ev_k[i]), "unknown")
+        what = "scaled residual" if kind in ("no_convergence", "non_finite") else "tension"
+        unit = "" if what == "scaled residual" else " N"
+        events.append(LineEvent(float(ev_t[i]), float(ev_s[i]), kind,
+                                f"{kind} at t = {ev_t[i]:.6g} s, s = {ev_s[i]:.6g} m "
+                                f"({what} {ev_v[i]:.3g}{unit})"))
+    n_fail = int(np.count_nonzero(stat))
+    msg = "all steps converged" if n_fail == 0 else f"{n_fail} of {n_steps} steps did not converge"
+    if n_ev > MAX_EVENTS:
+        msg += f"; {n_ev} events, the first {MAX_EVENTS} kept"
+    return LineRun(
+        time=np.arange(nt) * dt, tension_start=t_start, tension_end=t_end,
+        shape_time=np.arange(n_out) * out_every * dt, shape_s=prep.props[3][prep.props[5]].copy(),
+        shape_position=shp, shape_velocity=shv, shape_tension=sht, iterations=iters,
+        residual=resid, step_status=stat, events=events, status=0 if n_fail == 0 else 1,
+        message=msg, n_nodes=int(prep.props[3].size), n_segments=int(prep.props[4].size - 1),
+    )

@@ -1,0 +1,385 @@
+"""Static equilibrium of one mooring line by the direct integration method.
+
+The static problem is the time-step BVP of :mod:`tetherdyn.cable.shooting` with
+:math:`\\mathbf v = \\mathbf a = 0` (thesis 2.9-2.10; waves switched off, the current kept):
+
+.. math::
+
+   \\frac{d\\mathbf r}{ds} = (1+\\varepsilon)\\,\\mathbf t, \\qquad
+   \\frac{d\\mathbf T}{ds} = w\\,\\mathbf e_z - (1+\\varepsilon)\\,\\mathbf f_{drag}(\\mathbf u_c)
+   - \\mathbf f_b,
+
+with the seabed as an elastic foundation without damping or friction (frictionless statics, as
+Irvine's C_B = 0). Three conditions at each end (position or force). Solved by multiple shooting
+with a damped Newton method, started from Irvine's elastic catenary
+(:func:`tetherdyn.cable.catenary.solve_catenary`, which handles seabed touchdown) or, with
+``guess="straight"``, from a deliberately poor straight line with a uniform tension.
+
+Layout refinement: the substep layout needs the growth rate
+:math:`\\lambda = \\sqrt{k_b/T}` of the elastic foundation where the line rests on the seabed,
+known only after solving. The solver therefore lays out from the guess, solves, re-derives the
+layout from the solution and, if more substeps are needed, re-solves from the interpolated
+solution (at most :data:`MAX_PASSES` passes).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numpy.typing import NDArray
+
+from tetherdyn.cable.catenary import catenary_shape_3d, solve_catenary
+from tetherdyn.cable.ends import End, ExternalEnd, FixedEnd, ForceEnd, SinusoidalMotion, TabulatedMotion
+from tetherdyn.cable.pack import (
+    growth_rates,
+    interval_stats,
+    line_arrays,
+    make_layout,
+    pack,
+    set_tension_scale,
+)
+from tetherdyn.cable.properties import LineType, Seabed
+from tetherdyn.cable.results import LineStatics
+from tetherdyn.cable.rhs import P_BEDDEPTH, P_EA, P_TANSLOPE, P_TFLOOR, P_W
+from tetherdyn.cable.shooting import CONVERGED, make_work, solve_bvp
+from tetherdyn.errors import InputError
+from tetherdyn.waves.field import DEPTH, G, RHO
+
+__all__ = ["solve_line_statics"]
+
+MAX_PASSES = 4
+
+
+def kernel_env(env: object) -> tuple:
+    """The packed environment tuple of ``env`` (a tuple, or an object with ``.kernel``)."""
+    k = getattr(env, "kernel", env)
+    if not isinstance(k, tuple) or len(k) < 2:
+        raise InputError("env", env, "a packed environment tuple or an Environment")
+    return k
+
+
+def static_env(env: tuple) -> tuple:
+    """Copy of the packed environment with the waves switched off (current kept)."""
+    ipar = np.array(env[0], copy=True)
+    ipar[0] = 0
+    return (ipar,) + tuple(env[1:])
+
+
+def end_value(end: End, t: float) -> tuple[int, NDArray[np.float64]]:
+    """(0, position) or (1, external force on the line end) of an end at time t."""
+    if isinstance(end, ForceEnd):
+        return 1, end.force_at(t)
+    if isinstance(end, FixedEnd | SinusoidalMotion | TabulatedMotion | ExternalEnd):
+        return 0, end.position_at(t)
+    raise InputError("end", end, "a FixedEnd, SinusoidalMotion, TabulatedMotion, ForceEnd or "
+                     "ExternalEnd")
+
+
+def validate_line(
+    line_type: LineType,
+    length: float,
+    env: tuple,
+    start: End,
+    end: End,
+    n_points: int,
+    seabed: Seabed | None,
+) -> None:
+    """Checks shared by statics and dynamics (InputError naming the field)."""
+    if not isinstance(line_type, LineType):
+        raise InputError("line_type", line_type, "a LineType")
+    if not (math.isfinite(float(length)) and float(length) > 0.0):
+        raise InputError("length", length, "an unstretched length > 0 [m]")
+    if not (isinstance(n_points, int | np.integer) and n_points >= 3):
+        raise InputError("n_points", n_points, "an integer >= 3")
+    if seabed is not None and not isinstance(seabed, Seabed):
+        raise InputError("seabed", seabed, "a Seabed or None")
+    depth = float(env[1][DEPTH])
+    vals = []
+    for name, e in (("start", start), ("end", end)):
+        code, v = end_value(e, 0.0)
+        vals.append((code, v))
+        if code == 0:
+            zb = (-depth if seabed is None else float(seabed.surface_z(v[0], depth)))
+            if v[2] < zb - 1e-9 * max(1.0, abs(zb)):
+                raise InputError(f"{name}.position", tuple(v),
+                                 f"a point on or above the seabed (z >= {zb:.6g} m there)")
+    if vals[0][0] == 1 and vals[1][0] == 1:
+        raise InputError("start, end", (start, end), "at least one end with a prescribed "
+                         "position (two force ends leave the line free to drift)")
+    if vals[0][0] == 0 and vals[1][0] == 0:
+        dist = float(np.linalg.norm(vals[1][1] - vals[0][1]))
+        emax = line_type.law.max_strain
+        if dist > length * (1.0 + emax):
+            raise InputError("length", length, f"a length the ends {dist:.6g} m apart can be "
+                             f"spanned with (distance <= L (1 + {emax:g}), the largest strain "
+                             "the law allows)")
+
+
+def _straight_guess(sub_s, p0, p1, length, rp):
+    u = p1 - p0
+    d = float(np.linalg.norm(u))
+    u = u / d if d > 0 else np.array([0.0, 0.0, 1.0])
+    t0 = max(rp[P_EA] * (d / length - 1.0), abs(rp[P_W]) * length, 1.0)
+    y = np.zeros((sub_s.size, 6))
+    y[:, 0:3] = p0 + np.outer(sub_s / length, p1 - p0)
+    y[:, 3:6] = t0 * u
+    return y
+
+
+def _force_guess(sub_s, code0, v0, code1, v1, length, rp):
+    """One end held, the other pulled by a known force: T from the weight, r integrated."""
+    w = rp[P_W]
+    y = np.zeros((sub_s.size, 6))
+    ez = np.array([0.0, 0.0, 1.0])
+    if code0 == 1:
+        y[:, 3:6] = -v0 + w * np.outer(sub_s, ez)
+    else:
+        y[:, 3:6] = v1 - w * np.outer(length - sub_s, ez)
+    tm = np.maximum(np.linalg.norm(y[:, 3:6], axis=1), rp[P_TFLOOR])
+    drds = y[:, 3:6] / tm[:, None] * (1.0 + tm[:, None] / rp[P_EA])
+    inc = np.zeros_like(drds)
+    inc[1:] = 0.5 * (drds[1:] + drds[:-1]) * np.diff(sub_s)[:, None]
+    r = np.cumsum(inc, axis=0)
+    if code0 == 0:
+        y[:, 0:3] = v0 + r
+    else:
+        y[:, 0:3] = v1 + r - r[-1]
+    return y
+
+
+def _catenary_guess(sub_s, p0, p1, length, rp, seabed_on):
+    w = rp[P_W]
+    if w <= 0.0:
+        return None
+    if p0[2] <= p1[2]:
+        anchor, fair, s_cat, sign = p0, p1, sub_s, 1.0
+    else:
+        anchor, fair, s_cat, sign = p1, p0, length - sub_s, -1.0
+    x_f = math.hypot(fair[0] - anchor[0], fair[1] - anchor[1])
+    z_f = fair[2] - anchor[2]
+    on_bed = False
+    if seabed_on:
+        zb = -rp[P_BEDDEPTH] + rp[P_TANSLOPE] * anchor[0]
+        on_bed = rp[P_TANSLOPE] == 0.0 and abs(anchor[2] - zb) <= 1e-6 * length
+    try:
+        sol = solve_catenary(length, w, rp[P_EA], x_f, z_f, seabed=on_bed)
+    except InputError:
+        return None
+    if not sol.converged:
+        return None
+    pos, tv = catenary_shape_3d(sol, np.clip(s_cat, 0.0, length), anchor, fair)
+    y = np.empty((sub_s.size, 6))
+    y[:, 0:3] = pos
+    y[:, 3:6] = sign * tv
+    if not np.all(np.isfinite(y)):
+        return None
+    return y
+
+
+def initial_guess(
+    sub_s: NDArray[np.float64],
+    length: float,
+    rp: NDArray[np.float64],
+    code0: int,
+    v0: NDArray[np.float64],
+    code1: int,
+    v1: NDArray[np.float64],
+    seabed_on: bool,
+    guess: str = "catenary",
+) -> NDArray[np.float64]:
+    """Start guess (S+1, 6) of the static solution at the substep nodes ``sub_s``."""
+    if code0 == 1 or code1 == 1:
+        return _force_guess(sub_s, code0, v0, code1, v1, length, rp)
+    if guess == "catenary":
+        y = _catenary_guess(sub_s, v0, v1, length, rp, seabed_on)
+        if y is not None:
+            return y
+    return _straight_guess(sub_s, v0, v1, length, rp)
+
+
+def solve_on_layout(
+    props: tuple,
+    env_s: tuple,
+    ynode: NDArray[np.float64],
+    code0: int,
+    v0: NDArray[np.float64],
+    code1: int,
+    v1: NDArray[np.float64],
+    tol: float,
+    max_iter: int,
+) -> tuple[NDArray[np.float64], int, int, float]:
+    """Newton solve of the static BVP on a fixed layout from node guess ``ynode``.
+
+    Returns ``(ynode_solution, status, iterations, residual)``.
+    """
+    from tetherdyn.cable.shooting import record_nodes
+
+    seg = props[4]
+    y = np.ascontiguousarray(ynode[seg].copy())
+    if code0 == 0:
+        y[0, 0:3] = v0
+    else:
+        y[0, 3:6] = -v0
+    if code1 == 0:
+        y[-1, 0:3] = v1
+    else:
+        y[-1, 3:6] = v1
+    work = make_work(props)
+    hist = np.zeros((4 * (props[3].size - 1) + 1, 9))
+    st, its, res = solve_bvp(props, env_s, hist, 0, 1.0, 1.0, 0.0, int(code0), v0, int(code1),
+                             v1, y, work, tol, max_iter)
+    out = np.zeros_like(ynode)
+    record_nodes(props, env_s, hist, 0, 1.0, 1.0, 0.0, y, out)
+    return out, int(st), int(its), float(res)
+
+
+def touchdown(props: tuple, ynode: NDArray[np.float64], has_bed: bool) -> float:
+    """First arc length where the clearance above the seabed changes sign [m] (nan if none)."""
+    if not has_bed:
+        return math.nan
+    rp, sub_s = props[0], props[3]
+    clear = ynode[:, 2] - (-rp[P_BEDDEPTH] + rp[P_TANSLOPE] * ynode[:, 0])
+    inside = clear <= 0.0
+    idx = np.nonzero(inside[1:] != inside[:-1])[0]
+    if idx.size == 0:
+        return math.nan
+    k = int(idx[0])
+    c0, c1 = clear[k], clear[k + 1]
+    f = c0 / (c0 - c1) if c0 != c1 else 0.5
+    return float(sub_s[k] + f * (sub_s[k + 1] - sub_s[k]))
+
+
+def static_layout_solve(
+    line_type: LineType,
+    length: float,
+    env: tuple,
+    code0: int,
+    v0: NDArray[np.float64],
+    code1: int,
+    v1: NDArray[np.float64],
+    n_points: int,
+    seabed: Seabed | None,
+    tol: float,
+    max_iter: int,
+    n_segments: int | None,
+    guess: str,
+) -> tuple[tuple, NDArray[np.float64], int, int, float]:
+    """Statics with layout refinement; returns ``(props, ynode, status, iterations, residual)``."""
+    env_s = static_env(env)
+    rho, g, depth = float(env[1][RHO]), float(env[1][G]), float(env[1][DEPTH])
+    rp, ip, table = line_arrays(line_type, length, rho, g, depth, seabed, 0.0)
+    n_int = n_points - 1
+    sub_s, seg, outn, n_sub = make_layout(length, n_points, np.zeros(n_int), n_segments)
+    props = pack(rp, ip, table, sub_s, seg, outn)
+    yg = initial_guess(sub_s, length, rp, code0, v0, code1, v1, seabed is not None, guess)
+    total_it = 0
+    status, res = -1, math.inf
+    ynode = yg
+    for _ in range(MAX_PASSES):
+        set_tension_scale(props[0], max(float(np.max(np.linalg.norm(ynode[:, 3:6], axis=1))),
+                                        abs(rp[P_W]) * length))
+        tmin, contact = interval_stats(props, ynode, seabed, 1e-3 * length)
+        lam = growth_rates(props[0], tmin, contact, None, 0.5)
+        new_s, new_seg, new_outn, new_sub = make_layout(length, n_points, lam, n_segments,
+                                                        min_substeps=n_sub)
+        if status == CONVERGED and np.array_equal(new_sub, n_sub):
+            break
+        if not np.array_equal(new_sub, n_sub) or status == -1:
+            yi = np.column_stack([np.interp(new_s, props[3], ynode[:, c]) for c in range(6)])
+            props = pack(props[0], ip, table, new_s, new_seg, new_outn)
+            sub_s, n_sub, ynode = new_s, new_sub, yi
+        ynode, status, its, res = solve_on_layout(props, env_s, ynode, code0, v0, code1, v1,
+                                                  tol, max_iter)
+        total_it += its
+        if status != CONVERGED:
+            break
+    return props, ynode, status, total_it, res
+
+
+def solve_line_statics(
+    line_type: LineType,
+    length: float,
+    env: object,
+    start: End,
+    end: End,
+    n_points: int = 41,
+    seabed: Seabed | None = None,
+    tol: float = 1e-10,
+    max_iter: int = 100,
+    n_segments: int | None = None,
+    guess: str = "catenary",
+) -> LineStatics:
+    """Static equilibrium of a mooring line (direct integration, multiple shooting).
+
+    Solves thesis (2.9)-(2.10) with v = a = 0 (module docstring) between the end conditions at
+    t = 0 (motion ends at their t = 0 position; force ends with their t = 0 force).
+
+    Parameters
+    ----------
+    line_type : LineType
+        Line properties.
+    length : float
+        Unstretched length L [m], > 0.
+    env : tuple or Environment
+        Packed environment (:func:`tetherdyn.waves.field.empty_env`) or an object with
+        ``.kernel``; waves are ignored, the current loads the line.
+    start, end : End
+        End conditions at s = 0 and s = L (:mod:`tetherdyn.cable.ends`); at least one positional.
+    n_points : int, optional
+        Output/integration points, >= 3 (thesis: 21-41); RK4 takes one step per interval
+        unless the seabed foundation needs substeps.
+    seabed : Seabed or None, optional
+        Seabed contact (elastic foundation); ``None``: no contact.
+    tol : float, optional
+        Scaled Newton tolerance on the change and on the residual [-].
+    max_iter : int, optional
+        Newton iteration limit per layout pass.
+    n_segments : int or None, optional
+        Number of shooting segments (1 = single shooting); default automatic.
+    guess : {"catenary", "straight"}, optional
+        Start guess: Irvine's elastic catenary (default) or a poor straight line.
+
+    Returns
+    -------
+    LineStatics
+        Shape, tensions, end forces [N] (+T(0) on the start attachment, -T(L) on the end one),
+        touchdown arc length [m] and convergence information.
+
+    Raises
+    ------
+    InputError
+        Non-positive length, too few points, an end below the seabed, two force ends, or ends
+        farther apart than the line can reach at the law's largest strain.
+    """
+    envk = kernel_env(env)
+    validate_line(line_type, length, envk, start, end, n_points, seabed)
+    if not (tol > 0.0 and math.isfinite(tol)):
+        raise InputError("tol", tol, "a tolerance > 0")
+    if not (isinstance(max_iter, int | np.integer) and max_iter >= 1):
+        raise InputError("max_iter", max_iter, "an integer >= 1")
+    if n_segments is not None and not (1 <= int(n_segments) <= n_points - 1):
+        raise InputError("n_segments", n_segments, f"an integer in [1, {n_points - 1}] or None")
+    if guess not in ("catenary", "straight"):
+        raise InputError("guess", guess, "'catenary' or 'straight'")
+    code0, v0 = end_value(start, 0.0)
+    code1, v1 = end_value(end, 0.0)
+    props, ynode, status, its, res = static_layout_solve(
+        line_type, float(length), envk, code0, v0, code1, v1, int(n_points), seabed, tol,
+        int(max_iter), n_segments, guess)
+    return statics_result(props, ynode, status, its, res, seabed is not None)
+
+
+def statics_result(props: tuple, ynode: NDArray[np.float64], status: int, its: int, res: float,
+                   has_bed: bool) -> LineStatics:
+    """Package a node solution as :class:`LineStatics`."""
+    sub_s, outn = props[3], props[5]
+    pos = ynode[outn, 0:3].copy()
+    tv = ynode[outn, 3:6].copy()
+    return LineStatics(
+        s=sub_s[outn].copy(), position=pos, tension_vector=tv,
+        tension=np.linalg.norm(tv, axis=1), touchdown_s=touchdown(props, ynode, has_bed),
+        end_force_start=ynode[0, 3:6].copy(), end_force_end=-ynode[-1, 3:6].copy(),
+        iterations=its, residual=res, converged=status == CONVERGED,
+        node_s=sub_s.copy(), node_state=ynode.copy(),
+    )

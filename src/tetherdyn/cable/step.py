@@ -1,0 +1,227 @@
+"""One time step of a mooring line, and the compiled time loop of a line run alone (kernels).
+
+The coupling layer advances a line with :func:`line_step` inside its own compiled loop::
+
+    status, iterations, residual = line_step(props, env, state, work, t_new, dt, alpha,
+                                             bc0, val0, bc1, val1, tol, max_iter)
+
+* ``props`` -- packed line, :func:`tetherdyn.cable.pack.pack` (built by
+  :func:`tetherdyn.cable.simulate.prepare_line`, which also returns ``state`` and ``work``);
+* ``env`` -- packed environment (:mod:`tetherdyn.waves.field`);
+* ``state = (hist, ynode, yprev, y)`` -- Newmark history (4 S + 1, 9) [r, v, a at every RK4
+  evaluation point and the terminal node], the solution at the S + 1 substep nodes (S + 1, 6)
+  [r (m), T (N)] at the last accepted level (updated in place: this is the output state), the one
+  before (for the extrapolated guess) and the segment unknowns (M + 1, 6) (scratch);
+* ``work`` -- Newton scratch, :func:`tetherdyn.cable.shooting.make_work`;
+* ``t_new`` [s], ``dt`` [s] > 0, ``alpha`` in [0.5, 1] -- the new time level, step and
+  integration control (thesis 2.15; gamma = (1 - alpha)/alpha);
+* ``bc0, val0`` / ``bc1, val1`` -- start / terminal condition: code
+  :class:`tetherdyn.enums.LineBoundary` (0 position [m]: ``val`` the end position at t_new;
+  1 force [N]: ``val`` the external force applied to the line end) and a float64 (3,) array;
+* ``tol`` -- scaled Newton tolerance (relative change and residual, thesis default 1e-3);
+  ``max_iter`` -- Newton iteration limit (thesis 50).
+
+Returns the :mod:`tetherdyn.cable.shooting` status (0 converged), the Newton iterations and the
+largest scaled residual. The force the line exerts on its attachments is then
+``+ynode[0, 3:6]`` at the start and ``-ynode[-1, 3:6]`` at the terminal end.
+
+Start guess: the linear extrapolation ``2 y^n - y^(n-1)`` or the previous solution, whichever
+has the lower merit. **Failed steps** (no convergence within ``max_iter``, stalled line search):
+the best (lowest-merit, always finite) iterate is accepted and the history advanced from it; the
+caller records an event. Halving the step is not attempted: a smaller step makes the spatial
+problem stiffer (lambda ~ 1/(alpha dt)), which the fixed layout cannot follow. If even the start
+guess cannot be evaluated (non-finite), the line keeps its previous shape and its velocities and
+accelerations are set to zero (event NON_FINITE).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from tetherdyn._jit import njit
+from tetherdyn.cable.ends import end_condition
+from tetherdyn.cable.rhs import P_TSLACK
+from tetherdyn.cable.shooting import (
+    NON_FINITE,
+    assemble,
+    commit_history,
+    record_nodes,
+    solve_bvp,
+)
+
+EV_NO_CONVERGENCE, EV_SLACK_START, EV_SLACK_END, EV_NON_FINITE = 1, 2, 3, 4
+
+
+@njit
+def _fix_bcs(y, bc0, val0, bc1, val1):
+    m = y.shape[0] - 1
+    for i in range(3):
+        if bc0 == 0:
+            y[0, i] = val0[i]
+        else:
+            y[0, 3 + i] = -val0[i]
+        if bc1 == 0:
+            y[m, i] = val1[i]
+        else:
+            y[m, 3 + i] = val1[i]
+
+
+@njit
+def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, tol, max_iter):
+    """Advance one line by one time step (see the module docstring for the arguments)."""
+    hist, ynode, yprev, y = state[0], state[1], state[2], state[3]
+    seg = props[4]
+    m = y.shape[0] - 1
+    adt = alpha * dt
+    gam = (1.0 - alpha) / alpha
+    f, a, yt = work[2], work[0], work[4]
+    # candidate 1: linear extrapolation; candidate 2: previous solution
+    for j in range(m + 1):
+        k = seg[j]
+        for c in range(6):
+            y[j, c] = 2.0 * ynode[k, c] - yprev[k, c]
+            yt[j, c] = ynode[k, c]
+    _fix_bcs(y, bc0, val0, bc1, val1)
+    _fix_bcs(yt, bc0, val0, bc1, val1)
+    m1 = assemble(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, y, f, a, False)
+    m2 = assemble(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, yt, f, a, False)
+    if not (m1 <= m2):
+        for j in range(m + 1):
+            for c in range(6):
+                y[j, c] = yt[j, c]
+    status, its, res = solve_bvp(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1,
+                                 y, work, tol, max_iter)
+    if status == NON_FINITE:
+        for i in range(hist.shape[0]):
+            for c in range(3, 9):
+                hist[i, c] = 0.0
+        return status, its, res
+    for k in range(ynode.shape[0]):
+        for c in range(6):
+            yprev[k, c] = ynode[k, c]
+    record_nodes(props, env, hist, 1, adt, gam, t_new, y, ynode)
+    commit_history(props, env, hist, adt, gam, t_new, ynode)
+    return status, its, res
+
+
+@njit
+def worst_place(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1):
+    """Arc length [m] of the segment end with the largest scaled residual (for events)."""
+    hist, y = state[0], state[3]
+    sub_s, seg = props[3], props[4]
+    f, a = work[2], work[0]
+    adt = alpha * dt
+    gam = (1.0 - alpha) / alpha
+    assemble(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, y, f, a, False)
+    n = 6 * y.shape[0]
+    best = -1.0
+    row = 0
+    for i in range(n):
+        if abs(f[i]) > best:
+            best = abs(f[i])
+            row = i
+    if row < 3:
+        return sub_s[0]
+    j = min((row - 3) // 6 + 1, y.shape[0] - 1)
+    return sub_s[seg[j]]
+
+
+@njit
+def _min_tension(ynode, sub_s):
+    tmin = math.inf
+    smin = 0.0
+    for k in range(ynode.shape[0]):
+        t = math.sqrt(ynode[k, 3] ** 2 + ynode[k, 4] ** 2 + ynode[k, 5] ** 2)
+        if t < tmin:
+            tmin = t
+            smin = sub_s[k]
+    return tmin, smin
+
+
+@njit
+def _store_shape(props, state, io, shape_pos, shape_ten, shape_vel):
+    hist, ynode = state[0], state[1]
+    outn = props[5]
+    ns = ynode.shape[0] - 1
+    for i in range(outn.shape[0]):
+        k = outn[i]
+        e = 4 * k if k < ns else 4 * ns
+        for c in range(3):
+            shape_pos[io, i, c] = ynode[k, c]
+            shape_vel[io, i, c] = hist[e, 3 + c]
+        shape_ten[io, i] = math.sqrt(ynode[k, 3] ** 2 + ynode[k, 4] ** 2 + ynode[k, 5] ** 2)
+
+
+@njit
+def run_line(props, env, state, work, dt, alpha, n_steps, code0, par0, tab0, code1, par1, tab1,
+             tol, max_iter, out_every, t_start, t_end, iters, resid, status_out, shape_pos,
+             shape_ten, shape_vel, ev_time, ev_s, ev_kind, ev_value):
+    """Compiled time loop of one line with prescribed end conditions.
+
+    Row 0 of every output is the initial state (t = 0); row n holds t = n dt. Shapes are stored
+    every ``out_every`` steps. Events (time [s], arc length [m], kind EV_*, value: residual for
+    NO_CONVERGENCE, tension [N] for slack) go to the ``ev_*`` arrays; returns the number of
+    events (possibly larger than their capacity, which then holds the first ones).
+    """
+    ynode = state[1]
+    sub_s = props[3]
+    ns = ynode.shape[0] - 1
+    tsl = props[0][P_TSLACK]
+    val0 = np.zeros(3)
+    val1 = np.zeros(3)
+    n_ev = 0
+    cap = ev_time.shape[0]
+    tmin, smin = _min_tension(ynode, sub_s)
+    slack = tmin < tsl
+    if slack:
+        ev_time[0], ev_s[0], ev_kind[0], ev_value[0] = 0.0, smin, EV_SLACK_START, tmin
+        n_ev = 1
+    for c in range(3):
+        t_start[0, c] = ynode[0, 3 + c]
+        t_end[0, c] = ynode[ns, 3 + c]
+    _store_shape(props, state, 0, shape_pos, shape_ten, shape_vel)
+    io = 1
+    for n in range(1, n_steps + 1):
+        t = n * dt
+        bc0, x0, y0, z0 = end_condition(code0, par0, tab0, t)
+        bc1, x1, y1, z1 = end_condition(code1, par1, tab1, t)
+        val0[0], val0[1], val0[2] = x0, y0, z0
+        val1[0], val1[1], val1[2] = x1, y1, z1
+        st, its, res = line_step(props, env, state, work, t, dt, alpha, bc0, val0, bc1, val1,
+                                 tol, max_iter)
+        iters[n] = its
+        resid[n] = res
+        status_out[n] = st
+        if st != 0:
+            if st == NON_FINITE:
+                kind = EV_NON_FINITE
+                where = math.nan
+            else:
+                kind = EV_NO_CONVERGENCE
+                where = worst_place(props, env, state, work, t, dt, alpha, bc0, val0, bc1,
+                                    val1)
+            if n_ev < cap:
+                ev_time[n_ev], ev_s[n_ev], ev_kind[n_ev], ev_value[n_ev] = t, where, kind, res
+            n_ev += 1
+        tmin, smin = _min_tension(ynode, sub_s)
+        if (not slack) and tmin < tsl:
+            slack = True
+            if n_ev < cap:
+                ev_time[n_ev], ev_s[n_ev], ev_kind[n_ev], ev_value[n_ev] = (t, smin,
+                                                                            EV_SLACK_START, tmin)
+            n_ev += 1
+        elif slack and tmin > 2.0 * tsl:
+            slack = False
+            if n_ev < cap:
+                ev_time[n_ev], ev_s[n_ev], ev_kind[n_ev], ev_value[n_ev] = (t, smin,
+                                                                            EV_SLACK_END, tmin)
+            n_ev += 1
+        for c in range(3):
+            t_start[n, c] = ynode[0, 3 + c]
+            t_end[n, c] = ynode[ns, 3 + c]
+        if n % out_every == 0 and io < shape_pos.shape[0]:
+            _store_shape(props, state, io, shape_pos, shape_ten, shape_vel)
+            io += 1
+    return n_ev

@@ -1,0 +1,37 @@
+"""``tetherdyn check CASE``: validate a case and print it resolved in SI."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import typer
+import yaml
+
+from tetherdyn.cli._common import CASE_HELP, echo_err, load
+from tetherdyn.io.case import build_environment
+
+HEADER = ("# Resolved case in SI (m, kg, s, N; angles in rad, frequencies in Hz); the unit of\n"
+          "# each quantity is in its key. Open sections (buoy, lines, solver, output) are shown\n"
+          "# as written.\n")
+
+
+def check(
+    case: Annotated[str, typer.Argument(help=CASE_HELP)],
+    quiet: Annotated[bool, typer.Option("--quiet", "-q", help="Print nothing on success.")] = False,
+) -> None:
+    """Validate CASE (schema, units, ranges, wave model) and print it resolved in SI."""
+    c = load(case)
+    build_environment(c)  # the physics checks its own inputs (e.g. breaking waves)
+    if quiet:
+        return
+    name = c.name or (c.source.stem if c.source else "case")
+    typer.echo(f"# tetherdyn check: {name}: OK\n" + HEADER
+               + yaml.safe_dump(c.resolved_with_units(), sort_keys=False, allow_unicode=True,
+                                    width=100),
+               nl=False)
+    echo_err(f"{c.source}: OK")
+
+
+def register(app: typer.Typer) -> None:
+    """Add the command to ``app``."""
+    app.command("check")(check)

@@ -1,0 +1,142 @@
+"""Loading case files: YAML -> validated :class:`~tetherdyn.model.case.Case`, errors in user terms.
+
+* :func:`load_case` reads a file (``yaml.safe_load``), validates it strictly and raises one
+  :class:`CaseError` listing **every** problem (key path, value, what is allowed).
+* :func:`validate_case` does the same for an already-parsed mapping.
+* :func:`build_environment` compiles the environment (reading a wave record if there is one);
+  errors from the physics are reported with the ``environment.`` prefix.
+* :func:`resolve_case_path` accepts a file path or the name of a bundled example.
+"""
+
+from __future__ import annotations
+
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import yaml
+from pydantic import ValidationError
+
+from tetherdyn.errors import InputError
+from tetherdyn.io.errors import CaseError, did_you_mean, format_validation_error, show
+from tetherdyn.io.record import read_record
+from tetherdyn.model.case import Case
+from tetherdyn.model.compile import compile_environment
+from tetherdyn.model.environment import RecordedSea
+
+__all__ = ["CaseError", "load_case", "validate_case", "build_environment", "read_case_data",
+           "example_names", "example_path", "resolve_case_path"]
+
+
+def read_case_data(path: str | Path) -> Any:
+    """The parsed YAML of ``path``; missing files and syntax errors raise :class:`CaseError`."""
+    p = Path(path)
+    if not p.is_file():
+        what = "is a directory, not a case file" if p.is_dir() else "file not found"
+        raise CaseError([f"{p}: {what}"], source=str(p))
+    try:
+        text = p.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise CaseError([f"{p}: cannot read: {exc}"], source=str(p)) from None
+    try:
+        return yaml.safe_load(text)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "unknown place"
+        problem = exc.problem or exc.context or "invalid YAML"
+        raise CaseError([f"{p}: YAML syntax error at {where}: {problem}"],
+                        source=str(p)) from None
+    except yaml.YAMLError as exc:
+        raise CaseError([f"{p}: YAML error: {exc}"], source=str(p)) from None
+
+
+def validate_case(data: Any, base_dir: str | Path | None = None,
+                  source: str | None = None) -> Case:
+    """Validate a parsed case mapping.
+
+    Parameters
+    ----------
+    data : dict
+        The case as parsed from YAML.
+    base_dir : path, optional
+        Folder against which relative paths (wave records) resolve; default: the current folder.
+    source : str, optional
+        Name of the file, for messages.
+
+    Raises
+    ------
+    CaseError
+        With every problem found.
+    """
+    if not isinstance(data, dict):
+        raise CaseError([f"(top level): {show(data)}: a case file must be a mapping with at "
+                         "least an 'environment' section"], source=source)
+    ctx = {"base_dir": Path(base_dir) if base_dir is not None else Path.cwd()}
+    try:
+        return Case.model_validate(data, context=ctx)
+    except ValidationError as exc:
+        raise CaseError(format_validation_error(exc, Case, data), source=source) from None
+
+
+def load_case(path: str | Path) -> Case:
+    """Read and validate the case file ``path`` (see :func:`validate_case`)."""
+    p = Path(path)
+    data = read_case_data(p)
+    case = validate_case(data, base_dir=p.resolve().parent, source=str(p))
+    return case.with_source(p)
+
+
+def build_environment(case: Case) -> Any:
+    """The physics :class:`~tetherdyn.waves.environment.Environment` of ``case``.
+
+    Reads the wave record if ``waves.kind`` is ``record``. Physics input errors are re-raised as
+    :class:`CaseError` with the ``environment.`` prefix (values in SI).
+    """
+    waves = case.environment.waves
+    record = read_record(waves, case.base_dir) if isinstance(waves, RecordedSea) else None
+    try:
+        return compile_environment(case, record=record)
+    except CaseError:
+        raise
+    except InputError as exc:
+        src = None if case.source is None else str(case.source)
+        raise CaseError([f"environment.{exc.field}: {show(exc.value)} (SI): {exc.allowed}"],
+                        source=src) from None
+
+
+# -- bundled examples ----------------------------------------------------------------------------
+
+def _examples_dir() -> Any:
+    return resources.files("tetherdyn") / "examples"
+
+
+def example_names() -> list[str]:
+    """Names (file stems) of the bundled example cases."""
+    return sorted(p.name[:-5] for p in _examples_dir().iterdir() if p.name.endswith(".yaml"))
+
+
+def example_path(name: str) -> Path:
+    """Path of the bundled example ``name`` (``osu_sphere_test5`` or ``osu_sphere_test5.yaml``)."""
+    stem = name[:-5] if name.endswith(".yaml") else name
+    if stem not in example_names():
+        names = example_names()
+        raise CaseError([f"{name}: no such file or bundled example{did_you_mean(stem, names)} "
+                         f"(examples: {', '.join(names)})"])
+    return Path(str(_examples_dir() / f"{stem}.yaml"))
+
+
+def resolve_case_path(arg: str | Path) -> Path:
+    """``arg`` if it is an existing file (or looks like a path), else the bundled example named so.
+
+    ``osu_sphere_test5`` and ``osu_sphere_test5.yaml`` name the bundled example when no such
+    file exists in the current folder.
+    """
+    p = Path(arg)
+    if p.exists() or len(p.parts) > 1:
+        return p
+    stem = p.name[:-5] if p.name.endswith(".yaml") else p.name
+    if stem in example_names():
+        return example_path(stem)
+    if p.suffix in (".yaml", ".yml"):
+        return p  # load_case reports the missing file
+    return example_path(stem)  # raises with the list of examples

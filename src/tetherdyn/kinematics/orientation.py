@@ -1,0 +1,147 @@
+"""Conversions between Euler parameters and orientation descriptions used in outputs.
+
+* Rotation vector ``n phi`` (thesis 3.9-3.10: roll, pitch, yaw = n_x phi, n_y phi, n_z phi,
+  with our axes: x surge, y sway, z heave).
+* Tait-Bryan angles (roll, pitch, yaw) with ``A = R_z(yaw) R_y(pitch) R_x(roll)`` (intrinsic
+  z-y'-x'' sequence; ``scipy`` name ``"ZYX"`` returns ``[yaw, pitch, roll]``). For outputs only:
+  the state never holds angles (they are singular at pitch = +-90 deg).
+* Rotation matrix to Euler parameters (Shepperd's method, stable for every orientation).
+
+The thesis extracts the rotation angle from the trace, ``phi = acos((tr A - 1)/2)`` (3.9), and
+the axis from the antisymmetric part of A (3.10). That is ill-conditioned near phi = 0 and
+phi = pi; here the same quantities come from the Euler parameters, ``phi = 2 atan2(|e|, e0)``,
+``n = e/|e|``, which is exact for every angle (identical to 3.9-3.10 where those are defined).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from tetherdyn._jit import njit
+
+
+@njit
+def to_rotation_vector(p):
+    """Rotation vector ``n phi`` of the Euler parameters p (3.9-3.10) [rad].
+
+    The angle is taken in [0, pi] (p and -p are the same rotation).
+
+    Parameters
+    ----------
+    p : float64[4]
+        Euler parameters ``(e0, e1, e2, e3)`` [-].
+
+    Returns
+    -------
+    tuple of 3 float
+        ``(n_x phi, n_y phi, n_z phi)`` [rad]: roll, pitch, yaw in the thesis's sense.
+    """
+    e0, e1, e2, e3 = p[0], p[1], p[2], p[3]
+    if e0 < 0.0:
+        e0, e1, e2, e3 = -e0, -e1, -e2, -e3
+    s = math.sqrt(e1 * e1 + e2 * e2 + e3 * e3)
+    if s < 1e-300:
+        return 0.0, 0.0, 0.0
+    phi = 2.0 * math.atan2(s, e0)
+    f = phi / s
+    return e1 * f, e2 * f, e3 * f
+
+
+@njit
+def from_rotation_vector(rx, ry, rz):
+    """Euler parameters of the rotation vector ``n phi`` [rad] (3.3-3.4): a tuple of 4 floats."""
+    phi = math.sqrt(rx * rx + ry * ry + rz * rz)
+    if phi < 1e-300:
+        return 1.0, 0.0, 0.0, 0.0
+    s = math.sin(0.5 * phi) / phi
+    return math.cos(0.5 * phi), rx * s, ry * s, rz * s
+
+
+@njit
+def to_tait_bryan(p):
+    """Roll, pitch, yaw [rad] with A = R_z(yaw) R_y(pitch) R_x(roll); pitch in [-pi/2, pi/2]."""
+    e0, e1, e2, e3 = p[0], p[1], p[2], p[3]
+    a21 = 2.0 * (e1 * e2 + e0 * e3)
+    a11 = 2.0 * (e0 * e0 + e1 * e1) - 1.0
+    a31 = 2.0 * (e1 * e3 - e0 * e2)
+    a32 = 2.0 * (e2 * e3 + e0 * e1)
+    a33 = 2.0 * (e0 * e0 + e3 * e3) - 1.0
+    s = -a31
+    if s > 1.0:
+        s = 1.0
+    elif s < -1.0:
+        s = -1.0
+    return math.atan2(a32, a33), math.asin(s), math.atan2(a21, a11)
+
+
+@njit
+def from_tait_bryan(roll, pitch, yaw):
+    """Euler parameters of A = R_z(yaw) R_y(pitch) R_x(roll) [rad]: a tuple of 4 floats."""
+    cr, sr = math.cos(0.5 * roll), math.sin(0.5 * roll)
+    cp, sp = math.cos(0.5 * pitch), math.sin(0.5 * pitch)
+    cy, sy = math.cos(0.5 * yaw), math.sin(0.5 * yaw)
+    return (
+        cy * cp * cr + sy * sp * sr,
+        cy * cp * sr - sy * sp * cr,
+        cy * sp * cr + sy * cp * sr,
+        sy * cp * cr - cy * sp * sr,
+    )
+
+
+@njit
+def from_rotation_matrix(a):
+    """Euler parameters of a rotation matrix (Shepperd 1978), with e0 >= 0: tuple of 4 floats.
+
+    References
+    ----------
+    S. W. Shepperd, "Quaternion from rotation matrix", J. Guidance and Control 1(3), 223-224
+    (1978), doi:10.2514/3.55767.
+    """
+    tr = a[0, 0] + a[1, 1] + a[2, 2]
+    big = max(tr, a[0, 0], a[1, 1], a[2, 2])
+    if big == tr:
+        e0 = 0.5 * math.sqrt(max(1.0 + tr, 0.0))
+        f = 0.25 / e0
+        e1, e2, e3 = (a[2, 1] - a[1, 2]) * f, (a[0, 2] - a[2, 0]) * f, (a[1, 0] - a[0, 1]) * f
+    elif big == a[0, 0]:
+        e1 = 0.5 * math.sqrt(max(1.0 + 2.0 * a[0, 0] - tr, 0.0))
+        f = 0.25 / e1
+        e0, e2, e3 = (a[2, 1] - a[1, 2]) * f, (a[0, 1] + a[1, 0]) * f, (a[0, 2] + a[2, 0]) * f
+    elif big == a[1, 1]:
+        e2 = 0.5 * math.sqrt(max(1.0 + 2.0 * a[1, 1] - tr, 0.0))
+        f = 0.25 / e2
+        e0, e1, e3 = (a[0, 2] - a[2, 0]) * f, (a[0, 1] + a[1, 0]) * f, (a[1, 2] + a[2, 1]) * f
+    else:
+        e3 = 0.5 * math.sqrt(max(1.0 + 2.0 * a[2, 2] - tr, 0.0))
+        f = 0.25 / e3
+        e0, e1, e2 = (a[1, 0] - a[0, 1]) * f, (a[0, 2] + a[2, 0]) * f, (a[1, 2] + a[2, 1]) * f
+    if e0 < 0.0:
+        return -e0, -e1, -e2, -e3
+    return e0, e1, e2, e3
+
+
+@njit
+def rotation_vectors_into(quats, out):
+    """Rotation vectors (3.9-3.10) of every row of ``quats`` (n, 4) into ``out`` (n, 3) [rad]."""
+    for i in range(quats.shape[0]):
+        out[i, 0], out[i, 1], out[i, 2] = to_rotation_vector(quats[i])
+
+
+@njit
+def tait_bryan_into(quats, out):
+    """Roll, pitch, yaw of every row of ``quats`` (n, 4) into ``out`` (n, 3) [rad]."""
+    for i in range(quats.shape[0]):
+        out[i, 0], out[i, 1], out[i, 2] = to_tait_bryan(quats[i])
+
+
+def quaternion_from_tait_bryan(roll: float, pitch: float, yaw: float) -> np.ndarray:
+    """Euler parameters float64[4] [-] of the Tait-Bryan angles roll, pitch, yaw [rad]."""
+    return np.array(from_tait_bryan(float(roll), float(pitch), float(yaw)))
+
+
+def quaternion_from_rotation_vector(rv: np.ndarray) -> np.ndarray:
+    """Euler parameters float64[4] [-] of a rotation vector n phi [rad]."""
+    rv = np.asarray(rv, dtype=np.float64)
+    return np.array(from_rotation_vector(rv[0], rv[1], rv[2]))

@@ -1,0 +1,91 @@
+"""A whole case file: units, environment, buoy, lines, solver, output.
+
+``environment`` is fully specified here; ``buoy``, ``lines``, ``solver`` and ``output`` are
+accepted as open mappings and passed through unchanged until their schemas are added (they will
+be defined with the types of :mod:`tetherdyn.model.units` the same way).
+
+Validate a mapping with :meth:`Case.model_validate` (it reads ``units:`` first and validates the
+rest in that unit system); load a file with :func:`tetherdyn.io.case.load_case`.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Literal
+
+from pydantic import Field, PrivateAttr
+
+from tetherdyn.model.environment import EnvironmentSpec
+from tetherdyn.model.resolve import annotated, resolved
+from tetherdyn.model.spec import Spec
+from tetherdyn.model.units import UNIT_SYSTEMS
+
+OPEN_SECTION = ("Open for now: accepted and passed through unchanged (its schema comes with a "
+                "later release).")
+
+
+class Case(Spec):
+    """One simulation case, as read from a YAML case file."""
+
+    units: Literal["SI", "US"] = Field(
+        "SI", description="Meaning of bare numbers: SI (m, kg, s, N) or US (ft, slug, s, lbf). "
+                          "Angles are degrees and frequencies Hz in both systems; strings with "
+                          "units ('2.42 ft') override the system.")
+    name: str | None = Field(None, description="Short name of the case.")
+    description: str | None = Field(None, description="Free text.")
+    environment: EnvironmentSpec = Field(description="Water depth, fluid, waves and current.")
+    buoy: dict[str, Any] | None = Field(None, description=OPEN_SECTION)
+    lines: list[dict[str, Any]] | dict[str, Any] | None = Field(None, description=OPEN_SECTION)
+    solver: dict[str, Any] | None = Field(None, description=OPEN_SECTION)
+    output: dict[str, Any] | None = Field(None, description=OPEN_SECTION)
+
+    _source: Path | None = PrivateAttr(None)
+    _base_dir: Path | None = PrivateAttr(None)
+
+    @classmethod
+    def model_validate(
+        cls,
+        obj: Any,
+        *,
+        strict: bool | None = None,
+        from_attributes: bool | None = None,
+        context: dict[str, Any] | None = None,
+        **kwargs: Any,
+    ) -> Case:
+        """Validate ``obj``, reading bare numbers in the system its ``units:`` key names.
+
+        ``context`` may give ``base_dir`` (folder against which relative file paths resolve).
+        """
+        ctx = dict(context or {})
+        if isinstance(obj, dict) and obj.get("units") in UNIT_SYSTEMS:
+            ctx["units"] = obj["units"]
+        ctx.setdefault("units", "SI")
+        case = super().model_validate(obj, strict=strict, from_attributes=from_attributes,
+                                      context=ctx, **kwargs)
+        if ctx.get("base_dir") is not None:
+            case._base_dir = Path(ctx["base_dir"]).resolve()
+        return case
+
+    def with_source(self, path: str | Path) -> Case:
+        """Record the file this case was read from (relative paths resolve against its folder)."""
+        self._source = Path(path).resolve()
+        self._base_dir = self._source.parent
+        return self
+
+    @property
+    def source(self) -> Path | None:
+        """The case file this case was loaded from, if any."""
+        return self._source
+
+    @property
+    def base_dir(self) -> Path | None:
+        """Folder against which relative paths in the case resolve (the case file's folder)."""
+        return self._base_dir
+
+    def resolved(self) -> dict[str, Any]:
+        """The case in SI as a plain dict (angles in rad, frequencies in Hz)."""
+        return resolved(self)
+
+    def resolved_with_units(self) -> dict[str, Any]:
+        """As :meth:`resolved`, with each quantity's SI unit in its key (``"depth [m]"``)."""
+        return annotated(self)

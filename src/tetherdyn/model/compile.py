@@ -1,0 +1,131 @@
+"""The one bridge from validated specs to physics objects (STYLE.md section 1).
+
+Users write names (``kind: stream_function``, ``stretching: wheeler``); the physics sees the
+classes of :mod:`tetherdyn.waves.environment` and :mod:`tetherdyn.current` and the integer codes
+of :mod:`tetherdyn.enums`. All values are already SI floats (angles in radians) in the specs.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from tetherdyn import enums
+from tetherdyn.enums import CurrentKind, Stretching
+from tetherdyn.errors import InputError
+from tetherdyn.model.case import Case
+from tetherdyn.model.environment import (
+    AiryWaves,
+    EnvironmentSpec,
+    JonswapSea,
+    NoCurrent,
+    NoWaves,
+    PiecewiseLinearCurrent,
+    PiersonMoskowitzSea,
+    PowerLawCurrent,
+    RecordedSea,
+    Stokes5Waves,
+    StreamFunctionWaves,
+    UniformCurrent,
+)
+
+STRETCHING: dict[str, Stretching] = {
+    "wheeler": Stretching.WHEELER,
+    "extrapolation": Stretching.EXTRAPOLATION,
+    "none": Stretching.NONE,
+}
+
+Record = tuple[np.ndarray, np.ndarray]
+
+
+def compile_waves(spec: Any, record: Record | None = None) -> Any:
+    """The physics wave object of a wave spec (``None`` for still water).
+
+    Parameters
+    ----------
+    spec : NoWaves | AiryWaves | StreamFunctionWaves | Stokes5Waves | JonswapSea | ...
+        Validated wave spec (SI).
+    record : (ndarray, ndarray), optional
+        Time [s] and elevation [m] of the record, required for ``kind: record``
+        (read by :func:`tetherdyn.io.record.read_record`).
+    """
+    from tetherdyn.waves import environment as w
+
+    if isinstance(spec, NoWaves):
+        return None
+    if isinstance(spec, AiryWaves):
+        return w.AiryWave(spec.height, spec.period, heading=spec.heading, phase=spec.phase)
+    if isinstance(spec, StreamFunctionWaves):
+        return w.StreamFunctionWave(spec.height, spec.period, heading=spec.heading,
+                                    order=spec.order)
+    if isinstance(spec, Stokes5Waves):
+        return w.Stokes5Wave(spec.height, spec.period, heading=spec.heading)
+    if isinstance(spec, JonswapSea | PiersonMoskowitzSea):
+        jonswap = isinstance(spec, JonswapSea)
+        spread = spec.spreading
+        return w.SpectralSea(
+            enums.SpectrumKind.JONSWAP if jonswap else enums.SpectrumKind.PIERSON_MOSKOWITZ,
+            spec.hs, spec.tp,
+            gamma=spec.gamma if isinstance(spec, JonswapSea) else None,
+            heading=spec.heading, seed=spec.seed, n_components=spec.n_components,
+            f_min=spec.f_min, f_max=spec.f_max,
+            spreading_s=None if spread is None else spread.s,
+            n_directions=1 if spread is None else spread.n_directions,
+        )
+    if isinstance(spec, RecordedSea):
+        if record is None:
+            raise InputError("waves.file", spec.file,
+                             "the record's arrays must be read first (tetherdyn.io.record)")
+        t, eta = record
+        return w.RecordedSea(np.asarray(t, dtype=float), np.asarray(eta, dtype=float),
+                             heading=spec.heading, f_max=spec.f_max)
+    raise TypeError(f"not a wave spec: {type(spec).__name__}")  # pragma: no cover
+
+
+def compile_current(spec: Any) -> Any:
+    """The physics current profile of a current spec (``None`` for no current)."""
+    from tetherdyn.current import CurrentProfile
+
+    if isinstance(spec, NoCurrent):
+        return None
+    if isinstance(spec, UniformCurrent):
+        return CurrentProfile(CurrentKind.UNIFORM, spec.speed, heading=spec.heading)
+    if isinstance(spec, PowerLawCurrent):
+        return CurrentProfile(CurrentKind.POWER_LAW, spec.speed, heading=spec.heading,
+                              exponent=spec.exponent)
+    if isinstance(spec, PiecewiseLinearCurrent):
+        z = np.array([p[0] for p in spec.profile])
+        s = np.array([p[1] for p in spec.profile])
+        return CurrentProfile(CurrentKind.PIECEWISE_LINEAR, float(s[-1]), heading=spec.heading,
+                              z=z, speeds=s)
+    raise TypeError(f"not a current spec: {type(spec).__name__}")  # pragma: no cover
+
+
+def compile_environment(case: Case | EnvironmentSpec, *, record: Record | None = None) -> Any:
+    """The :class:`tetherdyn.waves.environment.Environment` of a case.
+
+    Parameters
+    ----------
+    case : Case or EnvironmentSpec
+        Validated case (or its environment section), SI.
+    record : (ndarray, ndarray), optional
+        Time [s] and elevation [m] for ``waves: {kind: record}``.
+
+    Raises
+    ------
+    tetherdyn.errors.InputError
+        From the physics, with ``field`` relative to the environment section
+        (``waves.height``); :func:`tetherdyn.io.case.build_environment` prefixes
+        ``environment.``.
+    """
+    from tetherdyn.waves.environment import make_environment
+
+    env = case.environment if isinstance(case, Case) else case
+    waves = env.waves
+    stretching = STRETCHING[getattr(waves, "stretching", "wheeler")]
+    return make_environment(
+        depth=env.depth, rho=env.water_density, g=env.gravity,
+        waves=compile_waves(waves, record), current=compile_current(env.current),
+        stretching=stretching, ramp_duration=float(getattr(waves, "ramp", 0.0)),
+    )

@@ -1,0 +1,291 @@
+"""Side-by-side harness for the cable solver: MoorDyn v2 (Python wrapper) and MoorPy.
+
+Not a test module. ``tests/validation/cable/test_*.py`` and ``benchmarks/bench_cable.py`` import
+it (the benchmark puts this folder on ``sys.path``). It writes a MoorDyn v2 input file (LINE
+TYPES, POINTS with fixed anchors and coupled fairleads, LINES, OPTIONS) in a temporary folder,
+drives the coupled fairleads through ``moordyn.Step`` with a prescribed sinusoidal motion and
+returns time series of the fairlead and anchor forces.
+
+Conventions are tetherdyn's: SI, z up, still-water level z = 0, seabed at z = -depth.
+
+**Fairlead force.** MoorDyn returns, for a coupled point, the net force ``Fnet[N]`` on the line's
+end node: the top segment's tension plus the end node's own weight, buoyancy, drag and seabed
+force (half a segment). It does *not* subtract the end node's inertia ``M[N] a`` because a
+coupled point's acceleration is the coupling program's business. The force a massless line end
+exerts on the fairlead is therefore ``Fnet[N] - M[N] a_F`` (``M[N]`` includes added mass);
+:func:`run_moordyn` returns that (``fairlead_force``) and the raw net force
+(``fairlead_net_force``). Both converge to the continuum end tension as the segments shrink.
+MoorDyn's ``FAIRTEN`` output (top-segment tension) is lower than the end tension by about
+``w l/2 sin(theta)`` and is not used.
+
+**Coupling.** MoorDyn moves a coupled point linearly within a coupling step,
+``r = r_k + v_k (t - t_k)``. The harness passes the exact position at the start of each coupling
+step and the secant velocity ``(r_{k+1} - r_k) / dt_c``, so the prescribed positions are met
+exactly at every coupling instant.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import math
+import os
+import sys
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import NDArray
+
+G = 9.81  # MoorDyn-C's default gravity [m/s^2]
+RHO = 1025.0  # MoorDyn-C's default water density [kg/m^3]
+
+
+@dataclass(frozen=True)
+class LineSpec:
+    """One line's properties, in the units both codes use [SI]."""
+
+    length: float  # unstretched length [m]
+    diameter: float  # hydrodynamic diameter [m]
+    mass_per_length: float  # in air [kg/m]
+    ea: float  # axial stiffness [N]
+    cdn: float = 1.2  # normal drag coefficient on d [-]
+    cdt: float = 0.0  # tangential drag coefficient on pi d [-]
+    can: float = 1.0  # normal added-mass coefficient [-]
+    cat: float = 0.0  # tangential added-mass coefficient [-]
+    ba: float = 0.0  # MoorDyn internal damping [N s] (negative: fraction of critical)
+
+    def weight(self, rho: float = RHO, g: float = G) -> float:
+        """Submerged weight per unit length w = (m - rho pi d^2/4) g [N/m]."""
+        return (self.mass_per_length - rho * math.pi * self.diameter**2 / 4.0) * g
+
+
+@dataclass(frozen=True)
+class Case:
+    """A mooring: identical lines from fixed anchors to fairleads that move together.
+
+    Fairlead i moves as ``centers[i] + amplitude * sin(2 pi t / period + phase)``.
+    """
+
+    line: LineSpec
+    anchors: NDArray[np.float64]  # (n_lines, 3) [m]
+    centers: NDArray[np.float64]  # (n_lines, 3) [m]
+    amplitude: NDArray[np.float64]  # (3,) [m]
+    period: float  # [s]
+    phase: float = 0.0  # [rad]
+    depth: float = 100.0  # [m]
+    rho: float = RHO
+    g: float = G
+    kbot: float = 3.0e6  # MoorDyn seabed stiffness [Pa/m]; tetherdyn: kbot * d [N/m/m]
+    cbot: float = 3.0e5  # MoorDyn seabed damping [Pa s/m]; tetherdyn: cbot * d [N s/m/m]
+    name: str = "case"
+
+    def fairlead(self, t: float) -> NDArray[np.float64]:
+        """Fairlead positions at time t, (n_lines, 3) [m]."""
+        return self.centers + self.amplitude * math.sin(2 * math.pi * t / self.period
+                                                        + self.phase)
+
+    def fairlead_acceleration(self, t: float) -> NDArray[np.float64]:
+        """Fairlead acceleration at time t, (3,) [m/s^2]."""
+        om = 2 * math.pi / self.period
+        return -self.amplitude * om * om * math.sin(om * t + self.phase)
+
+
+@dataclass
+class PeerRun:
+    """Time series from one peer run (force vectors are forces *on* the end, by the line)."""
+
+    time: NDArray[np.float64]  # (nt,) [s]
+    fairlead_force: NDArray[np.float64]  # (nt, n_lines, 3) [N], end-node inertia removed
+    fairlead_net_force: NDArray[np.float64]  # (nt, n_lines, 3) [N], MoorDyn's Fnet[N]
+    anchor_force: NDArray[np.float64]  # (nt, n_lines, 3) [N]
+    wall_time: float  # Init + time loop [s]
+    wall_time_init: float  # Init (static initial condition) only [s]
+    dt: float  # internal time step [s]
+    n_segments: int
+    info: dict = field(default_factory=dict)
+
+    @property
+    def fairlead_tension(self) -> NDArray[np.float64]:
+        """|fairlead force| of every line, (nt, n_lines) [N]."""
+        return np.linalg.norm(self.fairlead_force, axis=-1)
+
+    @property
+    def anchor_tension(self) -> NDArray[np.float64]:
+        """|anchor force| of every line, (nt, n_lines) [N]."""
+        return np.linalg.norm(self.anchor_force, axis=-1)
+
+
+@contextlib.contextmanager
+def _quiet():
+    """Silence MoorDyn's console output (it writes to the C-level stdout and stderr)."""
+    sys.stdout.flush()
+    sys.stderr.flush()
+    saved = [os.dup(1), os.dup(2)]
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(devnull, 1)
+        os.dup2(devnull, 2)
+        yield
+    finally:
+        os.dup2(saved[0], 1)
+        os.dup2(saved[1], 2)
+        for fd in (*saved, devnull):
+            os.close(fd)
+
+
+def _f(value: float) -> str:
+    """A float as MoorDyn reads it (full precision, no numpy repr)."""
+    return repr(float(value))
+
+
+def write_moordyn_input(path: Path, case: Case, n_segments: int, dt: float,
+                        scheme: str = "RK2", thresh_ic: float = 1e-5,
+                        tmax_ic: float = 300.0) -> Path:
+    """Write a MoorDyn v2 input file for ``case`` (one line type, fixed anchors, coupled
+    fairleads) and return its path."""
+    ln = case.line
+    n = len(case.anchors)
+    rows = [
+        "tetherdyn side-by-side case " + case.name,
+        "---------------------- LINE TYPES -----------------------------------",
+        "TypeName  Diam  Mass/m  EA  BA/-zeta  EI  Cd  Ca  CdAx  CaAx",
+        "(name)  (m)  (kg/m)  (N)  (N-s)  (N-m^2)  (-)  (-)  (-)  (-)",
+        f"line  {_f(ln.diameter)}  {_f(ln.mass_per_length)}  {_f(ln.ea)}  {_f(ln.ba)}  0.0  "
+        f"{_f(ln.cdn)}  {_f(ln.can)}  {_f(ln.cdt)}  {_f(ln.cat)}",
+        "---------------------- POINTS ---------------------------------------",
+        "ID  Attachment  X  Y  Z  Mass  Volume  CdA  Ca",
+        "(#)  (-)  (m)  (m)  (m)  (kg)  (m^3)  (m^2)  (-)",
+    ]
+    x0 = case.fairlead(0.0)
+    for i in range(n):
+        a = case.anchors[i]
+        rows.append(f"{2 * i + 1}  Fixed  {_f(a[0])}  {_f(a[1])}  {_f(a[2])}  0  0  0  0")
+        rows.append(f"{2 * i + 2}  Coupled  {_f(x0[i, 0])}  {_f(x0[i, 1])}  {_f(x0[i, 2])}  0  0  0  0")
+    rows += [
+        "---------------------- LINES ----------------------------------------",
+        "ID  LineType  AttachA  AttachB  UnstrLen  NumSegs  LineOutputs",
+        "(#)  (name)  (#)  (#)  (m)  (-)  (-)",
+    ]
+    for i in range(n):
+        rows.append(f"{i + 1}  line  {2 * i + 1}  {2 * i + 2}  {_f(ln.length)}  {n_segments}  -")
+    rows += [
+        "---------------------- OPTIONS --------------------------------------",
+        f"{_f(dt)}  dtM",
+        f"{scheme}  tScheme",
+        f"{_f(case.g)}  g",
+        f"{_f(case.rho)}  rho",
+        f"{_f(case.depth)}  WtrDpth",
+        f"{_f(case.kbot)}  kBot",
+        f"{_f(case.cbot)}  cBot",
+        f"{_f(thresh_ic)}  threshIC",
+        f"{_f(tmax_ic)}  TmaxIC",
+        "0  FrictionCoefficient",
+        "1  disableOutput",
+        "1  disableOutTime",
+        "0  writeLog",
+        "---------------------------------------------------------------------",
+    ]
+    path.write_text("\n".join(rows) + "\n")
+    return path
+
+
+def run_moordyn(case: Case, n_segments: int, dt: float, duration: float,
+                coupling_dt: float = 0.01, output_interval: float | None = None,
+                scheme: str = "RK2", workdir: str | Path | None = None) -> PeerRun:
+    """Run MoorDyn-C v2 on ``case`` with the fairleads prescribed; see the module docstring.
+
+    ``dt`` is MoorDyn's internal step dtM [s]; ``coupling_dt`` the step of the calls to
+    ``moordyn.Step`` [s] (a multiple of dt is best); outputs every ``output_interval`` [s]
+    (default: every coupling step).
+    """
+    import moordyn  # peer program, optional dependency
+
+    own_tmp = None
+    if workdir is None:
+        own_tmp = tempfile.TemporaryDirectory(prefix="tetherdyn_md_")
+        workdir = own_tmp.name
+    try:
+        path = write_moordyn_input(Path(workdir) / f"{case.name}.txt", case, n_segments, dt,
+                                   scheme=scheme)
+        n = len(case.anchors)
+        every = 1 if output_interval is None else max(1, round(output_interval / coupling_dt))
+        n_steps = round(duration / coupling_dt)
+        t0 = time.perf_counter()
+        x = case.fairlead(0.0)
+        with _quiet():
+            system = moordyn.Create(str(path))
+            # zero velocity: MoorDyn moves a coupled point with its velocity during the
+            # initial-condition solve too, which would shift the static state
+            err = moordyn.Init(system, x.ravel().tolist(), [0.0] * x.size)
+        if err:
+            raise RuntimeError(f"moordyn.Init failed with code {err} ({path.read_text()})")
+        t_init = time.perf_counter() - t0
+        # a fixed point's own force is not evaluated: read the line's anchor node (node 0)
+        lines = [moordyn.GetLine(system, i + 1) for i in range(n)]
+        fairleads = [moordyn.GetPoint(system, 2 * i + 2) for i in range(n)]
+        m_end = [np.array(moordyn.GetPointM(p)).reshape(3, 3) for p in fairleads]
+        n_out = n_steps // every + 1
+        times = np.empty(n_out)
+        f_net = np.empty((n_out, n, 3))
+        f_anc = np.empty((n_out, n, 3))
+        times[0] = 0.0
+        for i in range(n):
+            f_net[0, i] = moordyn.GetPointForce(fairleads[i])
+            f_anc[0, i] = moordyn.GetLineNodeForce(lines[i], 0)
+        k_out = 1
+        get_force = moordyn.GetLineNodeForce
+        step = moordyn.Step
+        for k in range(n_steps):
+            t = k * coupling_dt
+            x_next = case.fairlead(t + coupling_dt)
+            v = (x_next - x) / coupling_dt
+            f = step(system, x.ravel().tolist(), v.ravel().tolist(), t, coupling_dt)
+            x = x_next
+            if (k + 1) % every == 0:
+                times[k_out] = t + coupling_dt
+                f_net[k_out] = np.asarray(f).reshape(n, 3)
+                for i in range(n):
+                    f_anc[k_out, i] = get_force(lines[i], 0)
+                k_out += 1
+        wall = time.perf_counter() - t0
+        moordyn.Close(system)
+    finally:
+        if own_tmp is not None:
+            own_tmp.cleanup()
+    acc = np.array([case.fairlead_acceleration(t) for t in times])  # (nt, 3)
+    f_fair = f_net - np.einsum("lij,tj->tli", np.array(m_end), acc)
+    return PeerRun(time=times, fairlead_force=f_fair, fairlead_net_force=f_net,
+                   anchor_force=f_anc, wall_time=wall, wall_time_init=t_init, dt=dt,
+                   n_segments=n_segments, info={"end_node_mass": np.array(m_end)})
+
+
+def moordyn_stable_dt(line: LineSpec, n_segments: int, rho: float = RHO,
+                      fraction: float = 0.1) -> float:
+    """A MoorDyn time step: ``fraction`` of the segment's axial period 2 pi / omega_n.
+
+    omega_n = sqrt(k / m_node) with k = EA / l and m_node = (m + rho A C_at) l (MoorDyn's
+    troubleshooting guide: dt well below the period of the highest axial mode).
+    """
+    seg = line.length / n_segments
+    a = math.pi * line.diameter**2 / 4.0
+    m_node = (line.mass_per_length + rho * a * line.cat) * seg
+    omega = math.sqrt(4.0 * line.ea / seg / m_node)  # two springs around a node
+    return fraction * 2.0 * math.pi / omega
+
+
+def moorpy_catenary(x_f: float, z_f: float, length: float, ea: float, w: float,
+                    cb: float = 0.0, seabed: bool = True) -> dict:
+    """MoorPy's quasi-static catenary (``moorpy.Catenary.catenary``) for the end forces.
+
+    Returns ``H`` and ``V_F`` (force magnitudes on the fairlead), ``T_A`` (anchor tension), and
+    ``L_B`` [N, N, N, m]. ``seabed=False`` passes MoorPy's negative C_B convention (anchor
+    |C_B| above the seabed) with a seabed far below, so the line hangs free.
+    """
+    from moorpy.Catenary import catenary  # peer program, optional dependency
+
+    cb_arg = cb if seabed else -1e6
+    fah, fav, fbh, fbv, info = catenary(x_f, z_f, length, ea, w, CB=cb_arg, Tol=1e-10,
+                                        MaxIter=500)
+    return {"H": -fbh, "V_F": -fbv, "T_A": math.hypot(fah, fav), "L_B": info.get("LBot", 0.0)}
