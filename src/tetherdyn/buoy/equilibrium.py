@@ -34,7 +34,7 @@ from tetherdyn.buoy.params import R_KEEL, R_MASS, pack_buoy
 from tetherdyn.errors import InputError
 from tetherdyn.kinematics.euler_parameters import rotation_matrix
 from tetherdyn.kinematics.orientation import quaternion_from_rotation_vector
-from tetherdyn.waves.field import G, RHO
+from tetherdyn.waves.field import RHO, G
 
 
 @dataclass

@@ -31,9 +31,10 @@ axis crosses the plane at :math:`\\zeta_w = -s_K/c`.
         A(w_0) = r^2\\left[\\pi - \\arccos\\frac{w_0}{r}\\right] + w_0\\sqrt{r^2 - w_0^2},\\qquad
         \\int w\\, dA = -\\tfrac23 (r^2 - w_0^2)^{3/2}.
 
-    Discs wholly below or above the plane (outside :math:`|\\zeta - \\zeta_w| \\le r_{max}
-    \\tan\\alpha`) are integrated exactly with the hull's cumulative integrals; the band in
-    between by composite 4-point Gauss-Legendre with ``n_slices`` nodes. Buoyancy
+    Discs wholly below or above the plane are integrated exactly with the hull's cumulative
+    integrals; the band of cut discs, whose ends are found exactly (a quadratic for a
+    spheroid, linear equations for a cylinder or a profile segment), by composite 4-point
+    Gauss-Legendre with ``n_slices`` nodes. Buoyancy
     :math:`\\rho g V e_z` acts at the centroid; the moment about G follows. No separate
     waterplane term: the centroid's shift *is* the righting moment.
 
@@ -190,11 +191,81 @@ def _segment(r, w0):
 
 
 @njit
+def _partial_zone(kind, sr, sk, c, sa, z0, z1, r0, r1):
+    """Sub-interval of [z0, z1] where discs are cut by the plane, :math:`|s_c| < r\\sin\\alpha`.
+
+    Exact: for a spheroid the boundary solves a quadratic, for a cylinder or a profile
+    segment (r linear) two linear equations. Returns (p0, p1), empty when p1 <= p0.
+    """
+    if kind == 0 or kind == 1:  # spheroid: (sk + c z)^2 = k^2 sa^2 (2 b z - z^2)
+        a, b = sr[0], sr[1]
+        k2 = (a / b) ** 2 * sa * sa
+        qa = c * c + k2
+        qb = 2.0 * sk * c - 2.0 * b * k2
+        qc = sk * sk
+        disc = qb * qb - 4.0 * qa * qc
+        if disc <= 0.0 or qa <= 0.0:
+            return z0, z0
+        sq = math.sqrt(disc)
+        return max((-qb - sq) / (2.0 * qa), z0), min((-qb + sq) / (2.0 * qa), z1)
+    # r = r0 + g (z - z0): f+(z) = sa r - s_c > 0 and f-(z) = sa r + s_c > 0 (both linear)
+    g = (r1 - r0) / (z1 - z0) if z1 > z0 else 0.0
+    p0, p1 = z0, z1
+    for sgn in (-1.0, 1.0):
+        # f(z) = sa (r0 + g (z - z0)) + sgn (sk + c z) = f0 + f1 (z - z0)
+        f0 = sa * r0 + sgn * (sk + c * z0)
+        f1 = sa * g + sgn * c
+        if abs(f1) < 1e-300:
+            if f0 <= 0.0:
+                return z0, z0
+            continue
+        root = z0 - f0 / f1
+        if f1 > 0.0:
+            p0 = max(p0, root)
+        else:
+            p1 = min(p1, root)
+    return p0, p1
+
+
+@njit
+def _slices(kind, sr, prof, sk, c, sa, p0, p1, nsub):
+    """Gauss-Legendre integral over [p0, p1] of the cut discs: (V, int A zeta, int M_w)."""
+    vol = mz = mw = 0.0
+    dz = (p1 - p0) / nsub
+    for i in range(nsub):
+        zc = p0 + (i + 0.5) * dz
+        for q in range(4):
+            z = zc + 0.5 * dz * _GL_X[q]
+            wq = 0.5 * dz * _GL_W[q]
+            rr = radius_at(kind, sr, prof, z)
+            if rr <= 0.0:
+                continue
+            area, m = _segment(rr, -(sk + c * z) / sa)
+            vol += wq * area
+            mz += wq * area * z
+            mw += wq * m
+    return vol, mz, mw
+
+
+@njit
+def _whole(kind, sr, prof, sk, c, z0, z1):
+    """Volume and axial moment of [z0, z1] if its discs are wholly wet (tested at the middle)."""
+    if z1 <= z0 or sk + c * 0.5 * (z0 + z1) >= 0.0:
+        return 0.0, 0.0
+    v1, m1, _ = cumulative(kind, sr, prof, z1)
+    v0, m0, _ = cumulative(kind, sr, prof, z0)
+    return v1 - v0, m1 - m0
+
+
+@njit
 def exact_hydrostatics(kind, sr, prof, keel, n_slices, env, r, rot, t):
     """Buoyancy of the inclined hull under the local surface plane, by slicing (module notes).
 
     Parameters are those of :func:`axial_hydrostatics`, with ``n_slices`` the number of
-    Gauss nodes across the partially wet band (rounded up to a multiple of 4).
+    Gauss nodes across the band of cut discs (rounded up to a multiple of 4; for a profile,
+    spread over its segments in proportion to length, at least 4 per cut segment). The band's
+    ends (where discs start to be cut) are found exactly, so the integrand is smooth inside
+    each Gauss panel except at the ends, where it behaves like :math:`x^{3/2}`.
 
     Returns
     -------
@@ -210,51 +281,58 @@ def exact_hydrostatics(kind, sr, prof, keel, n_slices, env, r, rot, t):
     # in-disc direction of steepest ascent m = (n - c e)/|n - c e|, sin(alpha) = |n - c e|
     px, py, pz = nx - c * ex, ny - c * ey, nz - c * ez
     sa = math.sqrt(px * px + py * py + pz * pz)
-    if sa > 1e-12:
-        mxv, myv, mzv = px / sa, py / sa, pz / sa
+    vol = mom_z = mom_w = 0.0
+    mxv = myv = 0.0
+    nsub = max((n_slices + 3) // 4, 1)
+    if sa < 1e-12:  # upright relative to the plane: discs wholly wet or dry
+        lo, hi = wet_interval(hgt, sk, c, zw)
+        v1, m1, _ = cumulative(kind, sr, prof, hi)
+        v0, m0, _ = cumulative(kind, sr, prof, lo)
+        vol, mom_z = v1 - v0, m1 - m0
     else:
-        mxv = myv = mzv = 0.0
-    rmax = sr[0]  # maximum radius for every shape kind (profiles pack r_max there)
-    # partially wet band in zeta
-    if abs(c) > 1e-12:
-        half = rmax * sa / abs(c)
-        b0, b1 = zw - half, zw + half
-    else:
-        b0, b1 = -1e30, 1e30
-    b0 = min(max(b0, 0.0), hgt)
-    b1 = min(max(b1, 0.0), hgt)
-    vol = 0.0
-    mom_z = 0.0  # int A zeta
-    mom_w = 0.0  # int (int w dA)
-    # wholly wet parts outside the band: below (c > 0) or above (c < 0)
-    if c > 0.0:
-        v, m, _ = cumulative(kind, sr, prof, b0)
-        vol += v
-        mom_z += m
-    elif c < 0.0:
-        v1, m1, _ = cumulative(kind, sr, prof, hgt)
-        v0, m0, _ = cumulative(kind, sr, prof, b1)
-        vol += v1 - v0
-        mom_z += m1 - m0
-    if b1 > b0:
-        nsub = max((n_slices + 3) // 4, 1)
-        dz = (b1 - b0) / nsub
-        for i in range(nsub):
-            zc = b0 + (i + 0.5) * dz
-            for q in range(4):
-                z = zc + 0.5 * dz * _GL_X[q]
-                wq = 0.5 * dz * _GL_W[q]
-                rr = radius_at(kind, sr, prof, z)
-                if rr <= 0.0:
+        mxv, myv = px / sa, py / sa
+        if kind == 3:
+            rmax = sr[0]
+            band = 2.0 * rmax * sa / abs(c) if abs(c) > 1e-12 else hgt
+            step = max(min(band, hgt), 1e-300) / nsub
+            for j in range(prof.shape[0] - 1):
+                z0, z1 = prof[j, 0], prof[j + 1, 0]
+                if z1 <= z0:
                     continue
-                sc = sk + c * z
-                if sa > 1e-12:
-                    area, mw = _segment(rr, -sc / sa)
+                p0, p1 = _partial_zone(kind, sr, sk, c, sa, z0, z1, prof[j, 1], prof[j + 1, 1])
+                if p1 > p0:
+                    dv, dm = _whole(kind, sr, prof, sk, c, z0, p0)
+                    vol += dv
+                    mom_z += dm
+                    dv, dm = _whole(kind, sr, prof, sk, c, p1, z1)
+                    vol += dv
+                    mom_z += dm
+                    ns = max(int(math.ceil((p1 - p0) / step)), 1)
+                    dv, dm, dw = _slices(kind, sr, prof, sk, c, sa, p0, p1, ns)
+                    vol += dv
+                    mom_z += dm
+                    mom_w += dw
                 else:
-                    area, mw = (math.pi * rr * rr, 0.0) if sc < 0.0 else (0.0, 0.0)
-                vol += wq * area
-                mom_z += wq * area * z
-                mom_w += wq * mw
+                    dv, dm = _whole(kind, sr, prof, sk, c, z0, z1)
+                    vol += dv
+                    mom_z += dm
+        else:
+            p0, p1 = _partial_zone(kind, sr, sk, c, sa, 0.0, hgt, sr[0], sr[0])
+            if p1 > p0:
+                dv, dm = _whole(kind, sr, prof, sk, c, 0.0, p0)
+                vol += dv
+                mom_z += dm
+                dv, dm = _whole(kind, sr, prof, sk, c, p1, hgt)
+                vol += dv
+                mom_z += dm
+                dv, dm, dw = _slices(kind, sr, prof, sk, c, sa, p0, p1, nsub)
+                vol += dv
+                mom_z += dm
+                mom_w += dw
+            else:
+                dv, dm = _whole(kind, sr, prof, sk, c, 0.0, hgt)
+                vol += dv
+                mom_z += dm
     if vol <= 0.0:
         return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, lo_ax, hi_ax
     za = keel + mom_z / vol  # axial position of the centroid relative to G

@@ -147,8 +147,8 @@ def _force_table(
         try:
             times, forces = tether_forces
         except (TypeError, ValueError) as exc:
-            raise InputError("tether_forces", tether_forces,
-                             "a callable of t or a table (times [n_t], forces [n_t, n, 3])") from exc
+            allowed = "a callable of t or a table (times [n_t], forces [n_t, n, 3])"
+            raise InputError("tether_forces", tether_forces, allowed) from exc
         times = np.ascontiguousarray(times, dtype=np.float64)
         forces = np.ascontiguousarray(forces, dtype=np.float64).reshape(len(times), -1, 3)
         if times.ndim != 1 or np.any(np.diff(times) <= 0.0):
@@ -165,12 +165,13 @@ def _resolve(body: Any, env: Any) -> tuple[int, np.ndarray, Any, Any, np.ndarray
 
     if isinstance(body, RigidBodyProperties):
         mode, arr, pts = body.packed()
-        return mode, arr, _placeholder_bp(), env if env is not None else empty_env(1.0, 1.0, 0.0), pts
+        env = env if env is not None else empty_env(1.0, 1.0, 0.0)
+        return mode, arr, _placeholder_bp(), env, pts
     if env is None:
         raise InputError("env", env, "an environment tuple (tetherdyn.waves.field) for a buoy")
     bp = packed_buoy(body)
     arr = np.zeros(tl.N_BODY)
-    ipar, rpar = bp[0], bp[1]
+    rpar = bp[1]
     arr[tl.B_MASS] = rpar[R_MASS]
     ixx, iyy, izz = rpar[R_IXX], rpar[R_IYY], rpar[R_IZZ]
     ixy, ixz, iyz = rpar[R_IXY], rpar[R_IXZ], rpar[R_IYZ]

@@ -25,6 +25,8 @@ import math
 import numpy as np
 
 from tetherdyn._jit import njit
+from tetherdyn.buoy.added_mass import added_mass_body
+from tetherdyn.buoy.loads import total_loads_into
 from tetherdyn.buoy.rigid_body import (
     I_P,
     I_R,
@@ -45,11 +47,9 @@ from tetherdyn.integrate.steps import (
     rk4_combine,
     rk4_stage_state,
 )
-from tetherdyn.buoy.added_mass import added_mass_body
-from tetherdyn.buoy.loads import total_loads_into
 from tetherdyn.kinematics.euler_parameters import norm, rotate, rotation_matrix_into
-from tetherdyn.waves.field import RHO
 from tetherdyn.kinematics.orientation import to_rotation_vector
+from tetherdyn.waves.field import RHO
 
 FREE, LINEAR, HYDRO = 0, 1, 2
 HEUN, ABM4, RK4 = 0, 1, 2  # tetherdyn.enums.IntegrationScheme

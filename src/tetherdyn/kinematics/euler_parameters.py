@@ -11,7 +11,7 @@ With ``e = (e1, e2, e3)`` and ``e~`` its skew matrix (3.8)
 
     A = (2 e_0^2 - 1) I + 2 (e e^T + e_0 \\tilde e)           \\quad (3.6\\text{-}3.7)
 
-    G = [-e,\\; \\tilde e + e_0 I], \\qquad L = [-e,\\; -\\tilde e + e_0 I]  \\quad (3.20\\text{-}3.21)
+    G = [-e,\\; \\tilde e + e_0 I], \\qquad L = [-e,\\; -\\tilde e + e_0 I]\\quad (3.20, 3.21)
 
     A = G L^T, \\quad \\omega = 2 G \\dot p, \\quad \\omega' = 2 L \\dot p, \\quad
     \\dot p = \\tfrac12 G^T \\omega = \\tfrac12 L^T \\omega', \\quad p^T \\dot p = 0.

@@ -96,7 +96,8 @@ def test_rotation_vector_matches_thesis_trace_formula():
         phi = math.acos((np.trace(a) - 1) / 2)
         if not 0.1 < phi < math.pi - 0.1:
             continue  # the trace formula is ill-conditioned near 0 and pi
-        n = np.array([a[2, 1] - a[1, 2], a[0, 2] - a[2, 0], a[1, 0] - a[0, 1]]) / (2 * math.sin(phi))
+        n = np.array([a[2, 1] - a[1, 2], a[0, 2] - a[2, 0], a[1, 0] - a[0, 1]])
+        n /= 2 * math.sin(phi)
         # 1e-12: acos conditioning away from 0 and pi
         np.testing.assert_allclose(ori.to_rotation_vector(p), n * phi, atol=1e-12)
 

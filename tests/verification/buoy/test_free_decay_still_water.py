@@ -78,7 +78,8 @@ def test_spar_pitch_period():
     assert 2 * math.pi * math.sqrt(mass * k_gyr**2 / (RHO * G * v * gm)) == \
         pytest.approx(t_ref, rel=1e-6)
     th = 0.01  # rad: small-angle (the restoring moment is linear in tan/sin to 3e-5)
-    y0 = initial_state(position=[0, 0, kg - d], quaternion=[math.cos(th / 2), 0, math.sin(th / 2), 0])
+    y0 = initial_state(position=[0, 0, kg - d],
+                       quaternion=[math.cos(th / 2), 0, math.sin(th / 2), 0])
     run = simulate_buoy(spec, ENV, dt=0.01, duration=6 * t_ref, scheme="heun",
                         initial_state=y0)
     assert run.success

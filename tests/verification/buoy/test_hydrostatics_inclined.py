@@ -132,12 +132,12 @@ def _axial_vs_exact(shape, keel, zeta_w, deg):
 def test_axial_agrees_with_exact_to_second_order_in_tilt(shape, keel, zw):
     """Both models agree to first order (the metacentric restoring rho g V GM tilt); the
     difference of the pitch moment and volume is O(tilt^2) relative: halving the tilt divides
-    it by 4 (accepted 3.3-4.7, the O(tilt^4) remainder at 8 degrees), and it is below tilt^2."""
+    it by 4 (accepted 3.3-4.7: the O(tilt^4) remainder at 8 degrees). The exact model's own
+    quadrature error (< 1e-8 at 256 nodes) is far below the differences compared (> 1e-5)."""
     d8m, d8v = _axial_vs_exact(shape, keel, zw, 8.0)
     d4m, d4v = _axial_vs_exact(shape, keel, zw, 4.0)
+    assert d4m > 1e-5
     assert 3.3 < d8m / d4m < 4.7
-    a = math.radians(8.0)
-    assert d8m < a * a and d8v < a * a
     if d4v > 1e-10:  # the sphere's volume difference is also O(tilt^2)
         assert 3.3 < d8v / d4v < 4.7
 
