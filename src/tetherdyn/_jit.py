@@ -26,3 +26,13 @@ JIT_OPTIONS: dict[str, Any] = {"cache": True, "fastmath": False, "error_model": 
 def njit(func: F) -> F:
     """Compile ``func`` in nopython mode with the project's policy (:data:`JIT_OPTIONS`)."""
     return numba.njit(**JIT_OPTIONS)(func)  # type: ignore[no-any-return]
+
+
+def njit_nocache(func: F) -> F:
+    """Compile ``func`` like :func:`njit` but without on-disk caching.
+
+    Only for kernels that take another compiled function as an argument (generic integrator
+    drivers used in tests): Numba can never hit its cache for those, and would write a new cache
+    file in every process.
+    """
+    return numba.njit(**{**JIT_OPTIONS, "cache": False})(func)  # type: ignore[no-any-return]

@@ -63,8 +63,9 @@ def transform_reference(a_o: np.ndarray, d) -> np.ndarray:
     return j.T @ np.asarray(a_o, dtype=float) @ j
 
 
-def axisymmetric_matrix(c11: float, c22: float, c33: float, c26: float, c66: float,
-                        r_w: float) -> np.ndarray:
+def axisymmetric_matrix(
+    c11: float, c22: float, c33: float, c26: float, c66: float, r_w: float
+) -> np.ndarray:
     """6x6 matrix (per unit rho V) from the thesis's coefficients (A.3-A.5).
 
     ``c11`` axial (heave), ``c22``/``c33`` transverse (x'/y'), ``c26`` surge-pitch per r_w,
@@ -82,7 +83,7 @@ def axisymmetric_matrix(c11: float, c22: float, c33: float, c26: float, c66: flo
 
 
 def _ellipsoid_alpha(ax: float, eq: float) -> tuple[float, float]:
-    """Lamb's alpha_0 integrals (axial, equatorial) of a spheroid, closed forms (validation-refs 4.1)."""
+    """Lamb's alpha_0 integrals (axial, equatorial) of a spheroid (validation-refs 4.1)."""
     if abs(ax - eq) <= 1e-12 * eq:
         return 2.0 / 3.0, 2.0 / 3.0
     if ax > eq:  # prolate
@@ -103,7 +104,8 @@ def lamb_spheroid(equatorial: float, axial: float) -> tuple[float, float, float]
 
     .. math::
 
-        k_{ax} = \\frac{\\alpha_{ax}}{2 - \\alpha_{ax}},\\; k_{eq} = \\frac{\\alpha_{eq}}{2-\\alpha_{eq}},
+        k_{ax} = \\frac{\\alpha_{ax}}{2 - \\alpha_{ax}},\\;
+        k_{eq} = \\frac{\\alpha_{eq}}{2-\\alpha_{eq}},
         \\; k' = \\frac{(c^2-a^2)^2(\\alpha_{eq}-\\alpha_{ax})}
         {(c^2+a^2)\\,[2(a^2-c^2) + (a^2+c^2)(\\alpha_{ax}-\\alpha_{eq})]}
 
@@ -170,19 +172,25 @@ def resolve_added_mass(spec, shape: Shape, keel_z: float) -> ResolvedAddedMass:
     given = {n: getattr(spec, n) for n in _COEFFS}
     sources = {n: "user" for n, v in given.items() if v is not None}
     if src == "user":
-        vals = {n: _require(spec, n, "source 'user' needs all five coefficients") for n in _COEFFS}
+        user = {n: _require(spec, n, "source 'user' needs all five coefficients") for n in _COEFFS}
         zref = 0.0 if spec.reference_z is None else float(spec.reference_z)
-        c_ref = axisymmetric_matrix(vals["C_A11"], vals["C_A22"], vals["C_A33"], vals["C_A26"],
-                                    vals["C_A66"], r_w)
+        c_ref = axisymmetric_matrix(
+            user["C_A11"], user["C_A22"], user["C_A33"], user["C_A26"], user["C_A66"], r_w
+        )
         if spec.scaling == "constant" and spec.reference_volume is None:
-            raise InputError("buoy.added_mass.reference_volume", None,
-                             "a volume [m^3] for constant scaling of user coefficients")
+            raise InputError(
+                "buoy.added_mass.reference_volume",
+                None,
+                "a volume [m^3] for constant scaling of user coefficients",
+            )
         vref = float(spec.reference_volume) if spec.reference_volume is not None else 0.0
         return ResolvedAddedMass(transform_reference(c_ref, (0.0, 0.0, zref)), vref, zref, sources)
 
     if src in ("lamb_spheroid", "hulme_hemisphere"):
         if not isinstance(shape, (Sphere, Spheroid)):
-            raise InputError("buoy.added_mass.source", src, "closed forms need a sphere or spheroid hull")
+            raise InputError(
+                "buoy.added_mass.source", src, "closed forms need a sphere or spheroid hull"
+            )
         a = shape.max_radius
         c = 0.5 * shape.height
         zref = keel_z + c  # hull centre
@@ -192,9 +200,12 @@ def resolve_added_mass(spec, shape: Shape, keel_z: float) -> ResolvedAddedMass:
             if not isinstance(shape, Sphere):
                 raise InputError("buoy.added_mass.source", src, "a sphere hull (half-immersed)")
             zero = spec.frequency == "zero"
-            vals = {"C_A11": HULME_HEAVE_ZERO if zero else HULME_HEAVE_INF,
-                    "C_A22": HULME_SURGE_ZERO if zero else HULME_SURGE_INF,
-                    "C_A26": 0.0, "C_A66": 0.0}  # a sphere's rotation about its centre moves no fluid
+            vals = {
+                "C_A11": HULME_HEAVE_ZERO if zero else HULME_HEAVE_INF,
+                "C_A22": HULME_SURGE_ZERO if zero else HULME_SURGE_INF,
+                "C_A26": 0.0,
+                "C_A66": 0.0,
+            }  # a sphere's rotation about its centre moves no fluid
             vals["C_A33"] = vals["C_A22"]
             vref = 0.5 * vfull
         else:
@@ -215,11 +226,14 @@ def resolve_added_mass(spec, shape: Shape, keel_z: float) -> ResolvedAddedMass:
                 sources[n] = src
         for n in _COEFFS:
             if given[n] is None:
-                why = (f"source '{src}' (frequency '{spec.frequency}') has no closed form for it;"
-                       " give it (e.g. Bai 1977 values) or use 'capytaine'")
+                why = (
+                    f"source '{src}' (frequency '{spec.frequency}') has no closed form for it;"
+                    " give it (e.g. Bai 1977 values) or use 'capytaine'"
+                )
                 _require(spec, n, why)
-        c_ref = axisymmetric_matrix(given["C_A11"], given["C_A22"], given["C_A33"],
-                                    given["C_A26"], given["C_A66"], r_w)
+        c_ref = axisymmetric_matrix(
+            given["C_A11"], given["C_A22"], given["C_A33"], given["C_A26"], given["C_A66"], r_w
+        )
         if spec.reference_volume is not None:
             vref = float(spec.reference_volume)
         return ResolvedAddedMass(transform_reference(c_ref, (0.0, 0.0, zref)), vref, zref, sources)
@@ -229,8 +243,9 @@ def resolve_added_mass(spec, shape: Shape, keel_z: float) -> ResolvedAddedMass:
 
         if spec.draft is None:
             raise InputError("buoy.added_mass.draft", None, "the immersion [m] for the BEM run")
-        a_g, vol = capytaine_added_mass(shape, keel_z, float(spec.draft), spec.frequency,
-                                        cache_path=spec.cache_path)
+        a_g, vol = capytaine_added_mass(
+            shape, keel_z, float(spec.draft), spec.frequency, cache_path=spec.cache_path
+        )
         c_g = a_g / vol
         for n in _COEFFS:
             sources[n] = "capytaine"

@@ -41,9 +41,15 @@ def wetted_profile(shape: Shape, draft: float, n: int = 24) -> np.ndarray:
     return np.array([(ri, 0.0, zi - draft) for ri, zi in zip(pts_r, pts_z, strict=True)])
 
 
-def capytaine_added_mass(shape: Shape, keel_z: float, draft: float, frequency: str = "zero",
-                         n_theta: int = 48, n_profile: int = 24,
-                         cache_path: str | None = None) -> tuple[np.ndarray, float]:
+def capytaine_added_mass(
+    shape: Shape,
+    keel_z: float,
+    draft: float,
+    frequency: str = "zero",
+    n_theta: int = 48,
+    n_profile: int = 24,
+    cache_path: str | None = None,
+) -> tuple[np.ndarray, float]:
     """Added-mass matrix about G (per unit density) from Capytaine, and the wetted volume.
 
     Parameters
@@ -77,8 +83,9 @@ def capytaine_added_mass(shape: Shape, keel_z: float, draft: float, frequency: s
     vol = float(cumulative(kind, sr, prof, draft)[0])
     pts = wetted_profile(shape, draft, n_profile)
     key = hashlib.sha256(
-        np.concatenate([pts.ravel(), [keel_z, draft, n_theta, 0.0 if frequency == "zero" else 1.0]])
-        .tobytes()
+        np.concatenate(
+            [pts.ravel(), [keel_z, draft, n_theta, 0.0 if frequency == "zero" else 1.0]]
+        ).tobytes()
     ).hexdigest()
     if cache_path is not None and os.path.exists(cache_path):
         with np.load(cache_path) as f:
@@ -96,11 +103,16 @@ def capytaine_added_mass(shape: Shape, keel_z: float, draft: float, frequency: s
         mesh = cpt.RotationSymmetricMesh.from_profile_points(pts, n=n_theta)
     else:  # capytaine 2.x
         mesh = cpt.AxialSymmetricMesh.from_profile(pts, nphi=n_theta)
-    body = cpt.FloatingBody(mesh=mesh, dofs=cpt.rigid_body_dofs(rotation_center=(0.0, 0.0, z_g)),
-                            center_of_mass=(0.0, 0.0, z_g))
+    body = cpt.FloatingBody(
+        mesh=mesh,
+        dofs=cpt.rigid_body_dofs(rotation_center=(0.0, 0.0, z_g)),
+        center_of_mass=(0.0, 0.0, z_g),
+    )
     omega = 0.0 if frequency == "zero" else np.inf
-    pbs = [cpt.RadiationProblem(body=body, omega=omega, radiating_dof=d, rho=rho,
-                                water_depth=np.inf) for d in body.dofs]
+    pbs = [
+        cpt.RadiationProblem(body=body, omega=omega, radiating_dof=d, rho=rho, water_depth=np.inf)
+        for d in body.dofs
+    ]
     res = cpt.BEMSolver().solve_all(pbs, progress_bar=False)
     a = np.zeros((6, 6))
     for rr in res:

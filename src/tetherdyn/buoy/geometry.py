@@ -24,7 +24,8 @@ semi-axis a and vertical semi-axis b has :math:`r^2 = (a^2/b^2)(2b\\zeta - \\zet
 .. math::
 
     V = \\frac{\\pi a^2}{b^2}\\left(b h^2 - \\frac{h^3}{3}\\right), \\quad
-    \\int_0^h \\pi r^2 \\zeta = \\frac{\\pi a^2}{b^2}\\left(\\frac{2 b h^3}{3} - \\frac{h^4}{4}\\right),
+    \\int_0^h \\pi r^2 \\zeta =
+    \\frac{\\pi a^2}{b^2}\\left(\\frac{2 b h^3}{3} - \\frac{h^4}{4}\\right),
     \\quad
     A_{D,\\perp} = a b \\left(u\\sqrt{1-u^2} + \\arcsin u + \\frac{\\pi}{2}\\right),\\;
     u = \\frac{h - b}{b}
@@ -164,45 +165,48 @@ def wet_properties(kind, sr, prof, lo, hi):
 # ----------------------------------------------------------------------------- Python API
 
 
-def _packed(shape):
-    return shape.pack()
-
-
 def wetted_volume(shape, h: float) -> float:
     """Wetted volume V(h) [m^3] of the upright hull at immersion ``h`` [m] (D.7-D.8, D.13-D.14)."""
-    return float(cumulative(*_packed(shape), float(h))[0])
+    kind, sr, prof = shape.pack()
+    return float(cumulative(kind, sr, prof, float(h))[0])
 
 
 def centre_of_buoyancy(shape, h: float) -> float:
     """Axial centre of buoyancy above the keel, zeta_B(h) [m] (2.4)."""
-    return float(wet_properties(*_packed(shape), 0.0, float(h))[1])
+    kind, sr, prof = shape.pack()
+    return float(wet_properties(kind, sr, prof, 0.0, float(h))[1])
 
 
 def waterplane_area(shape, h: float) -> float:
     """Waterplane area A_wp = pi r(h)^2 [m^2] (D.5, D.11)."""
-    r = radius_at(*_packed(shape), float(h))
+    kind, sr, prof = shape.pack()
+    r = radius_at(kind, sr, prof, float(h))
     return math.pi * r * r
 
 
 def waterplane_inertia(shape, h: float) -> float:
     """Second moment of the waterplane about a diameter, I_wp = pi r(h)^4 / 4 [m^4] (D.6, D.12)."""
-    r = radius_at(*_packed(shape), float(h))
+    kind, sr, prof = shape.pack()
+    r = radius_at(kind, sr, prof, float(h))
     return 0.25 * math.pi * r**4
 
 
 def horizontal_projected_area(shape, h: float) -> float:
     """Lateral (horizontal-flow) projected drag area of the wet part, int 2 r [m^2] (D.2-D.3)."""
-    return float(cumulative(*_packed(shape), float(h))[2])
+    kind, sr, prof = shape.pack()
+    return float(cumulative(kind, sr, prof, float(h))[2])
 
 
 def vertical_projected_area(shape, h: float) -> float:
     """Axial (vertical-flow) projected drag area of the wet part, pi max r^2 [m^2] (D.4-D.5)."""
-    return float(wet_properties(*_packed(shape), 0.0, float(h))[3])
+    kind, sr, prof = shape.pack()
+    return float(wet_properties(kind, sr, prof, 0.0, float(h))[3])
 
 
 def diameter(shape, zeta: float) -> float:
     """Hull diameter D(zeta) = 2 r(zeta) [m] for strip integration (2.7)."""
-    return 2.0 * float(radius_at(*_packed(shape), float(zeta)))
+    kind, sr, prof = shape.pack()
+    return 2.0 * float(radius_at(kind, sr, prof, float(zeta)))
 
 
 def draft_for_displacement(shape, volume: float, rtol: float = 1e-12) -> float:
@@ -215,7 +219,7 @@ def draft_for_displacement(shape, volume: float, rtol: float = 1e-12) -> float:
     InputError
         If the volume is negative or exceeds the hull's total volume.
     """
-    kind, sr, prof = _packed(shape)
+    kind, sr, prof = shape.pack()
     vtot = float(cumulative(kind, sr, prof, sr[2])[0])
     if not (0.0 <= volume <= vtot):
         raise InputError("volume", volume, f"0 <= volume <= hull volume {vtot:.6g} m^3")

@@ -50,25 +50,9 @@ import numpy as np
 
 from tetherdyn._jit import njit
 from tetherdyn.buoy.geometry import cumulative, radius_at
-from tetherdyn.waves.field import G, RHO, elevation
+from tetherdyn.waves.field import RHO, G, elevation, slope
 
-try:  # the environment contract provides slope(env, x, y, t) -> (deta/dx, deta/dy)
-    from tetherdyn.waves.field import slope as _slope
-except ImportError:  # pragma: no cover - until the waves helper adds it
-    _slope = None
-
-if _slope is None:  # pragma: no cover
-
-    @njit
-    def surface_slope(env, x, y, t):
-        """Free-surface slope by central differences of the elevation (fallback)."""
-        dx = 1e-3
-        ex = (elevation(env, x + dx, y, t) - elevation(env, x - dx, y, t)) / (2.0 * dx)
-        ey = (elevation(env, x, y + dx, t) - elevation(env, x, y - dx, t)) / (2.0 * dx)
-        return ex, ey
-
-else:
-    surface_slope = _slope
+surface_slope = slope  # environment contract: slope(env, x, y, t) -> (deta/dx, deta/dy)
 
 # 4-point Gauss-Legendre on [-1, 1]
 _GL_X = np.array([-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526])
@@ -354,4 +338,3 @@ def hydrostatic_load(bp, env, r, rot, t):
     if ipar[1] == 1:
         return exact_hydrostatics(ipar[0], sr, prof, rpar[7], ipar[5], env, r, rot, t)
     return axial_hydrostatics(ipar[0], sr, prof, rpar[7], rpar[15], env, r, rot, t)
-

@@ -12,7 +12,8 @@ Entry point for the equations of motion
 ``total_loads(bp, env, r, rot, v, omega, t, tether_points_forces) -> (F, M)``: the sum of
 weight, buoyancy (with its righting moment), Froude-Krylov plus fluid-inertia, drag,
 concentrated, wind and tether loads -- **without** the added-mass reaction of the body's own
-acceleration, which belongs on the left-hand side (:func:`tetherdyn.buoy.added_mass.added_mass_global`).
+acceleration, which belongs on the left-hand side
+(:func:`tetherdyn.buoy.added_mass.added_mass_global`).
 ``tether_points_forces`` is float64[n_att, 3]: the force each tether exerts **on the buoy** at
 attachment point j (global axes [N]; for a line ending at the buoy that is :math:`-T(L)`).
 :func:`total_loads_into` writes the same into a preallocated ``out`` float64[8]:
@@ -31,7 +32,7 @@ import numpy as np
 from tetherdyn._jit import njit
 from tetherdyn.buoy.geometry import cumulative, wet_properties
 from tetherdyn.buoy.hydrostatics import hydrostatic_load
-from tetherdyn.waves.field import G, RHO, elevation, fluid_kinematics
+from tetherdyn.waves.field import RHO, G, elevation, fluid_kinematics
 
 
 @njit
@@ -42,9 +43,11 @@ def _cross(ax, ay, az, bx, by, bz):
 @njit
 def _arm(rot, px, py, pz):
     """R p: a body-frame vector in global axes."""
-    return (rot[0, 0] * px + rot[0, 1] * py + rot[0, 2] * pz,
-            rot[1, 0] * px + rot[1, 1] * py + rot[1, 2] * pz,
-            rot[2, 0] * px + rot[2, 1] * py + rot[2, 2] * pz)
+    return (
+        rot[0, 0] * px + rot[0, 1] * py + rot[0, 2] * pz,
+        rot[1, 0] * px + rot[1, 1] * py + rot[1, 2] * pz,
+        rot[2, 0] * px + rot[2, 1] * py + rot[2, 2] * pz,
+    )
 
 
 @njit
@@ -83,9 +86,11 @@ def _drag_point(bp, rho, rot, qx, qy, qz, a_perp, a_par):
     kt = 0.5 * rho * rpar[13] * a_perp * qm
     ka = 0.5 * rho * rpar[12] * a_par * qm
     f0, f1, f2 = kt * qb0, kt * qb1, ka * qb2
-    return (rot[0, 0] * f0 + rot[0, 1] * f1 + rot[0, 2] * f2,
-            rot[1, 0] * f0 + rot[1, 1] * f1 + rot[1, 2] * f2,
-            rot[2, 0] * f0 + rot[2, 1] * f1 + rot[2, 2] * f2)
+    return (
+        rot[0, 0] * f0 + rot[0, 1] * f1 + rot[0, 2] * f2,
+        rot[1, 0] * f0 + rot[1, 1] * f1 + rot[1, 2] * f2,
+        rot[2, 0] * f0 + rot[2, 1] * f1 + rot[2, 2] * f2,
+    )
 
 
 @njit
@@ -182,8 +187,9 @@ def hydrodynamic_load(bp, env, r, rot, v, omega, t, lo, hi, want_drag, want_iner
                 saz += dv * az
             if strips_d:
                 wx, wy, wz = _cross(omega[0], omega[1], omega[2], lx, ly, lz)
-                dx, dy, dz = _drag_point(bp, rho, rot, ux - v[0] - wx, uy - v[1] - wy,
-                                         uz - v[2] - wz, da, 0.0)
+                dx, dy, dz = _drag_point(
+                    bp, rho, rot, ux - v[0] - wx, uy - v[1] - wy, uz - v[2] - wz, da, 0.0
+                )
                 cx, cy, cz = _cross(lx, ly, lz, dx, dy, dz)
                 fx += dx
                 fy += dy
@@ -192,8 +198,9 @@ def hydrodynamic_load(bp, env, r, rot, v, omega, t, lo, hi, want_drag, want_iner
                 my += cy
                 mz += cz
         if strips_i:
-            ax_, ay_, az_, bx_, by_, bz_ = _added_part(bp, rho, vs, rot, sax / vol, say / vol,
-                                                       saz / vol)
+            ax_, ay_, az_, bx_, by_, bz_ = _added_part(
+                bp, rho, vs, rot, sax / vol, say / vol, saz / vol
+            )
             fx += ax_
             fy += ay_
             fz += az_
@@ -221,15 +228,17 @@ def concentrated_load_force(bp, j, rot, t):
         elif t >= tab[i0 + nr - 1, 0]:
             f0, f1, f2 = tab[i0 + nr - 1, 1], tab[i0 + nr - 1, 2], tab[i0 + nr - 1, 3]
         else:
-            k = i0 + np.searchsorted(tab[i0:i0 + nr, 0], t, side="right") - 1
+            k = i0 + np.searchsorted(tab[i0 : i0 + nr, 0], t, side="right") - 1
             w = (t - tab[k, 0]) / (tab[k + 1, 0] - tab[k, 0])
             f0 = (1.0 - w) * tab[k, 1] + w * tab[k + 1, 1]
             f1 = (1.0 - w) * tab[k, 2] + w * tab[k + 1, 2]
             f2 = (1.0 - w) * tab[k, 3] + w * tab[k + 1, 3]
     if frame == 1:
-        return (rot[0, 0] * f0 + rot[0, 1] * f1 + rot[0, 2] * f2,
-                rot[1, 0] * f0 + rot[1, 1] * f1 + rot[1, 2] * f2,
-                rot[2, 0] * f0 + rot[2, 1] * f1 + rot[2, 2] * f2)
+        return (
+            rot[0, 0] * f0 + rot[0, 1] * f1 + rot[0, 2] * f2,
+            rot[1, 0] * f0 + rot[1, 1] * f1 + rot[1, 2] * f2,
+            rot[2, 0] * f0 + rot[2, 1] * f1 + rot[2, 2] * f2,
+        )
     return f0, f1, f2
 
 
@@ -290,7 +299,11 @@ def tether_loads(bp, rot, tether_points_forces):
         raise ValueError("tether_points_forces must have one row per attachment point")
     fx = fy = fz = mx = my = mz = 0.0
     for j in range(att.shape[0]):
-        f0, f1, f2 = tether_points_forces[j, 0], tether_points_forces[j, 1], tether_points_forces[j, 2]
+        f0, f1, f2 = (
+            tether_points_forces[j, 0],
+            tether_points_forces[j, 1],
+            tether_points_forces[j, 2],
+        )
         lx, ly, lz = _arm(rot, att[j, 0], att[j, 1], att[j, 2])
         cx, cy, cz = _cross(lx, ly, lz, f0, f1, f2)
         fx += f0

@@ -82,7 +82,9 @@ def pack_buoy(spec: BuoySpec) -> PackedBuoy:
     rpar = np.zeros(N_RPAR)
     ipar[I_SHAPE] = kind
     ipar[I_HYDRO] = Hydrostatics.EXACT if spec.hydrostatics == "exact" else Hydrostatics.AXIAL
-    ipar[I_DRAG] = LoadIntegration.STRIPS if spec.drag_integration == "strips" else LoadIntegration.POINT
+    ipar[I_DRAG] = (
+        LoadIntegration.STRIPS if spec.drag_integration == "strips" else LoadIntegration.POINT
+    )
     ipar[I_INERTIA] = (
         LoadIntegration.STRIPS if spec.inertia_integration == "strips" else LoadIntegration.POINT
     )
@@ -100,7 +102,9 @@ def pack_buoy(spec: BuoySpec) -> PackedBuoy:
 
     am = resolve_added_mass(spec.added_mass, spec.shape, spec.keel_z)
     ipar[I_AMSCALE] = (
-        AddedMassScaling.WETTED if spec.added_mass.scaling == "wetted" else AddedMassScaling.CONSTANT
+        AddedMassScaling.WETTED
+        if spec.added_mass.scaling == "wetted"
+        else AddedMassScaling.CONSTANT
     )
     rpar[R_AM_VREF] = am.reference_volume
 
@@ -115,8 +119,11 @@ def pack_buoy(spec: BuoySpec) -> PackedBuoy:
     tables = []
     row = 0
     for j, cl in enumerate(spec.concentrated_loads):
-        cl_int[j, 0] = {"constant": LoadTime.CONSTANT, "sinusoidal": LoadTime.SINUSOIDAL,
-                        "table": LoadTime.TABLE}[cl.time]
+        cl_int[j, 0] = {
+            "constant": LoadTime.CONSTANT,
+            "sinusoidal": LoadTime.SINUSOIDAL,
+            "table": LoadTime.TABLE,
+        }[cl.time]
         cl_int[j, 1] = LoadFrame.BODY if cl.frame == "body" else LoadFrame.GLOBAL
         cl_real[j, 0:3] = cl.point
         cl_real[j, 3:6] = cl.force
@@ -138,7 +145,17 @@ def pack_buoy(spec: BuoySpec) -> PackedBuoy:
         wind[j, 7] = w.air_density
     ipar[I_NWIND] = wind.shape[0]
 
-    bp = (ipar, rpar, np.ascontiguousarray(prof), am.matrix_g, attach, cl_int, cl_real,
-          np.ascontiguousarray(cl_table), wind)
-    return PackedBuoy(bp=bp, added_mass_sources=dict(am.sources),
-                      added_mass_reference_z=am.reference_z)
+    bp = (
+        ipar,
+        rpar,
+        np.ascontiguousarray(prof),
+        am.matrix_g,
+        attach,
+        cl_int,
+        cl_real,
+        np.ascontiguousarray(cl_table),
+        wind,
+    )
+    return PackedBuoy(
+        bp=bp, added_mass_sources=dict(am.sources), added_mass_reference_z=am.reference_z
+    )

@@ -193,7 +193,9 @@ class BuoySpec:
         if not (math.isfinite(self.mass) and self.mass > 0.0):
             raise InputError("buoy.mass", self.mass, "a mass > 0 [kg]")
         if not isinstance(self.shape, Shape):
-            raise InputError("buoy.shape", self.shape, "a Sphere, Spheroid, VerticalCylinder or Profile")
+            raise InputError(
+                "buoy.shape", self.shape, "a Sphere, Spheroid, VerticalCylinder or Profile"
+            )
         hgt = self.shape.height
         if not (-hgt <= self.keel_z <= 0.0):
             raise InputError(
@@ -222,7 +224,9 @@ class BuoySpec:
         tol = self.tolerance
         for j, p in enumerate(self.attachment_points):
             if np.shape(p) != (3,):
-                raise InputError(f"buoy.attachment_points[{j}]", p, "a body-frame point (x, y, z) [m]")
+                raise InputError(
+                    f"buoy.attachment_points[{j}]", p, "a body-frame point (x, y, z) [m]"
+                )
             d = self.hull_distance(p)
             if d > tol:
                 raise InputError(
@@ -237,7 +241,9 @@ class BuoySpec:
         if self.drag_integration not in ("point", "strips"):
             raise InputError("buoy.drag_integration", self.drag_integration, "'point' or 'strips'")
         if self.inertia_integration not in ("point", "strips"):
-            raise InputError("buoy.inertia_integration", self.inertia_integration, "'point' or 'strips'")
+            raise InputError(
+                "buoy.inertia_integration", self.inertia_integration, "'point' or 'strips'"
+            )
         if self.hydrostatics not in ("axial", "exact"):
             raise InputError("buoy.hydrostatics", self.hydrostatics, "'axial' or 'exact'")
         if int(self.n_strips) < 1:
@@ -247,24 +253,34 @@ class BuoySpec:
         q = np.asarray(self.initial_orientation, dtype=float)
         if q.shape != (4,) or not math.isclose(float(q @ q), 1.0, rel_tol=1e-6):
             raise InputError(
-                "buoy.initial_orientation", self.initial_orientation, "unit Euler parameters (e0, e1, e2, e3)"
+                "buoy.initial_orientation",
+                self.initial_orientation,
+                "unit Euler parameters (e0, e1, e2, e3)",
             )
         for j, cl in enumerate(self.concentrated_loads):
             if cl.time not in ("constant", "sinusoidal", "table"):
-                raise InputError(f"buoy.concentrated_loads[{j}].time", cl.time, "constant|sinusoidal|table")
+                raise InputError(
+                    f"buoy.concentrated_loads[{j}].time", cl.time, "constant|sinusoidal|table"
+                )
             if cl.frame not in ("global", "body"):
                 raise InputError(f"buoy.concentrated_loads[{j}].frame", cl.frame, "global|body")
             if cl.time == "table":
-                tab = np.asarray(cl.table, dtype=float) if cl.table is not None else np.zeros((0, 4))
+                tab = (
+                    np.asarray(cl.table, dtype=float) if cl.table is not None else np.zeros((0, 4))
+                )
                 if tab.ndim != 2 or tab.shape[1] != 4 or tab.shape[0] < 1:
-                    raise InputError(f"buoy.concentrated_loads[{j}].table", cl.table, "rows (t, Fx, Fy, Fz)")
+                    raise InputError(
+                        f"buoy.concentrated_loads[{j}].table", cl.table, "rows (t, Fx, Fy, Fz)"
+                    )
                 if np.any(np.diff(tab[:, 0]) <= 0.0):
-                    raise InputError(f"buoy.concentrated_loads[{j}].table", "times", "strictly increasing")
+                    raise InputError(
+                        f"buoy.concentrated_loads[{j}].table", "times", "strictly increasing"
+                    )
         for j, w in enumerate(self.wind_loads):
             if not (w.area >= 0.0 and w.drag_coefficient >= 0.0 and w.air_density > 0.0):
                 raise InputError(f"buoy.wind_loads[{j}]", w, "area >= 0, C_D >= 0, air density > 0")
 
 
 def keel_z_from_centre(shape: Shape, centre_z: float) -> float:
-    """Keel position z'_K [m] of a hull whose geometric centre (mid-height) is at z' = ``centre_z``."""
+    """Keel position z'_K [m] of a hull whose geometric centre (mid-height) is at ``centre_z``."""
     return float(centre_z) - 0.5 * shape.height

@@ -13,10 +13,9 @@ Under ``NUMBA_DISABLE_JIT=1`` the loop runs as Python with a Python ``rhs``.
 
 from __future__ import annotations
 
-import numba
 import numpy as np
 
-from tetherdyn._jit import JIT_OPTIONS
+from tetherdyn._jit import njit_nocache
 from tetherdyn.integrate.schemes import RK4_C
 from tetherdyn.integrate.steps import (
     ab4_predict,
@@ -29,12 +28,10 @@ from tetherdyn.integrate.steps import (
     rk4_stage_state,
 )
 
-_NOCACHE = {**JIT_OPTIONS, "cache": False}
-
 HEUN, ABM4, RK4 = 0, 1, 2  # tetherdyn.enums.IntegrationScheme
 
 
-@numba.njit(**_NOCACHE)
+@njit_nocache
 def _heun_step(rhs, args, t, y, f0, h, tol, max_iter, floor, yp, f1, out):
     euler_predict(y, f0, h, yp)
     for k in range(max_iter):
@@ -47,7 +44,7 @@ def _heun_step(rhs, args, t, y, f0, h, tol, max_iter, floor, yp, f1, out):
     return max_iter, False
 
 
-@numba.njit(**_NOCACHE)
+@njit_nocache
 def _rk4_step(rhs, args, t, y, f0, h, stages, tmp, out):
     stages[0, :] = f0
     for j in range(1, 4):
@@ -56,7 +53,7 @@ def _rk4_step(rhs, args, t, y, f0, h, stages, tmp, out):
     rk4_combine(y, stages, h, out)
 
 
-@numba.njit(**_NOCACHE)
+@njit_nocache
 def integrate_fixed(rhs, args, y0, t0, h, n_steps, scheme, tol, max_iter, floor, rk4_start):
     """Integrate y' = f(t, y) with a fixed step by Heun, ABM4 or RK4.
 

@@ -11,7 +11,6 @@ is allowed::
 
 from __future__ import annotations
 
-import difflib
 import json
 import types
 import typing
@@ -21,6 +20,9 @@ from pydantic import BaseModel, ValidationError
 from pydantic.fields import FieldInfo
 
 from tetherdyn.errors import InputError
+from tetherdyn.model.spec import did_you_mean
+
+__all__ = ["CaseError", "did_you_mean", "format_validation_error", "show"]
 
 
 class CaseError(InputError):
@@ -56,15 +58,6 @@ def show(value: Any) -> str:
     except (TypeError, ValueError):
         text = repr(value)
     return text if len(text) <= 60 else text[:57] + "..."
-
-
-def did_you_mean(word: str, allowed: list[str] | tuple[str, ...]) -> str:
-    """``"; did you mean 'x'?"`` when ``word`` is close to one of ``allowed``, else ``""``."""
-    for a in allowed:
-        if str(a).lower() == str(word).lower():
-            return f"; did you mean {str(a)!r}?"
-    close = difflib.get_close_matches(str(word), [str(a) for a in allowed], n=1, cutoff=0.6)
-    return f"; did you mean {close[0]!r}?" if close else ""
 
 
 def _strip_optional(tp: Any) -> Any:
@@ -136,7 +129,11 @@ class _Walk:
         if origin in (typing.Union, types.UnionType) and isinstance(el, str):
             return  # label of a plain-union member: not part of the user's path
         self.model = None
-        if origin is list and isinstance(el, int):
+        if origin is dict and isinstance(el, str):  # a named entry (line_types.chain)
+            self._key(el)
+            args = typing.get_args(tp)
+            self.tp = args[1] if len(args) == 2 else Any
+        elif origin is list and isinstance(el, int):
             self._key(el)
             self.tp = typing.get_args(tp)[0]
         elif origin is tuple and isinstance(el, int):

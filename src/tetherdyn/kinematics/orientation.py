@@ -141,7 +141,7 @@ def quaternion_from_tait_bryan(roll: float, pitch: float, yaw: float) -> np.ndar
     return np.array(from_tait_bryan(float(roll), float(pitch), float(yaw)))
 
 
-def quaternion_from_rotation_vector(rv: np.ndarray) -> np.ndarray:
+def quaternion_from_rotation_vector(rv: np.ndarray | list[float]) -> np.ndarray:
     """Euler parameters float64[4] [-] of a rotation vector n phi [rad]."""
-    rv = np.asarray(rv, dtype=np.float64)
-    return np.array(from_rotation_vector(rv[0], rv[1], rv[2]))
+    v = np.asarray(rv, dtype=np.float64)
+    return np.array(from_rotation_vector(v[0], v[1], v[2]))

@@ -28,6 +28,8 @@ from tetherdyn.model.units import (
     Angle,
     Density,
     Dimensionless,
+    FoundationDamping,
+    FoundationStiffness,
     Frequency,
     Heading,
     Length,
@@ -285,6 +287,36 @@ CurrentSpec = Annotated[
 CURRENT_KINDS: tuple[str, ...] = ("none", "uniform", "power_law", "piecewise_linear")
 
 
+class SeabedSpec(Spec):
+    """Seabed contact of the lines: an elastic foundation under a plane seabed at ``z = -depth``.
+
+    The plane may slope about y (``z_b(x) = -depth + x tan(slope)``, rising towards +x for a
+    positive slope). Where a line point penetrates the seabed by ``p`` it feels, per unit
+    unstretched length, ``stiffness * p - damping * v_n`` normal to the seabed (never pulling)
+    and, in dynamics, Coulomb friction ``friction * N`` regularized below
+    ``friction_velocity``. Statics is frictionless (Irvine's C_B = 0).
+    """
+
+    stiffness: Positive[FoundationStiffness] = Field(
+        description="Foundation stiffness per unit unstretched length of line (N/m per m of "
+                    "penetration). A stiffer bed is closer to rigid but needs finer "
+                    "integration where the line rests on it.")
+    damping: NonNegative[FoundationDamping] = Field(
+        0.0, description="Foundation damping per unit length (dynamics only).")
+    friction: bounded(Dimensionless, Range(ge=0.0, le=10.0)) = Field(  # type: ignore[valid-type]
+        0.0, description="Coulomb friction coefficient (dynamics only; statics is frictionless).")
+    friction_velocity: Positive[Velocity] = Field(
+        0.01, description="Velocity below which friction is regularized (tanh).")
+    slope: bounded(Angle, Range(gt=-0.5 * math.pi, lt=0.5 * math.pi,  # type: ignore[valid-type]
+                                text="must be between -90 deg and 90 deg (exclusive)")) = Field(
+        0.0, description="Slope of the seabed about y (bare number: degrees); positive rises "
+                         "towards +x.")
+
+    def z_at(self, x: float, depth: float) -> float:
+        """Seabed height at horizontal position ``x`` [m] for water depth ``depth`` [m]."""
+        return -depth + x * math.tan(self.slope)
+
+
 class EnvironmentSpec(Spec):
     """Water depth, fluid properties, waves and current."""
 
@@ -295,6 +327,11 @@ class EnvironmentSpec(Spec):
                                             "(default 9.81 m/s^2).")
     waves: WaveSpec = Field(default_factory=NoWaves, description="Wave field, by `kind`.")
     current: CurrentSpec = Field(default_factory=NoCurrent, description="Current, by `kind`.")
+    seabed: SeabedSpec | None = Field(
+        None, description="Seabed contact of the lines (elastic foundation). Default: none -- "
+                          "lines pass through z = -depth unresisted, which is right for lines "
+                          "that never reach the bottom (the OSU tethers); give it for lines "
+                          "that rest on the seabed (catenary moorings).")
 
     @model_validator(mode="after")
     def _profile_in_water(self) -> EnvironmentSpec:

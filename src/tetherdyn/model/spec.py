@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import difflib
 from typing import Annotated
 
 from annotated_types import Ge
 from pydantic import BaseModel, ConfigDict, Strict
+from pydantic_core import PydanticCustomError
 
 
 class Spec(BaseModel):
@@ -21,3 +23,25 @@ StrictInt = Annotated[int, Strict()]
 NonNegativeInt = Annotated[int, Strict(), Ge(0)]
 #: A positive strict integer (counts).
 PositiveInt = Annotated[int, Strict(), Ge(1)]
+
+
+def did_you_mean(word: str, allowed: list[str] | tuple[str, ...]) -> str:
+    """``"; did you mean 'x'?"`` when ``word`` is close to one of ``allowed``, else ``""``."""
+    for a in allowed:
+        if str(a).lower() == str(word).lower():
+            return f"; did you mean {str(a)!r}?"
+    close = difflib.get_close_matches(str(word), [str(a) for a in allowed], n=1, cutoff=0.6)
+    return f"; did you mean {close[0]!r}?" if close else ""
+
+
+def physics_error(path: str, exc: Exception) -> PydanticCustomError:
+    """A physics :class:`~tetherdyn.errors.InputError` as a ``cross_field`` validation error.
+
+    ``path`` is the key path relative to the model whose validator raises (``"law.strain"``);
+    :mod:`tetherdyn.io.errors` prefixes the model's own path. The physics value is in SI.
+    """
+    value = getattr(exc, "value", None)
+    allowed = getattr(exc, "allowed", str(exc))
+    shown = f"{value:g}" if isinstance(value, float) else repr(value)
+    return PydanticCustomError("cross_field", "{msg}",
+                               {"path": path, "msg": f"{shown} (SI): {allowed}"})

@@ -125,6 +125,12 @@ MOMENT_OF_INERTIA = Dimension("moment of inertia", "kg*m**2", "slug*ft**2",
 STIFFNESS = Dimension("stiffness (force per length)", "N/m", "lbf/ft", "'1e5 N/m', '20 lbf/ft'",
                       "N/m")
 PRESSURE = Dimension("pressure (or modulus)", "Pa", "lbf/ft**2", "'200 GPa', '150 psi'", "Pa")
+FOUNDATION_STIFFNESS = Dimension(
+    "foundation stiffness (force per length of line per metre of penetration)", "N/m**2",
+    "lbf/ft**2", "'1e6 N/m^2', '20000 lbf/ft^2'", "N/m^2")
+FOUNDATION_DAMPING = Dimension(
+    "foundation damping (force per length of line per unit velocity)", "N*s/m**2",
+    "lbf*s/ft**2", "'1e4 N*s/m^2', '200 lbf*s/ft^2'", "N*s/m^2")
 ANGLE = Dimension("angle", "rad", "deg", "'30 deg', '0.5 rad'", "rad")
 DIMENSIONLESS = Dimension("dimensionless number", "", "", "'1.2', '5 %'", "-")
 
@@ -248,6 +254,8 @@ Volume = quantity(VOLUME)
 MomentOfInertia = quantity(MOMENT_OF_INERTIA)
 Stiffness = quantity(STIFFNESS)
 Pressure = quantity(PRESSURE)
+FoundationStiffness = quantity(FOUNDATION_STIFFNESS)
+FoundationDamping = quantity(FOUNDATION_DAMPING)
 Angle = quantity(ANGLE)
 Dimensionless = quantity(DIMENSIONLESS)
 
@@ -321,6 +329,14 @@ NonNegative = Annotated[T, Range(ge=0.0)]
 #: A heading (direction of travel, counter-clockwise from +x): degrees, within one turn each way.
 Heading = bounded(Angle, Range(ge=-2.0 * math.pi, le=2.0 * math.pi,
                                text="must be between -360 deg and 360 deg"))
+
+
+#: A point or displacement (x, y, z), each a length.
+Point3 = tuple[Length, Length, Length]
+#: A force vector (Fx, Fy, Fz).
+Force3 = tuple[Force, Force, Force]
+#: A velocity vector (ux, uy, uz).
+Velocity3 = tuple[Velocity, Velocity, Velocity]
 
 
 def dimension_of(metadata: list[Any]) -> Dimension | None:

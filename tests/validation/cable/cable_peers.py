@@ -262,17 +262,25 @@ def run_moordyn(case: Case, n_segments: int, dt: float, duration: float,
 
 
 def moordyn_stable_dt(line: LineSpec, n_segments: int, rho: float = RHO,
-                      fraction: float = 0.1) -> float:
-    """A MoorDyn time step: ``fraction`` of the segment's axial period 2 pi / omega_n.
+                      fraction: float = 0.1, kbot: float = 0.0, cbot: float = 0.0) -> float:
+    """A MoorDyn time step: ``fraction`` of the shortest node period.
 
-    omega_n = sqrt(k / m_node) with k = EA / l and m_node = (m + rho A C_at) l (MoorDyn's
-    troubleshooting guide: dt well below the period of the highest axial mode).
+    Axial: omega = 2 sqrt(EA / l / m_node), m_node = (m + rho A C_at) l (MoorDyn's
+    troubleshooting guide: dt well below the period of the highest axial mode). Seabed contact:
+    omega = sqrt(kbot d / m'), and the damping rate cbot d / m' (explicit schemes need
+    dt * rate < ~2), with m' = m + rho A C_an per unit length.
     """
     seg = line.length / n_segments
     a = math.pi * line.diameter**2 / 4.0
-    m_node = (line.mass_per_length + rho * a * line.cat) * seg
-    omega = math.sqrt(4.0 * line.ea / seg / m_node)  # two springs around a node
-    return fraction * 2.0 * math.pi / omega
+    m_ax = line.mass_per_length + rho * a * line.cat
+    omega = 2.0 * math.sqrt(line.ea / seg / (m_ax * seg))  # two springs around a node
+    dt = fraction * 2.0 * math.pi / omega
+    m_n = line.mass_per_length + rho * a * line.can
+    if kbot > 0.0:
+        dt = min(dt, fraction * 2.0 * math.pi / math.sqrt(kbot * line.diameter / m_n))
+    if cbot > 0.0:
+        dt = min(dt, 10.0 * fraction * m_n / (cbot * line.diameter))
+    return dt
 
 
 def moorpy_catenary(x_f: float, z_f: float, length: float, ea: float, w: float,

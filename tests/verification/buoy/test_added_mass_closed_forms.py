@@ -58,8 +58,18 @@ def test_lamb_oblate_table(ratio):
 
 def test_lamb_printed_table_and_limits():
     """Lamb's own rounded table (R&M 623): +-0.002 (he read ratios off hyperbolic tables)."""
-    printed = {1.50: 0.305, 2.00: 0.209, 2.51: 0.156, 2.99: 0.122, 3.99: 0.082, 4.99: 0.059,
-               6.01: 0.045, 6.97: 0.036, 8.01: 0.029, 9.97: 0.021}
+    printed = {
+        1.50: 0.305,
+        2.00: 0.209,
+        2.51: 0.156,
+        2.99: 0.122,
+        3.99: 0.082,
+        4.99: 0.059,
+        6.01: 0.045,
+        6.97: 0.036,
+        8.01: 0.029,
+        9.97: 0.021,
+    }
     for ratio, k1 in printed.items():
         assert lamb_spheroid(1.0, ratio)[0] == pytest.approx(k1, abs=0.002)
     # printed k2 = 0.702 at 2.00 is 0.0022 below the closed form 0.70421 (same rounding story)
@@ -109,8 +119,14 @@ def test_transformation_of_point_mass_is_rigid_body_mass_matrix():
 
 def _spec(shape, keel, am, mass=None):
     mass = mass or 0.5 * 1025.0 * shape.volume
-    return BuoySpec(mass=mass, shape=shape, keel_z=keel, inertia_axial=1.0,
-                    inertia_transverse=1.0, added_mass=am)
+    return BuoySpec(
+        mass=mass,
+        shape=shape,
+        keel_z=keel,
+        inertia_axial=1.0,
+        inertia_transverse=1.0,
+        added_mass=am,
+    )
 
 
 def test_hemisphere_zero_frequency_about_g():
@@ -118,8 +134,9 @@ def test_hemisphere_zero_frequency_about_g():
     about the centre; a sphere's rotation about its centre moves no fluid, so about G (a
     distance d below the centre) A55 = A11 d^2 and A15 = -A11 d (parallel axes)."""
     a, d = 0.8, 0.25
-    pb = pack_buoy(_spec(Sphere(a), -(a - d), AddedMassSpec(source="hulme_hemisphere",
-                                                            scaling="constant")))
+    pb = pack_buoy(
+        _spec(Sphere(a), -(a - d), AddedMassSpec(source="hulme_hemisphere", scaling="constant"))
+    )
     rho = 1000.0
     out = np.zeros((6, 6))
     added_mass_body(pb.bp, rho, 123.0, out)  # constant scaling: the wetted volume is ignored
@@ -133,8 +150,13 @@ def test_hemisphere_zero_frequency_about_g():
 
 def test_hemisphere_infinite_frequency():
     a = 0.5
-    pb = pack_buoy(_spec(Sphere(a), -a, AddedMassSpec(source="hulme_hemisphere",
-                                                      frequency="infinite", scaling="constant")))
+    pb = pack_buoy(
+        _spec(
+            Sphere(a),
+            -a,
+            AddedMassSpec(source="hulme_hemisphere", frequency="infinite", scaling="constant"),
+        )
+    )
     out = np.zeros((6, 6))
     added_mass_body(pb.bp, 1.0, 0.0, out)
     m_h = 2 / 3 * math.pi * a**3
@@ -144,8 +166,13 @@ def test_hemisphere_infinite_frequency():
 
 def test_lamb_submerged_spheroid_packed():
     a, c = 0.4, 1.2
-    pb = pack_buoy(_spec(Spheroid(a, c), -c, AddedMassSpec(source="lamb_spheroid", submerged=True,
-                                                           scaling="constant")))
+    pb = pack_buoy(
+        _spec(
+            Spheroid(a, c),
+            -c,
+            AddedMassSpec(source="lamb_spheroid", submerged=True, scaling="constant"),
+        )
+    )
     out = np.zeros((6, 6))
     added_mass_body(pb.bp, 1.0, 0.0, out)
     vol = 4 / 3 * math.pi * a * a * c
@@ -161,10 +188,20 @@ def test_lamb_floating_needs_missing_coefficients():
 
     with pytest.raises(InputError, match="C_A11"):
         pack_buoy(_spec(Spheroid(1.0, 0.5), -0.5, AddedMassSpec(source="lamb_spheroid")))
-    pb = pack_buoy(_spec(Spheroid(1.0, 0.5), -0.5, AddedMassSpec(
-        source="lamb_spheroid", C_A11=1.2, C_A26=0.0, C_A66=0.1)))
-    assert pb.added_mass_sources == {"C_A11": "user", "C_A26": "user", "C_A66": "user",
-                                     "C_A22": "lamb_spheroid", "C_A33": "lamb_spheroid"}
+    pb = pack_buoy(
+        _spec(
+            Spheroid(1.0, 0.5),
+            -0.5,
+            AddedMassSpec(source="lamb_spheroid", C_A11=1.2, C_A26=0.0, C_A66=0.1),
+        )
+    )
+    assert pb.added_mass_sources == {
+        "C_A11": "user",
+        "C_A26": "user",
+        "C_A66": "user",
+        "C_A22": "lamb_spheroid",
+        "C_A33": "lamb_spheroid",
+    }
 
 
 def test_rotate_to_global_matches_numpy():

@@ -113,7 +113,9 @@ def test_exact_spheroid_vs_grid_integration(a_eq, b_ax, deg):
     np.testing.assert_allclose(out[3:6], mom, atol=5e-4 * RHO * G * vol * (a_eq + b_ax))
     # the thesis's axial model is visibly different at this tilt (checked against the grid)
     ax = axial_hydrostatics(kind, sr, prof, keel, 10.0, ENV, r, rot, 0.0)
-    assert abs(ax[6] / vol - 1) > 5e-3 or np.linalg.norm(np.array(ax[3:6]) - mom) > 0.05 * np.linalg.norm(mom)
+    assert abs(ax[6] / vol - 1) > 5e-3 or np.linalg.norm(
+        np.array(ax[3:6]) - mom
+    ) > 0.05 * np.linalg.norm(mom)
 
 
 def _axial_vs_exact(shape, keel, zeta_w, deg):

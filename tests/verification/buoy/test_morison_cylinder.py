@@ -1,4 +1,4 @@
-"""Fixed vertical cylinder in linear waves: depth-integrated inertia force (Morison / FK + added mass).
+"""Fixed vertical cylinder in linear waves: depth-integrated inertia force (FK + added mass).
 
 Closed form (linear Airy theory, written here): with a_x(z) = a w^2 cosh(k(z+h))/sinh(kh) sin(th),
 the force on a cylinder of radius R from its bottom at z = -d to the still-water level is
@@ -24,21 +24,39 @@ from tetherdyn.waves.specs import AiryWave
 RHO, G, DEPTH = 1025.0, 9.81, 20.0
 
 
-@pytest.mark.parametrize(("draft", "period", "integration"),
-                         [(10.0, 6.0, "strips"), (19.0, 8.0, "strips"), (3.0, 5.0, "point")])
+@pytest.mark.parametrize(
+    ("draft", "period", "integration"),
+    [(10.0, 6.0, "strips"), (19.0, 8.0, "strips"), (3.0, 5.0, "point")],
+)
 def test_inertia_force_amplitude(draft, period, integration):
     height, radius, ca = 0.2, 0.5, 1.0
     cyl = VerticalCylinder(radius, draft + 5.0)
-    spec = BuoySpec(mass=1.0, shape=cyl, keel_z=-draft / 2, inertia_axial=1.0,
-                    inertia_transverse=1.0, inertia_integration=integration, n_strips=50,
-                    added_mass=AddedMassSpec(C_A11=0.0, C_A22=ca, C_A33=ca, C_A26=0.0, C_A66=0.0))
+    spec = BuoySpec(
+        mass=1.0,
+        shape=cyl,
+        keel_z=-draft / 2,
+        inertia_axial=1.0,
+        inertia_transverse=1.0,
+        inertia_integration=integration,
+        n_strips=50,
+        added_mass=AddedMassSpec(C_A11=0.0, C_A22=ca, C_A33=ca, C_A26=0.0, C_A66=0.0),
+    )
     bp = pack_buoy(spec).bp
     env = make_environment(depth=DEPTH, rho=RHO, g=G, waves=AiryWave(height, period)).kernel
     w = 2 * math.pi / period
     k = brentq(lambda kk: G * kk * math.tanh(kk * DEPTH) - w * w, 1e-6, 10.0, xtol=1e-14)
     a = height / 2
-    ref = -RHO * (1 + ca) * math.pi * radius**2 * a * w * w * (
-        math.sinh(k * DEPTH) - math.sinh(k * (DEPTH - draft))) / (k * math.sinh(k * DEPTH))
+    ref = (
+        -RHO
+        * (1 + ca)
+        * math.pi
+        * radius**2
+        * a
+        * w
+        * w
+        * (math.sinh(k * DEPTH) - math.sinh(k * (DEPTH - draft)))
+        / (k * math.sinh(k * DEPTH))
+    )
     r = np.array([0.0, 0.0, -draft / 2])  # G at mid-draft, keel at -draft
     rot = np.eye(3)
     t = period / 4

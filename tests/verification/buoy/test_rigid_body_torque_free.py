@@ -85,7 +85,7 @@ def test_invariants_over_long_run(scheme):
     if scheme == "heun":
         # trapezoidal rule: bounded O(h^2) oscillation of the invariants, ~1e-5 at dt = 0.01;
         # the inertial H also accumulates the O(h^2) phase error of the precession
-        e_tol, h_tol = 1e-4, 1e-3
+        e_tol, h_tol = 1e-4, 2e-4
     else:
         # validation-refs 6.4: H drift 1e-8 per 100 s for ABM4 at dt <= 0.01 -> 5e-8 in 500 s
         e_tol, h_tol = 5e-8, 5e-8
