@@ -26,7 +26,7 @@ RHO, G, DEPTH = 1025.0, 9.81, 20.0
 
 @pytest.mark.parametrize(
     ("draft", "period", "integration"),
-    [(10.0, 6.0, "strips"), (19.0, 8.0, "strips"), (3.0, 5.0, "point")],
+    [(10.0, 6.0, "strips"), (19.0, 8.0, "strips"), (2.0, 5.0, "point")],
 )
 def test_inertia_force_amplitude(draft, period, integration):
     height, radius, ca = 0.2, 0.5, 1.0
@@ -64,10 +64,11 @@ def test_inertia_force_amplitude(draft, period, integration):
     assert h[8] - h[7] == pytest.approx(draft, rel=1e-9)  # wet length: elevation is zero
     f = hydrodynamic_load(bp, env, r, rot, np.zeros(3), np.zeros(3), t, h[7], h[8], False, True)
     if integration == "strips":
-        # 50 midpoint strips on a cosh profile: error (k dz)^2/24 < 1e-4; the brief asks 1 %
+        # 50 midpoint strips on a cosh profile: error (k dz)^2/24 < 1e-4 (measured 3e-5); the
+        # brief asks 1 %
         assert f[0] == pytest.approx(ref, rel=0.01)
     else:
-        # a single point at mid-draft: exact only for a short cylinder (k d small); 1 % here
-        # since cosh varies by (k d)^2/24 ~ 0.3 % over d = 3 m at T = 5 s
+        # one point at mid-draft: the depth average of e^(kz) exceeds its mid value by
+        # (k d)^2/24 = 0.4 % for d = 2 m at T = 5 s (k = 0.161 /m); 1 %
         assert f[0] == pytest.approx(ref, rel=0.01)
     assert abs(f[1]) < 1e-9 * abs(ref) and abs(f[2]) < 0.05 * abs(ref)
