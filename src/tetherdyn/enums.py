@@ -125,3 +125,11 @@ class LineEventKind(IntEnum):
     SLACK_START = 2  # |T| fell below the slack threshold somewhere on the line
     SLACK_END = 3  # the line is taut again
     NON_FINITE = 4  # a non-finite value was met; the previous state was kept
+
+
+class CableFormulation(IntEnum):
+    """Cable equations: the thesis's large-angle or small-angle formulation (thesis 2.3)."""
+
+    LARGE_ANGLE = 0
+    SMALL_ANGLE = 1
+    DAMPED_STEP = 5  # the step converged only when retried with alpha = 1

@@ -24,7 +24,7 @@ def test_version(capsys):
 
 def test_bundled_examples_exist():
     assert {"osu_sphere_test5", "osu_sphere_test65_irregular", "record_example",
-            "north_sea_jonswap_current"} <= set(EXAMPLES)
+            "north_sea_jonswap_current", "chain_catenary"} <= set(EXAMPLES)
 
 
 @pytest.mark.parametrize("name", EXAMPLES)

@@ -6,17 +6,18 @@
   :mod:`tetherdyn.cable.rhs` (``P_*``, ``I_*``); law codes from
   :class:`tetherdyn.enums.StrainLaw`;
 * ``table`` float64[n, 2] -- (strain, tension) rows of a table law (a dummy row otherwise);
-* ``sub_s`` float64[S+1] -- unstretched arc length of the S+1 RK4 substep nodes [m];
+* ``sub_s`` float64[S+1] -- unstretched arc length of the S+1 substep nodes [m];
 * ``seg`` int64[M+1] -- substep-node indices of the M+1 shooting-segment boundaries;
 * ``outn`` int64[N+1] -- substep-node indices of the ``n_points`` = N+1 output points
   (evenly spaced in s, the thesis's "integration points").
 
 **Layout rule** (:func:`make_layout`). The N intervals between output points are each split into
-``n_i`` equal RK4 substeps and into shooting segments so that, with the growth-rate estimate
+``n_i`` equal substeps and into shooting segments so that, with the growth-rate estimate
 :math:`\\lambda_i` of the linearized spatial problem in interval i,
 
-* :math:`\\lambda_i h_{sub} \\le` :data:`C_SUB` (= 1): RK4 stays in its accurate range for the
-  fastest growing/decaying mode (its stability limit on the negative real axis is 2.79);
+* :math:`\\lambda_i h_{sub} \\le` :data:`C_SUB` (= 1.5): the collocation step stays accurate
+  (about 1 % on :math:`e^{\\lambda h}`) for the fastest growing/decaying mode (it is A-stable,
+  so larger values stay bounded but lose accuracy);
 * :math:`\\lambda_i L_{seg} \\le` :data:`C_SEG` (= 3): error amplification per segment at most
   :math:`e^3 \\approx 20`.
 
@@ -24,8 +25,8 @@ The estimate is :math:`\\lambda^2 = [m_{eff}/(\\alpha\\Delta t)^2 + c_b/(\\alpha
 /T` (transverse waves, :math:`m_{eff} = m + \\rho A C_{An}`, tension T; seabed foundation terms
 only in intervals in or near contact), together with the axial :math:`\\lambda^2 = (m + \\rho A
 C_{At})/(EA (\\alpha\\Delta t)^2)`; in statics only the foundation term remains. The cost of one
-Newton iteration is proportional to the number of substeps (7 RK4 sweeps: the base and six
-finite-difference columns) and hardly depends on the number of segments, so the automatic choice
+Newton iteration is proportional to the number of substeps (each needs its stage Jacobians)
+and hardly depends on the number of segments, so the automatic choice
 always takes at least one segment per interval (the box-scheme limit that MODEL.md found robust
 at every time step); ``n_segments`` overrides it (1 = the thesis's single shooting).
 """
@@ -75,9 +76,9 @@ from tetherdyn.cable.rhs import (
 from tetherdyn.enums import StrainLaw
 from tetherdyn.errors import InputError
 
-C_SUB = 1.0
+C_SUB = 1.5
 C_SEG = 3.0
-#: Largest number of substep nodes accepted [-] (memory: 4 history rows of 9 floats each).
+#: Largest number of substep nodes accepted [-] (memory: 3 history rows of 9 floats each).
 MAX_NODES = 400_000
 #: Slack floor of the tangent, as a fraction of the line's weight scale [-].
 T_FLOOR_FRACTION = 1e-4
@@ -211,7 +212,7 @@ def make_layout(
     total = int(n_sub.sum()) + 1
     if total > MAX_NODES:
         raise InputError("dt", None, f"a larger time step or a shorter line: resolving the "
-                         f"spatial boundary layers would need {total} RK4 nodes "
+                         f"spatial boundary layers would need {total} substep nodes "
                          f"(limit {MAX_NODES})")
     sub_s = [0.0]
     outn = [0]

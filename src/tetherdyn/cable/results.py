@@ -39,7 +39,7 @@ class LineStatics:
     converged : bool
         Whether Newton met the tolerance.
     node_s, node_state : ndarray
-        Every RK4 substep node: arc length [m] (S+1,) and (r, T) [m, N] (S+1, 6).
+        Every substep node: arc length [m] (S+1,) and (r, T) [m, N] (S+1, 6).
     """
 
     s: NDArray[np.float64]
@@ -67,7 +67,8 @@ class LineEvent:
     s : float
         Arc length where it happened [m] (nan if not localized).
     kind : str
-        ``"no_convergence"``, ``"slack_start"``, ``"slack_end"`` or ``"non_finite"``.
+        ``"no_convergence"``, ``"damped_step"`` (converged only when retried with alpha = 1),
+        ``"slack_start"``, ``"slack_end"`` or ``"non_finite"``.
     message : str
         Human-readable description with the value (residual or tension).
     """
@@ -105,15 +106,15 @@ class LineRun:
     residual : ndarray
         Largest scaled residual per step, (nt,).
     step_status : ndarray
-        Solver status per step (0 converged), (nt,).
+        Solver status per step (0 converged, 5 converged with alpha = 1, else failed), (nt,).
     events : list of LineEvent
         Numerical events (no convergence, slack, non-finite), in time order.
     status : int
-        0 all steps converged, 1 some steps failed (see events).
+        0 all steps converged (possibly some only with alpha = 1), 1 some steps failed.
     message : str
         Summary.
     n_nodes, n_segments : int
-        RK4 substep nodes and shooting segments of the layout used.
+        Substep nodes and shooting segments of the layout used.
     """
 
     time: NDArray[np.float64]

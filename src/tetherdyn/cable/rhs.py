@@ -25,7 +25,7 @@ thesis; with :math:`C_{At} = 0` these are exactly the thesis's a1-a4), :math:`\\
 - \\mathbf v` and the seabed foundation force :math:`\\mathbf f_b` per unit unstretched length
 (:class:`~tetherdyn.cable.properties.Seabed`).
 
-Velocity and acceleration are not states: at every evaluation point e (every RK4 stage point)
+Velocity and acceleration are not states: at every evaluation point e (every collocation stage point)
 they follow from the position by the Newmark-like relations (thesis 2.15, MODEL.md), with
 :math:`\\gamma = (1-\\alpha)/\\alpha` and the history :math:`(\\mathbf r^n, \\mathbf v^n,
 \\mathbf a^n)` stored at that point:

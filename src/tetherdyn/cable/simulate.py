@@ -21,7 +21,7 @@ from tetherdyn.cable.ends import End, ExternalEnd, encode_end
 from tetherdyn.cable.pack import growth_rates, interval_stats, make_layout, pack, set_tension_scale
 from tetherdyn.cable.properties import LineType, Seabed
 from tetherdyn.cable.results import LineEvent, LineRun, LineStatics
-from tetherdyn.cable.shooting import CONVERGED, init_history_static, make_work
+from tetherdyn.cable.shooting import CONVERGED, make_work, record_nodes
 from tetherdyn.cable.statics import (
     end_value,
     kernel_env,
@@ -30,7 +30,15 @@ from tetherdyn.cable.statics import (
     static_layout_solve,
     validate_line,
 )
-from tetherdyn.cable.step import EV_NO_CONVERGENCE, EV_NON_FINITE, EV_SLACK_END, EV_SLACK_START, run_line
+from tetherdyn.cable.step import (
+    DAMPED,
+    EV_DAMPED,
+    EV_NO_CONVERGENCE,
+    EV_NON_FINITE,
+    EV_SLACK_END,
+    EV_SLACK_START,
+    run_line,
+)
 from tetherdyn.errors import ConvergenceError, InputError
 
 __all__ = ["PreparedLine", "prepare_line", "simulate_line"]
@@ -43,7 +51,8 @@ TENSION_SAFETY = 0.5
 MAX_EVENTS = 1000
 
 _EVENT_NAMES = {EV_NO_CONVERGENCE: "no_convergence", EV_SLACK_START: "slack_start",
-                EV_SLACK_END: "slack_end", EV_NON_FINITE: "non_finite"}
+                EV_SLACK_END: "slack_end", EV_NON_FINITE: "non_finite",
+                EV_DAMPED: "damped_step"}
 
 
 class PreparedLine:
@@ -104,7 +113,7 @@ def prepare_line(
     spurious start transient). With ``initial`` given, its shape is interpolated onto the layout
     instead and taken as the state at rest (it need not be an equilibrium).
 
-    Parameters are those of :func:`simulate_line`; ``substeps`` forces that many RK4 substeps in
+    Parameters are those of :func:`simulate_line`; ``substeps`` forces that many substeps in
     every interval (e.g. to keep the spatial discretization fixed across time steps).
     """
     envk = kernel_env(env)
@@ -153,15 +162,17 @@ def prepare_line(
     set_tension_scale(props[0], max(float(np.max(np.linalg.norm(yi[:, 3:6], axis=1))),
                                     abs(rp[2]) * length))
     n_nodes = sub_s.size
-    hist = np.zeros((4 * (n_nodes - 1) + 1, 9))
+    hist = np.zeros((3 * (n_nodes - 1) + 1, 9))
     ynode = np.ascontiguousarray(yi)
-    init_history_static(props, env_s, ynode, hist)
-    state = (hist, ynode, ynode.copy(), np.zeros((seg.size, 6)))
+    work = make_work(props)
+    y_seg = np.ascontiguousarray(ynode[seg])
+    record_nodes(props, env_s, hist, 0, 1.0, 1.0, 0.0, y_seg, ynode, work, 2)
+    state = (hist, ynode, ynode.copy(), y_seg)
     from tetherdyn.cable.statics import statics_result
 
     stat = statics_result(props, ynode, CONVERGED if initial is None else st, its, res,
                           seabed is not None)
-    return PreparedLine(props, state, make_work(props), stat)
+    return PreparedLine(props, state, work, stat)
 
 
 def simulate_line(
@@ -216,7 +227,7 @@ def simulate_line(
     max_iter : int, optional
         Newton iteration limit per step (thesis: 50).
     substeps : int or None, optional
-        Fixed number of RK4 substeps per interval (default automatic).
+        Fixed number of collocation substeps per interval (default automatic).
 
     Returns
     -------
@@ -258,13 +269,17 @@ def simulate_line(
     events = []
     for i in range(min(int(n_ev), MAX_EVENTS)):
         kind = _EVENT_NAMES.get(int(ev_k[i]), "unknown")
-        what = "scaled residual" if kind in ("no_convergence", "non_finite") else "tension"
+        what = ("scaled residual" if kind in ("no_convergence", "non_finite", "damped_step")
+                else "tension")
         unit = "" if what == "scaled residual" else " N"
         events.append(LineEvent(float(ev_t[i]), float(ev_s[i]), kind,
                                 f"{kind} at t = {ev_t[i]:.6g} s, s = {ev_s[i]:.6g} m "
                                 f"({what} {ev_v[i]:.3g}{unit})"))
-    n_fail = int(np.count_nonzero(stat))
+    n_damped = int(np.count_nonzero(stat == DAMPED))
+    n_fail = int(np.count_nonzero(stat)) - n_damped
     msg = "all steps converged" if n_fail == 0 else f"{n_fail} of {n_steps} steps did not converge"
+    if n_damped:
+        msg += f"; {n_damped} converged only with alpha = 1 for that step"
     if n_ev > MAX_EVENTS:
         msg += f"; {n_ev} events, the first {MAX_EVENTS} kept"
     return LineRun(

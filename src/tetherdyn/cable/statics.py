@@ -226,11 +226,11 @@ def solve_on_layout(
     else:
         y[-1, 3:6] = v1
     work = make_work(props)
-    hist = np.zeros((4 * (props[3].size - 1) + 1, 9))
+    hist = np.zeros((3 * (props[3].size - 1) + 1, 9))
     st, its, res = solve_bvp(props, env_s, hist, 0, 1.0, 1.0, 0.0, int(code0), v0, int(code1),
                              v1, y, work, tol, max_iter)
     out = np.zeros_like(ynode)
-    record_nodes(props, env_s, hist, 0, 1.0, 1.0, 0.0, y, out)
+    record_nodes(props, env_s, hist, 0, 1.0, 1.0, 0.0, y, out, work, 0)
     return out, int(st), int(its), float(res)
 
 
@@ -327,7 +327,7 @@ def solve_line_statics(
     start, end : End
         End conditions at s = 0 and s = L (:mod:`tetherdyn.cable.ends`); at least one positional.
     n_points : int, optional
-        Output/integration points, >= 3 (thesis: 21-41); RK4 takes one step per interval
+        Output/integration points, >= 3 (thesis: 21-41); one collocation step per interval
         unless the seabed foundation needs substeps.
     seabed : Seabed or None, optional
         Seabed contact (elastic foundation); ``None``: no contact.

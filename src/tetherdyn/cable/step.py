@@ -8,8 +8,8 @@ The coupling layer advances a line with :func:`line_step` inside its own compile
 * ``props`` -- packed line, :func:`tetherdyn.cable.pack.pack` (built by
   :func:`tetherdyn.cable.simulate.prepare_line`, which also returns ``state`` and ``work``);
 * ``env`` -- packed environment (:mod:`tetherdyn.waves.field`);
-* ``state = (hist, ynode, yprev, y)`` -- Newmark history (4 S + 1, 9) [r, v, a at every RK4
-  evaluation point and the terminal node], the solution at the S + 1 substep nodes (S + 1, 6)
+* ``state = (hist, ynode, yprev, y)`` -- Newmark history (3 S + 1, 9) [r, v, a at the 2 S
+  collocation points, then at the S + 1 nodes], the solution at the S + 1 substep nodes (S + 1, 6)
   [r (m), T (N)] at the last accepted level (updated in place: this is the output state), the one
   before (for the extrapolated guess) and the segment unknowns (M + 1, 6) (scratch);
 * ``work`` -- Newton scratch, :func:`tetherdyn.cable.shooting.make_work`;
@@ -25,10 +25,14 @@ Returns the :mod:`tetherdyn.cable.shooting` status (0 converged), the Newton ite
 largest scaled residual. The force the line exerts on its attachments is then
 ``+ynode[0, 3:6]`` at the start and ``-ynode[-1, 3:6]`` at the terminal end.
 
+A step that fails is first retried once with alpha = 1 for that step only (status
+:data:`DAMPED`, event ``damped_step``): backward Euler damps the unresolved high-frequency
+response that makes the trapezoidal rule struggle on stiff nonlinear lines at large dt.
+
 Start guess: the linear extrapolation ``2 y^n - y^(n-1)`` or the previous solution, whichever
-has the lower merit. **Failed steps** (no convergence within ``max_iter``, stalled line search):
-the best (lowest-merit, always finite) iterate is accepted and the history advanced from it; the
-caller records an event. Halving the step is not attempted: a smaller step makes the spatial
+has the lower merit (the extrapolation alone made steps at dt = 1 s fail on the 250 m chain). **Failed steps** (no convergence within ``max_iter``, stalled line search):
+if the alpha = 1 retry fails too, the best (lowest-merit, always finite) iterate is accepted
+and the history advanced from it; the caller records an event. Halving the step is not attempted: a smaller step makes the spatial
 problem stiffer (lambda ~ 1/(alpha dt)), which the fixed layout cannot follow. If even the start
 guess cannot be evaluated (non-finite), the line keeps its previous shape and its velocities and
 accelerations are set to zero (event NON_FINITE).
@@ -43,15 +47,11 @@ import numpy as np
 from tetherdyn._jit import njit
 from tetherdyn.cable.ends import end_condition
 from tetherdyn.cable.rhs import P_TSLACK
-from tetherdyn.cable.shooting import (
-    NON_FINITE,
-    assemble,
-    commit_history,
-    record_nodes,
-    solve_bvp,
-)
+from tetherdyn.cable.shooting import NON_FINITE, assemble, record_nodes, solve_bvp
 
-EV_NO_CONVERGENCE, EV_SLACK_START, EV_SLACK_END, EV_NON_FINITE = 1, 2, 3, 4
+EV_NO_CONVERGENCE, EV_SLACK_START, EV_SLACK_END, EV_NON_FINITE, EV_DAMPED = 1, 2, 3, 4, 5
+#: step status: converged only after retrying the step with alpha = 1
+DAMPED = 5
 
 
 @njit
@@ -85,14 +85,29 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
             yt[j, c] = ynode[k, c]
     _fix_bcs(y, bc0, val0, bc1, val1)
     _fix_bcs(yt, bc0, val0, bc1, val1)
-    m1 = assemble(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, y, f, a, False)
-    m2 = assemble(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, yt, f, a, False)
+    m1 = assemble(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, y, f, a, False,
+                  work)
+    m2 = assemble(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, yt, f, a, False,
+                  work)
     if not (m1 <= m2):
         for j in range(m + 1):
             for c in range(6):
                 y[j, c] = yt[j, c]
     status, its, res = solve_bvp(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1,
                                  y, work, tol, max_iter)
+    if status != 0 and alpha < 1.0:
+        # retry this one step with alpha = 1 (backward Euler: strongly damped), from the best
+        # iterate; the history is untouched until the commit below
+        adt = dt
+        gam = 0.0
+        st2, its2, res2 = solve_bvp(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1,
+                                    y, work, tol, max_iter)
+        its += its2
+        if st2 == 0:
+            status = DAMPED
+            res = res2
+        elif st2 != NON_FINITE:
+            res = res2
     if status == NON_FINITE:
         for i in range(hist.shape[0]):
             for c in range(3, 9):
@@ -101,8 +116,7 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
     for k in range(ynode.shape[0]):
         for c in range(6):
             yprev[k, c] = ynode[k, c]
-    record_nodes(props, env, hist, 1, adt, gam, t_new, y, ynode)
-    commit_history(props, env, hist, adt, gam, t_new, ynode)
+    record_nodes(props, env, hist, 1, adt, gam, t_new, y, ynode, work, 1)
     return status, its, res
 
 
@@ -114,7 +128,7 @@ def worst_place(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1)
     f, a = work[2], work[0]
     adt = alpha * dt
     gam = (1.0 - alpha) / alpha
-    assemble(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, y, f, a, False)
+    assemble(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, y, f, a, False, work)
     n = 6 * y.shape[0]
     best = -1.0
     row = 0
@@ -147,7 +161,7 @@ def _store_shape(props, state, io, shape_pos, shape_ten, shape_vel):
     ns = ynode.shape[0] - 1
     for i in range(outn.shape[0]):
         k = outn[i]
-        e = 4 * k if k < ns else 4 * ns
+        e = 2 * ns + k
         for c in range(3):
             shape_pos[io, i, c] = ynode[k, c]
             shape_vel[io, i, c] = hist[e, 3 + c]
@@ -197,6 +211,9 @@ def run_line(props, env, state, work, dt, alpha, n_steps, code0, par0, tab0, cod
         if st != 0:
             if st == NON_FINITE:
                 kind = EV_NON_FINITE
+                where = math.nan
+            elif st == DAMPED:
+                kind = EV_DAMPED
                 where = math.nan
             else:
                 kind = EV_NO_CONVERGENCE

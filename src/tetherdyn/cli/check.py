@@ -11,8 +11,19 @@ from tetherdyn.cli._common import CASE_HELP, echo_err, load
 from tetherdyn.io.case import build_environment
 
 HEADER = ("# Resolved case in SI (m, kg, s, N; angles in rad, frequencies in Hz); the unit of\n"
-          "# each quantity is in its key. Open sections (buoy, lines, solver, output) are shown\n"
-          "# as written.\n")
+          "# each quantity is in its key, defaults filled in.\n")
+
+
+class _Dumper(yaml.SafeDumper):
+    """Short lists of numbers (vectors, table rows) on one line."""
+
+
+def _represent_list(dumper: yaml.SafeDumper, data: list) -> yaml.Node:
+    flow = all(isinstance(x, int | float | str | bool) or x is None for x in data)
+    return dumper.represent_sequence("tag:yaml.org,2002:seq", data, flow_style=flow)
+
+
+_Dumper.add_representer(list, _represent_list)
 
 
 def check(
@@ -26,8 +37,8 @@ def check(
         return
     name = c.name or (c.source.stem if c.source else "case")
     typer.echo(f"# tetherdyn check: {name}: OK\n" + HEADER
-               + yaml.safe_dump(c.resolved_with_units(), sort_keys=False, allow_unicode=True,
-                                    width=100),
+               + yaml.dump(c.resolved_with_units(), Dumper=_Dumper, sort_keys=False,
+                           allow_unicode=True, width=100),
                nl=False)
     echo_err(f"{c.source}: OK")
 

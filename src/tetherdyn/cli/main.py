@@ -20,7 +20,7 @@ from tetherdyn.cli._common import EXIT_INPUT, echo_err
 from tetherdyn.errors import InputError
 
 #: Command modules, each with ``register(app)``; order = order in ``--help``.
-COMMANDS: tuple[str, ...] = ("check", "waves", "schema", "examples")
+COMMANDS: tuple[str, ...] = ("check", "statics", "run", "plot", "waves", "schema", "examples")
 
 
 def _version(value: bool) -> None:

@@ -1,6 +1,7 @@
-# A generic SI example (not from the thesis): a surface buoy in 50 m of water in a JONSWAP sea
+# A generic SI example (not from the thesis): the sea at a site in 50 m of water, a JONSWAP sea
 # with a sheared tidal current. All values are ASSUMED, chosen as typical of a moderate North
-# Sea state; the buoy and lines sections will be filled when their schemas exist.
+# Sea state. It describes the environment only (no buoy or lines): see chain_catenary.yaml for a
+# mooring line and osu_sphere_test5.yaml for a tethered buoy.
 name: north_sea_jonswap_current
 description: >
   50 m water depth, JONSWAP Hs = 3 m, Tp = 9 s travelling towards 30 deg, 1/7 power-law
@@ -29,8 +30,3 @@ environment:
     speed: 1.0 m/s             # at the still-water level
     exponent: 0.142857142857   # 1/7
     heading: 60                # deg, direction the current flows towards
-
-buoy: {}
-lines: []
-solver: {}
-output: {}

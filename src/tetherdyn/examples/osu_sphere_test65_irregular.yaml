@@ -26,30 +26,62 @@ environment:
     ramp: 30 s                 # thesis 4.2.1
     stretching: wheeler        # ASSUMED
 
-buoy:                          # open section; see osu_sphere_test5.yaml for the notes
-  shape: sphere
-  diameter: 13.5 in
-  mass: 0.531 slug
-  drag_coefficients: [0.5, 0.5, 0.5]
-  added_mass: computed
-  added_mass_coupled: {C_A62: -0.5, C_A66: 0.044}
+# buoy, tether and solver as in osu_sphere_test5.yaml (see the notes there)
+buoy:
+  mass: 0.531                  # slug (table 4.2)
+  shape: {kind: sphere, diameter: 13.5 in}
+  centre_of_gravity: 6.75 in   # ASSUMED: at the sphere's centre (height above the keel)
+  inertia:                     # ASSUMED: between a solid sphere (2/5 m r^2 = 0.067 slug ft^2)
+    axial: 0.08                # slug*ft^2  and a thin shell (2/3 m r^2 = 0.112)
+    transverse: 0.08           # slug*ft^2
+  attachment_points:
+    tether: [0, 0, 0]          # ASSUMED: at the keel (hull frame: origin at the keel, z' up)
+  drag_axial: 0.5              # table 4.2 (first value, along the vertical axis x1)
+  drag_transverse: 0.5         # table 4.2
+  added_mass:
+    source: hulme_hemisphere   # thesis: computed by the program for the sphere; ASSUMED here
+    frequency: zero            #   as the half-immersed sphere's closed form, low-frequency limit
+    C_A26: -0.5                # tuned coupled coefficient (thesis's C_A62, parametric study)
+    C_A66: 0.044               # tuned rotational coefficient (parametric study)
+  hydrostatics: axial          # thesis: axial immersion plus waterplane moment
+  initial_position: [0, 0, 0]  # ft, G; ASSUMED half-immersed (thesis: from the measured draft)
+  initial_orientation: {roll: 0, pitch: 0, yaw: 0}   # deg, upright
+
+line_types:
+  rubber_tube:                 # 5/16 in surgical rubber tube (table 4.2)
+    diameter: 0.013            # ft
+    weight_per_length: 0.00072 # lbf/ft, unit buoyant weight (table 4.2)
+    mass_per_length: 2.87e-4   # slug/ft, ASSUMED: w/g + rho pi d^2/4 (the water inside moves
+                               #   with the tube)
+    cdn: 1.2
+    cdt: 0.03
+    can: 1.0                   # table 4.2: C_A
+    cat: 0.0
+    law:                       # ASSUMED coefficients (thesis fig. 4.2, recalibrated): T in lbf
+      kind: polynomial
+      coefficients: [3.15, -0.6, 0.1]   # T = 3.15 e - 0.6 e^2 + 0.1 e^3 lbf; 6.79 lbf at e = 3.02
+      max_strain: 5.0          # ASSUMED valid range (surgical tubing stretches to ~6x)
 
 lines:
   - name: tether
-    unstretched_length: 2.42 ft
-    anchor_height_above_bottom: 1 ft
-    diameter: 0.013 ft
-    area: 4.88e-5 ft^2
-    unit_buoyant_weight: 0.00072 lbf/ft
-    cdt: 0.03
-    cdn: 1.2
-    ca: 1.0
-    n_points: 31
+    line_type: rubber_tube
+    length: 2.42 ft            # unstretched (table 4.2)
+    n_points: 31               # table 4.2: 31 integration points for the sphere
+    start:
+      kind: anchor
+      position: [0, 0, -10.3]  # ft: "about 1 ft" above the channel bottom (thesis 4.2.2)
+    end:
+      kind: buoy
+      point: tether
 
-solver:
-  dt: 0.033 s                  # thesis 4.2.1: 0.033 s for the irregular cases
+solver:                        # table 4.2 and thesis 4.2.1
+  time_step: 0.033 s           # thesis 4.2.1: 0.033 s for the irregular cases
   duration: 165 s              # thesis: 165 s runs, last 99 s compared
   substeps: 50
   alpha: 0.5
   tolerance: 0.001
   max_iterations: 50
+  formulation: large_angle     # thesis 4.2.2
+
+output:
+  interval: 0.033 s

@@ -1,7 +1,8 @@
 """Loading case files: YAML -> validated :class:`~tetherdyn.model.case.Case`, errors in user terms.
 
 * :func:`load_case` reads a file (``yaml.safe_load``), validates it strictly and raises one
-  :class:`CaseError` listing **every** problem (key path, value, what is allowed).
+  :class:`CaseError` listing **every** problem (key path, value, what is allowed); checks that
+  span sections (:mod:`tetherdyn.model.checks`) run once the schema is satisfied.
 * :func:`validate_case` does the same for an already-parsed mapping.
 * :func:`build_environment` compiles the environment (reading a wave record if there is one);
   errors from the physics are reported with the ``environment.`` prefix.
@@ -21,6 +22,7 @@ from tetherdyn.errors import InputError
 from tetherdyn.io.errors import CaseError, did_you_mean, format_validation_error, show
 from tetherdyn.io.record import read_record
 from tetherdyn.model.case import Case
+from tetherdyn.model.checks import case_problems
 from tetherdyn.model.compile import compile_environment
 from tetherdyn.model.environment import RecordedSea
 
@@ -73,9 +75,13 @@ def validate_case(data: Any, base_dir: str | Path | None = None,
                          "least an 'environment' section"], source=source)
     ctx = {"base_dir": Path(base_dir) if base_dir is not None else Path.cwd()}
     try:
-        return Case.model_validate(data, context=ctx)
+        case = Case.model_validate(data, context=ctx)
     except ValidationError as exc:
         raise CaseError(format_validation_error(exc, Case, data), source=source) from None
+    problems = case_problems(case)
+    if problems:
+        raise CaseError(problems, source=source)
+    return case
 
 
 def load_case(path: str | Path) -> Case:

@@ -85,19 +85,64 @@ def _type_text(info: FieldInfo) -> str:
             names.append(f"[{m.__name__}](#{m.__name__.lower()})")
         elif typing.get_origin(m) is list:
             inner = typing.get_args(m)[0]
-            dims = [dimension_of(list(typing.get_args(a)[1:])) for a in typing.get_args(inner)
-                    if typing.get_origin(a) is typing.Annotated]
-            if dims and all(isinstance(d, Dimension) for d in dims):
-                names.append("list of [" + ", ".join(
-                    f"{d.name} [{_unit_text(d)}]" for d in dims if d) + "]")
+            models = [x for x in _members(inner) if _is_model(x)]
+            if models:
+                names.append("list of " + " \\| ".join(_link(x) for x in models))
+            elif (t := _tuple_text(inner)) is not None:
+                names.append(f"list of {t}")
+            elif (d := dimension_of(_inner_metadata(inner))) is not None:
+                names.append(f"list of {d.name} [{_unit_text(d)}]")
             else:
                 names.append("list")
+        elif typing.get_origin(m) is tuple:
+            names.append(_tuple_text(m) or "list")
         elif typing.get_origin(m) is dict:
-            names.append("mapping")
+            value = typing.get_args(m)[1] if len(typing.get_args(m)) == 2 else None
+            models = [x for x in _members(value) if _is_model(x)] if value is not None else []
+            if models:
+                names.append("mapping name -> " + " \\| ".join(_link(x) for x in models))
+            elif value is not None and (t := _tuple_text(value)) is not None:
+                names.append(f"mapping name -> {t}")
+            else:
+                names.append("mapping")
         else:
             n = getattr(m, "__name__", str(m))
             names.append(_TYPE_NAMES.get(n, n))
     return " or ".join(names) or "any"
+
+
+def _is_model(tp: Any) -> bool:
+    return isinstance(tp, type) and issubclass(tp, BaseModel)
+
+
+def _link(model: type[BaseModel]) -> str:
+    return f"[{model.__name__}](#{model.__name__.lower()})"
+
+
+def _tuple_text(tp: Any) -> str | None:
+    """``[length, length, length] [m / ft]`` for a tuple of quantities, else ``None``."""
+    tp = _members(tp)[0] if _members(tp) else tp
+    if typing.get_origin(tp) is not tuple:
+        return None
+    dims = [dimension_of(_inner_metadata(a)) for a in typing.get_args(tp)]
+    if not dims or not all(isinstance(d, Dimension) for d in dims):
+        return None
+    ds = [d for d in dims if d is not None]
+    if len(ds) == 3 and len({d.name for d in ds}) == 1:
+        return f"[x, y, z] {ds[0].name} [{_unit_text(ds[0])}]"
+    return "[" + ", ".join(f"{d.name} [{_unit_text(d)}]" for d in ds) + "]"
+
+
+def _models_in(tp: Any) -> list[type[BaseModel]]:
+    """Every model class reachable from an annotation (unions, lists, dicts, Annotated)."""
+    out: list[type[BaseModel]] = []
+    for m in _members(tp):
+        if _is_model(m):
+            out.append(m)
+        elif typing.get_origin(m) in (list, dict, tuple):
+            for a in typing.get_args(m):
+                out.extend(_models_in(a))
+    return out
 
 
 def _unit_text(dim: Dimension) -> str:
@@ -127,6 +172,8 @@ def _default_text(info: FieldInfo) -> str:
         return "**required**"
     if info.default_factory is not None:
         d = info.default_factory()  # type: ignore[call-arg]
+        if isinstance(d, dict | list):
+            return "`{}`" if isinstance(d, dict) else "`[]`"
         return f"`kind: {d.kind}`" if hasattr(d, "kind") else "see section"
     d = info.default
     if d is None or d is PydanticUndefined:
@@ -151,8 +198,7 @@ def _section(model: type[BaseModel], title: str, seen: set[str], out: list[str])
         desc = " ".join((info.description or "").split()).replace("|", "\\|")
         out.append(f"| `{name}` | {_type_text(info)} | {_default_text(info)} | "
                    f"{_range_text(info)} | {desc} |")
-        subs.extend(m for m in _members(info.annotation)
-                    if isinstance(m, type) and issubclass(m, BaseModel))
+        subs.extend(_models_in(info.annotation))
     for m in subs:
         kind = m.model_fields.get("kind")
         tag = typing.get_args(kind.annotation)[0] if kind is not None else None

@@ -11,7 +11,6 @@ is allowed::
 
 from __future__ import annotations
 
-import json
 import types
 import typing
 from typing import Any
@@ -20,7 +19,7 @@ from pydantic import BaseModel, ValidationError
 from pydantic.fields import FieldInfo
 
 from tetherdyn.errors import InputError
-from tetherdyn.model.spec import did_you_mean
+from tetherdyn.model.spec import did_you_mean, show
 
 __all__ = ["CaseError", "did_you_mean", "format_validation_error", "show"]
 
@@ -41,23 +40,6 @@ class CaseError(InputError):
 
 
 _MISSING = object()
-
-
-def show(value: Any) -> str:
-    """A value as the user would recognise it from the YAML file."""
-    if isinstance(value, str):
-        return repr(value)
-    if value is None:
-        return "null"
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, int | float):
-        return f"{value:g}" if isinstance(value, float) else str(value)
-    try:
-        text = json.dumps(value, default=str)
-    except (TypeError, ValueError):
-        text = repr(value)
-    return text if len(text) <= 60 else text[:57] + "..."
 
 
 def _strip_optional(tp: Any) -> Any:
@@ -93,6 +75,8 @@ class _Walk:
         self.raw: Any = raw
         self.model: type[BaseModel] | None = root  # the model the last key belongs to
         self.unknown_key = False
+        #: (path, raw value, length) of the fixed-length list the last index went into
+        self.tuple_parent: tuple[str, Any, int] | None = None
 
     def _key(self, key: str | int) -> None:
         if isinstance(key, int):
@@ -137,6 +121,7 @@ class _Walk:
             self._key(el)
             self.tp = typing.get_args(tp)[0]
         elif origin is tuple and isinstance(el, int):
+            self.tuple_parent = (self.path, self.raw, len(typing.get_args(tp)))
             self._key(el)
             args = typing.get_args(tp)
             self.tp = args[el] if el < len(args) else Any
@@ -176,6 +161,9 @@ def _message(err: dict[str, Any], w: _Walk) -> str:
         kinds = _allowed_kinds(ctx, w)
         return f"{path}.kind: missing; say which kind (allowed: {', '.join(kinds)})"
     if kind == "missing":
+        tp = w.tuple_parent
+        if tp is not None and path.startswith(tp[0]) and path[len(tp[0]):].startswith("["):
+            return f"{tp[0]}: {show(tp[1])}: expected a list of {tp[2]} values"
         return f"{path}: required key is missing"
     if kind == "cross_field":
         sub = str(ctx.get("path", ""))

@@ -22,18 +22,16 @@ when the case is validated and are reported with their key path.
 
 from __future__ import annotations
 
-import math
 from typing import Annotated, Literal
 
 from pydantic import Field, ValidationInfo, model_validator
 from pydantic_core import PydanticCustomError
 
-from tetherdyn.model.spec import PositiveInt, Spec
+from tetherdyn.model.spec import PositiveInt, Spec, StrictInt
 from tetherdyn.model.units import (
-    Angle,
     Area,
+    Coefficient,
     Density,
-    Dimensionless,
     Force,
     Force3,
     Length,
@@ -42,17 +40,12 @@ from tetherdyn.model.units import (
     NonNegative,
     Point3,
     Positive,
-    Range,
+    SignedCoefficient,
     Time,
+    TurnAngle,
     Velocity3,
     Volume,
-    bounded,
 )
-
-Coefficient = bounded(Dimensionless, Range(ge=0.0, le=100.0))
-SignedCoefficient = bounded(Dimensionless, Range(ge=-100.0, le=100.0))
-_ANGLE_TEXT = "must be between -360 deg and 360 deg"
-OrientationAngle = bounded(Angle, Range(ge=-2 * math.pi, le=2 * math.pi, text=_ANGLE_TEXT))
 
 # -- shapes ----------------------------------------------------------------------------------------
 
@@ -102,7 +95,7 @@ SHAPE_KINDS: tuple[str, ...] = ("sphere", "spheroid", "cylinder", "profile")
 
 
 class InertiaSpec(Spec):
-    """Moments of inertia about G in body axes: ``axial`` and ``transverse``, or a full ``tensor``."""
+    """Moments of inertia about G in body axes: ``axial`` and ``transverse``, or ``tensor``."""
 
     axial: Positive[MomentOfInertia] | None = Field(None, description="About the axis z'.")
     transverse: Positive[MomentOfInertia] | None = Field(
@@ -128,9 +121,9 @@ class InertiaSpec(Spec):
 class OrientationSpec(Spec):
     """Roll, pitch and yaw, applied as A = R_z(yaw) R_y(pitch) R_x(roll) (bare numbers: deg)."""
 
-    roll: OrientationAngle = Field(0.0, description="Rotation about x (applied last).")
-    pitch: OrientationAngle = Field(0.0, description="Rotation about y.")
-    yaw: OrientationAngle = Field(0.0, description="Rotation about z (applied first).")
+    roll: TurnAngle = Field(0.0, description="Rotation about x (applied last).")
+    pitch: TurnAngle = Field(0.0, description="Rotation about y.")
+    yaw: TurnAngle = Field(0.0, description="Rotation about z (applied first).")
 
 
 # -- added mass --------------------------------------------------------------------------------
@@ -206,7 +199,7 @@ class SinusoidalLoad(Spec):
     force: Force3 = Field((0.0, 0.0, 0.0), description="Mean force.")
     amplitude: Force3 = Field(description="Amplitude vector of the oscillating part.")
     period: Positive[Time] = Field(description="Period.")
-    phase: OrientationAngle = Field(0.0, description="Phase (bare number: degrees).")
+    phase: TurnAngle = Field(0.0, description="Phase (bare number: degrees).")
     frame: LoadFrameName = Field("global", description=_FRAME_DOC)
 
 
@@ -238,7 +231,7 @@ class WindLoadSpec(Spec):
 
 
 class BuoySection(Spec):
-    """A rigid axisymmetric buoy. Points are in the hull frame (origin at the keel, z' up the axis)."""
+    """A rigid axisymmetric buoy; points in the hull frame (origin at the keel, z' up the axis)."""
 
     mass: Positive[Mass] = Field(description="Dry mass (with ballast).")
     shape: ShapeSpec = Field(description="Hull shape, by `kind`.")
@@ -262,7 +255,7 @@ class BuoySection(Spec):
     hydrostatics: Literal["axial", "exact"] = Field(
         "axial", description="`axial`: thesis axial immersion plus waterplane moment; `exact`: "
                              "exact inclined immersed volume.")
-    n_slices: Annotated[PositiveInt, Field(ge=4, le=10_000)] = Field(
+    n_slices: Annotated[StrictInt, Field(ge=4, le=10_000)] = Field(
         64, description="Slices of the `exact` immersed-volume quadrature.")
     added_mass: AddedMassSection = Field(description="Added-mass coefficients and their source.")
     concentrated_loads: list[LoadSpec] = Field(

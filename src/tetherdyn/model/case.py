@@ -1,8 +1,9 @@
-"""A whole case file: units, environment, buoy, lines, solver, output.
+"""A whole case file: units, environment, line types, lines, buoy, solver, output.
 
-``environment`` is fully specified here; ``buoy``, ``lines``, ``solver`` and ``output`` are
-accepted as open mappings and passed through unchanged until their schemas are added (they will
-be defined with the types of :mod:`tetherdyn.model.units` the same way).
+Each section is a strict model (:mod:`tetherdyn.model.environment`, :mod:`~tetherdyn.model.lines`,
+:mod:`~tetherdyn.model.buoy`, :mod:`~tetherdyn.model.solver`). Checks that span sections (a
+line's type and buoy point exist, anchors above the seabed) are in
+:mod:`tetherdyn.model.checks`, run by :func:`tetherdyn.io.case.validate_case`.
 
 Validate a mapping with :meth:`Case.model_validate` (it reads ``units:`` first and validates the
 rest in that unit system); load a file with :func:`tetherdyn.io.case.load_case`.
@@ -15,13 +16,13 @@ from typing import Any, Literal
 
 from pydantic import Field, PrivateAttr
 
+from tetherdyn.model.buoy import BuoySection
 from tetherdyn.model.environment import EnvironmentSpec
+from tetherdyn.model.lines import LineSpec, LineTypeSpec
 from tetherdyn.model.resolve import annotated, resolved
+from tetherdyn.model.solver import OutputSpec, SolverSpec
 from tetherdyn.model.spec import Spec
 from tetherdyn.model.units import UNIT_SYSTEMS
-
-OPEN_SECTION = ("Open for now: accepted and passed through unchanged (its schema comes with a "
-                "later release).")
 
 
 class Case(Spec):
@@ -34,10 +35,15 @@ class Case(Spec):
     name: str | None = Field(None, description="Short name of the case.")
     description: str | None = Field(None, description="Free text.")
     environment: EnvironmentSpec = Field(description="Water depth, fluid, waves and current.")
-    buoy: dict[str, Any] | None = Field(None, description=OPEN_SECTION)
-    lines: list[dict[str, Any]] | dict[str, Any] | None = Field(None, description=OPEN_SECTION)
-    solver: dict[str, Any] | None = Field(None, description=OPEN_SECTION)
-    output: dict[str, Any] | None = Field(None, description=OPEN_SECTION)
+    line_types: dict[str, LineTypeSpec] = Field(
+        default_factory=dict, description="Named line types (properties per unit length), "
+                                          "referred to by the lines' `line_type`.")
+    lines: list[LineSpec] = Field(default_factory=list, description="Mooring lines / tethers.")
+    buoy: BuoySection | None = Field(None, description="The buoy (none: lines only).")
+    solver: SolverSpec = Field(default_factory=lambda: SolverSpec.model_validate({}),
+                               description="Time integration and solver settings.")
+    output: OutputSpec = Field(default_factory=lambda: OutputSpec.model_validate({}),
+                               description="Results file and what goes in it.")
 
     _source: Path | None = PrivateAttr(None)
     _base_dir: Path | None = PrivateAttr(None)

@@ -3,18 +3,32 @@
 Users write names (``kind: stream_function``, ``stretching: wheeler``); the physics sees the
 classes of :mod:`tetherdyn.waves.environment` and :mod:`tetherdyn.current` and the integer codes
 of :mod:`tetherdyn.enums`. All values are already SI floats (angles in radians) in the specs.
+
+This module compiles the environment and the solver settings; lines and the seabed are in
+:mod:`tetherdyn.model.compile_lines`, the buoy in :mod:`tetherdyn.model.compile_buoy`, and
+their entry points are re-exported here (:func:`compile_lines`, :func:`compile_buoy`,
+:func:`compile_seabed`).
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
 from tetherdyn import enums
-from tetherdyn.enums import CurrentKind, Stretching
+from tetherdyn.enums import CableFormulation, CurrentKind, IntegrationScheme, Stretching
 from tetherdyn.errors import InputError
 from tetherdyn.model.case import Case
+from tetherdyn.model.compile_buoy import compile_buoy, initial_attachment_positions
+from tetherdyn.model.compile_lines import (
+    BuoyAttachedEnd,
+    CompiledLine,
+    compile_line,
+    compile_lines,
+    compile_seabed,
+)
 from tetherdyn.model.environment import (
     AiryWaves,
     EnvironmentSpec,
@@ -37,6 +51,20 @@ STRETCHING: dict[str, Stretching] = {
 }
 
 Record = tuple[np.ndarray, np.ndarray]
+
+FORMULATION: dict[str, CableFormulation] = {
+    "large_angle": CableFormulation.LARGE_ANGLE,
+    "small_angle": CableFormulation.SMALL_ANGLE,
+}
+BUOY_SCHEME: dict[str, IntegrationScheme] = {
+    "heun": IntegrationScheme.HEUN,
+    "abm4": IntegrationScheme.ABM4,
+    "rk4": IntegrationScheme.RK4,
+}
+
+__all__ = ["BuoyAttachedEnd", "CompiledLine", "SolverSettings", "compile_buoy",
+           "compile_current", "compile_environment", "compile_line", "compile_lines",
+           "compile_seabed", "compile_solver", "compile_waves", "initial_attachment_positions"]
 
 
 def compile_waves(spec: Any, record: Record | None = None) -> Any:
@@ -129,3 +157,56 @@ def compile_environment(case: Case | EnvironmentSpec, *, record: Record | None =
         waves=compile_waves(waves, record), current=compile_current(env.current),
         stretching=stretching, ramp_duration=float(getattr(waves, "ramp", 0.0)),
     )
+
+
+@dataclass(frozen=True)
+class SolverSettings:
+    """Solver settings in the physics' terms (SI, integer codes).
+
+    Attributes
+    ----------
+    time_step, duration : float or None
+        Time step and simulated time [s] (``None``: not given; needed by runs only).
+    alpha : float
+        Cable integration control [-] (thesis 2.15).
+    tolerance : float
+        Newton tolerance per cable time step [-].
+    max_iterations : int
+        Newton iteration limit per cable time step.
+    n_segments, substeps : int or None
+        Shooting segments and RK4 substeps per interval (``None``: automatic).
+    formulation : CableFormulation
+        Cable formulation code.
+    buoy_scheme : IntegrationScheme
+        Buoy time-integration scheme code.
+    statics_tolerance : float
+        Scaled Newton tolerance of the static solver [-].
+    statics_max_iterations : int
+        Newton iteration limit of the static solver.
+    statics_guess : str
+        Static start guess, ``"catenary"`` or ``"straight"`` (the cable API takes the name).
+    """
+
+    time_step: float | None
+    duration: float | None
+    alpha: float
+    tolerance: float
+    max_iterations: int
+    n_segments: int | None
+    substeps: int | None
+    formulation: CableFormulation
+    buoy_scheme: IntegrationScheme
+    statics_tolerance: float
+    statics_max_iterations: int
+    statics_guess: str
+
+
+def compile_solver(case: Case) -> SolverSettings:
+    """The solver section in the physics' terms."""
+    s = case.solver
+    return SolverSettings(
+        time_step=s.time_step, duration=s.duration, alpha=s.alpha, tolerance=s.tolerance,
+        max_iterations=s.max_iterations, n_segments=s.n_segments, substeps=s.substeps,
+        formulation=FORMULATION[s.formulation], buoy_scheme=BUOY_SCHEME[s.buoy_scheme],
+        statics_tolerance=s.statics.tolerance, statics_max_iterations=s.statics.max_iterations,
+        statics_guess=s.statics.guess)

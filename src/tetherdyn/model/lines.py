@@ -13,7 +13,6 @@ with the key path (``line_types.rubber.law.tension: ...``).
 
 from __future__ import annotations
 
-import math
 from typing import Annotated, Any, Literal
 
 import numpy as np
@@ -21,13 +20,13 @@ from pydantic import Field, PrivateAttr, ValidationInfo, model_validator
 from pydantic_core import PydanticCustomError
 
 from tetherdyn.errors import InputError
-from tetherdyn.model.spec import PositiveInt, Spec, physics_error
+from tetherdyn.model.spec import Spec, StrictInt, physics_error
 from tetherdyn.model.tables import read_columns
 from tetherdyn.model.units import (
     FORCE,
     LENGTH,
     TIME,
-    Angle,
+    Coefficient,
     Dimensionless,
     Force,
     ForcePerLength,
@@ -37,10 +36,9 @@ from tetherdyn.model.units import (
     Positive,
     Range,
     Time,
+    TurnAngle,
     bounded,
 )
-
-Coefficient = bounded(Dimensionless, Range(ge=0.0, le=100.0))
 
 # -- tension-strain laws -----------------------------------------------------------------
 
@@ -192,8 +190,7 @@ class SinusoidalEnd(Spec):
     center: Point3 = Field(description="Mean position (x, y, z).")
     amplitude: Point3 = Field(description="Amplitude vector (any direction).")
     period: Positive[Time] = Field(description="Period of the motion.")
-    phase: bounded(Angle, Range(ge=-2 * math.pi, le=2 * math.pi,  # type: ignore[valid-type]
-                                text="must be between -360 deg and 360 deg")) = Field(
+    phase: TurnAngle = Field(
         0.0, description="Phase (bare number: degrees); at t = 0 the end is at "
                          "center + amplitude sin(phase), which statics uses.")
 
@@ -275,7 +272,7 @@ class LineSpec(Spec):
     name: str = Field(description="Name of the line (unique), used in outputs.")
     line_type: str = Field(description="Name of its entry in `line_types`.")
     length: Positive[Length] = Field(description="Unstretched length L.")
-    n_points: Annotated[PositiveInt, Field(ge=3, le=10_000)] = Field(
+    n_points: Annotated[StrictInt, Field(ge=3, le=10_000)] = Field(
         41, description="Number of output/integration points along the line (thesis: 21-41).")
     start: EndSpec = Field(description="End at s = 0, by `kind`.")
     end: EndSpec = Field(description="End at s = L, by `kind`.")
@@ -291,12 +288,15 @@ def points_to_check(end: Any) -> list[tuple[str, tuple[float, float, float]]]:
     if isinstance(end, AnchorEnd | FixedEnd):
         return [("position", tuple(end.position))]
     if isinstance(end, SinusoidalEnd):
-        c, a = np.array(end.center), np.array(end.amplitude)
-        return [("center", tuple(c + a)), ("center", tuple(c - a))]
+        c = np.array(end.center, dtype=float)
+        a = np.array(end.amplitude, dtype=float)
+        hi, lo = c + a, c - a
+        return [("center", (float(hi[0]), float(hi[1]), float(hi[2]))),
+                ("center", (float(lo[0]), float(lo[1]), float(lo[2])))]
     if isinstance(end, TabulatedEnd):
         _, pos = end.arrays()
         key = "table" if end.table is not None else "file"
-        return [(key, tuple(float(v) for v in p)) for p in pos]
+        return [(key, (float(p[0]), float(p[1]), float(p[2]))) for p in pos]
     return []
 
 

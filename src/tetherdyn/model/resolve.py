@@ -53,6 +53,8 @@ def _dims(annotation: Any) -> list[Dimension] | Dimension | None:
 def _label(d: list[Dimension] | Dimension) -> str:
     if isinstance(d, Dimension):
         return d.display
+    if len({x.display for x in d}) == 1:  # a vector: (x, y, z) [m]
+        return d[0].display
     return ", ".join(x.display for x in d)
 
 
@@ -72,6 +74,9 @@ def annotated(spec: BaseModel) -> dict[str, Any]:
             out[key] = annotated(value)
         elif isinstance(value, list) and value and isinstance(value[0], BaseModel):
             out[key] = [annotated(x) for x in value]
+        elif isinstance(value, dict) and value and all(isinstance(x, BaseModel)
+                                                       for x in value.values()):
+            out[key] = {k: annotated(x) for k, x in value.items()}
         else:
             out[key] = _plain(value)
     return out

@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import difflib
-from typing import Annotated
+import json
+from typing import Annotated, Any
 
 from annotated_types import Ge
 from pydantic import BaseModel, ConfigDict, Strict
@@ -42,6 +43,31 @@ def physics_error(path: str, exc: Exception) -> PydanticCustomError:
     """
     value = getattr(exc, "value", None)
     allowed = getattr(exc, "allowed", str(exc))
-    shown = f"{value:g}" if isinstance(value, float) else repr(value)
-    return PydanticCustomError("cross_field", "{msg}",
-                               {"path": path, "msg": f"{shown} (SI): {allowed}"})
+    if value is not None and hasattr(value, "tolist"):
+        value = value.tolist()
+    if isinstance(value, tuple):
+        value = list(value)
+    if value is None:
+        msg = f"missing: {allowed}"
+    elif isinstance(value, str):
+        msg = f"{value!r}: {allowed}"
+    else:
+        msg = f"{show(value)} (SI): {allowed}"
+    return PydanticCustomError("cross_field", "{msg}", {"path": path, "msg": msg})
+
+
+def show(value: Any) -> str:
+    """A value as the user would recognise it from the YAML file."""
+    if isinstance(value, str):
+        return repr(value)
+    if value is None:
+        return "null"
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, int | float):
+        return f"{value:g}" if isinstance(value, float) else str(value)
+    try:
+        text = json.dumps(value, default=str)
+    except (TypeError, ValueError):
+        text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."

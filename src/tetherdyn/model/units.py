@@ -332,11 +332,18 @@ Heading = bounded(Angle, Range(ge=-2.0 * math.pi, le=2.0 * math.pi,
 
 
 #: A point or displacement (x, y, z), each a length.
-Point3 = tuple[Length, Length, Length]
+Point3 = tuple[Length, Length, Length]  # type: ignore[valid-type]
 #: A force vector (Fx, Fy, Fz).
-Force3 = tuple[Force, Force, Force]
+Force3 = tuple[Force, Force, Force]  # type: ignore[valid-type]
 #: A velocity vector (ux, uy, uz).
-Velocity3 = tuple[Velocity, Velocity, Velocity]
+Velocity3 = tuple[Velocity, Velocity, Velocity]  # type: ignore[valid-type]
+#: A dimensionless coefficient in [0, 100] (drag, added mass).
+Coefficient = bounded(Dimensionless, Range(ge=0.0, le=100.0))
+#: A coefficient of either sign in [-100, 100] (coupled added mass).
+SignedCoefficient = bounded(Dimensionless, Range(ge=-100.0, le=100.0))
+#: An angle within one turn each way (phases, roll/pitch/yaw); bare numbers in degrees.
+TurnAngle = bounded(Angle, Range(ge=-2.0 * math.pi, le=2.0 * math.pi,
+                                 text="must be between -360 deg and 360 deg"))
 
 
 def dimension_of(metadata: list[Any]) -> Dimension | None:

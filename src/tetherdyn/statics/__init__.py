@@ -1,1 +1,15 @@
-"""tetherdyn.statics."""
+"""tetherdyn.statics: static equilibrium of a moored buoy and calibration (MODEL.md section 5).
+
+Public API
+----------
+:func:`solve_equilibrium` -> :class:`SystemEquilibrium` (Newton on the buoy's 6 DOF with every
+leg's statics); :func:`calibrate` -> :class:`Calibration` (thesis 4.2.5: c1 / EA of a leg
+adjusted to a measured draft or pretension). Both take a
+:class:`tetherdyn.coupling.CoupledSystem` (duck-typed: ``buoy``, ``legs``, ``env``, ``seabed``,
+``attachment_global``; statics and coupling are independent sibling layers).
+"""
+
+from tetherdyn.statics.calibration import Calibration, calibrate
+from tetherdyn.statics.equilibrium import SystemEquilibrium, solve_equilibrium
+
+__all__ = ["Calibration", "SystemEquilibrium", "calibrate", "solve_equilibrium"]

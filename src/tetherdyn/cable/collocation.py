@@ -1,0 +1,264 @@
+"""Two-stage Gauss-Legendre collocation step in s (4th order, A-stable, symplectic) (kernel).
+
+One substep of length h from node k maps :math:`\\mathbf y_k` to
+
+.. math::
+
+   \\mathbf K_i = \\mathbf f\\Big(s_k + c_i h,\\; \\mathbf y_k + h \\sum_j a_{ij} \\mathbf K_j\\Big),
+   \\qquad \\mathbf y_{k+1} = \\mathbf y_k + \\tfrac h2 (\\mathbf K_1 + \\mathbf K_2),
+
+:math:`c_{1,2} = \\tfrac12 \\mp \\tfrac{\\sqrt3}{6}`,
+:math:`A = \\begin{pmatrix} 1/4 & 1/4 - \\sqrt3/6 \\\\ 1/4 + \\sqrt3/6 & 1/4 \\end{pmatrix}`,
+:math:`b = (1/2, 1/2)` (Hairer, Norsett & Wanner, *Solving ODEs I*, sec. II.7; Butcher 1964).
+
+**Why not RK4.** The thesis integrates with a fixed-step explicit scheme and the Newmark history
+is stored at every stage point. Tried first here with classical RK4, this *is unstable in time*
+at alpha = 1/2: the spatial discretization of a non-symplectic explicit scheme turns the
+neutrally stable trapezoidal rule into one with growing modes (on the 250 m chain of MODEL.md,
+dt = 0.1 s, the fairlead tension grew from 0.2 MN to 9 MN in 5 s with every step converged to
+1e-8; alpha = 0.6 damped it away). Gauss-Legendre collocation is symplectic, the spatial
+counterpart of the trapezoidal/midpoint rule in time, and keeps the discrete problem neutrally
+stable; being A-stable it also stays bounded for stiff boundary layers (large
+:math:`\\lambda h`), and it is superconvergent, order 4 at the nodes, like RK4 (statics match
+Irvine to ~1e-8 at 41 points).
+
+The stage equations (12 unknowns) are solved by a chord-Newton method with the stage Jacobians
+:math:`\\mathbf J_i = \\partial \\mathbf f/\\partial \\mathbf y` by forward differences
+(relative step :data:`FD_REL` of the column scale: the line length for positions, the reference
+tension for tensions), refreshed every :data:`REFRESH` iterations, warm-started from the
+substep's previous slopes, to :data:`INNER_TOL` (far below any outer tolerance). The sensitivity of the
+step follows from the implicit-function theorem with the same factorization:
+:math:`(\\mathbf I - h[a_{ij}\\mathbf J_i])\\, \\partial \\mathbf K/\\partial \\mathbf y_k =
+[\\mathbf J_1; \\mathbf J_2]` and :math:`\\partial\\mathbf y_{k+1}/\\partial\\mathbf y_k =
+\\mathbf I + \\tfrac h2 (\\partial\\mathbf K_1 + \\partial\\mathbf K_2)/\\partial\\mathbf y_k` -- the
+thesis's homogeneous solutions of the discrete map.
+
+Newmark history rows: stage i of substep k is evaluation point ``e = 2 k + i``.
+"""
+
+from __future__ import annotations
+
+import math
+
+from tetherdyn._jit import njit
+from tetherdyn.cable.rhs import P_LREF, P_TREF, line_rhs
+
+SQ3_6 = math.sqrt(3.0) / 6.0
+A11, A12, A21, A22 = 0.25, 0.25 - SQ3_6, 0.25 + SQ3_6, 0.25
+#: Relative finite-difference step of the stage Jacobians [-].
+FD_REL = 1e-7
+#: Inner Newton: iteration limit and tolerance on h |dK| / scale.
+MAX_INNER = 30
+INNER_TOL = 1e-13
+#: Chord-Newton: refresh the stage Jacobian every this many iterations.
+REFRESH = 4
+
+
+@njit
+def _lu(m, piv, n):
+    """In-place LU factorization with partial pivoting (row swaps recorded in piv)."""
+    for k in range(n):
+        p = k
+        best = abs(m[k, k])
+        for r in range(k + 1, n):
+            if abs(m[r, k]) > best:
+                best = abs(m[r, k])
+                p = r
+        if not (best > 0.0) or not math.isfinite(best):
+            return False
+        piv[k] = p
+        if p != k:
+            for c in range(n):
+                tmp = m[k, c]
+                m[k, c] = m[p, c]
+                m[p, c] = tmp
+        inv = 1.0 / m[k, k]
+        for r in range(k + 1, n):
+            f = m[r, k] * inv
+            m[r, k] = f
+            if f != 0.0:
+                for c in range(k + 1, n):
+                    m[r, c] -= f * m[k, c]
+    return True
+
+
+@njit
+def _lu_solve(m, piv, b, col, n):
+    """Solve with the factors of :func:`_lu` for column ``col`` of b, in place."""
+    for k in range(n):
+        p = piv[k]
+        if p != k:
+            tmp = b[k, col]
+            b[k, col] = b[p, col]
+            b[p, col] = tmp
+    for k in range(n):
+        acc = b[k, col]
+        for q in range(k):
+            acc -= m[k, q] * b[q, col]
+        b[k, col] = acc
+    for k in range(n - 1, -1, -1):
+        acc = b[k, col]
+        for q in range(k + 1, n):
+            acc -= m[k, q] * b[q, col]
+        b[k, col] = acc / m[k, k]
+
+
+@njit
+def _stage_values(y, kk, h, st):
+    for c in range(6):
+        st[0, c] = y[c] + h * (A11 * kk[c] + A12 * kk[6 + c])
+        st[1, c] = y[c] + h * (A21 * kk[c] + A22 * kk[6 + c])
+
+
+@njit
+def _stage_jacobian(props, env, hist, k, dyn, adt, gam, t, h, st, jj, mm, piv, fst):
+    """FD stage Jacobians into jj (12, 6), then M = I - h [a_ij J_i] factorized in mm."""
+    rp, ip, table = props[0], props[1], props[2]
+    lref, tref = rp[P_LREF], rp[P_TREF]
+    for i in range(2):
+        e = 2 * k + i
+        for col in range(6):
+            d = FD_REL * (lref if col < 3 else tref)
+            q0, q1, q2, q3, q4, q5 = st[i, 0], st[i, 1], st[i, 2], st[i, 3], st[i, 4], st[i, 5]
+            if col == 0:
+                q0 += d
+            elif col == 1:
+                q1 += d
+            elif col == 2:
+                q2 += d
+            elif col == 3:
+                q3 += d
+            elif col == 4:
+                q4 += d
+            else:
+                q5 += d
+            g0, g1, g2, g3, g4, g5 = line_rhs(rp, ip, table, env, hist, e, dyn, adt, gam, t,
+                                              q0, q1, q2, q3, q4, q5)
+            jj[6 * i + 0, col] = (g0 - fst[i, 0]) / d
+            jj[6 * i + 1, col] = (g1 - fst[i, 1]) / d
+            jj[6 * i + 2, col] = (g2 - fst[i, 2]) / d
+            jj[6 * i + 3, col] = (g3 - fst[i, 3]) / d
+            jj[6 * i + 4, col] = (g4 - fst[i, 4]) / d
+            jj[6 * i + 5, col] = (g5 - fst[i, 5]) / d
+    for i in range(2):
+        for j in range(2):
+            if i == 0:
+                aij = A11 if j == 0 else A12
+            else:
+                aij = A21 if j == 0 else A22
+            for r in range(6):
+                for c in range(6):
+                    v = -h * aij * jj[6 * i + r, c]
+                    if i == j and r == c:
+                        v += 1.0
+                    mm[6 * i + r, 6 * j + c] = v
+    return _lu(mm, piv, 12)
+
+
+@njit
+def _stage_rhs(props, env, hist, k, dyn, adt, gam, t, st, fst):
+    rp, ip, table = props[0], props[1], props[2]
+    for i in range(2):
+        f0, f1, f2, f3, f4, f5 = line_rhs(rp, ip, table, env, hist, 2 * k + i, dyn, adt, gam, t,
+                                          st[i, 0], st[i, 1], st[i, 2], st[i, 3], st[i, 4],
+                                          st[i, 5])
+        fst[i, 0], fst[i, 1], fst[i, 2] = f0, f1, f2
+        fst[i, 3], fst[i, 4], fst[i, 5] = f3, f4, f5
+
+
+@njit
+def _inner(props, env, hist, k, dyn, adt, gam, t, y, kk, cw, jac):
+    """Chord-Newton on the stage slopes kk (12,) of substep k.
+
+    The stage Jacobian is refreshed at the first iteration and every :data:`REFRESH` iterations;
+    with ``jac`` it is refreshed at the solution and dK/dy is left in cw.B[:, 1:7].
+    """
+    rp = props[0]
+    mm, bb, jj, st, piv, fst = cw[0], cw[1], cw[2], cw[3], cw[5], cw[6]
+    h = props[3][k + 1] - props[3][k]
+    lref, tref = rp[P_LREF], rp[P_TREF]
+    conv = math.inf
+    ok = False
+    for it in range(MAX_INNER):
+        _stage_values(y, kk, h, st)
+        _stage_rhs(props, env, hist, k, dyn, adt, gam, t, st, fst)
+        if it % REFRESH == 0:
+            if not _stage_jacobian(props, env, hist, k, dyn, adt, gam, t, h, st, jj, mm, piv,
+                                   fst):
+                return False
+        for i in range(2):
+            for c in range(6):
+                bb[6 * i + c, 0] = fst[i, c] - kk[6 * i + c]
+        _lu_solve(mm, piv, bb, 0, 12)
+        conv = 0.0
+        for r in range(12):
+            kk[r] += bb[r, 0]
+            sc = lref if (r % 6) < 3 else tref
+            x = abs(bb[r, 0]) * h / sc
+            if not (x <= 1e300):
+                return False
+            if x > conv:
+                conv = x
+        if conv <= INNER_TOL:
+            ok = True
+            break
+    if not ok and not (conv <= 1e3 * INNER_TOL):
+        return False
+    if jac:
+        _stage_values(y, kk, h, st)
+        _stage_rhs(props, env, hist, k, dyn, adt, gam, t, st, fst)
+        if not _stage_jacobian(props, env, hist, k, dyn, adt, gam, t, h, st, jj, mm, piv, fst):
+            return False
+        for r in range(12):
+            for c in range(6):
+                bb[r, 1 + c] = jj[r, c]
+        for c in range(6):
+            _lu_solve(mm, piv, bb, 1 + c, 12)
+    return True
+
+
+@njit
+def gauss_substep(props, env, hist, k, dyn, adt, gam, t, y, yout, cw, jac, dphi):
+    """One collocation substep from y (6,) into yout (6,); with ``jac`` dy_out/dy into dphi.
+
+    ``cw = (M (12,12), B (12,7), J (12,6), stages (2,6), slopes (S,12), pivots (12,),
+    stage rhs (2,6))``. Returns False if the stage equations could not be solved.
+    """
+    kk = cw[4][k]
+    ok = _inner(props, env, hist, k, dyn, adt, gam, t, y, kk, cw, jac)
+    if not ok:
+        # restart from the explicit slopes at the node
+        rp, ip, table = props[0], props[1], props[2]
+        f0, f1, f2, f3, f4, f5 = line_rhs(rp, ip, table, env, hist, 2 * k, dyn, adt, gam, t,
+                                          y[0], y[1], y[2], y[3], y[4], y[5])
+        for i in range(2):
+            kk[6 * i + 0], kk[6 * i + 1], kk[6 * i + 2] = f0, f1, f2
+            kk[6 * i + 3], kk[6 * i + 4], kk[6 * i + 5] = f3, f4, f5
+        ok = _inner(props, env, hist, k, dyn, adt, gam, t, y, kk, cw, jac)
+        if not ok:
+            return False
+    h = props[3][k + 1] - props[3][k]
+    for c in range(6):
+        yout[c] = y[c] + 0.5 * h * (kk[c] + kk[6 + c])
+    if jac:
+        bb = cw[1]
+        for r in range(6):
+            for c in range(6):
+                v = 0.5 * h * (bb[r, 1 + c] + bb[6 + r, 1 + c])
+                if r == c:
+                    v += 1.0
+                dphi[r, c] = v
+    return True
+
+
+@njit
+def stage_positions(props, k, y, kk):
+    """Positions of the two stage points of substep k (for the Newmark history)."""
+    h = props[3][k + 1] - props[3][k]
+    p1x = y[0] + h * (A11 * kk[0] + A12 * kk[6])
+    p1y = y[1] + h * (A11 * kk[1] + A12 * kk[7])
+    p1z = y[2] + h * (A11 * kk[2] + A12 * kk[8])
+    p2x = y[0] + h * (A21 * kk[0] + A22 * kk[6])
+    p2y = y[1] + h * (A21 * kk[1] + A22 * kk[7])
+    p2z = y[2] + h * (A21 * kk[2] + A22 * kk[8])
+    return p1x, p1y, p1z, p2x, p2y, p2z

@@ -1,0 +1,396 @@
+"""The compiled time loop of the large-angle coupled buoy-mooring model (thesis 3.5-3.7, 5.2).
+
+One call of :func:`run_block` advances the whole system by ``n_steps`` cable steps dt; all of
+the kernel's state is carried in arrays between calls (so a Python driver can run a long
+simulation block by block and write results as it goes). Every cable step t_n -> t_n + dt
+(thesis 3.7, "multiple time steps"; MODEL.md section 3):
+
+1. (the state at t_n is accepted; at n = 0 it is the initial static state);
+2. predict the buoy's translation at t_n + dt without rotation,
+   :math:`\\hat r = r + v\\,\\Delta t + \\tfrac12 \\ddot r\\,\\Delta t^2`, orientation kept;
+3. solve every leg (:func:`tetherdyn.cable.step.line_step`, kinematic terminal condition = its
+   attachment point) and take the forces :math:`\\mathbf F^{(0)}_{n+1}` on the buoy;
+4. interpolate the tether forces over the interval -- linear between
+   :math:`\\mathbf F_n` and :math:`\\mathbf F_{n+1}` on the first interval, the parabola through
+   :math:`\\mathbf F_{n-1}, \\mathbf F_n, \\mathbf F_{n+1}` afterwards -- and integrate the buoy
+   over N sub-steps dt/N with the predictor-corrector (Heun 3.47-3.48, ABM4 3.53-3.54, or RK4;
+   :func:`tetherdyn.buoy.time_loop.buoy_step`), wetted properties and wave loads updated at
+   every evaluation;
+5. re-solve every leg at t_n + dt with the buoy's attachment points -> :math:`\\mathbf
+   F^{(k)}_{n+1}`; repeat 4-5 until both the buoy state (relative change 3.58 with floors) and
+   the forces (change relative to max(|F|, force floor)) change by less than ``coupling_tol``,
+   or ``coupling_max_iter`` is reached (the step is then accepted and recorded as an event).
+
+The interpolant is sampled at the sub-step times and their midpoints (2N + 1 samples), so the
+buoy's linear force table reproduces it exactly at every point the schemes evaluate.
+
+Each leg re-solves the same time step from the same history: its state at t_n is saved before
+the step and restored before every solve; the previous iterate is the Newton start guess.
+
+Legs: a numba typed ``List`` (a plain list without the JIT) of same-typed tuples
+``(props, state, work, backup)``, with ``props, state, work`` from
+:func:`tetherdyn.cable.simulate.prepare_line` and ``backup = (hist, ynode, yprev, ylast)``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from tetherdyn._jit import njit
+from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W, N_STATE
+from tetherdyn.buoy.time_loop import HYDRO, buoy_rhs, buoy_step
+from tetherdyn.cable.rhs import P_TSLACK
+from tetherdyn.cable.shooting import NON_FINITE
+from tetherdyn.cable.step import line_step
+from tetherdyn.integrate.steps import push_history, relative_change
+from tetherdyn.kinematics.euler_parameters import norm, rotate
+from tetherdyn.waves.field import elevation
+
+# ctrl_f indices
+CF_DT, CF_ALPHA, CF_TOL, CF_CTOL, CF_BTOL, CF_FFLOOR = 0, 1, 2, 3, 4, 5
+N_CF = 8
+# ctrl_i indices
+CI_SUB, CI_SCHEME, CI_MAXIT, CI_CMAXIT, CI_BMAXIT, CI_RK4START = 0, 1, 2, 3, 4, 5
+N_CI = 8
+# counters (carried): steps done, buoy steps taken (ABM4 start), events, unconverged steps,
+# status
+K_STEP, K_TAKEN, K_NEV, K_NBAD, K_STATUS = 0, 1, 2, 3, 4
+N_K = 8
+# run status
+ST_OK, ST_NONFINITE, ST_SINGULAR = 0, 1, 2
+# event kinds (tetherdyn.enums.CouplingEventKind)
+EV_COUPLING, EV_LINE_NO_CONV, EV_SLACK_START, EV_SLACK_END, EV_LINE_NONFINITE = 1, 2, 3, 4, 5
+EV_BUOY_CORRECTOR, EV_BUOY_NONFINITE, EV_BUOY_SINGULAR = 6, 7, 8
+
+
+@njit
+def _event(ev_time, ev_leg, ev_kind, ev_value, counters, t, leg, kind, value):
+    i = counters[K_NEV]
+    if i < ev_time.shape[0]:
+        ev_time[i], ev_leg[i], ev_kind[i], ev_value[i] = t, leg, kind, value
+    counters[K_NEV] = i + 1
+
+
+@njit
+def _attach_point(y, attach, j):
+    dx, dy, dz = rotate(y[I_P:I_P + 4], attach[j, 0], attach[j, 1], attach[j, 2])
+    return y[I_R] + dx, y[I_R + 1] + dy, y[I_R + 2] + dz
+
+
+@njit
+def solve_legs(legs, n_legs, leg_att, anchors, env, attach, rx, p, t_new, dt, alpha, tol,
+               max_iter, first, force, lit, lres, lst, val0, val1):
+    """Solve every leg at t_new with the attachment points of the buoy pose (rx, p).
+
+    The legs' states are restored from their backups first (re-solving the same step);
+    ``first``: start from the extrapolation of the saved states, else from the last iterate.
+    Writes the forces on the buoy ``-T(L)`` into ``force`` (n_legs, 3) and adds the Newton
+    iterations to ``lit``; the last residual and status go to ``lres``, ``lst``.
+    """
+    for i in range(n_legs):
+        props, state, work, bk = legs[i]
+        hist, ynode, yprev = state[0], state[1], state[2]
+        hb, yb, ypb, ylast = bk[0], bk[1], bk[2], bk[3]
+        hist[:, :] = hb
+        if first:
+            ynode[:, :] = yb
+            yprev[:, :] = ypb
+        else:
+            ynode[:, :] = ylast
+            yprev[:, :] = ylast
+        j = leg_att[i]
+        dx, dy, dz = rotate(p, attach[j, 0], attach[j, 1], attach[j, 2])
+        val1[0], val1[1], val1[2] = rx[0] + dx, rx[1] + dy, rx[2] + dz
+        val0[0], val0[1], val0[2] = anchors[i, 0], anchors[i, 1], anchors[i, 2]
+        st, its, res = line_step(props, env, state, work, t_new, dt, alpha, 0, val0, 0, val1,
+                                 tol, max_iter)
+        lit[i] += its
+        lres[i] = res
+        lst[i] = st
+        ylast[:, :] = ynode
+        m = ynode.shape[0] - 1
+        for c in range(3):
+            force[i, c] = -ynode[m, 3 + c]
+
+
+@njit
+def _fill_table(tt, tf, t_n, dt, n_sub, fm1, f0, f1, parabolic, n_legs, leg_att):
+    """Sample the force interpolant at t_n + k dt/(2N), k = 0..2N, summed per attachment."""
+    n_s = 2 * n_sub + 1
+    tf[:, :, :] = 0.0
+    for k in range(n_s):
+        u = k / (2.0 * n_sub)
+        tt[k] = t_n + u * dt
+        if parabolic:
+            wm, w0, w1 = 0.5 * u * (u - 1.0), 1.0 - u * u, 0.5 * u * (u + 1.0)
+        else:
+            wm, w0, w1 = 0.0, 1.0 - u, u
+        for i in range(n_legs):
+            j = leg_att[i]
+            for c in range(3):
+                tf[k, j, c] += wm * fm1[i, c] + w0 * f0[i, c] + w1 * f1[i, c]
+    tt[n_s - 1] = t_n + dt
+
+
+@njit
+def _finite(a):
+    for i in range(a.shape[0]):
+        if not math.isfinite(a[i]):
+            return False
+    return True
+
+
+@njit
+def _integrate_buoy(y, t_n, dt, n_sub, scheme, rk4_start, btol, bmaxit, floor, body, bp, env,
+                    attach, tt, tf, ws, f0, fhist, taken0, tmp, f1, stages, out):
+    """N sub-steps of the buoy from (t_n, y) in place. Returns (corrector passes, unconverged
+    sub-steps, status)."""
+    h = dt / n_sub
+    taken = taken0
+    passes = 0
+    bad = 0
+    for s in range(n_sub):
+        t = t_n + s * h
+        it, conv, ok = buoy_step(t, y, h, scheme, taken, rk4_start, btol, bmaxit, floor, HYDRO,
+                                 body, bp, env, attach, tt, tf, ws, f0, fhist, tmp, f1, stages,
+                                 out)
+        passes += it
+        if not conv:
+            bad += 1
+        d = norm(out[I_P:I_P + 4])
+        for i in range(4):
+            out[I_P + i] /= d
+        y[:] = out
+        taken += 1
+        ok2 = buoy_rhs(t + h, y, HYDRO, body, bp, env, attach, tt, tf, ws, f0)
+        push_history(fhist, f0)
+        if not (ok and ok2):
+            return passes, bad, ST_SINGULAR
+        if not (_finite(y) and _finite(f0)):
+            return passes, bad, ST_NONFINITE
+    return passes, bad, ST_OK
+
+
+@njit
+def _min_tension(ynode):
+    tmin = math.inf
+    for k in range(ynode.shape[0]):
+        t = math.sqrt(ynode[k, 3] ** 2 + ynode[k, 4] ** 2 + ynode[k, 5] ** 2)
+        tmin = min(tmin, t)
+    return tmin
+
+
+@njit
+def _record(row, t, y, acc, env, legs, n_legs, out_time, out_y, out_acc, out_eta, out_ten):
+    out_time[row] = t
+    out_y[row, :] = y
+    out_acc[row, :] = acc
+    out_eta[row] = elevation(env, y[I_R], y[I_R + 1], t)
+    for i in range(n_legs):
+        ynode = legs[i][1][1]
+        m = ynode.shape[0] - 1
+        for c in range(3):
+            out_ten[row, i, 0, c] = ynode[0, 3 + c]
+            out_ten[row, i, 1, c] = ynode[m, 3 + c]
+
+
+@njit
+def _store_shapes(row, t, legs, n_legs, shp_time, shp_pos, shp_ten, shp_vel):
+    shp_time[row] = t
+    for i in range(n_legs):
+        props, state = legs[i][0], legs[i][1]
+        hist, ynode = state[0], state[1]
+        outn = props[5]
+        ns = ynode.shape[0] - 1
+        for q in range(outn.shape[0]):
+            k = outn[q]
+            e = 4 * k if k < ns else 4 * ns
+            for c in range(3):
+                shp_pos[row, i, q, c] = ynode[k, c]
+                shp_vel[row, i, q, c] = hist[e, 3 + c]
+            shp_ten[row, i, q] = math.sqrt(ynode[k, 3] ** 2 + ynode[k, 4] ** 2
+                                           + ynode[k, 5] ** 2)
+
+
+@njit
+def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, floor, y, acc, f0,
+              fhist, fbuoy, slack, counters, n_steps, shp_every, out_time, out_y, out_acc,
+              out_eta, out_ten, out_cit, out_cerr, out_bit, out_bbad, out_lit, out_lres,
+              out_lst, shp_time, shp_pos, shp_ten, shp_vel, ev_time, ev_leg, ev_kind, ev_value):
+    """Advance the coupled system by up to ``n_steps`` cable steps (module docstring).
+
+    Carried state (updated in place): ``y`` buoy state (13,) at the last accepted time, ``acc``
+    its accelerations (6,), ``f0`` its derivative (13,), ``fhist`` (4, 13) ABM4 history,
+    ``fbuoy`` (3, n_legs, 3) forces on the buoy at t_{n-1}, t_n and the latest iterate,
+    ``slack`` (n_legs,) slack flags, ``counters`` (see ``K_*``), the legs' states.
+
+    When ``counters[K_STEP] == 0`` the initial state is written first (row 0). Returns the
+    number of output rows written and the number of shape rows; stops early (status in
+    ``counters[K_STATUS]``) on a non-finite or singular buoy.
+    """
+    dt, alpha, tol = ctrl_f[CF_DT], ctrl_f[CF_ALPHA], ctrl_f[CF_TOL]
+    ctol, btol, ffloor = ctrl_f[CF_CTOL], ctrl_f[CF_BTOL], ctrl_f[CF_FFLOOR]
+    n_sub, scheme, max_iter = ctrl_i[CI_SUB], ctrl_i[CI_SCHEME], ctrl_i[CI_MAXIT]
+    cmax, bmax, rk4_start = ctrl_i[CI_CMAXIT], ctrl_i[CI_BMAXIT], ctrl_i[CI_RK4START] != 0
+    attach = bp[4]
+    n_att = attach.shape[0]
+    n = N_STATE
+    ws = (np.zeros((n_att, 3)), np.zeros((6, 6)), np.zeros((6, 6)), np.zeros(6), np.zeros(6),
+          np.zeros((3, 3)), np.zeros(9), np.zeros(8))
+    n_s = 2 * n_sub + 1
+    tt = np.zeros(n_s)
+    tf = np.zeros((n_s, n_att, 3))
+    tt1 = np.zeros(1)
+    tf1 = np.zeros((1, n_att, 3))
+    y_save = np.empty(n)
+    f0_save = np.empty(n)
+    fh_save = np.empty((4, n))
+    y_old = np.empty(n)
+    tmp = np.empty(n)
+    f1 = np.empty(n)
+    out = np.empty(n)
+    stages = np.empty((4, n))
+    fprev = np.zeros((max(n_legs, 1), 3))
+    fnew = np.zeros((max(n_legs, 1), 3))
+    lit = np.zeros(max(n_legs, 1), dtype=np.int64)
+    lres = np.zeros(max(n_legs, 1))
+    lst = np.zeros(max(n_legs, 1), dtype=np.int64)
+    val0 = np.zeros(3)
+    val1 = np.zeros(3)
+    rx = np.zeros(3)
+    row = 0
+    srow = 0
+    if counters[K_STEP] == 0 and counters[K_STATUS] == ST_OK:
+        _record(0, 0.0, y, acc, env, legs, n_legs, out_time, out_y, out_acc, out_eta, out_ten)
+        out_cit[0], out_cerr[0], out_bit[0], out_bbad[0] = 0, 0.0, 0, 0
+        for i in range(n_legs):
+            out_lit[0, i], out_lres[0, i], out_lst[0, i] = 0, 0.0, 0
+        if shp_every > 0:
+            _store_shapes(0, 0.0, legs, n_legs, shp_time, shp_pos, shp_ten, shp_vel)
+            srow = 1
+        row = 1
+        for i in range(n_legs):
+            if slack[i] == 1:
+                _event(ev_time, ev_leg, ev_kind, ev_value, counters, 0.0, i, EV_SLACK_START,
+                       _min_tension(legs[i][1][1]))
+    for _ in range(n_steps):
+        if counters[K_STATUS] != ST_OK:
+            break
+        step = counters[K_STEP]
+        t_n = step * dt
+        t1 = (step + 1) * dt
+        # save the accepted state at t_n
+        y_save[:] = y
+        f0_save[:] = f0
+        fh_save[:, :] = fhist
+        taken0 = counters[K_TAKEN]
+        for i in range(n_legs):
+            state, bk = legs[i][1], legs[i][3]
+            bk[0][:, :] = state[0]
+            bk[1][:, :] = state[1]
+            bk[2][:, :] = state[2]
+            lit[i] = 0
+        # 2. predict the translation at t1 without rotation
+        for c in range(3):
+            rx[c] = y[I_R + c] + dt * y[I_V + c] + 0.5 * dt * dt * acc[c]
+        y_old[:] = y
+        for c in range(3):
+            y_old[I_R + c] = rx[c]
+            y_old[I_V + c] = y[I_V + c] + dt * acc[c]
+            y_old[I_W + c] = y[I_W + c] + dt * acc[3 + c]
+        # 3. legs with the predicted kinematics
+        solve_legs(legs, n_legs, leg_att, anchors, env, attach, rx, y[I_P:I_P + 4], t1, dt,
+                   alpha, tol, max_iter, True, fprev, lit, lres, lst, val0, val1)
+        parabolic = step > 0
+        passes = 0
+        bbad = 0
+        err = math.inf
+        k = 0
+        for k in range(1, cmax + 1):
+            # 4. buoy over the N sub-steps with the interpolated forces
+            _fill_table(tt, tf, t_n, dt, n_sub, fbuoy[0], fbuoy[1], fprev, parabolic, n_legs,
+                        leg_att)
+            y[:] = y_save
+            f0[:] = f0_save
+            fhist[:, :] = fh_save
+            ps, bb, status = _integrate_buoy(y, t_n, dt, n_sub, scheme, rk4_start, btol, bmax,
+                                             floor, body, bp, env, attach, tt, tf, ws, f0,
+                                             fhist, taken0, tmp, f1, stages, out)
+            passes += ps
+            bbad = bb
+            if status != ST_OK:
+                counters[K_STATUS] = status
+                kind = EV_BUOY_SINGULAR if status == ST_SINGULAR else EV_BUOY_NONFINITE
+                _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, -1, kind, 0.0)
+                break
+            # 5. legs at t1 with the buoy's attachment points
+            for c in range(3):
+                rx[c] = y[I_R + c]
+            solve_legs(legs, n_legs, leg_att, anchors, env, attach, rx, y[I_P:I_P + 4], t1,
+                       dt, alpha, tol, max_iter, False, fnew, lit, lres, lst, val0, val1)
+            err_f = 0.0
+            for i in range(n_legs):
+                fm = math.sqrt(fnew[i, 0] ** 2 + fnew[i, 1] ** 2 + fnew[i, 2] ** 2)
+                sc = max(fm, ffloor)
+                for c in range(3):
+                    err_f = max(err_f, abs(fnew[i, c] - fprev[i, c]) / sc)
+                    fprev[i, c] = fnew[i, c]
+            err_y = relative_change(y, y_old, floor)
+            y_old[:] = y
+            err = max(err_f, err_y)
+            if err < ctol:
+                break
+        if counters[K_STATUS] != ST_OK:
+            break
+        if not (err < ctol):
+            counters[K_NBAD] += 1
+            _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, -1, EV_COUPLING, err)
+        if bbad > 0:
+            _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, -1, EV_BUOY_CORRECTOR,
+                   float(bbad))
+        # accept: legs' previous level is t_n, force history shifts
+        for i in range(n_legs):
+            state, bk = legs[i][1], legs[i][3]
+            state[2][:, :] = bk[1]
+            for c in range(3):
+                fbuoy[0, i, c] = fbuoy[1, i, c]
+                fbuoy[1, i, c] = fprev[i, c]
+                fbuoy[2, i, c] = fprev[i, c]
+            if lst[i] != 0:
+                kind = EV_LINE_NONFINITE if lst[i] == NON_FINITE else EV_LINE_NO_CONV
+                _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, i, kind, lres[i])
+            tmin = _min_tension(state[1])
+            tsl = legs[i][0][0][P_TSLACK]
+            if slack[i] == 0 and tmin < tsl:
+                slack[i] = 1
+                _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, i, EV_SLACK_START, tmin)
+            elif slack[i] == 1 and tmin > 2.0 * tsl:
+                slack[i] = 0
+                _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, i, EV_SLACK_END, tmin)
+        # derivative and accelerations at t1 with the accepted forces
+        tt1[0] = t1
+        tf1[:, :, :] = 0.0
+        for i in range(n_legs):
+            for c in range(3):
+                tf1[0, leg_att[i], c] += fprev[i, c]
+        buoy_rhs(t1, y, HYDRO, body, bp, env, attach, tt1, tf1, ws, f0)
+        fhist[0, :] = f0
+        acc[:] = ws[4]
+        counters[K_TAKEN] = taken0 + n_sub
+        counters[K_STEP] = step + 1
+        _record(row, t1, y, acc, env, legs, n_legs, out_time, out_y, out_acc, out_eta, out_ten)
+        out_cit[row] = k
+        out_cerr[row] = err
+        out_bit[row] = passes
+        out_bbad[row] = bbad
+        for i in range(n_legs):
+            out_lit[row, i] = lit[i]
+            out_lres[row, i] = lres[i]
+            out_lst[row, i] = lst[i]
+        row += 1
+        if shp_every > 0 and (step + 1) % shp_every == 0 and srow < shp_time.shape[0]:
+            _store_shapes(srow, t1, legs, n_legs, shp_time, shp_pos, shp_ten, shp_vel)
+            srow += 1
+    return row, srow

@@ -1,0 +1,143 @@
+"""Result containers of a coupled run (plain dataclasses of numpy arrays; no xarray here)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+
+__all__ = ["CHUNK_KEYS", "CoupledEvent", "CoupledRun", "EVENT_NAMES"]
+
+#: Event kind codes of the kernel -> names (codes as :class:`tetherdyn.enums.CouplingEventKind`).
+EVENT_NAMES = {1: "coupling_not_converged", 2: "line_no_convergence", 3: "slack_start",
+               4: "slack_end", 5: "line_non_finite", 6: "buoy_corrector_not_converged",
+               7: "buoy_non_finite", 8: "buoy_singular_mass_matrix"}
+
+#: Keys of the per-step arrays of a chunk (and of :class:`CoupledRun`), with shape and unit.
+CHUNK_KEYS = {
+    "time": ("(n,)", "s"),
+    "position": ("(n, 3) centre of gravity G, global", "m"),
+    "quaternion": ("(n, 4) Euler parameters e0..e3, body -> global", "1"),
+    "velocity": ("(n, 3) of G, global", "m/s"),
+    "omega_body": ("(n, 3) angular velocity, body axes", "rad/s"),
+    "acceleration": ("(n, 6) r'' global [m/s^2], then omega' rate body axes [rad/s^2]",
+                     "m/s^2, rad/s^2"),
+    "wave_elevation": ("(n,) free-surface elevation at G's horizontal position", "m"),
+    "tension": ("(n, n_legs, 2, 3) internal tension vector T at the anchor (s=0) and at the "
+                "buoy (s=L), pointing from anchor to buoy; force on the buoy = -T[..., 1, :]",
+                "N"),
+    "coupling_iterations": ("(n,) buoy-line iterations of the step (0 at t = 0)", "1"),
+    "coupling_error": ("(n,) last relative change of buoy state / forces", "1"),
+    "buoy_corrector_iterations": ("(n,) corrector passes summed over sub-steps and "
+                                  "iterations", "1"),
+    "buoy_unconverged_substeps": ("(n,) sub-steps whose corrector hit its limit (last "
+                                  "iteration)", "1"),
+    "line_iterations": ("(n, n_legs) Newton iterations summed over the step's line solves",
+                        "1"),
+    "line_residual": ("(n, n_legs) scaled residual of the last line solve", "1"),
+    "line_status": ("(n, n_legs) line solver status of the last solve (0 converged)", "1"),
+}
+
+
+@dataclass(frozen=True)
+class CoupledEvent:
+    """A numerical event of a coupled run.
+
+    Attributes
+    ----------
+    time : float
+        Time [s].
+    leg : int
+        Leg index, -1 for the buoy or the coupling iteration.
+    kind : str
+        One of :data:`EVENT_NAMES` values.
+    value : float
+        Coupling error, line residual, minimum tension [N] or unconverged sub-step count.
+    message : str
+        Human-readable description.
+    """
+
+    time: float
+    leg: int
+    kind: str
+    value: float
+    message: str
+
+
+@dataclass
+class CoupledRun:
+    """Time history of a coupled buoy-mooring run (:func:`tetherdyn.coupling.simulate_coupled`).
+
+    Per-step arrays (row 0 = the initial state at t = 0) are those of :data:`CHUNK_KEYS`; in
+    addition:
+
+    Attributes
+    ----------
+    rotation_vector : (n, 3) roll, pitch, yaw as n phi (thesis 3.9-3.10) [rad]
+    tait_bryan : (n, 3) roll, pitch, yaw, A = Rz Ry Rx [rad]
+    shape_time : (m,) times of stored line shapes [s]
+    shape_s : (n_legs, p) unstretched arc length of the output points [m] (nan-padded)
+    shape_position, shape_velocity : (m, n_legs, p, 3) [m], [m/s] (nan-padded)
+    shape_tension : (m, n_legs, p) tension magnitude [N] (nan-padded)
+    shape_n_points : (n_legs,) output points of each leg
+    leg_names : list of str
+    events : list of CoupledEvent
+    n_unconverged : coupling steps accepted without meeting ``coupling_tol``
+    initial_residual : (6,) net force [N] and moment about G [N m] on the buoy at rest at t = 0
+        (zero for a static-equilibrium start)
+    status : 0 completed, 1 non-finite buoy state, 2 singular mass matrix
+    message : str
+    settings : dict of the numerical settings used
+    """
+
+    time: NDArray[np.float64]
+    position: NDArray[np.float64]
+    quaternion: NDArray[np.float64]
+    velocity: NDArray[np.float64]
+    omega_body: NDArray[np.float64]
+    acceleration: NDArray[np.float64]
+    wave_elevation: NDArray[np.float64]
+    tension: NDArray[np.float64]
+    coupling_iterations: NDArray[np.int64]
+    coupling_error: NDArray[np.float64]
+    buoy_corrector_iterations: NDArray[np.int64]
+    buoy_unconverged_substeps: NDArray[np.int64]
+    line_iterations: NDArray[np.int64]
+    line_residual: NDArray[np.float64]
+    line_status: NDArray[np.int64]
+    rotation_vector: NDArray[np.float64]
+    tait_bryan: NDArray[np.float64]
+    shape_time: NDArray[np.float64]
+    shape_s: NDArray[np.float64]
+    shape_position: NDArray[np.float64]
+    shape_velocity: NDArray[np.float64]
+    shape_tension: NDArray[np.float64]
+    shape_n_points: NDArray[np.int64]
+    leg_names: list[str]
+    events: list[CoupledEvent]
+    n_unconverged: int
+    initial_residual: NDArray[np.float64]
+    status: int
+    message: str
+    settings: dict = field(default_factory=dict)
+
+    @property
+    def success(self) -> bool:
+        """True if the run reached its end with a finite state."""
+        return self.status == 0
+
+    @property
+    def force_on_buoy(self) -> NDArray[np.float64]:
+        """Force of each leg on the buoy, -T(L) [N], (n, n_legs, 3)."""
+        return -self.tension[:, :, 1, :]
+
+    @property
+    def force_on_anchor(self) -> NDArray[np.float64]:
+        """Force of each leg on its anchor, +T(0) [N], (n, n_legs, 3)."""
+        return self.tension[:, :, 0, :]
+
+    @property
+    def tension_magnitude(self) -> NDArray[np.float64]:
+        """|T| at the anchor and at the buoy [N], (n, n_legs, 2)."""
+        return np.linalg.norm(self.tension, axis=-1)

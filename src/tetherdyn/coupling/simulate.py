@@ -1,0 +1,450 @@
+"""Python API of the coupled buoy-mooring simulation: :func:`run_coupled`, :func:`simulate_coupled`.
+
+The time loop is compiled (:func:`tetherdyn.coupling.kernel.run_block`); this module validates
+inputs, compiles the legs for the cable step (:func:`tetherdyn.cable.simulate.prepare_line`)
+and the buoy (:func:`tetherdyn.buoy.params.pack_buoy`), and calls the kernel for blocks of
+steps, each sized to take about ``block_seconds`` of wall time, handing every block's outputs to
+``on_chunk`` so a results writer can store them as the run goes. The kernel's state (buoy state,
+ABM4 history, the legs' Newmark histories, the tension history of the interpolation) lives in
+arrays carried between calls, so blocking does not change the result.
+
+Initial state: the buoy at rest in the pose given by ``initial`` (a 13-state, or an object with
+``buoy_state`` such as :func:`tetherdyn.statics.solve_equilibrium`'s result) or, by default, the
+pose in the BuoySpec; every leg starts in its own static equilibrium between its anchor and
+that attachment point. Only the pose from the coupled static solver is an equilibrium of the
+whole system; the net load on the buoy at t = 0 is reported as ``initial_residual``.
+"""
+
+from __future__ import annotations
+
+import math
+import time as _time
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from tetherdyn.buoy import time_loop as tl
+from tetherdyn.buoy.params import R_IXX, R_IXY, R_IXZ, R_IYY, R_IYZ, R_IZZ, R_MASS, pack_buoy
+from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W, N_STATE
+from tetherdyn.cable.ends import ExternalEnd, FixedEnd
+from tetherdyn.cable.rhs import P_TSLACK
+from tetherdyn.cable.simulate import prepare_line
+from tetherdyn.coupling import kernel as K
+from tetherdyn.coupling.results import CHUNK_KEYS, EVENT_NAMES, CoupledEvent, CoupledRun
+from tetherdyn.coupling.system import CoupledSystem
+from tetherdyn.errors import InputError
+from tetherdyn.integrate.schemes import scheme_code
+from tetherdyn.kinematics.orientation import rotation_vectors_into, tait_bryan_into
+from tetherdyn.waves.field import G
+
+__all__ = ["CoupledSummary", "run_coupled", "simulate_coupled"]
+
+#: Capacity of the event arrays (events beyond it are counted, not stored).
+MAX_EVENTS = 10000
+#: Steps of the first block (it includes the JIT warm-up; later blocks are sized by timing).
+FIRST_BLOCK = 5
+
+
+class CoupledSummary:
+    """What :func:`run_coupled` returns besides the chunks: status, events, metadata.
+
+    Attributes
+    ----------
+    n_steps : int
+        Cable steps completed.
+    events : list of CoupledEvent
+    n_events : int
+        Events counted (may exceed ``len(events)`` past :data:`MAX_EVENTS`).
+    n_unconverged : int
+        Coupling steps accepted without meeting the coupling tolerance.
+    status : int
+        0 completed, 1 non-finite buoy state, 2 singular mass matrix.
+    message : str
+    initial_residual : ndarray (6,)
+        Net force [N] and moment about G [N m] on the buoy at t = 0 (at rest).
+    shape_s : ndarray (n_legs, p)
+        Arc length of each leg's output points [m] (nan-padded).
+    shape_n_points : ndarray (n_legs,)
+    leg_names : list of str
+    settings : dict
+    wall_time : float
+        Wall time of the run [s].
+    """
+
+    def __init__(self, **kw: Any) -> None:
+        self.__dict__.update(kw)
+
+
+def _body_array(bp: tuple) -> NDArray[np.float64]:
+    arr = np.zeros(tl.N_BODY)
+    rpar = bp[1]
+    arr[tl.B_MASS] = rpar[R_MASS]
+    ixx, iyy, izz = rpar[R_IXX], rpar[R_IYY], rpar[R_IZZ]
+    ixy, ixz, iyz = rpar[R_IXY], rpar[R_IXZ], rpar[R_IYZ]
+    arr[tl.B_INERTIA:tl.B_INERTIA + 9] = [ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz]
+    return arr
+
+
+def _initial_buoy_state(system: CoupledSystem, initial: Any) -> NDArray[np.float64]:
+    y0 = np.zeros(N_STATE)
+    if initial is None:
+        y0[I_R:I_R + 3] = system.buoy.initial_position
+        y0[I_P:I_P + 4] = system.buoy.initial_orientation
+    else:
+        src = getattr(initial, "buoy_state", initial)
+        y0 = np.array(src, dtype=np.float64).ravel()
+        if y0.shape != (N_STATE,) or not np.all(np.isfinite(y0)):
+            raise InputError("initial", initial, "a buoy state of 13 finite numbers (r, p, v, "
+                             "omega') or an equilibrium with .buoy_state")
+    y0[I_P:I_P + 4] /= np.linalg.norm(y0[I_P:I_P + 4])
+    return y0
+
+
+def _leg_tuple_dummy() -> tuple:
+    """A leg tuple of the kernel's types, for systems without legs (never read)."""
+    from tetherdyn.cable.rhs import N_IP, N_RP
+
+    props = (np.zeros(N_RP), np.zeros(N_IP, dtype=np.int64), np.zeros((1, 2)), np.zeros(2),
+             np.zeros(2, dtype=np.int64), np.zeros(2, dtype=np.int64))
+    z = np.zeros((2, 6))
+    state = (np.zeros((5, 9)), z.copy(), z.copy(), z.copy())
+    work = (np.zeros((12, 1)), np.zeros(12), np.zeros(12), np.zeros(12), z.copy())
+    return (props, state, work, (np.zeros((5, 9)), z.copy(), z.copy(), z.copy()))
+
+
+def _typed_list(items: list[tuple]) -> Any:
+    from numba.typed import List
+
+    lst = List()
+    for it in items:
+        lst.append(it)
+    return lst
+
+
+def _validate(dt: float, duration: float, substeps: int, alpha: float, tol: float,
+              max_iter: int, coupling_tol: float, coupling_max_iter: int,
+              shape_interval: float | None, block_seconds: float) -> None:
+    for name, val in (("dt", dt), ("tol", tol), ("coupling_tol", coupling_tol),
+                      ("block_seconds", block_seconds)):
+        if not (math.isfinite(val) and val > 0.0):
+            raise InputError(name, val, "a finite number > 0")
+    if not (math.isfinite(duration) and duration >= 0.0):
+        raise InputError("duration", duration, "a duration >= 0 [s]")
+    if not (0.5 <= alpha <= 1.0):
+        raise InputError("alpha", alpha, "an integration control in [0.5, 1] (thesis 2.15)")
+    for name, val in (("substeps", substeps), ("max_iter", max_iter),
+                      ("coupling_max_iter", coupling_max_iter)):
+        if not (isinstance(val, int | np.integer) and val >= 1):
+            raise InputError(name, val, "an integer >= 1")
+    if shape_interval is not None and not (shape_interval > 0.0):
+        raise InputError("shape_interval", shape_interval, "an interval > 0 [s] or None")
+
+
+def run_coupled(
+    system: CoupledSystem,
+    dt: float,
+    duration: float,
+    *,
+    substeps: int = 50,
+    scheme: str = "heun",
+    alpha: float = 0.5,
+    tol: float = 1e-3,
+    max_iter: int = 50,
+    coupling_tol: float | None = None,
+    coupling_max_iter: int | None = None,
+    shape_interval: float | None = None,
+    initial: Any = None,
+    on_chunk: Callable[[dict], None] | None = None,
+    block_seconds: float = 2.0,
+    starter: str = "heun",
+) -> CoupledSummary:
+    """Run the coupled buoy-mooring simulation block by block, handing each block to ``on_chunk``.
+
+    Parameters are those of :func:`simulate_coupled`, plus ``block_seconds`` (target wall time
+    of one kernel call [s]). Each chunk is a dict of numpy arrays for that block's rows
+    (:data:`tetherdyn.coupling.results.CHUNK_KEYS`; the first chunk starts with the initial
+    state at t = 0), plus ``shape_time`` (m,), ``shape_position`` / ``shape_velocity``
+    (m, n_legs, p, 3), ``shape_tension`` (m, n_legs, p) for the shapes stored in the block,
+    ``events`` (list of CoupledEvent of the block) and ``first_row`` (index of its first row).
+
+    Returns
+    -------
+    CoupledSummary
+    """
+    if not isinstance(system, CoupledSystem):
+        raise InputError("system", system, "a CoupledSystem")
+    coupling_tol = tol if coupling_tol is None else float(coupling_tol)
+    coupling_max_iter = max_iter if coupling_max_iter is None else coupling_max_iter
+    _validate(float(dt), float(duration), substeps, float(alpha), float(tol), max_iter,
+              coupling_tol, coupling_max_iter, shape_interval, float(block_seconds))
+    code = scheme_code(scheme)
+    if starter not in ("heun", "rk4"):
+        raise InputError("starter", starter, "'heun' or 'rk4'")
+    wall0 = _time.perf_counter()
+    env = system.kernel_env
+    bp = pack_buoy(system.buoy).bp
+    body = _body_array(bp)
+    attach = np.ascontiguousarray(bp[4], dtype=np.float64)
+    n_att = attach.shape[0]
+    y = _initial_buoy_state(system, initial)
+    n_legs = len(system.legs)
+    pts = system.attachment_global(y[I_R:I_R + 3], y[I_P:I_P + 4])
+    legs_py = []
+    for i, lg in enumerate(system.legs):
+        try:
+            prep = prepare_line(lg.line_type, lg.length, env, FixedEnd(lg.anchor),
+                                ExternalEnd(pts[i]), float(dt), int(lg.n_points), float(alpha),
+                                system.seabed)
+        except InputError as exc:
+            raise InputError(f"system.legs[{i}]", exc.value if hasattr(exc, "value") else lg,
+                             str(exc)) from exc
+        st = prep.state
+        backup = tuple(np.array(a, copy=True) for a in (st[0], st[1], st[2], st[1]))
+        legs_py.append((prep.props, st, prep.work, backup))
+    legs = _typed_list(legs_py if legs_py else [_leg_tuple_dummy()])
+    leg_att = np.array([lg.attachment for lg in system.legs] or [0], dtype=np.int64)
+    anchors = np.array([lg.anchor for lg in system.legs] or [[0.0, 0.0, 0.0]],
+                       dtype=np.float64).reshape(-1, 3)
+    npts = np.array([len(t[0][5]) for t in legs_py], dtype=np.int64)
+    p_max = int(npts.max()) if n_legs else 0
+    shape_s = np.full((n_legs, p_max), np.nan)
+    for i, t in enumerate(legs_py):
+        shape_s[i, :npts[i]] = t[0][3][t[0][5]]
+    # forces on the buoy at t = 0, history of the interpolation
+    fbuoy = np.zeros((3, max(n_legs, 1), 3))
+    slack = np.zeros(max(n_legs, 1), dtype=np.int64)
+    for i, t in enumerate(legs_py):
+        ynode = t[1][1]
+        fbuoy[:, i, :] = -ynode[-1, 3:6]
+        if np.min(np.linalg.norm(ynode[:, 3:6], axis=1)) < t[0][0][P_TSLACK]:
+            slack[i] = 1
+    # initial derivative and accelerations
+    ws = tl.make_workspace(n_att)
+    tt1 = np.zeros(1)
+    tf1 = np.zeros((1, n_att, 3))
+    for i in range(n_legs):
+        tf1[0, leg_att[i]] += fbuoy[1, i]
+    f0 = np.zeros(N_STATE)
+    ok = tl.buoy_rhs(0.0, y, tl.HYDRO, body, bp, env, attach, tt1, tf1, ws, f0)
+    if not ok:
+        raise InputError("system.buoy", "mass matrix", "a regular mass + added-mass matrix")
+    acc = np.array(ws[4], copy=True)
+    initial_residual = np.array(ws[3], copy=True)
+    fhist = np.zeros((4, N_STATE))
+    fhist[0] = f0
+    # scales: relative-change floors and force floor
+    size = float(system.buoy.shape.max_radius)
+    gval = float(env[1][G])
+    tsc = math.sqrt(size / gval)
+    floor = np.ones(N_STATE)
+    floor[I_R:I_R + 3] = size
+    floor[I_V:I_V + 3] = size / tsc
+    floor[I_W:I_W + 3] = 1.0 / tsc
+    fscale = max(float(bp[1][R_MASS]) * gval,
+                 float(np.max(np.linalg.norm(fbuoy[1], axis=1))) if n_legs else 0.0)
+    ctrl_f = np.zeros(K.N_CF)
+    ctrl_f[K.CF_DT], ctrl_f[K.CF_ALPHA], ctrl_f[K.CF_TOL] = dt, alpha, tol
+    ctrl_f[K.CF_CTOL], ctrl_f[K.CF_BTOL], ctrl_f[K.CF_FFLOOR] = coupling_tol, tol, 1e-3 * fscale
+    ctrl_i = np.zeros(K.N_CI, dtype=np.int64)
+    ctrl_i[K.CI_SUB], ctrl_i[K.CI_SCHEME], ctrl_i[K.CI_MAXIT] = substeps, code, max_iter
+    ctrl_i[K.CI_CMAXIT], ctrl_i[K.CI_BMAXIT] = coupling_max_iter, max_iter
+    ctrl_i[K.CI_RK4START] = 1 if starter == "rk4" else 0
+    counters = np.zeros(K.N_K, dtype=np.int64)
+    ev_time = np.zeros(MAX_EVENTS)
+    ev_leg = np.zeros(MAX_EVENTS, dtype=np.int64)
+    ev_kind = np.zeros(MAX_EVENTS, dtype=np.int64)
+    ev_value = np.zeros(MAX_EVENTS)
+    n_total = int(round(duration / dt))
+    shp_every = 1 if shape_interval is None else max(1, int(round(shape_interval / dt)))
+    if n_legs == 0:
+        shp_every = 0
+    settings = {"dt": float(dt), "duration": n_total * float(dt), "substeps": int(substeps),
+                "scheme": str(scheme), "alpha": float(alpha), "tol": float(tol),
+                "max_iter": int(max_iter), "coupling_tol": float(coupling_tol),
+                "coupling_max_iter": int(coupling_max_iter), "starter": starter,
+                "shape_every": int(shp_every), "relative_change_floor": floor.tolist(),
+                "force_floor": float(ctrl_f[K.CF_FFLOOR])}
+    done = 0
+    n_ev_seen = 0
+    first_row = 0
+    block = FIRST_BLOCK
+    legs_n = max(n_legs, 1)
+    while True:
+        nb = min(block, n_total - done)
+        start_row = 1 if done == 0 else 0
+        if nb <= 0 and not start_row:
+            break
+        rows = nb + start_row
+        out_time = np.zeros(rows)
+        out_y = np.zeros((rows, N_STATE))
+        out_acc = np.zeros((rows, 6))
+        out_eta = np.zeros(rows)
+        out_ten = np.zeros((rows, legs_n, 2, 3))
+        out_cit = np.zeros(rows, dtype=np.int64)
+        out_cerr = np.zeros(rows)
+        out_bit = np.zeros(rows, dtype=np.int64)
+        out_bbad = np.zeros(rows, dtype=np.int64)
+        out_lit = np.zeros((rows, legs_n), dtype=np.int64)
+        out_lres = np.zeros((rows, legs_n))
+        out_lst = np.zeros((rows, legs_n), dtype=np.int64)
+        n_shp = (rows // shp_every + 2) if shp_every > 0 else 1
+        shp_time = np.zeros(n_shp)
+        shp_pos = np.full((n_shp, legs_n, max(p_max, 1), 3), np.nan)
+        shp_vel = np.full((n_shp, legs_n, max(p_max, 1), 3), np.nan)
+        shp_ten = np.full((n_shp, legs_n, max(p_max, 1)), np.nan)
+        tic = _time.perf_counter()
+        nrow, nsrow = K.run_block(
+            legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, floor, y, acc, f0,
+            fhist, fbuoy, slack, counters, nb, shp_every, out_time, out_y, out_acc, out_eta,
+            out_ten, out_cit, out_cerr, out_bit, out_bbad, out_lit, out_lres, out_lst, shp_time,
+            shp_pos, shp_ten, shp_vel, ev_time, ev_leg, ev_kind, ev_value)
+        wall = _time.perf_counter() - tic
+        nrow, nsrow = int(nrow), int(nsrow)
+        new_events = _events(ev_time, ev_leg, ev_kind, ev_value, n_ev_seen,
+                             int(counters[K.K_NEV]), system.leg_names)
+        n_ev_seen = int(counters[K.K_NEV])
+        chunk = _chunk(out_time, out_y, out_acc, out_eta, out_ten, out_cit, out_cerr,
+                       out_bit, out_bbad, out_lit, out_lres, out_lst, nrow, n_legs)
+        chunk.update(shape_time=shp_time[:nsrow], shape_position=shp_pos[:nsrow, :n_legs],
+                     shape_velocity=shp_vel[:nsrow, :n_legs],
+                     shape_tension=shp_ten[:nsrow, :n_legs], events=new_events,
+                     first_row=first_row)
+        first_row += nrow
+        done = int(counters[K.K_STEP])
+        if on_chunk is not None:
+            on_chunk(chunk)
+        if counters[K.K_STATUS] != K.ST_OK or done >= n_total:
+            break
+        per_step = wall / max(nb, 1)
+        block = int(min(max(1, block_seconds / max(per_step, 1e-9)), 10 * max(nb, 10)))
+    status = int(counters[K.K_STATUS])
+    all_events = _events(ev_time, ev_leg, ev_kind, ev_value, 0, int(counters[K.K_NEV]),
+                         system.leg_names)
+    n_bad = int(counters[K.K_NBAD])
+    msg = {0: "completed", 1: "non-finite buoy state", 2: "singular mass matrix"}[status]
+    if status != 0:
+        msg += f" after t = {done * dt:.6g} s"
+    msg += (f"; {n_bad} of {done} steps accepted without coupling convergence" if n_bad else
+            f"; all {done} steps converged")
+    if counters[K.K_NEV] > MAX_EVENTS:
+        msg += f"; {int(counters[K.K_NEV])} events, the first {MAX_EVENTS} kept"
+    return CoupledSummary(
+        n_steps=done, events=all_events, n_events=int(counters[K.K_NEV]), n_unconverged=n_bad,
+        status=status, message=msg, initial_residual=initial_residual, shape_s=shape_s,
+        shape_n_points=npts, leg_names=system.leg_names, settings=settings,
+        wall_time=_time.perf_counter() - wall0)
+
+
+def _chunk(t, ys, accs, eta, ten, cit, cerr, bit, bbad, lit, lres, lst, m, n_legs) -> dict:
+    return {
+        "time": t[:m].copy(), "position": ys[:m, I_R:I_R + 3].copy(),
+        "quaternion": ys[:m, I_P:I_P + 4].copy(), "velocity": ys[:m, I_V:I_V + 3].copy(),
+        "omega_body": ys[:m, I_W:I_W + 3].copy(), "acceleration": accs[:m].copy(),
+        "wave_elevation": eta[:m].copy(), "tension": ten[:m, :n_legs].copy(),
+        "coupling_iterations": cit[:m].copy(), "coupling_error": cerr[:m].copy(),
+        "buoy_corrector_iterations": bit[:m].copy(),
+        "buoy_unconverged_substeps": bbad[:m].copy(), "line_iterations": lit[:m, :n_legs].copy(),
+        "line_residual": lres[:m, :n_legs].copy(), "line_status": lst[:m, :n_legs].copy(),
+    }
+
+
+def _events(ev_time, ev_leg, ev_kind, ev_value, lo, hi, names) -> list[CoupledEvent]:
+    out = []
+    for i in range(lo, min(hi, ev_time.shape[0])):
+        kind = EVENT_NAMES.get(int(ev_kind[i]), "unknown")
+        leg = int(ev_leg[i])
+        where = "buoy" if leg < 0 else names[leg]
+        out.append(CoupledEvent(float(ev_time[i]), leg, kind, float(ev_value[i]),
+                                f"{kind} at t = {ev_time[i]:.6g} s ({where}, value "
+                                f"{ev_value[i]:.3g})"))
+    return out
+
+
+def simulate_coupled(
+    system: CoupledSystem,
+    dt: float,
+    duration: float,
+    substeps: int = 50,
+    scheme: str = "heun",
+    alpha: float = 0.5,
+    tol: float = 1e-3,
+    max_iter: int = 50,
+    coupling_tol: float | None = None,
+    coupling_max_iter: int | None = None,
+    shape_interval: float | None = None,
+    on_chunk: Callable[[dict], None] | None = None,
+    initial: Any = None,
+    starter: str = "heun",
+    block_seconds: float = 2.0,
+) -> CoupledRun:
+    """Simulate a moored buoy with the large-angle coupled algorithm (thesis 3.5-3.7, 5.2).
+
+    Parameters
+    ----------
+    system : CoupledSystem
+        Buoy, legs, sea and seabed.
+    dt : float
+        Cable time step [s] (thesis: 0.066 s for the wave-channel cases).
+    duration : float
+        Simulated time [s]; ``round(duration / dt)`` steps.
+    substeps : int, optional
+        Buoy sub-steps N per cable step (thesis: 20-50).
+    scheme : {'heun', 'abm4', 'rk4'}, optional
+        Buoy integrator: modified Euler (3.47-3.48), Adams-Bashforth-Moulton 4 (3.53-3.54,
+        started by three Heun steps, or RK4 with ``starter='rk4'``), or classical RK4.
+    alpha : float, optional
+        Cable integration control in [0.5, 1] (thesis 2.15).
+    tol : float, optional
+        Tolerance of the line Newton iteration and of the buoy corrector (thesis 0.001).
+    max_iter : int, optional
+        Iteration limit of the line Newton iteration and of the corrector (thesis 50).
+    coupling_tol : float or None, optional
+        Tolerance of the buoy-line iteration on the relative change of the buoy state (3.58)
+        and of the tether forces; default ``tol``.
+    coupling_max_iter : int or None, optional
+        Limit of the buoy-line iteration; default ``max_iter``. Steps reaching it are accepted,
+        counted in ``n_unconverged`` and recorded as events.
+    shape_interval : float or None, optional
+        Interval between stored line shapes [s] (whole steps); default every step.
+    on_chunk : callable or None, optional
+        Called with each block's arrays as the run goes (see :func:`run_coupled`).
+    initial : array_like (13,) or object with ``buoy_state``, optional
+        Initial buoy state; default the BuoySpec's pose at rest. Pass the result of
+        :func:`tetherdyn.statics.solve_equilibrium` to start from the static equilibrium.
+    starter : {'heun', 'rk4'}, optional
+        Starter of ABM4.
+    block_seconds : float, optional
+        Target wall time of one kernel call [s].
+
+    Returns
+    -------
+    CoupledRun
+        Buoy motions, tensions at both ends of every leg [N], shapes, diagnostics and events.
+    """
+    chunks: list[dict] = []
+
+    def keep(ch: dict) -> None:
+        chunks.append(ch)
+        if on_chunk is not None:
+            on_chunk(ch)
+
+    summ = run_coupled(system, dt, duration, substeps=substeps, scheme=scheme, alpha=alpha,
+                       tol=tol, max_iter=max_iter, coupling_tol=coupling_tol,
+                       coupling_max_iter=coupling_max_iter, shape_interval=shape_interval,
+                       initial=initial, on_chunk=keep, block_seconds=block_seconds,
+                       starter=starter)
+    cat = {k: np.concatenate([c[k] for c in chunks]) for k in CHUNK_KEYS}
+    for k in ("shape_time", "shape_position", "shape_velocity", "shape_tension"):
+        cat[k] = np.concatenate([c[k] for c in chunks])
+    q = np.ascontiguousarray(cat["quaternion"])
+    rv = np.empty((q.shape[0], 3))
+    tb = np.empty((q.shape[0], 3))
+    rotation_vectors_into(q, rv)
+    tait_bryan_into(q, tb)
+    return CoupledRun(
+        **cat, rotation_vector=rv, tait_bryan=tb, shape_s=summ.shape_s,
+        shape_n_points=summ.shape_n_points, leg_names=summ.leg_names, events=summ.events,
+        n_unconverged=summ.n_unconverged, initial_residual=summ.initial_residual,
+        status=summ.status, message=summ.message, settings=summ.settings)

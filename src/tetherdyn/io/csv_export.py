@@ -1,0 +1,62 @@
+"""CSV export of a result's time series: one column per variable component, units in the header.
+
+The header row names each column ``name (units)`` for scalar series (``heave (m)``) and
+``name[label,...] (units)`` for the components of array series
+(``tension[tether,terminal] (N)``, ``position[z] (m)``); the first column is ``time (s)``.
+Only variables along ``time`` are exported (line shapes and events stay in the NetCDF file).
+Numbers are written with 12 significant digits, comma-separated.
+"""
+
+from __future__ import annotations
+
+import itertools
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+__all__ = ["column_names", "series_columns", "to_csv"]
+
+
+def series_columns(ds: Any) -> list[tuple[str, np.ndarray]]:
+    """``[(header, values (n,))]`` of every time series of ``ds``, ``time`` first."""
+    cols: list[tuple[str, np.ndarray]] = [(f"time ({ds['time'].attrs.get('units', 's')})",
+                                           np.asarray(ds["time"].values, dtype=np.float64))]
+    for name, var in ds.data_vars.items():
+        if not var.dims or var.dims[0] != "time":
+            continue
+        units = var.attrs.get("units", "")
+        values = np.asarray(var.values)
+        if var.ndim == 1:
+            cols.append((f"{name} ({units})", values))
+            continue
+        labels = [[str(x) for x in (ds[d].values if d in ds.coords else range(ds.sizes[d]))]
+                  for d in var.dims[1:]]
+        for idx in itertools.product(*(range(len(lab)) for lab in labels)):
+            lab = ",".join(labels[k][i] for k, i in enumerate(idx))
+            cols.append((f"{name}[{lab}] ({units})", values[(slice(None), *idx)]))
+    return cols
+
+
+def column_names(ds: Any) -> list[str]:
+    """Header of :func:`to_csv` for ``ds``."""
+    return [h for h, _ in series_columns(ds)]
+
+
+def _fmt(v: Any) -> str:
+    if isinstance(v, np.integer | int):
+        return str(int(v))
+    return f"{float(v):.12g}"
+
+
+def to_csv(ds: Any, path: str | Path) -> Path:
+    """Write the time series of a result Dataset to ``path`` (CSV with a header row)."""
+    p = Path(path)
+    cols = series_columns(ds)
+    names = [h for h, _ in cols]
+    arrays = [a for _, a in cols]
+    with p.open("w", encoding="utf-8", newline="\n") as f:
+        f.write(",".join(f'"{h}"' if "," in h else h for h in names) + "\n")
+        for i in range(len(arrays[0])):
+            f.write(",".join(_fmt(a[i]) for a in arrays) + "\n")
+    return p

@@ -1,0 +1,255 @@
+"""Results on disk: a NetCDF4 file written as the run goes, and read back as an xarray Dataset.
+
+:class:`ResultWriter` creates the file with unlimited ``time``, ``shape_time`` and ``event``
+dimensions, writes every chunk of the coupled loop as it arrives and calls ``sync()`` (HDF5
+flush) after it, so a run that is killed keeps every chunk written before. The global attribute
+``status`` is ``"running"`` until :meth:`ResultWriter.close` sets ``"complete"`` (or
+``"interrupted"`` / ``"failed"``). The attributes ``n_steps``, ``n_shapes`` and ``n_events``
+count the records *committed*: they are updated after all variables of a chunk are written, so
+a chunk cut in the middle by a kill is ignored by :func:`open_result`.
+
+:func:`open_result` reads a file into memory (the file is closed afterwards); a file whose
+status is still ``"running"`` comes from a run that did not end: it is reported with a warning
+and ``ds.attrs["status"] == "interrupted"``.
+
+No wall-clock time is written: the same input gives a byte-identical file.
+"""
+
+from __future__ import annotations
+
+import time as _time
+import warnings
+from collections.abc import Mapping
+from pathlib import Path
+from types import TracebackType
+from typing import Any
+
+import numpy as np
+
+from tetherdyn.model.result import (
+    COMPLETE,
+    EVENTS,
+    FAILED,
+    INTERRUPTED,
+    RUNNING,
+    SERIES,
+    SHAPES,
+    VARIABLES,
+    ResultLayout,
+    derive_chunk,
+    derive_events,
+    derive_shapes,
+    global_attributes,
+    layout_with_chunk,
+    reference_of,
+)
+
+__all__ = ["ResultWriter", "InterruptedResultWarning", "open_result", "write_dataset"]
+
+#: Records per HDF5 chunk along the growing dimensions.
+TIME_CHUNK, SHAPE_CHUNK, EVENT_CHUNK = 512, 8, 64
+#: Bookkeeping attributes (records committed).
+COUNTS = {"time": "n_steps", "shape_time": "n_shapes", "event": "n_events"}
+
+
+class InterruptedResultWarning(UserWarning):
+    """The result file comes from a run that did not finish."""
+
+
+def _nc_type(dtype: str) -> Any:
+    return str if dtype == "str" else np.dtype(dtype)
+
+
+class ResultWriter:
+    """Append the chunks of a run to a NetCDF4 file.
+
+    Parameters
+    ----------
+    path : path
+        Output file (overwritten).
+    layout : ResultLayout
+        Legs, ends and output points of the run.
+    attrs : mapping, optional
+        Global attributes (default :func:`tetherdyn.model.result.global_attributes`); ``status``
+        is managed by the writer.
+    sync_interval : float
+        Smallest wall time between two ``sync()`` calls [s]; 0 (default) syncs after every chunk.
+        The data of every chunk is written when it arrives either way.
+
+    Examples
+    --------
+    >>> with ResultWriter("out.nc", layout, attrs) as w:   # doctest: +SKIP
+    ...     simulate_coupled(system, dt, duration, on_chunk=w.append)
+    """
+
+    def __init__(self, path: str | Path, layout: ResultLayout,
+                 attrs: Mapping[str, Any] | None = None, *, sync_interval: float = 0.0) -> None:
+        import netCDF4
+
+        self.path = Path(path)
+        self.layout = layout
+        self.sync_interval = float(sync_interval)
+        self._ref: np.ndarray | None = None
+        self._counts = {"time": 0, "shape_time": 0, "event": 0}
+        self._last_sync = -np.inf
+        self.status = RUNNING
+        nc = netCDF4.Dataset(self.path, "w", format="NETCDF4")
+        self._nc: Any = nc
+        a = dict(attrs) if attrs is not None else global_attributes()
+        a["status"] = RUNNING
+        for k in COUNTS.values():
+            a[k] = np.int64(0)
+        nc.setncatts(a)
+        for d in ("time", "shape_time", "event"):
+            nc.createDimension(d, None)
+        self._defined = False
+        self._sync(force=True)
+
+    def _define(self, chunk: Mapping[str, Any]) -> None:
+        """Fixed dimensions and per-leg variables, once the first chunk fixes the layout."""
+        nc = self._nc
+        self.layout = layout = layout_with_chunk(self.layout, chunk)
+        if "layout" not in nc.ncattrs():
+            nc.setncattr("layout", layout.to_json())
+        for d, n in layout.dim_sizes().items():
+            nc.createDimension(d, n if n > 0 else None)
+        for name, arr in layout.static_variables().items():
+            spec = VARIABLES[name]
+            v = nc.createVariable(name, _nc_type(spec.dtype), spec.dims, fill_value=False)
+            v.setncatts(spec.attrs())
+            if arr.size:
+                v[...] = arr
+        self._var("time")  # the coordinate exists even if no step is ever written
+        self._ref = reference_of(chunk, layout)
+        self._defined = True
+
+    # -- variables -----------------------------------------------------------------------
+
+    def _var(self, name: str) -> Any:
+        nc = self._nc
+        if name in nc.variables:
+            return nc.variables[name]
+        spec = VARIABLES[name]
+        sizes = self.layout.dim_sizes()
+        lead = {"time": TIME_CHUNK, "shape_time": SHAPE_CHUNK, "event": EVENT_CHUNK}[
+            spec.dims[0]]
+        chunks = (lead, *(max(sizes[d], 1) for d in spec.dims[1:]))
+        v = nc.createVariable(name, _nc_type(spec.dtype), spec.dims, fill_value=False,
+                              chunksizes=chunks)
+        attrs = spec.attrs()
+        if name == "time":
+            attrs["axis"] = "T"
+        v.setncatts(attrs)
+        return v
+
+    def _write(self, dim: str, columns: Mapping[str, np.ndarray], order: tuple[str, ...]) -> None:
+        """Write ``columns`` at the end of ``dim`` in ``order`` (its last name written last)."""
+        if not columns:
+            return
+        i0 = self._counts[dim]
+        n = len(columns[order[-1]])
+        for name in order:
+            if name not in columns:
+                continue
+            spec = VARIABLES[name]
+            arr = columns[name]
+            arr = arr.astype(object) if spec.dtype == "str" else arr.astype(spec.dtype)
+            self._var(name)[i0 : i0 + n, ...] = arr
+        self._counts[dim] = i0 + n
+        self._nc.setncattr(COUNTS[dim], np.int64(i0 + n))
+
+    def _sync(self, force: bool = False) -> None:
+        now = _time.monotonic()
+        if force or now - self._last_sync >= self.sync_interval:
+            self._nc.sync()
+            self._last_sync = now
+
+    # -- public --------------------------------------------------------------------------
+
+    @property
+    def n_steps(self) -> int:
+        """Time records written so far."""
+        return self._counts["time"]
+
+    def append(self, chunk: Mapping[str, Any]) -> None:
+        """Write one chunk of the coupled loop (keys of :data:`tetherdyn.model.result.CHUNK_KEYS`).
+
+        Suitable as ``on_chunk`` of :func:`tetherdyn.coupling.simulate_coupled`.
+        """
+        if not self._defined:
+            self._define(chunk)
+        assert self._ref is not None
+        series = derive_chunk(chunk, self.layout, self._ref)
+        if series["time"].size:
+            self._write("time", series, (*SERIES, "time"))
+        self._write("shape_time", derive_shapes(chunk, self.layout), (*SHAPES, "shape_time"))
+        self._write("event", derive_events(chunk, self.layout), (*EVENTS[1:], EVENTS[0]))
+        self._sync()
+
+    def close(self, status: str = COMPLETE) -> None:
+        """Set the final ``status`` (complete / interrupted / failed) and close the file."""
+        if self._nc is None:
+            return
+        if not self._defined:  # no chunk came: still a well-formed (empty) result
+            self._define({})
+        self._nc.setncattr("status", status)
+        self.status = status
+        self._nc.sync()
+        self._nc.close()
+        self._nc = None
+
+    def __enter__(self) -> ResultWriter:
+        return self
+
+    def __exit__(self, exc_type: type[BaseException] | None, exc: BaseException | None,
+                 tb: TracebackType | None) -> None:
+        if exc_type is None:
+            self.close(COMPLETE)
+        elif issubclass(exc_type, KeyboardInterrupt):
+            self.close(INTERRUPTED)
+        else:
+            self.close(FAILED)
+
+
+def open_result(path: str | Path) -> Any:
+    """Read a result file into memory as an :class:`xarray.Dataset` (the file is closed).
+
+    Only the records committed by the writer (attributes ``n_steps``, ``n_shapes``,
+    ``n_events``) are returned. A file whose ``status`` is still ``"running"`` (the run was
+    killed or is still going) gets ``status = "interrupted"`` and an
+    :class:`InterruptedResultWarning` giving the number of steps available.
+    """
+    import xarray as xr
+
+    p = Path(path)
+    with xr.open_dataset(p, engine="netcdf4", decode_times=False) as ds:
+        sel = {}
+        for dim, key in COUNTS.items():
+            if dim in ds.dims and key in ds.attrs:
+                sel[dim] = slice(0, int(ds.attrs[key]))
+        out = ds.isel(sel).load()
+    for var in out.variables.values():
+        var.encoding = {}
+    status = str(out.attrs.get("status", RUNNING))
+    if status in (RUNNING, INTERRUPTED, FAILED):
+        n = out.sizes.get("time", 0)
+        t_end = float(out["time"][-1]) if n else float("nan")
+        if status == RUNNING:
+            out.attrs["status"] = INTERRUPTED
+        warnings.warn(f"{p}: the run did not complete (status {status!r}): {n} steps "
+                      f"available, up to t = {t_end:g} s", InterruptedResultWarning,
+                      stacklevel=2)
+    for key in COUNTS.values():
+        if key in out.attrs:
+            out.attrs[key] = int(out.attrs[key])
+    return out
+
+
+def write_dataset(ds: Any, path: str | Path) -> Path:
+    """Write an in-memory result Dataset (e.g. from :func:`tetherdyn.model.result.assemble`)."""
+    p = Path(path)
+    ds = ds.copy()
+    for dim, key in COUNTS.items():
+        ds.attrs[key] = int(ds.sizes.get(dim, 0))
+    ds.to_netcdf(p, engine="netcdf4", format="NETCDF4")
+    return p

@@ -1,0 +1,76 @@
+"""The ``solver:`` and ``output:`` sections of a case file.
+
+``solver`` holds the time integration (time step, duration, the cable's integration control
+alpha and Newton settings, the buoy's scheme) and, under ``statics``, the static solver's
+settings. ``time_step`` and ``duration`` are needed only by time-domain runs; ``tetherdyn
+statics`` ignores them. :func:`tetherdyn.model.compile.compile_solver` maps the names to the
+physics codes.
+
+``output`` is deliberately light for now (file, interval, variable names); a later release
+checks the variable names against the results' metadata table.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+from pydantic import Field
+
+from tetherdyn.model.spec import PositiveInt, Spec
+from tetherdyn.model.units import Dimensionless, Positive, Range, Time, bounded
+
+
+class StaticsSettings(Spec):
+    """Settings of the static solver (multiple shooting with a damped Newton method)."""
+
+    tolerance: bounded(Dimensionless, Range(gt=0.0, le=0.1)) = Field(  # type: ignore[valid-type]
+        1e-10, description="Scaled Newton tolerance on the change and on the residual.")
+    max_iterations: Annotated[PositiveInt, Field(le=10_000)] = Field(
+        100, description="Newton iteration limit per layout pass.")
+    guess: Literal["catenary", "straight"] = Field(
+        "catenary", description="Start guess: Irvine's elastic catenary or a straight line.")
+
+
+class SolverSpec(Spec):
+    """Time integration and iteration control (thesis 2.15, 3.47-3.54)."""
+
+    time_step: Positive[Time] | None = Field(
+        None, description="Time step dt (required by time-domain runs; thesis: 0.066 s "
+                          "regular, 0.033 s irregular).")
+    duration: Positive[Time] | None = Field(
+        None, description="Simulated time (required by time-domain runs).")
+    alpha: bounded(Dimensionless, Range(ge=0.5, le=1.0)) = Field(  # type: ignore[valid-type]
+        0.5, description="Integration control of the cable (thesis 2.15): 0.5 trapezoidal "
+                         "(second order, no numerical damping), up to 1 (damped, first "
+                         "order); below 0.5 is unstable.")
+    tolerance: bounded(Dimensionless, Range(gt=0.0, le=0.1)) = Field(  # type: ignore[valid-type]
+        1e-3, description="Newton tolerance of each cable time step (thesis: 0.001).")
+    max_iterations: Annotated[PositiveInt, Field(le=10_000)] = Field(
+        50, description="Newton iteration limit per cable time step (thesis: 50).")
+    n_segments: Annotated[PositiveInt, Field(le=10_000)] | None = Field(
+        None, description="Shooting segments per line (1 = single shooting). Default: chosen "
+                          "from the line's stiffness and the time step.")
+    substeps: Annotated[PositiveInt, Field(le=100_000)] | None = Field(
+        None, description="RK4 substeps per cable interval. Default: chosen from the layout "
+                          "(the thesis used 20-50 sub-steps).")
+    formulation: Literal["large_angle", "small_angle"] = Field(
+        "large_angle", description="Cable formulation (the thesis's large- or small-angle "
+                                   "equations); only large_angle is implemented so far.")
+    buoy_scheme: Literal["heun", "abm4", "rk4"] = Field(
+        "heun", description="Buoy time integration: modified Euler/Heun (thesis 3.47-3.48), "
+                            "Adams-Bashforth-Moulton 4 (3.53-3.54) or classical RK4.")
+    statics: StaticsSettings = Field(
+        default_factory=lambda: StaticsSettings.model_validate({}),
+        description="Static solver settings (also used for the initial state of a run).")
+
+
+class OutputSpec(Spec):
+    """Where results go (light for now; extended with the run command)."""
+
+    file: str | None = Field(None, description="Results file (NetCDF), relative to the case "
+                                               "file. Default: next to the case, named after "
+                                               "it.")
+    interval: Positive[Time] | None = Field(
+        None, description="Output interval (default: every time step).")
+    variables: list[str] | Literal["all"] = Field(
+        "all", description="Names of the variables to write, or `all`.")
