@@ -173,7 +173,7 @@ def run(
     shape_interval = float(interval) if interval else max(step, t_end / DEFAULT_SNAPSHOTS)
     out = ensure_parent(output if output is not None else default_output(c, case))
     name = c.name or (c.source.stem if c.source else "")
-    settings = {"time_step": step, "duration": t_end, "substeps": s.substeps or 50,
+    settings: dict[str, Any] = {"time_step": step, "duration": t_end, "substeps": s.substeps or 50,
                 "scheme": s.buoy_scheme.name.lower(), "alpha": s.alpha, "tol": s.tolerance,
                 "max_iter": s.max_iterations, "shape_interval": shape_interval}
     attrs = global_attributes(case_text(c), name=name,
@@ -186,7 +186,7 @@ def run(
             bar.update(chunk)
 
         try:
-            summ = run_coupled(system, step, t_end, substeps=settings["substeps"],
+            summ: Any = run_coupled(system, step, t_end, substeps=settings["substeps"],
                                scheme=settings["scheme"], alpha=s.alpha, tol=s.tolerance,
                                max_iter=s.max_iterations, shape_interval=shape_interval,
                                on_chunk=on_chunk)

@@ -34,7 +34,8 @@ def series_columns(ds: Any) -> list[tuple[str, np.ndarray]]:
                   for d in var.dims[1:]]
         for idx in itertools.product(*(range(len(lab)) for lab in labels)):
             lab = ",".join(labels[k][i] for k, i in enumerate(idx))
-            cols.append((f"{name}[{lab}] ({units})", values[(slice(None), *idx)]))
+            key: tuple[Any, ...] = (slice(None), *idx)
+            cols.append((f"{name}[{lab}] ({units})", values[key]))
     return cols
 
 

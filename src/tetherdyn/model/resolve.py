@@ -43,6 +43,9 @@ def _dims(annotation: Any) -> list[Dimension] | Dimension | None:
         return None
     if origin is list:
         return _dims(typing.get_args(annotation)[0])
+    if origin is dict:
+        args = typing.get_args(annotation)
+        return _dims(args[1]) if len(args) == 2 else None
     if origin is tuple:
         inner = [_dims(a) for a in typing.get_args(annotation)]
         if any(isinstance(d, Dimension) for d in inner):

@@ -515,8 +515,8 @@ def assemble(chunks: Iterable[Mapping[str, Any]], layout: ResultLayout,
     coords = {k: data.pop(k) for k in ("time", "component", "euler_parameter", "leg", "end",
                                        "node", "shape_time") if k in data}
     ds = xr.Dataset(data_vars=data, coords=coords, attrs=dict(attrs or global_attributes()))
-    for name in ds.variables:
-        ds[name].attrs.update(VARIABLES[str(name)].attrs())
+    for key in ds.variables:
+        ds[key].attrs.update(VARIABLES[str(key)].attrs())
     ds["time"].attrs["axis"] = "T"
     ds.attrs.setdefault("layout", layout.to_json())
     for dim, key in (("time", "n_steps"), ("shape_time", "n_shapes"), ("event", "n_events")):

@@ -9,10 +9,9 @@ system, and converted to SI.
 from __future__ import annotations
 
 import csv
-from typing import Any
 
 import numpy as np
-from pydantic import Field, ValidationInfo
+from pydantic import ValidationInfo
 from pydantic_core import PydanticCustomError
 
 from tetherdyn.model.environment import resolve_path
@@ -100,9 +99,3 @@ def read_columns(file: str, info: ValidationInfo, columns: dict[str, Dimension |
         raise PydanticCustomError("file_read", "{path}: {n} data rows; at least {m} are needed",
                                   {"path": path.name, "n": n, "m": min_rows})
     return out
-
-
-def units_field(example: str) -> Any:
-    """The optional ``units:`` mapping of a CSV-backed spec (column name -> unit)."""
-    return Field(None, description=f"Units of the file's columns by column name (e.g. {example}); "
-                                   "default: the case's unit system.")

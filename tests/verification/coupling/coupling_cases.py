@@ -71,11 +71,11 @@ def thesis_sphere(heading=0.0, height=2.5 * FT, period=4.0, ramp=3.0, c1=13.5):
     return CoupledSystem(spec, [leg], env)
 
 
-def two_leg_disc(heading=0.0, height=1.0, period=6.0, ramp=5.0):
+def two_leg_disc(heading=0.0, height=1.0, period=6.0, ramp=5.0, ea=2e6):
     """A symmetric two-leg, two-point mooring of a disc buoy (after thesis chapter 5, scaled
     down for test speed): vertical cylinder R 1 m, H 0.6 m, G at mid-height, 800 kg, drag 0.5;
-    legs from the bottom edge points (0, +-0.9, -0.3) to anchors (0, +-60, -40) m, 70 m,
-    d 0.05 m, 5 kg/m, EA 5e7 N, C_Dn 1.2, C_Dt 0.02, C_A 1; depth 40 m; Airy waves."""
+    legs from the bottom edge points (0, +-0.9, -0.3) to anchors (0, +-60, -40) m, 80 m,
+    d 0.04 m, 2 kg/m, EA 2e6 N (a synthetic rope), C_Dn 1.2, C_Dt 0.02, C_A 1; depth 50 m (anchors 10 m above the bed: the catenary sags 3 m below them); Airy waves."""
     mass = 800.0
     r, h = 1.0, 0.6
     vol = math.pi * r * r * h
@@ -87,10 +87,10 @@ def two_leg_disc(heading=0.0, height=1.0, period=6.0, ramp=5.0):
                     drag_axial=0.5, drag_transverse=0.5,
                     attachment_points=[(0.0, 0.9, -0.3), (0.0, -0.9, -0.3)],
                     initial_position=(0.0, 0.0, 0.0))
-    lt = LineType(diameter=0.05, mass_per_length=5.0, cdn=1.2, cdt=0.02, can=1.0,
-                  law=ElasticLaw(5e7))
-    legs = [Leg(lt, 70.0, (0.0, 60.0, -40.0), 0, 21), Leg(lt, 70.0, (0.0, -60.0, -40.0), 1, 21)]
-    env = make_environment(depth=40.0, rho=RHO, g=G,
+    lt = LineType(diameter=0.04, mass_per_length=2.0, cdn=1.2, cdt=0.02, can=1.0,
+                  law=ElasticLaw(ea))
+    legs = [Leg(lt, 80.0, (0.0, 60.0, -40.0), 0, 21), Leg(lt, 80.0, (0.0, -60.0, -40.0), 1, 21)]
+    env = make_environment(depth=50.0, rho=RHO, g=G,
                            waves=AiryWave(height=height, period=period, heading=heading),
                            ramp_duration=ramp)
     return CoupledSystem(spec, legs, env)
