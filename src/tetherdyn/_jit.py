@@ -12,7 +12,7 @@ Python (used in CI for coverage and to check that the kernels are valid Python).
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import Any, TypeVar
+from typing import Any, TypeVar, cast
 
 import numba
 
@@ -25,7 +25,7 @@ JIT_OPTIONS: dict[str, Any] = {"cache": True, "fastmath": False, "error_model": 
 
 def njit(func: F) -> F:
     """Compile ``func`` in nopython mode with the project's policy (:data:`JIT_OPTIONS`)."""
-    return numba.njit(**JIT_OPTIONS)(func)  # type: ignore[no-any-return]
+    return cast(F, numba.njit(**JIT_OPTIONS)(func))
 
 
 def njit_nocache(func: F) -> F:
@@ -35,4 +35,4 @@ def njit_nocache(func: F) -> F:
     drivers used in tests): Numba can never hit its cache for those, and would write a new cache
     file in every process.
     """
-    return numba.njit(**{**JIT_OPTIONS, "cache": False})(func)  # type: ignore[no-any-return]
+    return cast(F, numba.njit(**{**JIT_OPTIONS, "cache": False})(func))

@@ -17,6 +17,7 @@ whole system; the net load on the buoy at t = 0 is reported as ``initial_residua
 
 from __future__ import annotations
 
+import functools
 import math
 import time as _time
 from collections.abc import Callable
@@ -102,16 +103,19 @@ def _initial_buoy_state(system: CoupledSystem, initial: Any) -> NDArray[np.float
     return y0
 
 
+@functools.cache
 def _leg_tuple_dummy() -> tuple:
     """A leg tuple of the kernel's types, for systems without legs (never read)."""
-    from tetherdyn.cable.rhs import N_IP, N_RP
+    from tetherdyn.cable.properties import ElasticLaw, LineType
+    from tetherdyn.waves.field import empty_env
 
-    props = (np.zeros(N_RP), np.zeros(N_IP, dtype=np.int64), np.zeros((1, 2)), np.zeros(2),
-             np.zeros(2, dtype=np.int64), np.zeros(2, dtype=np.int64))
-    z = np.zeros((2, 6))
-    state = (np.zeros((5, 9)), z.copy(), z.copy(), z.copy())
-    work = (np.zeros((12, 1)), np.zeros(12), np.zeros(12), np.zeros(12), z.copy())
-    return (props, state, work, (np.zeros((5, 9)), z.copy(), z.copy(), z.copy()))
+    lt = LineType(diameter=0.01, mass_per_length=1.0, cdn=0.0, cdt=0.0, can=0.0,
+                  law=ElasticLaw(1e6))
+    prep = prepare_line(lt, 1.0, empty_env(10.0, 1000.0, 9.81), FixedEnd((0.0, 0.0, -5.0)),
+                        ExternalEnd((0.0, 0.0, -4.0)), 1.0, 3)
+    st = prep.state
+    return (prep.props, st, prep.work, tuple(np.array(a, copy=True)
+                                             for a in (st[0], st[1], st[2], st[1])))
 
 
 def _typed_list(items: list[tuple]) -> Any:
@@ -328,6 +332,9 @@ def run_coupled(
         msg += f" after t = {done * dt:.6g} s"
     msg += (f"; {n_bad} of {done} steps accepted without coupling convergence" if n_bad else
             f"; all {done} steps converged")
+    n_line = sum(e.kind in ("line_no_convergence", "line_non_finite") for e in all_events)
+    if n_line:
+        msg += f"; {n_line} line solves failed (see events)"
     if counters[K.K_NEV] > MAX_EVENTS:
         msg += f"; {int(counters[K.K_NEV])} events, the first {MAX_EVENTS} kept"
     return CoupledSummary(

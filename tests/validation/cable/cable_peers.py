@@ -297,3 +297,123 @@ def moorpy_catenary(x_f: float, z_f: float, length: float, ea: float, w: float,
     fah, fav, fbh, fbv, info = catenary(x_f, z_f, length, ea, w, CB=cb_arg, Tol=1e-10,
                                         MaxIter=500)
     return {"H": -fbh, "V_F": -fbv, "T_A": math.hypot(fah, fav), "L_B": info.get("LBot", 0.0)}
+
+
+def tetherdyn_line(case: Case):
+    """tetherdyn's ``(LineType, Seabed or None, env)`` for ``case`` (same physics as MoorDyn's).
+
+    MoorDyn's seabed force per unit length is ``(kBot p - cBot v_z) d``: tetherdyn's foundation
+    stiffness and damping per unit length are ``kBot d`` and ``cBot d``. The seabed is only
+    modelled when an anchor lies on it.
+    """
+    from tetherdyn.cable import ElasticLaw, LineType, Seabed
+    from tetherdyn.waves.field import empty_env
+
+    ln = case.line
+    lt = LineType(ln.diameter, ln.mass_per_length, ln.cdn, ln.cdt, ln.can, ln.cat,
+                  law=ElasticLaw(ln.ea))
+    on_bed = bool(np.any(np.abs(case.anchors[:, 2] + case.depth) < 1e-9))
+    bed = Seabed(case.kbot * ln.diameter, case.cbot * ln.diameter) if on_bed else None
+    return lt, bed, empty_env(case.depth, case.rho, case.g)
+
+
+def run_tetherdyn(case: Case, n_points: int, dt: float, duration: float,
+                  output_interval: float | None = None, **kwargs) -> PeerRun:
+    """Run ``tetherdyn.cable.simulate_line`` on every line of ``case`` (the lines are
+    independent because the fairleads are prescribed); same outputs as :func:`run_moordyn`.
+
+    ``wall_time`` includes each line's initial statics (``wall_time_init`` is not separated and
+    is reported as nan). Extra keyword arguments go to ``simulate_line``.
+    """
+    from tetherdyn.cable import FixedEnd, SinusoidalMotion, simulate_line
+
+    lt, bed, env = tetherdyn_line(case)
+    n = len(case.anchors)
+    every = 1 if output_interval is None else max(1, round(output_interval / dt))
+    f_fair, f_anc, info = [], [], {"runs": []}
+    t0 = time.perf_counter()
+    for i in range(n):
+        run = simulate_line(lt, case.line.length, env, FixedEnd(case.anchors[i]),
+                            SinusoidalMotion(case.centers[i], case.amplitude, case.period,
+                                             case.phase),
+                            dt=dt, duration=duration, n_points=n_points, seabed=bed,
+                            output_interval=duration if duration > 0 else None, **kwargs)
+        f_fair.append(run.end_force_end[::every])
+        f_anc.append(run.end_force_start[::every])
+        times = run.time[::every]
+        info["runs"].append({"status": run.status, "message": run.message,
+                             "n_nodes": run.n_nodes, "n_segments": run.n_segments,
+                             "mean_iterations": float(np.mean(run.iterations[1:]))
+                             if run.iterations.size > 1 else 0.0,
+                             "events": run.events[:5]})
+    wall = time.perf_counter() - t0
+    ff = np.stack(f_fair, axis=1)
+    return PeerRun(time=times, fairlead_force=ff, fairlead_net_force=ff,
+                   anchor_force=np.stack(f_anc, axis=1), wall_time=wall,
+                   wall_time_init=math.nan, dt=dt, n_segments=n_points - 1, info=info)
+
+
+def smooth(signal: NDArray[np.float64], dt_out: float, window: float) -> NDArray[np.float64]:
+    """Centred running mean over ``window`` seconds (edges: shrinking window), along axis 0."""
+    k = max(1, int(round(window / dt_out)))
+    if k <= 1:
+        return np.asarray(signal, dtype=np.float64)
+    x = np.asarray(signal, dtype=np.float64)
+    c = np.cumsum(np.concatenate((np.zeros((1, *x.shape[1:])), x)), axis=0)
+    n = x.shape[0]
+    half = k // 2
+    lo = np.clip(np.arange(n) - half, 0, n)
+    hi = np.clip(np.arange(n) + half + 1, 0, n)
+    return (c[hi] - c[lo]) / (hi - lo).reshape(-1, *([1] * (x.ndim - 1)))
+
+
+def relative_error(test: NDArray[np.float64], ref: NDArray[np.float64]) -> float:
+    """max |test - ref| / (max ref - min ref), over matching samples [-]."""
+    return float(np.max(np.abs(test - ref)) / np.ptp(ref))
+
+
+# --------------------------------------------------------------------------------------------
+# the cases of the side-by-side tests and the benchmark
+# --------------------------------------------------------------------------------------------
+
+#: Studless-like chain (d 0.09 m, 77.7 kg/m, EA 384 MN; the chain of MODEL.md section 1).
+CHAIN = LineSpec(250.0, 0.09, 77.7, 3.84e8, cdn=1.2, cdt=0.4, can=1.0, cat=0.0)
+#: Taut stiff synthetic rope (polyester-like: d 0.12 m, 20 kg/m, EA 100 MN), slightly heavy.
+TAUT = LineSpec(133.0, 0.12, 20.0, 1.0e8, cdn=1.2, cdt=0.01, can=1.0, cat=0.0)
+
+
+def chain_case(period: float = 15.0, amplitude: float = 2.0) -> Case:
+    """Catenary chain, 50 m water, about 180 m of its 250 m on the seabed, surge motion.
+
+    The seabed is soft (kBot 3e4 Pa/m, cBot 3e3 Pa s/m: 0.26 m penetration, contact period
+    ~1 s) so that the touchdown noise of MoorDyn's lumped masses (each node landing on the
+    seabed jolts the tension) is small enough to converge at 80-160 segments; with MoorDyn's
+    default 3e6 Pa/m, 3e5 Pa s/m, 160 segments still differ from 80 by 15 % of the range.
+    Starts at rest: x_F(t) = 232 - amplitude cos(2 pi t / period).
+    """
+    return Case(CHAIN, anchors=np.array([[0.0, 0.0, -50.0]]),
+                centers=np.array([[232.0, 0.0, -5.0]]), amplitude=np.array([amplitude, 0, 0]),
+                period=period, phase=-math.pi / 2, depth=50.0, kbot=3e4, cbot=3e3,
+                name="chain")
+
+
+def taut_case(period: float = 10.0, amplitude: float = 1.0) -> Case:
+    """Taut synthetic line at 45 deg, 100 m water, 1 % pretension strain, surge motion
+    (never touches the seabed; the anchor is on it but carries no seabed contact)."""
+    return Case(TAUT, anchors=np.array([[0.0, 0.0, -100.0]]),
+                centers=np.array([[95.0, 0.0, -5.0]]), amplitude=np.array([amplitude, 0, 0]),
+                period=period, phase=-math.pi / 2, depth=100.0, name="taut")
+
+
+def three_leg_case(period: float = 15.0, amplitude: float = 2.0) -> Case:
+    """Three chain legs 120 deg apart (as :func:`chain_case`), fairleads on a 10 m radius,
+    moving together in surge (one leg pulled, two at +-120 deg)."""
+    anchors, centers = [], []
+    for k in range(3):
+        a = 2 * math.pi * k / 3
+        ca, sa = math.cos(a), math.sin(a)
+        anchors.append([242.0 * ca, 242.0 * sa, -50.0])
+        centers.append([10.0 * ca, 10.0 * sa, -5.0])
+    return Case(CHAIN, anchors=np.array(anchors), centers=np.array(centers),
+                amplitude=np.array([amplitude, 0.0, 0.0]), period=period, phase=-math.pi / 2,
+                depth=50.0, kbot=3e4, cbot=3e3, name="three_leg")

@@ -1,0 +1,56 @@
+"""Two-leg, two-point symmetric mooring (after thesis chapter 5, figures 5.2-5.16).
+
+Legs in the y-z plane, mirror images under y -> -y. Waves travelling along x (the mirror plane)
+load both legs alike: the thesis reports identical responses of both tethers. The mirror maps
+every operation of one leg's solve onto the other's with exact sign flips, so the tensions must
+agree to round-off. Waves at 45 degrees break the mirror: the legs see different phases and the
+buoy rolls and yaws (thesis figures 5.12-5.16), while at 0 degrees roll and yaw stay zero.
+"""
+
+import math
+
+import numpy as np
+import pytest
+from coupling_cases import two_leg_disc
+
+from tetherdyn.coupling import simulate_coupled
+from tetherdyn.statics import solve_equilibrium
+
+
+def _run(heading):
+    s = two_leg_disc(heading=heading, height=0.4, ramp=3.0)
+    eq = solve_equilibrium(s)
+    assert eq.converged
+    run = simulate_coupled(s, 0.2, 6.0, substeps=20, initial=eq, shape_interval=1.0)
+    assert run.success and run.n_unconverged == 0 and not run.events, run.message
+    return run
+
+
+@pytest.fixture(scope="module")
+def runs():
+    return _run(0.0), _run(math.pi / 4)
+
+
+def test_waves_along_symmetry_plane_identical_legs(runs):
+    run = runs[0]
+    mirror = run.tension[:, 1] * np.array([1.0, -1.0, 1.0])
+    scale = np.max(np.abs(run.tension))
+    # round-off: the two solves are exact mirror images; 1e-9 of the tension allows the
+    # Newton iterations (stopping at 1e-3) to amplify last-bit differences a millionfold
+    np.testing.assert_allclose(run.tension[:, 0], mirror, rtol=0, atol=1e-9 * scale)
+    assert np.max(np.abs(run.rotation_vector[:, [0, 2]])) < 1e-9  # no roll, no yaw [rad]
+    # the waves did load the legs (the comparison is not trivial)
+    assert np.ptp(np.linalg.norm(run.tension[:, 0, 1], axis=1)) > 0.01 * scale
+
+
+def test_oblique_waves_excite_roll_and_yaw(runs):
+    run0, run45 = runs
+    pitch = np.max(np.abs(run45.rotation_vector[:, 1]))
+    roll = np.max(np.abs(run45.rotation_vector[:, 0]))
+    yaw = np.max(np.abs(run45.rotation_vector[:, 2]))
+    # qualitative (thesis 5.3): roll of the order of pitch (waves at 45 degrees load both axes
+    # alike), a yaw well above round-off; the legs' tensions differ
+    assert roll > 0.3 * pitch and pitch > 1e-3
+    assert yaw > 1e-6
+    d = np.max(np.abs(run45.tension[:, 0] - run45.tension[:, 1] * [1.0, -1.0, 1.0]))
+    assert d > 1e-3 * np.max(np.abs(run45.tension))
