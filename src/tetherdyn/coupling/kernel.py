@@ -206,7 +206,7 @@ def _store_shapes(row, t, legs, n_legs, shp_time, shp_pos, shp_ten, shp_vel):
         ns = ynode.shape[0] - 1
         for q in range(outn.shape[0]):
             k = outn[q]
-            e = 4 * k if k < ns else 4 * ns
+            e = 2 * ns + k  # node rows follow the 2 S collocation rows (cable.step)
             for c in range(3):
                 shp_pos[row, i, q, c] = ynode[k, c]
                 shp_vel[row, i, q, c] = hist[e, 3 + c]
@@ -308,7 +308,7 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
         bbad = 0
         err = math.inf
         k = 0
-        for k in range(1, cmax + 1):
+        for k in range(1, cmax + 1):  # noqa: B007 - k is reported
             # 4. buoy over the N sub-steps with the interpolated forces
             _fill_table(tt, tf, t_n, dt, n_sub, fbuoy[0], fbuoy[1], fprev, parabolic, n_legs,
                         leg_att)

@@ -75,7 +75,9 @@ def two_leg_disc(heading=0.0, height=1.0, period=6.0, ramp=5.0, ea=2e6):
     """A symmetric two-leg, two-point mooring of a disc buoy (after thesis chapter 5, scaled
     down for test speed): vertical cylinder R 1 m, H 0.6 m, G at mid-height, 800 kg, drag 0.5;
     legs from the bottom edge points (0, +-0.9, -0.3) to anchors (0, +-60, -40) m, 80 m,
-    d 0.04 m, 2 kg/m, EA 2e6 N (a synthetic rope), C_Dn 1.2, C_Dt 0.02, C_A 1; depth 50 m (anchors 10 m above the bed: the catenary sags 3 m below them); Airy waves."""
+    d 0.04 m, 2 kg/m, EA 2e6 N (a synthetic rope), C_Dn 1.2, C_Dt 0.02, C_A 1; depth 50 m
+    (anchors 10 m above the bed: the
+    catenary sags 3 m below them); Airy waves."""
     mass = 800.0
     r, h = 1.0, 0.6
     vol = math.pi * r * r * h

@@ -1,4 +1,4 @@
-"""Moored free decay of a fully submerged sphere on a vertical taut tether (validation-refs 2(d), 3).
+"""Moored free decay: a fully submerged sphere on a vertical taut tether (validation-refs 2d, 3).
 
 Heave: the axial end-mass problem of validation-refs 2(d) with k = 0 (a fully submerged buoy has
 no waterplane): beta L tan(beta L) = m L / M_t, omega = beta sqrt(EA/m), M_t = M + A33.

@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 import pytest
-from coupling_cases import G, RHO
+from coupling_cases import RHO, G
 
 from tetherdyn.buoy.rigid_body import initial_state
 from tetherdyn.buoy.shapes import Sphere

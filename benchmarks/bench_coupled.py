@@ -1,0 +1,57 @@
+"""Wall time of the coupled loop (run: ``python benchmarks/bench_coupled.py [--quick]``).
+
+Cases (SI, assumptions in tests/verification/coupling/coupling_cases.py):
+1. the thesis's sphere case (31 integration points, dt 0.066 s, 1500 steps, 50 sub-steps);
+2. the two-leg disc case (dt 0.2 s, 20 sub-steps), 20 steps;
+3. cost versus the number of legs, 1..8 legs evenly spread around the disc, 10 steps.
+The first call of each kernel specialization is excluded (a warm-up run).
+"""
+
+import math
+import sys
+import time
+from dataclasses import replace
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests/verification/coupling"))
+
+from coupling_cases import thesis_sphere, two_leg_disc
+
+from tetherdyn.coupling import Leg, simulate_coupled
+from tetherdyn.statics import solve_equilibrium
+
+
+def timed(system, dt, n, sub, eq):
+    simulate_coupled(system, dt, 2 * dt, substeps=sub, initial=eq)  # warm-up
+    t = time.perf_counter()
+    run = simulate_coupled(system, dt, n * dt, substeps=sub, initial=eq, shape_interval=10 * dt)
+    return time.perf_counter() - t, run
+
+
+def main(quick: bool) -> None:
+    s = thesis_sphere(ramp=10.0)
+    eq = solve_equilibrium(s)
+    n = 150 if quick else 1500
+    w, run = timed(s, 0.066, n, 50, eq)
+    print(f"sphere, {n} steps x 50 sub-steps: {w:.2f} s ({1e3 * w / n:.2f} ms/step), "
+          f"{run.message}, mean coupling iterations {run.coupling_iterations[1:].mean():.2f}")
+    s2 = two_leg_disc(height=0.4, ramp=3.0)
+    eq2 = solve_equilibrium(s2)
+    w, run = timed(s2, 0.2, 20, 20, eq2)
+    print(f"two-leg disc, 20 steps x 20 sub-steps: {w:.2f} s ({1e3 * w / 20:.1f} ms/step), "
+          f"{run.message}")
+    lt = s2.legs[0].line_type
+    for k in range(1, 9):
+        pts, legs = [], []
+        for j in range(k):
+            a = 2 * math.pi * j / k
+            pts.append((0.9 * math.cos(a), 0.9 * math.sin(a), -0.3))
+            legs.append(Leg(lt, 80.0, (60 * math.cos(a), 60 * math.sin(a), -40.0), j, 21))
+        sk = replace(s2, buoy=replace(s2.buoy, attachment_points=pts), legs=legs)
+        eqk = solve_equilibrium(sk)
+        w, run = timed(sk, 0.2, 10, 20, eqk)
+        print(f"{k} legs: {1e3 * w / 10:.1f} ms/step ({run.message})")
+
+
+if __name__ == "__main__":
+    main("--quick" in sys.argv)

@@ -1,0 +1,101 @@
+"""Coupled API: chunked runs equal one run; input errors; statics residual; calibration;
+the kernel as plain Python (NUMBA_DISABLE_JIT=1)."""
+
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from tetherdyn.buoy.shapes import Sphere
+from tetherdyn.buoy.spec import AddedMassSpec, BuoySpec
+from tetherdyn.cable.properties import ElasticLaw, LineType
+from tetherdyn.coupling import CHUNK_KEYS, CoupledSystem, Leg, run_coupled, simulate_coupled
+from tetherdyn.errors import InputError
+from tetherdyn.statics import calibrate, solve_equilibrium
+from tetherdyn.waves.field import empty_env
+
+RHO, G = 1025.0, 9.81
+
+
+def _system(ea=3.7e5, n_points=11):
+    r, m = 0.5, 200.0
+    vol = 4 / 3 * math.pi * r**3
+    am = AddedMassSpec(source="user", C_A11=0.5, C_A22=0.5, C_A33=0.5, C_A26=0.0, C_A66=0.0,
+                       scaling="constant", reference_volume=vol)
+    spec = BuoySpec(mass=m, shape=Sphere(r), keel_z=-r, inertia_axial=20.0,
+                    inertia_transverse=20.0, added_mass=am, attachment_points=[(0, 0, -r)],
+                    initial_position=(0.0, 0.0, -5.0))
+    lt = LineType(diameter=0.01, mass_per_length=0.1, cdn=1.0, cdt=0.0, can=1.0,
+                  law=ElasticLaw(ea))
+    return CoupledSystem(spec, [Leg(lt, 19.8, (0.0, 0.0, -25.5), 0, n_points)],
+                         empty_env(60.0, RHO, G))
+
+
+def test_chunks_join_to_the_single_run():
+    s = _system()
+    eq = solve_equilibrium(s)
+    y0 = eq.buoy_state.copy()
+    y0[0] += 0.1
+    ref = simulate_coupled(s, 0.1, 3.0, substeps=10, initial=y0, block_seconds=1e3)
+    chunks = []
+    run_coupled(s, 0.1, 3.0, substeps=10, initial=y0, block_seconds=1e-6, on_chunk=chunks.append)
+    assert len(chunks) > 2
+    for k in CHUNK_KEYS:
+        joined = np.concatenate([c[k] for c in chunks])
+        # blocking only splits the loop: the carried state makes it bit-identical
+        np.testing.assert_array_equal(joined, getattr(ref, k))
+    assert [c["first_row"] for c in chunks] == list(np.cumsum([0] + [len(c["time"])
+                                                                    for c in chunks])[:-1])
+
+
+def test_static_equilibrium_balances_buoyancy():
+    s = _system()
+    eq = solve_equilibrium(s)
+    assert eq.converged
+    vol = 4 / 3 * math.pi * 0.5**3
+    # closed form: tension at the buoy = net buoyancy (rho V - M) g; 1e-9 = Newton tolerance
+    assert eq.fairlead_tension[0] == pytest.approx((RHO * vol - 200.0) * G, rel=1e-9)
+    # anchor tension smaller by the line's submerged weight w L (straight vertical line)
+    w = (0.1 - RHO * math.pi * 0.01**2 / 4) * G
+    assert eq.anchor_tension[0] == pytest.approx(eq.fairlead_tension[0] - w * 19.8, rel=1e-9)
+
+
+def test_calibration_hits_the_draft():
+    s = _system()
+    # the tether stretches by T/(EA/L): a target top depth fixes EA (closed form)
+    cal = calibrate(s, draft=5.6)  # keel 5.6 m deep: G at -5.1 m, tether top at -5.6 m
+    t0 = (RHO * 4 / 3 * math.pi * 0.5**3 - 200.0) * G
+    stretched = 25.5 - 5.6
+    w = (0.1 - RHO * math.pi * 0.01**2 / 4) * G
+    # mean tension over the straight line t0 - w L/2 stretches L to the anchor distance
+    ea_ref = (t0 - w * 19.8 / 2) * 19.8 / (stretched - 19.8)
+    # 1e-6: Brent's tolerance on the factor and the statics tolerance
+    assert cal.calibrated == pytest.approx(ea_ref, rel=1e-6)
+    assert cal.equilibrium.draft == pytest.approx(5.6, abs=1e-7)
+
+
+def test_input_errors_name_the_field():
+    s = _system()
+    with pytest.raises(InputError, match="alpha"):
+        simulate_coupled(s, 0.1, 1.0, alpha=0.3)
+    with pytest.raises(InputError, match="substeps"):
+        simulate_coupled(s, 0.1, 1.0, substeps=0)
+    with pytest.raises(InputError, match="attachment"):
+        CoupledSystem(s.buoy, [Leg(s.legs[0].line_type, 19.8, (0, 0, -25.5), 3)], s.env)
+
+
+@pytest.mark.slow
+def test_kernel_runs_as_plain_python():
+    here = os.path.dirname(__file__)
+    code = (f"import sys; sys.path.insert(0, {here!r}); import test_coupled_api as t; "
+            "from tetherdyn.coupling import simulate_coupled; s = t._system(n_points=5); "
+            "r = simulate_coupled(s, 0.2, 0.4, substeps=2); "
+            "assert r.success and r.time.size == 3, r.message; print('ok')"
+            )
+    env = dict(os.environ, NUMBA_DISABLE_JIT="1")
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
+                         timeout=600)
+    assert out.returncode == 0 and "ok" in out.stdout, out.stderr[-2000:]

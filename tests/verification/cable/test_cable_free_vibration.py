@@ -1,0 +1,152 @@
+"""Small-amplitude free vibration of cables from time-domain runs vs closed forms.
+
+References (validation-refs.md section 2): heavy hanging chain (Bernoulli/Rayleigh, Bessel zeros),
+taut string, shallow sagging cable (Irvine & Caughey 1974). The line is excited by a short
+tabulated pulse of one end, which then stays fixed; frequencies are fitted to a displacement
+record (variable-projection least squares started from FFT peaks). alpha = 0.5 (no numerical
+damping), no fluid (rho = 0).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.optimize import brentq, least_squares
+
+from tetherdyn.cable import ElasticLaw, FixedEnd, ForceEnd, LineType, TabulatedMotion, simulate_line
+from tetherdyn.waves.field import empty_env
+
+G = 9.81
+
+
+def _fit_frequencies(t: np.ndarray, x: np.ndarray, n: int, guesses=None) -> np.ndarray:
+    """Angular frequencies of the n strongest sinusoids in x(t) [rad/s]."""
+    x = x - x.mean()
+    if guesses is None:
+        nfft = 64 * t.size
+        spec = np.abs(np.fft.rfft(x * np.hanning(t.size), nfft))
+        om = 2 * np.pi * np.fft.rfftfreq(nfft, t[1] - t[0])
+        peaks = [i for i in range(1, spec.size - 1) if spec[i] > spec[i - 1] and spec[i] >= spec[i + 1]]
+        peaks = sorted(peaks, key=lambda i: -spec[i])[:n]
+        guesses = np.sort(om[peaks])
+
+    def resid(w):
+        basis = np.column_stack([np.ones_like(t)] + [f(wi * t) for wi in w for f in (np.cos, np.sin)])
+        coef, *_ = np.linalg.lstsq(basis, x, rcond=None)
+        return basis @ coef - x
+
+    sol = least_squares(resid, np.asarray(guesses, dtype=float), x_scale=0.01, xtol=1e-14,
+                        ftol=1e-14)
+    return np.sort(sol.x)
+
+
+def _pulse(p0, direction, amp, t_end):
+    """End held at p0 except a smooth bump of amplitude amp along direction for t in [0, t_end]."""
+    ts = np.linspace(0.0, t_end, 41)
+    bump = amp * np.sin(np.pi * ts / t_end) ** 2
+    pos = np.asarray(p0)[None, :] + bump[:, None] * np.asarray(direction)[None, :]
+    return TabulatedMotion(ts, pos)
+
+
+@pytest.mark.slow
+def test_taut_string_frequencies():
+    # validation-refs 2(b): T = 1000 N, m = 2 kg/m, L = 50 m -> f_n = 0.223607, 0.447214, 0.670820 Hz
+    t0, m, length, ea = 1000.0, 2.0, 50.0, 1e9
+    lt = LineType(0.01, m, 0.0, 0.0, 0.0, law=ElasticLaw(ea), weight_per_length=0.0)
+    env = empty_env(100.0, 0.0, G)
+    p0 = np.array([0.0, 0.0, -10.0])
+    p1 = np.array([length * (1 + t0 / ea), 0.0, -10.0])
+    # pulse off-centre (at the end) so that modes 1-3 are all excited
+    run = simulate_line(lt, length, env, FixedEnd(p0), _pulse(p1, [0, 1, 0], 0.05, 0.5),
+                        dt=0.02, duration=30.0, n_points=41)
+    assert run.status == 0
+    sel = run.shape_time > 1.0
+    y = run.shape_position[sel, 10, 1]  # quarter span
+    w = _fit_frequencies(run.shape_time[sel], y, 3)
+    ref = 2 * np.pi * np.array([0.223607, 0.447214, 0.670820])
+    # 1 %: the brief's tolerance; known biases are far smaller: trapezoidal period elongation
+    # (w dt)^2/12 <= 6e-4 at mode 3, stretch correction 1/sqrt(1+eps) ~ 5e-7
+    np.testing.assert_allclose(w, ref, rtol=1e-2)
+    # tighter check with the trapezoidal rule's closed-form frequency (validation-refs 6.1):
+    # w_dt = (2/dt) arctan(w dt / 2); the rest is spatial (collocation) and fitting error
+    w_dt = 2 / 0.02 * np.arctan(ref * 0.02 / 2)
+    np.testing.assert_allclose(w, w_dt, rtol=2e-3)
+
+
+@pytest.mark.slow
+def test_hanging_chain_frequencies():
+    # validation-refs 2(a): L = 10 m -> w = 1.190935, 2.733693, 4.285562 rad/s (free lower end)
+    length, m = 10.0, 1.0
+    lt = LineType(0.01, m, 0.0, 0.0, 0.0, law=ElasticLaw(1e8))
+    env = empty_env(100.0, 0.0, G)
+    # the free end needs T > 0: a tip force f = 1e-3 m g L. It acts like a massless extension
+    # x0 = f/(m g) = 1e-3 L, shifting w by at most x0/(2L) = 5e-4 (w ~ L^-1/2)
+    f_tip = 1e-3 * m * G * length
+    top = np.array([0.0, 0.0, -1.0])
+    run = simulate_line(lt, length, env, ForceEnd([0.0, 0.0, -f_tip]),
+                        _pulse(top, [1, 0, 0], 0.05, 0.6), dt=0.025, duration=40.0, n_points=41)
+    assert run.status == 0
+    sel = run.shape_time > 1.0
+    x = run.shape_position[sel, 0, 0]  # the free tip
+    w = _fit_frequencies(run.shape_time[sel], x, 3)
+    ref = np.array([1.190935, 2.733693, 4.285562])
+    # 1 %: brief's tolerance; expected biases: tip force <= 5e-4, trapezoidal elongation
+    # (w dt)^2/12 <= 1e-3 (mode 3), strain 1e-6
+    np.testing.assert_allclose(w, ref, rtol=1e-2)
+
+
+def _level_span_length(span: float, h: float, w: float, ea: float) -> float:
+    """Unstretched length of a level elastic catenary with horizontal tension h (Irvine 1981)."""
+    return brentq(lambda ell: 2 * h / w * math.asinh(w * ell / (2 * h)) + h * ell / ea - span,
+                  0.5 * span, 2.0 * span, xtol=1e-13)
+
+
+def _irvine_caughey(span, m, h, ea):
+    """(lambda^2, symmetric w1, antisymmetric w1, out-of-plane w1) of Irvine & Caughey (1974)."""
+    d = m * G * span**2 / (8 * h)
+    le = span * (1 + 8 * (d / span) ** 2)
+    lam2 = (m * G * span / h) ** 2 * span / (h * le / ea)
+    c = math.sqrt(h / m) / span
+    wb = brentq(lambda x: math.tan(x / 2) - x / 2 + 4 / lam2 * (x / 2) ** 3, 1.0001 * math.pi,
+                2.9999 * math.pi)
+    return lam2, wb * c, 2 * math.pi * c, math.pi * c
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("h", "ea", "lam2_expected"), [(20e3, 1e8, 1167.830), (80e3, None, 2 * math.pi**2)])
+def test_sagging_cable_frequencies(h, ea, lam2_expected):
+    # validation-refs 2(c): span 100 m, m = 10 kg/m, H = 20 kN, EA = 1e8 -> lambda^2 = 1167.83
+    # (above 4 pi^2: symmetric mode above the antisymmetric one), and H = 80 kN with EA chosen
+    # for lambda^2 = 2 pi^2 (below 4 pi^2: symmetric mode below the antisymmetric one)
+    span, m = 100.0, 10.0
+    w = m * G
+    if ea is None:
+        d = w * span**2 / (8 * h)
+        le = span * (1 + 8 * (d / span) ** 2)
+        ea = lam2_expected * h * le / ((w * span / h) ** 2 * span)
+    lam2, w_sym, w_anti, w_out = _irvine_caughey(span, m, h, ea)
+    assert lam2 == pytest.approx(lam2_expected, rel=1e-4)
+    length = _level_span_length(span, h, w, ea)
+    lt = LineType(0.01, m, 0.0, 0.0, 0.0, law=ElasticLaw(ea))
+    env = empty_env(200.0, 0.0, G)
+    p0 = np.array([0.0, 0.0, -10.0])
+    p1 = np.array([span, 0.0, -10.0])
+    pulse = _pulse(p1, [0.0, 0.3, 1.0], 0.05, 0.4)
+    run = simulate_line(lt, length, env, FixedEnd(p0), pulse, dt=0.02, duration=30.0,
+                        n_points=41)
+    assert run.status == 0
+    # static horizontal tension is the H of the closed form (same catenary)
+    assert abs(run.tension_start[0, 0]) == pytest.approx(h, rel=1e-6)
+    sel = run.shape_time > 1.0
+    t = run.shape_time[sel]
+    z = run.shape_position[sel, 10, 2]
+    y = run.shape_position[sel, 10, 1]
+    w_in = _fit_frequencies(t, z, 2, guesses=sorted([w_sym, w_anti]))
+    w_o = _fit_frequencies(t, y, 1, guesses=[w_out])
+    # 1 %: brief's tolerance. Irvine-Caughey is a shallow-sag linear theory (validation-refs:
+    # "a few per cent" off a nonlinear model at d/L = 1/8; here d/L = 0.061 and 0.015);
+    # trapezoidal elongation (w dt)^2/12 <= 1e-3
+    np.testing.assert_allclose(w_in, sorted([w_sym, w_anti]), rtol=1e-2)
+    np.testing.assert_allclose(w_o, [w_out], rtol=1e-2)
