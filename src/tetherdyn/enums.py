@@ -125,6 +125,7 @@ class LineEventKind(IntEnum):
     SLACK_START = 2  # |T| fell below the slack threshold somewhere on the line
     SLACK_END = 3  # the line is taut again
     NON_FINITE = 4  # a non-finite value was met; the previous state was kept
+    DAMPED_STEP = 5  # the step converged only when retried with alpha = 1
 
 
 class CableFormulation(IntEnum):
@@ -132,4 +133,3 @@ class CableFormulation(IntEnum):
 
     LARGE_ANGLE = 0
     SMALL_ANGLE = 1
-    DAMPED_STEP = 5  # the step converged only when retried with alpha = 1

@@ -143,24 +143,25 @@ def run(
 ) -> None:
     """Run the coupled buoy-mooring simulation of CASE, writing results as it goes."""
     from tetherdyn.coupling import run_coupled
+    from tetherdyn.errors import ConvergenceError, InputError
     from tetherdyn.io.case import build_environment
     from tetherdyn.io.netcdf import ResultWriter, open_result
-    from tetherdyn.model.compile import compile_solver
     from tetherdyn.model.result import COMPLETE, FAILED, INTERRUPTED, global_attributes
-    from tetherdyn.model.system import compile_system, result_layout
+    from tetherdyn.model.simulation import prepare_run
+    from tetherdyn.model.system import result_layout
 
     c = load(case)
     env = build_environment(c)
-    from tetherdyn.errors import InputError
-
     try:
-        system = compile_system(c, env)
+        prep = prepare_run(c, env)
     except InputError as exc:
         if isinstance(exc, CaseError):
             raise
         raise CaseError([f"{exc.field}: {exc.value!r}: {exc.allowed}"],
                         source=None if c.source is None else str(c.source)) from None
-    s = compile_solver(c)
+    except ConvergenceError as exc:
+        raise CaseError([str(exc)], source=None if c.source is None else str(c.source)) from None
+    system, s = prep.system, prep.settings
     step = quantity_option(dt, TIME, c.units, "--dt") if dt is not None else s.time_step
     t_end = (quantity_option(duration, TIME, c.units, "--duration") if duration is not None
              else s.duration)
@@ -173,9 +174,9 @@ def run(
     shape_interval = float(interval) if interval else max(step, t_end / DEFAULT_SNAPSHOTS)
     out = ensure_parent(output if output is not None else default_output(c, case))
     name = c.name or (c.source.stem if c.source else "")
-    settings: dict[str, Any] = {"time_step": step, "duration": t_end, "substeps": s.substeps or 50,
-                "scheme": s.buoy_scheme.name.lower(), "alpha": s.alpha, "tol": s.tolerance,
-                "max_iter": s.max_iterations, "shape_interval": shape_interval}
+    settings: dict[str, Any] = {"time_step": step, "duration": t_end,
+                                "shape_interval": shape_interval,
+                                "initial_state": s.initial_state, **prep.coupling}
     attrs = global_attributes(case_text(c), name=name,
                               extra={"settings": json.dumps(settings, sort_keys=True)})
     writer = ResultWriter(out, result_layout(system), attrs)
@@ -186,10 +187,8 @@ def run(
             bar.update(chunk)
 
         try:
-            summ: Any = run_coupled(system, step, t_end, substeps=settings["substeps"],
-                               scheme=settings["scheme"], alpha=s.alpha, tol=s.tolerance,
-                               max_iter=s.max_iterations, shape_interval=shape_interval,
-                               on_chunk=on_chunk)
+            summ: Any = run_coupled(system, step, t_end, shape_interval=shape_interval,
+                                    initial=prep.initial, on_chunk=on_chunk, **prep.coupling)
             message = str(summ.message)
             if int(summ.status) != 0:
                 status = FAILED

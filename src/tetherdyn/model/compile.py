@@ -173,8 +173,16 @@ class SolverSettings:
         Newton tolerance per cable time step [-].
     max_iterations : int
         Newton iteration limit per cable time step.
-    n_segments, substeps : int or None
-        Shooting segments and RK4 substeps per interval (``None``: automatic).
+    n_segments : int or None
+        Shooting segments per line (``None``: automatic).
+    substeps : int
+        Buoy sub-steps per cable step (thesis 3.7).
+    coupling_tolerance : float or None
+        Relative tolerance of the buoy-line iteration (``None``: the cable tolerance).
+    coupling_max_iterations : int or None
+        Iteration limit of the buoy-line iteration (``None``: the cable limit).
+    initial_state : str
+        ``"static"`` (static equilibrium of buoy and legs) or ``"as_given"``.
     formulation : CableFormulation
         Cable formulation code.
     buoy_scheme : IntegrationScheme
@@ -193,7 +201,10 @@ class SolverSettings:
     tolerance: float
     max_iterations: int
     n_segments: int | None
-    substeps: int | None
+    substeps: int
+    coupling_tolerance: float | None
+    coupling_max_iterations: int | None
+    initial_state: str
     formulation: CableFormulation
     buoy_scheme: IntegrationScheme
     statics_tolerance: float
@@ -207,6 +218,8 @@ def compile_solver(case: Case) -> SolverSettings:
     return SolverSettings(
         time_step=s.time_step, duration=s.duration, alpha=s.alpha, tolerance=s.tolerance,
         max_iterations=s.max_iterations, n_segments=s.n_segments, substeps=s.substeps,
+        coupling_tolerance=s.coupling_tolerance, coupling_max_iterations=s.coupling_max_iterations,
+        initial_state=s.initial_state,
         formulation=FORMULATION[s.formulation], buoy_scheme=BUOY_SCHEME[s.buoy_scheme],
         statics_tolerance=s.statics.tolerance, statics_max_iterations=s.statics.max_iterations,
         statics_guess=s.statics.guess)

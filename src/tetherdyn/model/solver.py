@@ -50,12 +50,23 @@ class SolverSpec(Spec):
     n_segments: Annotated[PositiveInt, Field(le=10_000)] | None = Field(
         None, description="Shooting segments per line (1 = single shooting). Default: chosen "
                           "from the line's stiffness and the time step.")
-    substeps: Annotated[PositiveInt, Field(le=100_000)] | None = Field(
-        None, description="RK4 substeps per cable interval. Default: chosen from the layout "
-                          "(the thesis used 20-50 sub-steps).")
+    substeps: Annotated[PositiveInt, Field(le=100_000)] = Field(
+        50, description="Buoy sub-steps per cable time step in the large-angle formulation "
+                        "(thesis 3.7: 20 for the spar, 50 for the disc and sphere).")
+    coupling_tolerance: bounded(Dimensionless, Range(gt=0.0, le=0.1)) | None = Field(  # type: ignore[valid-type]
+        None, description="Relative tolerance of the buoy-line iteration of each step "
+                          "(default: the cable tolerance).")
+    coupling_max_iterations: Annotated[PositiveInt, Field(le=10_000)] | None = Field(
+        None, description="Iteration limit of the buoy-line iteration of each step "
+                          "(default: the cable iteration limit).")
+    initial_state: Literal["static", "as_given"] = Field(
+        "static", description="Initial state of a coupled run: the static equilibrium of the "
+                              "buoy and all its legs found from the given pose (thesis 4.2.5), "
+                              "or the given pose at rest.")
     formulation: Literal["large_angle", "small_angle"] = Field(
-        "large_angle", description="Cable formulation (the thesis's large- or small-angle "
-                                   "equations); only large_angle is implemented so far.")
+        "large_angle", description="Coupled formulation: the thesis's large-angle "
+                                   "(KBLDYN94, Euler parameters, buoy sub-steps) or small-angle "
+                                   "(KBLDYNML) equations; only large_angle is implemented so far.")
     buoy_scheme: Literal["heun", "abm4", "rk4"] = Field(
         "heun", description="Buoy time integration: modified Euler/Heun (thesis 3.47-3.48), "
                             "Adams-Bashforth-Moulton 4 (3.53-3.54) or classical RK4.")

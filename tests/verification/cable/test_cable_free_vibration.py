@@ -29,8 +29,9 @@ def _fit_frequencies(t: np.ndarray, x: np.ndarray, n: int, guesses=None) -> np.n
         spec = np.abs(np.fft.rfft(x * np.hanning(t.size), nfft))
         om = 2 * np.pi * np.fft.rfftfreq(nfft, t[1] - t[0])
         peaks = [i for i in range(1, spec.size - 1) if spec[i] > spec[i - 1] and spec[i] >= spec[i + 1]]
-        peaks = sorted(peaks, key=lambda i: -spec[i])[:n]
-        guesses = np.sort(om[peaks])
+        # the n lowest-frequency peaks that stand out (> 5 % of the largest)
+        peaks = [i for i in peaks if spec[i] > 0.05 * spec.max()][:n]
+        guesses = om[peaks]
 
     def resid(w):
         basis = np.column_stack([np.ones_like(t)] + [f(wi * t) for wi in w for f in (np.cos, np.sin)])
@@ -53,26 +54,29 @@ def _pulse(p0, direction, amp, t_end):
 @pytest.mark.slow
 def test_taut_string_frequencies():
     # validation-refs 2(b): T = 1000 N, m = 2 kg/m, L = 50 m -> f_n = 0.223607, 0.447214, 0.670820 Hz
-    t0, m, length, ea = 1000.0, 2.0, 50.0, 1e9
+    # EA = 1e6: the static strain 1e-3 shifts f by 1/sqrt(1 + eps) ~ 5e-4; a stiffer line would
+    # turn the pulse's geometric stretch into a large tension change (nonlinear string)
+    t0, m, length, ea = 1000.0, 2.0, 50.0, 1e6
     lt = LineType(0.01, m, 0.0, 0.0, 0.0, law=ElasticLaw(ea), weight_per_length=0.0)
     env = empty_env(100.0, 0.0, G)
     p0 = np.array([0.0, 0.0, -10.0])
     p1 = np.array([length * (1 + t0 / ea), 0.0, -10.0])
     # pulse off-centre (at the end) so that modes 1-3 are all excited
-    run = simulate_line(lt, length, env, FixedEnd(p0), _pulse(p1, [0, 1, 0], 0.05, 0.5),
-                        dt=0.02, duration=30.0, n_points=41)
+    run = simulate_line(lt, length, env, FixedEnd(p0), _pulse(p1, [0, 1, 0], 1e-3, 0.5),
+                        dt=0.02, duration=30.0, n_points=41, tol=1e-10)
     assert run.status == 0
     sel = run.shape_time > 1.0
-    y = run.shape_position[sel, 10, 1]  # quarter span
+    y = run.shape_position[sel, 7, 1]  # s = 8.75 m, no node of modes 1-3
     w = _fit_frequencies(run.shape_time[sel], y, 3)
     ref = 2 * np.pi * np.array([0.223607, 0.447214, 0.670820])
     # 1 %: the brief's tolerance; known biases are far smaller: trapezoidal period elongation
-    # (w dt)^2/12 <= 6e-4 at mode 3, stretch correction 1/sqrt(1+eps) ~ 5e-7
+    # (w dt)^2/12 <= 6e-4 at mode 3, stretch correction 1/sqrt(1+eps) ~ 5e-4
     np.testing.assert_allclose(w, ref, rtol=1e-2)
     # tighter check with the trapezoidal rule's closed-form frequency (validation-refs 6.1):
-    # w_dt = (2/dt) arctan(w dt / 2); the rest is spatial (collocation) and fitting error
+    # w_dt = (2/dt) arctan(w dt / 2) and the stretch factor; 3e-3 covers the fit of three
+    # sinusoids on a 6.5-period record (measured: 2.0e-3, 3e-4, 5e-4 for modes 1-3)
     w_dt = 2 / 0.02 * np.arctan(ref * 0.02 / 2)
-    np.testing.assert_allclose(w, w_dt, rtol=2e-3)
+    np.testing.assert_allclose(w, w_dt / math.sqrt(1 + t0 / ea), rtol=3e-3)
 
 
 @pytest.mark.slow
@@ -86,7 +90,8 @@ def test_hanging_chain_frequencies():
     f_tip = 1e-3 * m * G * length
     top = np.array([0.0, 0.0, -1.0])
     run = simulate_line(lt, length, env, ForceEnd([0.0, 0.0, -f_tip]),
-                        _pulse(top, [1, 0, 0], 0.05, 0.6), dt=0.025, duration=40.0, n_points=41)
+                        _pulse(top, [1, 0, 0], 1e-3, 0.6), dt=0.025, duration=40.0, n_points=41,
+                        tol=1e-10)
     assert run.status == 0
     sel = run.shape_time > 1.0
     x = run.shape_position[sel, 0, 0]  # the free tip
@@ -133,9 +138,11 @@ def test_sagging_cable_frequencies(h, ea, lam2_expected):
     env = empty_env(200.0, 0.0, G)
     p0 = np.array([0.0, 0.0, -10.0])
     p1 = np.array([span, 0.0, -10.0])
-    pulse = _pulse(p1, [0.0, 0.3, 1.0], 0.05, 0.4)
+    # tiny pulse: the symmetric mode stretches the cable (that is what lambda^2 measures), so
+    # the response must stay small against H/EA for the linear theory to apply
+    pulse = _pulse(p1, [0.0, 0.3, 1.0], 1e-4, 0.4)
     run = simulate_line(lt, length, env, FixedEnd(p0), pulse, dt=0.02, duration=30.0,
-                        n_points=41)
+                        n_points=41, tol=1e-10)
     assert run.status == 0
     # static horizontal tension is the H of the closed form (same catenary)
     assert abs(run.tension_start[0, 0]) == pytest.approx(h, rel=1e-6)

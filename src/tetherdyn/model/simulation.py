@@ -1,0 +1,93 @@
+"""A case turned into a coupled run: the initial state and the solver settings in one place.
+
+The command line (``tetherdyn run``) and Python users go through :func:`prepare_run`, so both
+start from the same state: by default the static equilibrium of the buoy and all its legs
+(thesis 4.2.5, MODEL.md section 5), found by :func:`tetherdyn.statics.solve_equilibrium` from the
+pose the case gives. ``coupling`` and ``statics`` are sibling layers, so this bridge lives here.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from tetherdyn.coupling.system import CoupledSystem
+from tetherdyn.enums import CableFormulation
+from tetherdyn.errors import ConvergenceError, InputError
+from tetherdyn.model.case import Case
+from tetherdyn.model.compile import SolverSettings, compile_solver
+from tetherdyn.model.system import compile_system
+from tetherdyn.statics import SystemEquilibrium, solve_equilibrium
+
+__all__ = ["PreparedRun", "prepare_run", "initial_state"]
+
+
+@dataclass(frozen=True)
+class PreparedRun:
+    """Everything a coupled run needs besides the time window.
+
+    Attributes
+    ----------
+    system : CoupledSystem
+        Buoy, legs and sea (SI).
+    settings : SolverSettings
+        The case's solver section in the physics' terms.
+    initial : SystemEquilibrium or None
+        Static equilibrium the run starts from (``None``: the given pose at rest).
+    coupling : dict
+        Keyword arguments of :func:`tetherdyn.coupling.run_coupled` from the settings.
+    """
+
+    system: CoupledSystem
+    settings: SolverSettings
+    initial: SystemEquilibrium | None
+    coupling: dict[str, Any]
+
+
+def initial_state(system: CoupledSystem, settings: SolverSettings) -> SystemEquilibrium | None:
+    """The state a coupled run starts from, as ``solver.initial_state`` asks.
+
+    Raises
+    ------
+    tetherdyn.errors.ConvergenceError
+        The static equilibrium was asked for and did not converge; the message gives the
+        remaining residual and how to start from the given pose instead.
+    """
+    if settings.initial_state == "as_given":
+        return None
+    eq = solve_equilibrium(system, tol=min(settings.statics_tolerance, 1e-6),
+                           max_iter=max(settings.statics_max_iterations, 40))
+    if not eq.converged:
+        raise ConvergenceError(
+            "solver.initial_state: static: the static equilibrium of the buoy and its legs did "
+            f"not converge ({eq.message}; residual {abs(eq.residual).max():.3g} N or N m). "
+            "Check the buoy's mass against its buoyancy and the legs' lengths, or set "
+            "solver.initial_state: as_given to start from the given pose at rest.")
+    return eq
+
+
+def prepare_run(case: Case, env: Any = None) -> PreparedRun:
+    """Compile a case for a coupled run and find its initial state.
+
+    Parameters
+    ----------
+    case : Case
+        Validated case with ``buoy`` and ``lines``.
+    env : Environment, optional
+        The compiled sea (default compiled from the case).
+    """
+    settings = compile_solver(case)
+    if settings.formulation != CableFormulation.LARGE_ANGLE:
+        raise InputError("solver.formulation", case.solver.formulation,
+                         "large_angle (the small-angle formulation is not implemented yet)")
+    system = compile_system(case, env)
+    coupling = {
+        "substeps": settings.substeps,
+        "scheme": settings.buoy_scheme.name.lower(),
+        "alpha": settings.alpha,
+        "tol": settings.tolerance,
+        "max_iter": settings.max_iterations,
+        "coupling_tol": settings.coupling_tolerance,
+        "coupling_max_iter": settings.coupling_max_iterations,
+    }
+    return PreparedRun(system, settings, initial_state(system, settings), coupling)
