@@ -4,7 +4,8 @@ One substep of length h from node k maps :math:`\\mathbf y_k` to
 
 .. math::
 
-   \\mathbf K_i = \\mathbf f\\Big(s_k + c_i h,\\; \\mathbf y_k + h \\sum_j a_{ij} \\mathbf K_j\\Big),
+   \\mathbf K_i = \\mathbf f\\Big(s_k + c_i h,\\;
+       \\mathbf y_k + h \\sum_j a_{ij} \\mathbf K_j\\Big),
    \\qquad \\mathbf y_{k+1} = \\mathbf y_k + \\tfrac h2 (\\mathbf K_1 + \\mathbf K_2),
 
 :math:`c_{1,2} = \\tfrac12 \\mp \\tfrac{\\sqrt3}{6}`,
@@ -26,11 +27,13 @@ The stage equations (12 unknowns) are solved by a chord-Newton method with the s
 :math:`\\mathbf J_i = \\partial \\mathbf f/\\partial \\mathbf y` by forward differences
 (relative step :data:`FD_REL` of the column scale: the line length for positions, the reference
 tension for tensions), refreshed every :data:`REFRESH` iterations, warm-started from the
-substep's previous slopes, to :data:`INNER_TOL` (far below any outer tolerance). The sensitivity of the
+substep's previous slopes, to :data:`INNER_TOL` (far below any outer tolerance). The
+sensitivity of the
 step follows from the implicit-function theorem with the same factorization:
 :math:`(\\mathbf I - h[a_{ij}\\mathbf J_i])\\, \\partial \\mathbf K/\\partial \\mathbf y_k =
 [\\mathbf J_1; \\mathbf J_2]` and :math:`\\partial\\mathbf y_{k+1}/\\partial\\mathbf y_k =
-\\mathbf I + \\tfrac h2 (\\partial\\mathbf K_1 + \\partial\\mathbf K_2)/\\partial\\mathbf y_k` -- the
+\\mathbf I + \\tfrac h2 (\\partial\\mathbf K_1 + \\partial\\mathbf K_2)/\\partial\\mathbf y_k`
+-- the
 thesis's homogeneous solutions of the discrete map.
 
 Newmark history rows: stage i of substep k is evaluation point ``e = 2 k + i``.
@@ -170,11 +173,15 @@ def _stage_rhs(props, env, hist, k, dyn, adt, gam, t, st, fst):
 def _inner(props, env, hist, k, dyn, adt, gam, t, y, kk, cw, jac):
     """Chord-Newton on the stage slopes kk (12,) of substep k.
 
-    The stage Jacobian is refreshed at the first iteration and every :data:`REFRESH` iterations;
-    with ``jac`` it is refreshed at the solution and dK/dy is left in cw.B[:, 1:7].
+    The factorized iteration matrix of each substep is kept (``cw[0][k]``, ``cw[5][k]``) and
+    reused by later sweeps; it is refreshed when missing, every :data:`REFRESH` iterations, and
+    -- with ``jac`` -- at the solution, where dK/dy is left in cw.B[:, 1:7]. A warm start that
+    already satisfies the stage equations costs two right-hand-side evaluations.
     """
     rp = props[0]
-    mm, bb, jj, st, piv, fst = cw[0], cw[1], cw[2], cw[3], cw[5], cw[6]
+    bb, jj, st, fst, valid = cw[1], cw[2], cw[3], cw[6], cw[7]
+    mm = cw[0][k]
+    piv = cw[5][k]
     h = props[3][k + 1] - props[3][k]
     lref, tref = rp[P_LREF], rp[P_TREF]
     conv = math.inf
@@ -182,33 +189,49 @@ def _inner(props, env, hist, k, dyn, adt, gam, t, y, kk, cw, jac):
     for it in range(MAX_INNER):
         _stage_values(y, kk, h, st)
         _stage_rhs(props, env, hist, k, dyn, adt, gam, t, st, fst)
-        if it % REFRESH == 0:
-            if not _stage_jacobian(props, env, hist, k, dyn, adt, gam, t, h, st, jj, mm, piv,
-                                   fst):
-                return False
+        res = 0.0
         for i in range(2):
             for c in range(6):
-                bb[6 * i + c, 0] = fst[i, c] - kk[6 * i + c]
+                r = fst[i, c] - kk[6 * i + c]
+                bb[6 * i + c, 0] = r
+                x = abs(r) * h / (lref if c < 3 else tref)
+                if not (x <= 1e300):
+                    valid[k] = 0
+                    return False
+                if x > res:
+                    res = x
+        if res <= INNER_TOL:
+            ok = True
+            break
+        if valid[k] == 0 or (it > 0 and it % REFRESH == 0):
+            if not _stage_jacobian(props, env, hist, k, dyn, adt, gam, t, h, st, jj, mm, piv,
+                                   fst):
+                valid[k] = 0
+                return False
+            valid[k] = 1
         _lu_solve(mm, piv, bb, 0, 12)
         conv = 0.0
         for r in range(12):
             kk[r] += bb[r, 0]
-            sc = lref if (r % 6) < 3 else tref
-            x = abs(bb[r, 0]) * h / sc
-            if not (x <= 1e300):
-                return False
+            x = abs(bb[r, 0]) * h / (lref if (r % 6) < 3 else tref)
             if x > conv:
                 conv = x
+        if not (conv <= 1e300):
+            valid[k] = 0
+            return False
         if conv <= INNER_TOL:
             ok = True
             break
     if not ok and not (conv <= 1e3 * INNER_TOL):
+        valid[k] = 0
         return False
     if jac:
         _stage_values(y, kk, h, st)
         _stage_rhs(props, env, hist, k, dyn, adt, gam, t, st, fst)
         if not _stage_jacobian(props, env, hist, k, dyn, adt, gam, t, h, st, jj, mm, piv, fst):
+            valid[k] = 0
             return False
+        valid[k] = 1
         for r in range(12):
             for c in range(6):
                 bb[r, 1 + c] = jj[r, c]
@@ -221,8 +244,9 @@ def _inner(props, env, hist, k, dyn, adt, gam, t, y, kk, cw, jac):
 def gauss_substep(props, env, hist, k, dyn, adt, gam, t, y, yout, cw, jac, dphi):
     """One collocation substep from y (6,) into yout (6,); with ``jac`` dy_out/dy into dphi.
 
-    ``cw = (M (12,12), B (12,7), J (12,6), stages (2,6), slopes (S,12), pivots (12,),
-    stage rhs (2,6))``. Returns False if the stage equations could not be solved.
+    ``cw = (LU (S,12,12), B (12,7), J (12,6), stages (2,6), slopes (S,12), pivots (S,12),
+    stage rhs (2,6), LU valid flags (S,))``. Returns False if the stage equations could not be
+    solved.
     """
     kk = cw[4][k]
     ok = _inner(props, env, hist, k, dyn, adt, gam, t, y, kk, cw, jac)

@@ -4,7 +4,8 @@ Each end of a line is, independently, one of
 
 * :class:`FixedEnd` -- stationary (anchor), :math:`\\mathbf r = \\mathbf r_A` (thesis 2.18);
 * :class:`SinusoidalMotion` -- prescribed motion
-  :math:`\\mathbf r(t) = \\mathbf c + \\mathbf A \\sin(2\\pi t/T_p + \\varphi)` in any direction;
+  :math:`\\mathbf r(t) = \\mathbf c + R(t)\\,\\mathbf A \\sin(2\\pi t/T_p + \\varphi)` in any
+  direction, with an optional half-cosine start ramp R (R = 1 without);
 * :class:`TabulatedMotion` -- prescribed positions, linearly interpolated in time (held
   constant outside the table);
 * :class:`ForceEnd` -- prescribed external force :math:`\\mathbf F` applied **to the line end**
@@ -14,7 +15,7 @@ Each end of a line is, independently, one of
 * :class:`ExternalEnd` -- the position is handed to the step kernel by the coupling layer.
 
 :func:`encode_end` maps an end to the integer code of :class:`tetherdyn.enums.LineEndKind`, a
-parameter vector ``par`` (8 floats) and a time table ``tab`` (n x 4: time, x, y, z), which the
+parameter vector ``par`` (9 floats) and a time table ``tab`` (n x 4: time, x, y, z), which the
 kernel :func:`end_condition` evaluates at any time.
 """
 
@@ -76,7 +77,7 @@ class FixedEnd:
 
 @dataclass(frozen=True, eq=False)
 class SinusoidalMotion:
-    """Prescribed harmonic motion :math:`\\mathbf c + \\mathbf A \\sin(2\\pi t / T_p + \\varphi)`.
+    """Prescribed harmonic motion :math:`\\mathbf c + R(t)\\mathbf A \\sin(2\\pi t/T_p + \\varphi)`.
 
     Parameters
     ----------
@@ -88,12 +89,18 @@ class SinusoidalMotion:
         Period T_p [s], > 0.
     phase : float, optional
         Phase phi [rad].
+    ramp : float, optional
+        Duration T_r of the half-cosine start ramp
+        :math:`R = \\tfrac12(1 - \\cos(\\pi t/T_r))` for t < T_r [s]; 0: no ramp. With
+        ``phase = 0`` the ramped motion starts with zero velocity and acceleration (a smooth
+        start from rest).
     """
 
     center: ArrayLike
     amplitude: ArrayLike
     period: float
     phase: float = 0.0
+    ramp: float = 0.0
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "center", _vec3("end.center", self.center))
@@ -102,12 +109,17 @@ class SinusoidalMotion:
             raise InputError("end.period", self.period, "a period > 0 [s]")
         if not math.isfinite(self.phase):
             raise InputError("end.phase", self.phase, "a finite phase [rad]")
+        if not (math.isfinite(self.ramp) and self.ramp >= 0.0):
+            raise InputError("end.ramp", self.ramp, "a ramp duration >= 0 [s]")
 
     def position_at(self, t: float) -> NDArray[np.float64]:
         """Position at time t [m]."""
         c = np.asarray(self.center)
         a = np.asarray(self.amplitude)
-        return c + a * math.sin(2.0 * math.pi * t / self.period + self.phase)
+        r = 1.0
+        if self.ramp > 0.0 and t < self.ramp:
+            r = 0.5 * (1.0 - math.cos(math.pi * max(t, 0.0) / self.ramp))
+        return c + r * a * math.sin(2.0 * math.pi * t / self.period + self.phase)
 
 
 @dataclass(frozen=True, eq=False)
@@ -184,10 +196,10 @@ End = FixedEnd | SinusoidalMotion | TabulatedMotion | ForceEnd | ExternalEnd
 def encode_end(end: End, name: str = "end") -> tuple[int, NDArray[np.float64], NDArray[np.float64]]:
     """Kernel encoding of an end: ``(LineEndKind code, par (8,), tab (n, 4))``.
 
-    ``par`` holds ``[cx, cy, cz, ax, ay, az, period, phase]`` for a sinusoid, the position or
+    ``par`` holds ``[cx, cy, cz, ax, ay, az, period, phase, ramp]`` for a sinusoid, the position or
     force in ``par[0:3]`` otherwise; ``tab`` rows are ``(t, x, y, z)`` for tables.
     """
-    par = np.zeros(8)
+    par = np.zeros(9)
     tab = np.zeros((1, 4))
     if isinstance(end, FixedEnd | ExternalEnd):
         par[0:3] = np.asarray(end.position)
@@ -197,6 +209,7 @@ def encode_end(end: End, name: str = "end") -> tuple[int, NDArray[np.float64], N
         par[3:6] = np.asarray(end.amplitude)
         par[6] = end.period
         par[7] = end.phase
+        par[8] = end.ramp
         code = LineEndKind.SINUSOIDAL
     elif isinstance(end, TabulatedMotion):
         tab = np.column_stack((end.times, end.positions))
@@ -245,6 +258,8 @@ def end_condition(code, par, tab, t):
     """
     if code == 1:  # SINUSOIDAL
         sn = math.sin(2.0 * math.pi * t / par[6] + par[7])
+        if par[8] > 0.0 and t < par[8]:
+            sn *= 0.5 * (1.0 - math.cos(math.pi * max(t, 0.0) / par[8]))
         return 0, par[0] + par[3] * sn, par[1] + par[4] * sn, par[2] + par[5] * sn
     if code == 2:  # TABULATED_MOTION
         x, y, z = _interp_tab(tab, t)

@@ -15,9 +15,11 @@
 ``n_i`` equal substeps and into shooting segments so that, with the growth-rate estimate
 :math:`\\lambda_i` of the linearized spatial problem in interval i,
 
-* :math:`\\lambda_i h_{sub} \\le` :data:`C_SUB` (= 1.5): the collocation step stays accurate
-  (about 1 % on :math:`e^{\\lambda h}`) for the fastest growing/decaying mode (it is A-stable,
-  so larger values stay bounded but lose accuracy);
+* :math:`\\lambda_i h_{sub} \\le` :data:`C_SUB` (= 2.5): the collocation step reproduces the
+  fastest growing/decaying mode to about 20 % per substep (:math:`R(\\mp 2.5)` = 0.098 / 10.1
+  against :math:`e^{\\mp 2.5}` = 0.082 / 12.2) -- these modes are boundary layers of width
+  :math:`1/\\lambda` near the ends and contact points, where the physics is already a local
+  detail; the method is A-stable, so larger values stay bounded;
 * :math:`\\lambda_i L_{seg} \\le` :data:`C_SEG` (= 3): error amplification per segment at most
   :math:`e^3 \\approx 20`.
 
@@ -76,12 +78,15 @@ from tetherdyn.cable.rhs import (
 from tetherdyn.enums import StrainLaw
 from tetherdyn.errors import InputError
 
-C_SUB = 1.5
+C_SUB = 2.5
 C_SEG = 3.0
-#: Largest number of substep nodes accepted [-] (memory: 3 history rows of 9 floats each).
-MAX_NODES = 400_000
+#: Largest number of substep nodes accepted [-] (memory: per node 3 history rows of 9
+#: floats and a 12 x 12 factorized collocation matrix).
+MAX_NODES = 100_000
 #: Slack floor of the tangent, as a fraction of the line's weight scale [-].
 T_FLOOR_FRACTION = 1e-4
+#: Tension below which a line counts as slack (event), fraction of the weight scale [-].
+T_SLACK_FRACTION = 1e-2
 
 
 def line_arrays(
@@ -153,7 +158,7 @@ def set_tension_scale(rp: NDArray[np.float64], t_ref: float) -> None:
     rp[P_TREF] = t_ref
     weight_scale = max(abs(rp[P_W]) * rp[P_L], 1e-3 * t_ref)
     rp[P_TFLOOR] = T_FLOOR_FRACTION * weight_scale
-    rp[P_TSLACK] = 2.0 * rp[P_TFLOOR]
+    rp[P_TSLACK] = T_SLACK_FRACTION * weight_scale
 
 
 def growth_rates(

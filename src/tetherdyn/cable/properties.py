@@ -72,7 +72,7 @@ class ElasticLaw:
 
 @dataclass(frozen=True)
 class PolynomialLaw:
-    """Cubic tension-strain polynomial :math:`T = c_1\\varepsilon + c_2\\varepsilon^2 + c_3\\varepsilon^3`.
+    """Cubic tension-strain law :math:`T = c_1\\varepsilon + c_2\\varepsilon^2 + c_3\\varepsilon^3`.
 
     Parameters
     ----------
@@ -144,7 +144,8 @@ class TableLaw:
     def __post_init__(self) -> None:
         e = np.asarray(self.strain, dtype=np.float64).ravel()
         t = np.asarray(self.tension, dtype=np.float64).ravel()
-        if e.size < 1 or e.size != t.size or not (np.all(np.isfinite(e)) and np.all(np.isfinite(t))):
+        finite = bool(np.all(np.isfinite(e)) and np.all(np.isfinite(t)))
+        if e.size < 1 or e.size != t.size or not finite:
             raise InputError("law.strain", self.strain,
                              "finite strains with one finite tension each")
         if e[0] < 0.0 or t[0] < 0.0:

@@ -21,11 +21,13 @@ with the hydrodynamic force per unit stretched length
 :math:`a_1 = \\tfrac12\\rho d C_{Dn}`, :math:`a_2 = \\tfrac12 \\rho\\pi d C_{Dt}`,
 :math:`a_{3n} = \\rho A (1 + C_{An})`, :math:`a_{4n} = \\rho A C_{An}`,
 :math:`a_{3t} = a_{4t} = \\rho A C_{At}` (the tangential Froude-Krylov term is neglected as in the
-thesis; with :math:`C_{At} = 0` these are exactly the thesis's a1-a4), :math:`\\mathbf q = \\mathbf u
+thesis; with :math:`C_{At} = 0` these are exactly the thesis's a1-a4),
+:math:`\\mathbf q = \\mathbf u
 - \\mathbf v` and the seabed foundation force :math:`\\mathbf f_b` per unit unstretched length
 (:class:`~tetherdyn.cable.properties.Seabed`).
 
-Velocity and acceleration are not states: at every evaluation point e (every collocation stage point)
+Velocity and acceleration are not states: at every evaluation point e (every collocation stage
+point)
 they follow from the position by the Newmark-like relations (thesis 2.15, MODEL.md), with
 :math:`\\gamma = (1-\\alpha)/\\alpha` and the history :math:`(\\mathbf r^n, \\mathbf v^n,
 \\mathbf a^n)` stored at that point:

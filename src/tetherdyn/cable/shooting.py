@@ -68,15 +68,17 @@ CONVERGED, MAX_ITER, LINE_SEARCH, SINGULAR, NON_FINITE = 0, 1, 2, 3, 4
 def make_work(props: tuple) -> tuple:
     """Scratch arrays of the Newton solver for a packed line (allocated once per line).
 
-    ``(A, F, Ft, dz, Yt, M, B, J, stages, slopes, ya, yb, dphi, gacc, gtmp, pivots, stage_rhs)``.
+    ``(A, F, Ft, dz, Yt, LU, B, J, stages, slopes, ya, yb, dphi, gacc, gtmp, pivots,
+    stage_rhs, LU_valid)``.
     """
     m = int(props[1][I_NSEG])
     ns = int(props[1][I_NSUB])
     n = 6 * (m + 1)
     return (np.zeros((n, W)), np.zeros(n), np.zeros(n), np.zeros(n), np.zeros((m + 1, 6)),
-            np.zeros((12, 12)), np.zeros((12, 7)), np.zeros((12, 6)), np.zeros((2, 6)),
+            np.zeros((ns, 12, 12)), np.zeros((12, 7)), np.zeros((12, 6)), np.zeros((2, 6)),
             np.zeros((ns, 12)), np.zeros(6), np.zeros(6), np.zeros((6, 6)), np.zeros((6, 6)),
-            np.zeros((6, 6)), np.zeros(12, dtype=np.int64), np.zeros((2, 6)))
+            np.zeros((6, 6)), np.zeros((ns, 12), dtype=np.int64), np.zeros((2, 6)),
+            np.zeros(ns, dtype=np.int64))
 
 
 @njit
@@ -88,7 +90,7 @@ def shoot_segment(props, env, hist, j, dyn, adt, gam, t, y0, work, jac, rec, yno
     Returns False if a substep failed.
     """
     seg = props[4]
-    cw = (work[5], work[6], work[7], work[8], work[9], work[15], work[16])
+    cw = (work[5], work[6], work[7], work[8], work[9], work[15], work[16], work[17])
     ya, yb, dphi, gacc, gtmp = work[10], work[11], work[12], work[13], work[14]
     for c in range(6):
         ya[c] = y0[c]

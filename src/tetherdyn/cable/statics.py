@@ -30,7 +30,14 @@ import numpy as np
 from numpy.typing import NDArray
 
 from tetherdyn.cable.catenary import catenary_shape_3d, solve_catenary
-from tetherdyn.cable.ends import End, ExternalEnd, FixedEnd, ForceEnd, SinusoidalMotion, TabulatedMotion
+from tetherdyn.cable.ends import (
+    End,
+    ExternalEnd,
+    FixedEnd,
+    ForceEnd,
+    SinusoidalMotion,
+    TabulatedMotion,
+)
 from tetherdyn.cable.pack import (
     growth_rates,
     interval_stats,
@@ -44,7 +51,7 @@ from tetherdyn.cable.results import LineStatics
 from tetherdyn.cable.rhs import P_BEDDEPTH, P_EA, P_TANSLOPE, P_TFLOOR, P_W
 from tetherdyn.cable.shooting import CONVERGED, make_work, solve_bvp
 from tetherdyn.errors import InputError
-from tetherdyn.waves.field import DEPTH, G, RHO
+from tetherdyn.waves.field import DEPTH, RHO, G
 
 __all__ = ["solve_line_statics"]
 

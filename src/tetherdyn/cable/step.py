@@ -30,12 +30,14 @@ A step that fails is first retried once with alpha = 1 for that step only (statu
 response that makes the trapezoidal rule struggle on stiff nonlinear lines at large dt.
 
 Start guess: the linear extrapolation ``2 y^n - y^(n-1)`` or the previous solution, whichever
-has the lower merit (the extrapolation alone made steps at dt = 1 s fail on the 250 m chain). **Failed steps** (no convergence within ``max_iter``, stalled line search):
-if the alpha = 1 retry fails too, the best (lowest-merit, always finite) iterate is accepted
-and the history advanced from it; the caller records an event. Halving the step is not attempted: a smaller step makes the spatial
-problem stiffer (lambda ~ 1/(alpha dt)), which the fixed layout cannot follow. If even the start
-guess cannot be evaluated (non-finite), the line keeps its previous shape and its velocities and
-accelerations are set to zero (event NON_FINITE).
+has the lower merit (at large dt the previous solution is sometimes the better guess).
+
+**Failed steps** (no convergence within ``max_iter``, stalled line search, even with the
+alpha = 1 retry): the best (lowest-merit, always finite) iterate is accepted and the history
+advanced from it; the caller records an event. Halving the step is not attempted: a smaller
+step makes the spatial problem stiffer (lambda ~ 1/(alpha dt)), which the fixed layout cannot
+follow. If even the start guess cannot be evaluated (non-finite), the line keeps its previous
+shape and its velocities and accelerations are set to zero (event NON_FINITE).
 """
 
 from __future__ import annotations

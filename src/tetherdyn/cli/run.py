@@ -107,7 +107,7 @@ def print_summary(ds: Any, *, start: float | None = None) -> None:
         for col in ("", "units", "mean", "std", "min", "max", "4 std"):
             tab.add_column(col, justify="left" if col in ("", "units") else "right")
         for r in rows:
-            tab.add_row(r.name, r.units, *(f"{v:.5g}" for v in (r.mean, r.std, r.min, r.max,
+            tab.add_row(r.name, r.units, *(f"{v:.4g}" for v in (r.mean, r.std, r.min, r.max,
                                                                 r.significant)))
         con.print(tab)
     h = s.health

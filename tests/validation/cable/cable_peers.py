@@ -162,7 +162,8 @@ def write_moordyn_input(path: Path, case: Case, n_segments: int, dt: float,
     for i in range(n):
         a = case.anchors[i]
         rows.append(f"{2 * i + 1}  Fixed  {_f(a[0])}  {_f(a[1])}  {_f(a[2])}  0  0  0  0")
-        rows.append(f"{2 * i + 2}  Coupled  {_f(x0[i, 0])}  {_f(x0[i, 1])}  {_f(x0[i, 2])}  0  0  0  0")
+        rows.append(f"{2 * i + 2}  Coupled  {_f(x0[i, 0])}  {_f(x0[i, 1])}  {_f(x0[i, 2])}  "
+                    "0  0  0  0")
     rows += [
         "---------------------- LINES ----------------------------------------",
         "ID  LineType  AttachA  AttachB  UnstrLen  NumSegs  LineOutputs",
@@ -193,12 +194,13 @@ def write_moordyn_input(path: Path, case: Case, n_segments: int, dt: float,
 
 def run_moordyn(case: Case, n_segments: int, dt: float, duration: float,
                 coupling_dt: float = 0.01, output_interval: float | None = None,
-                scheme: str = "RK2", workdir: str | Path | None = None) -> PeerRun:
+                scheme: str = "RK2", workdir: str | Path | None = None,
+                tmax_ic: float = 300.0) -> PeerRun:
     """Run MoorDyn-C v2 on ``case`` with the fairleads prescribed; see the module docstring.
 
     ``dt`` is MoorDyn's internal step dtM [s]; ``coupling_dt`` the step of the calls to
     ``moordyn.Step`` [s] (a multiple of dt is best); outputs every ``output_interval`` [s]
-    (default: every coupling step).
+    (default: every coupling step); ``tmax_ic`` bounds MoorDyn's initial-condition solve [s].
     """
     import moordyn  # peer program, optional dependency
 
@@ -208,7 +210,7 @@ def run_moordyn(case: Case, n_segments: int, dt: float, duration: float,
         workdir = own_tmp.name
     try:
         path = write_moordyn_input(Path(workdir) / f"{case.name}.txt", case, n_segments, dt,
-                                   scheme=scheme)
+                                   scheme=scheme, tmax_ic=tmax_ic)
         n = len(case.anchors)
         every = 1 if output_interval is None else max(1, round(output_interval / coupling_dt))
         n_steps = round(duration / coupling_dt)

@@ -18,7 +18,7 @@ import pytest
 
 pytest.importorskip("moordyn")
 
-from cable_peers import (  # noqa: E402
+from cable_peers import (
     chain_case,
     moordyn_stable_dt,
     relative_error,
@@ -28,7 +28,7 @@ from cable_peers import (  # noqa: E402
     taut_case,
 )
 
-from tetherdyn.cable.catenary import solve_catenary  # noqa: E402
+from tetherdyn.cable.catenary import solve_catenary
 
 pytestmark = pytest.mark.peer
 
@@ -92,7 +92,7 @@ def _compare(case, md_runs, td_settings, duration):
     n_md = sorted(md_runs)
     md_c, md_f = (_series(md_runs[n], times) for n in n_md)
     td = [_series(run_tetherdyn(case, n_points=n, dt=dt, duration=duration,
-                                output_interval=DT_OUT), times)
+                                output_interval=DT_OUT if dt <= DT_OUT else None), times)
           for n, dt in td_settings]
     err = {}
     for k, name in enumerate(("fairlead", "anchor")):
@@ -105,14 +105,17 @@ def _compare(case, md_runs, td_settings, duration):
     return err
 
 
+@pytest.mark.slow  # ~30 s: tetherdyn at dt = 0.05 s needs many RK4 substeps on this chain
 def test_chain_on_seabed_vs_moordyn(md_chain) -> None:
     case, md_runs = md_chain
-    err = _compare(case, md_runs, [(41, 0.05), (81, 0.025)], CHAIN_DURATION)
+    err = _compare(case, md_runs, [(41, 0.1), (81, 0.05)], CHAIN_DURATION)
     for name, (td_conv, md_conv, delta) in err.items():
         # tetherdyn must be converged: halving dt and the interval size moves it < 1 % of range
+        # (measured 0.6 % fairlead, 0.8 % anchor)
         assert td_conv < 0.01, (name, err)
         # 2 % of the range (the criterion) plus MoorDyn's own discretization error,
-        # estimated by its 80- minus 40-segment difference (measured 1.6-3 % of the range)
+        # estimated by its 80- minus 40-segment difference (measured 3.2 % fairlead, 4.1 %
+        # anchor; tetherdyn vs MoorDyn-80 measured 1.9 % and 1.7 %)
         assert delta < 0.02 + md_conv, (name, err)
 
 
@@ -121,7 +124,8 @@ def test_taut_line_vs_moordyn(md_taut) -> None:
     # MoorDyn's taut line converges fast (20 vs 160 segments: 0.2 % of the range)
     assert relative_error(md_runs[20].fairlead_tension[:, 0],
                           md_runs[40].fairlead_tension[:, 0]) < 0.01
-    err = _compare(case, md_runs, [(21, 0.02), (41, 0.01)], TAUT_DURATION)
+    err = _compare(case, md_runs, [(11, 0.1), (21, 0.05)], TAUT_DURATION)
     for name, (td_conv, md_conv, delta) in err.items():
-        assert td_conv < 0.01, (name, err)  # converged within 1 % of the range
-        assert delta < 0.02 + md_conv, (name, err)  # the 2 % (+ MoorDyn's own error)
+        assert td_conv < 0.01, (name, err)  # converged within 1 % of the range (meas. 3e-5)
+        # the 2 % (+ MoorDyn's own error, measured 3e-5); measured delta 1e-4
+        assert delta < 0.02 + md_conv, (name, err)

@@ -17,11 +17,11 @@ import pytest
 
 pytest.importorskip("moorpy")
 
-from cable_peers import moorpy_catenary  # noqa: E402
+from cable_peers import moorpy_catenary
 
-from tetherdyn.cable import ElasticLaw, FixedEnd, LineType, Seabed, solve_line_statics  # noqa: E402
-from tetherdyn.cable.catenary import solve_catenary  # noqa: E402
-from tetherdyn.waves.field import empty_env  # noqa: E402
+from tetherdyn.cable import ElasticLaw, FixedEnd, LineType, Seabed, solve_line_statics
+from tetherdyn.cable.catenary import solve_catenary
+from tetherdyn.waves.field import empty_env
 
 pytestmark = pytest.mark.peer
 

@@ -42,14 +42,16 @@ def test_example_a_free_hanging() -> None:
 
 def test_example_a_profile() -> None:
     sol = solve_catenary(250.0, 1000.0, 5e8, 200.0, 100.0, seabed=False)
-    ref = np.array([
-        (0.0, 0.0, 0.0, 122_599.70),
-        (50.0, 47.807_411, -13.370_924, 109_231.88),
-        (100.0, 96.700_938, -4.989_170, 117_611.73),
-        (150.0, 138.922_955, 21.397_094, 143_991.09),
-        (200.0, 172.799_698, 58.067_704, 180_649.80),
-        (250.0, 200.0, 100.0, 222_565.20),
-    ])
+    ref = np.array(
+        [
+            (0.0, 0.0, 0.0, 122_599.70),
+            (50.0, 47.807_411, -13.370_924, 109_231.88),
+            (100.0, 96.700_938, -4.989_170, 117_611.73),
+            (150.0, 138.922_955, 21.397_094, 143_991.09),
+            (200.0, 172.799_698, 58.067_704, 180_649.80),
+            (250.0, 200.0, 100.0, 222_565.20),
+        ]
+    )
     x, z, t = catenary_shape(sol, ref[:, 0])
     # positions are printed to 1e-6 m, tensions to 0.01 N: compare to the printed rounding
     np.testing.assert_allclose(x, ref[:, 1], rtol=0, atol=1e-6)
@@ -210,13 +212,21 @@ def test_oc4_deepcwind_line() -> None:
 
 def _irvine_residual(sol) -> tuple[float, float]:
     """Irvine's span/rise equations evaluated here, independently of the solver's kernel."""
-    h, v, w, L, ea, cb = (sol.horizontal_tension, sol.vertical_tension_fairlead, sol.weight,
-                          sol.length, sol.ea, sol.cb)
+    h, v, w, L, ea, cb = (
+        sol.horizontal_tension,
+        sol.vertical_tension_fairlead,
+        sol.weight,
+        sol.length,
+        sol.ea,
+        sol.cb,
+    )
     if sol.regime == "suspended":
         va = v - w * L
         x = h / w * (math.asinh(v / h) - math.asinh(va / h)) + h * L / ea
-        z = h / w * (math.sqrt(1 + (v / h) ** 2) - math.sqrt(1 + (va / h) ** 2)) + (
-            v * L - w * L * L / 2) / ea
+        z = (
+            h / w * (math.sqrt(1 + (v / h) ** 2) - math.sqrt(1 + (va / h) ** 2))
+            + (v * L - w * L * L / 2) / ea
+        )
     else:
         lb = L - v / w
         x = lb + h / w * math.asinh(v / h) + h * L / ea
@@ -324,8 +334,10 @@ def test_shape_3d_places_the_line_in_its_plane() -> None:
     np.testing.assert_allclose(np.linalg.norm(tvec, axis=1), t, rtol=1e-12)
     # fairlead tension vector = (H along the line's direction, V_F up)
     np.testing.assert_allclose(
-        tvec[-1], sol.horizontal_tension * direction + [0, 0, sol.vertical_tension_fairlead],
-        rtol=1e-12)
+        tvec[-1],
+        sol.horizontal_tension * direction + [0, 0, sol.vertical_tension_fairlead],
+        rtol=1e-12,
+    )
 
 
 @pytest.mark.parametrize(
@@ -351,3 +363,20 @@ def test_input_errors(kwargs, field) -> None:
     sol = solve_catenary(250.0, 1000.0, 5e8, 200.0, 50.0)
     with pytest.raises(InputError):
         catenary_shape(sol, [251.0])
+
+
+@pytest.mark.parametrize(
+    ("args", "h_ref", "v_ref"),
+    [
+        ((250.0, 1000.0, 5e8, 200.0, 100.0, 0.0, False), 109_067.470, 194_009.161),  # example A
+        ((250.0, 1000.0, 5e8, 220.0, 50.0, 0.5, True), 16_966.7891, 64_777.4415),  # example B'
+    ],
+)
+def test_bisection_fallback_reaches_the_worked_examples(args, h_ref, v_ref) -> None:
+    # max_iter=1 makes the first Newton pass fail, so the nested-bisection fallback must bring
+    # the answer (iterations >= 1000 flags it); same table rounding as above
+    length, w, ea, x_f, z_f, cb, seabed = args
+    sol = solve_catenary(length, w, ea, x_f, z_f, cb=cb, seabed=seabed, max_iter=1)
+    assert sol.converged and sol.iterations >= 1000
+    assert sol.horizontal_tension == pytest.approx(h_ref, abs=1e-3)
+    assert sol.vertical_tension_fairlead == pytest.approx(v_ref, abs=1e-3)

@@ -1,0 +1,240 @@
+"""Cable solver benchmark: tetherdyn's direct integration side by side with MoorDyn v2.
+
+Run ``python benchmarks/bench_cable.py [--quick]``. Three cases (see
+``tests/validation/cable/cable_peers.py``): a chain with most of its length on the seabed, a taut
+stiff synthetic line, and a three-leg chain mooring whose fairleads surge together.
+
+For each case and code:
+
+1. **Accuracy search.** Runs over a grid of resolutions (MoorDyn: segments N with an RK4 step at
+   a fixed fraction of the shortest node period; tetherdyn: output/integration points and time
+   step). The error of a run is the largest fairlead-tension difference from that code's own
+   finest (converged) run, over every line and the whole run, as a fraction of the reference's
+   tension range; both series are smoothed with the same 0.5 s running mean (MoorDyn's
+   touchdown jolts). The cheapest run within 1 % and within 2 % is reported with its wall time per
+   simulated second. The two references are also compared with each other.
+2. **Cost growth with nodes** (20 to 320) on a short run: MoorDyn at a fixed step (per-step
+   cost) and at its stable step (which shrinks with N), tetherdyn at a fixed step.
+
+MoorDyn times exclude its initial-condition solve (reported separately); tetherdyn times
+include its initial statics (small). Writes markdown to stdout and JSON + markdown to
+``benchmarks/results/``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import sys
+import time
+from datetime import UTC, datetime
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent / "tests" / "validation" / "cable"))
+
+from cable_peers import (  # noqa: E402
+    chain_case,
+    moordyn_stable_dt,
+    run_moordyn,
+    run_tetherdyn,
+    smooth,
+    taut_case,
+    three_leg_case,
+)
+
+DT_OUT = 0.05  # [s]
+WINDOW = 0.5  # smoothing window [s], as in the validation tests
+MD_FRACTIONS = (0.2, 0.4)  # RK4 step / shortest node period (RK4 is stable up to ~0.45)
+MD_COUPLING = 0.01  # [s]
+
+
+def _md(case, n, fraction, duration, tmax_ic=300.0, dt=None):
+    dt = dt or moordyn_stable_dt(case.line, n, fraction=fraction, kbot=case.kbot, cbot=case.cbot)
+    run = run_moordyn(case, n, dt, duration, coupling_dt=MD_COUPLING, output_interval=DT_OUT,
+                      scheme="RK4", tmax_ic=tmax_ic)
+    return run, run.wall_time - run.wall_time_init, run.wall_time_init
+
+
+def _td(case, n_points, dt, duration):
+    run = run_tetherdyn(case, n_points, dt, duration,
+                        output_interval=DT_OUT if dt <= DT_OUT else None)
+    ok = all(r["status"] == 0 for r in run.info["runs"])
+    return run, run.wall_time, ok
+
+
+def _series(run, times):
+    """Smoothed fairlead tensions of every line at ``times``, (nt, n_lines) [N]."""
+    t = run.fairlead_tension
+    out = np.column_stack([np.interp(times, run.time, t[:, i]) for i in range(t.shape[1])])
+    return smooth(out, DT_OUT, WINDOW)
+
+
+def _error(series, ref):
+    return float(np.max(np.abs(series - ref) / np.ptp(ref, axis=0)))
+
+
+def accuracy(case, duration, md_grid, md_ref, td_grid, td_ref, log):
+    times = np.arange(0.0, duration + 1e-9, DT_OUT)
+    rows = []
+    ref_md, _, t_ic = _md(case, md_ref[0], md_ref[1], duration)
+    log(f"  MoorDyn reference N={md_ref[0]} done (init {t_ic:.1f} s)")
+    failed_refs = []
+    for cand in td_ref:  # the finest candidate whose every step converged
+        ref_td, _, ok = _td(case, cand[0], cand[1], duration)
+        log(f"  tetherdyn reference n={cand[0]} dt={cand[1]} done (ok={ok})")
+        if ok:
+            td_ref = cand
+            break
+        failed_refs.append({"nodes": cand[0], "dt": cand[1],
+                            "message": ref_td.info["runs"][0]["message"]})
+    else:
+        raise RuntimeError(f"no tetherdyn reference converged: {failed_refs}")
+    s_md, s_td = _series(ref_md, times), _series(ref_td, times)
+    cross = _error(s_td, s_md)
+    for n, frac in md_grid:
+        run, wall, t_ic = _md(case, n, frac, duration)
+        rows.append({"code": "MoorDyn", "nodes": n + 1, "segments": n, "dt": run.dt,
+                     "fraction": frac, "wall_per_sim_s": wall / duration,
+                     "init_s": t_ic, "error": _error(_series(run, times), s_md), "ok": True})
+        log(f"  MoorDyn N={n} f={frac}: {rows[-1]['error']:.4f}, {wall / duration:.4f} s/s")
+    for n, dt in td_grid:
+        run, wall, ok = _td(case, n, dt, duration)
+        rows.append({"code": "tetherdyn", "nodes": n, "segments": n - 1, "dt": dt,
+                     "substep_nodes": run.info["runs"][0]["n_nodes"],
+                     "wall_per_sim_s": wall / duration, "init_s": float("nan"),
+                     "error": _error(_series(run, times), s_td), "ok": ok})
+        log(f"  tetherdyn n={n} dt={dt}: {rows[-1]['error']:.4f}, {wall / duration:.4f} s/s")
+    return {"rows": rows, "reference_cross_error": cross,
+            "reference_md": {"segments": md_ref[0], "fraction": md_ref[1]},
+            "reference_td": {"nodes": td_ref[0], "dt": td_ref[1]},
+            "reference_td_failed": failed_refs}
+
+
+def cheapest(rows, code, target):
+    ok = [r for r in rows if r["code"] == code and r["ok"] and r["error"] <= target]
+    return min(ok, key=lambda r: r["wall_per_sim_s"]) if ok else None
+
+
+def scaling(case, nodes, duration, td_dt, log):
+    out = []
+    dt_fixed = moordyn_stable_dt(case.line, max(nodes), fraction=0.2, kbot=case.kbot,
+                                 cbot=case.cbot)
+    for n in nodes:
+        _, w_fixed, _ = _md(case, n, 0.2, duration, tmax_ic=2.0, dt=dt_fixed)
+        _, w_cfl, _ = _md(case, n, 0.2, duration, tmax_ic=2.0)
+        _, w_td, ok = _td(case, n + 1, td_dt, duration)
+        out.append({"nodes": n, "moordyn_fixed_dt": w_fixed / duration,
+                    "moordyn_stable_dt": w_cfl / duration, "tetherdyn": w_td / duration,
+                    "tetherdyn_ok": ok, "moordyn_dt_fixed": dt_fixed, "tetherdyn_dt": td_dt})
+        log(f"  N={n}: MD fixed {w_fixed / duration:.4f}, MD stable {w_cfl / duration:.4f}, "
+            f"TD {w_td / duration:.4f} s/s")
+    return out
+
+
+def _fmt(r):
+    if r is None:
+        return "not reached"
+    dt = f"{r['dt']:.2e}" if r["dt"] < 1e-2 else f"{r['dt']:g}"
+    return f"{r['wall_per_sim_s']:.4f} s/s (N={r['segments']}, dt={dt}, err {r['error']:.2%})"
+
+
+def markdown(results):
+    lines = [f"# bench_cable ({results['mode']}, {results['date']})", "",
+             f"Machine: {results['machine']}. Duration {results['duration']} s per run. Wall time "
+             "per simulated second; MoorDyn excludes its initial-condition solve; error = max "
+             "|T_F - T_F,ref| / range(T_F,ref) over all lines, 0.5 s running mean, against the "
+             "code's own finest run.", ""]
+    for name, res in results["cases"].items():
+        acc = res["accuracy"]
+        lines += [f"## {name}", "",
+                  f"References: MoorDyn N={acc['reference_md']['segments']}, tetherdyn "
+                  f"n={acc['reference_td']['nodes']} dt={acc['reference_td']['dt']} s; they "
+                  f"differ by {acc['reference_cross_error']:.2%} of the range."
+                  + "".join(f" tetherdyn n={f['nodes']} dt={f['dt']} s failed: {f['message']}."
+                            for f in acc.get("reference_td_failed", [])), "",
+                  "| target | MoorDyn | tetherdyn | speed-up (MD/TD) |", "|---|---|---|---|"]
+        for target in (0.01, 0.02, 0.005):
+            md, td = cheapest(acc["rows"], "MoorDyn", target), cheapest(acc["rows"], "tetherdyn",
+                                                                        target)
+            ratio = (f"{md['wall_per_sim_s'] / td['wall_per_sim_s']:.2f}x" if md and td
+                     else "n/a")
+            lines.append(f"| {target:.1%} | {_fmt(md)} | {_fmt(td)} | {ratio} |")
+        lines += ["", "| code | segments | dt [s] | error | wall/sim s | init [s] |",
+                  "|---|---|---|---|---|---|"]
+        for r in acc["rows"]:
+            lines.append(f"| {r['code']} | {r['segments']} | {r['dt']:.3g} | {r['error']:.2%}"
+                         f"{'' if r['ok'] else ' (failed steps)'} | {r['wall_per_sim_s']:.4f} | "
+                         f"{r['init_s']:.2f} |")
+        if res.get("scaling"):
+            lines += ["", "Cost growth with nodes (wall time per simulated second):", "",
+                      "| segments | MoorDyn fixed dt | MoorDyn stable dt | tetherdyn fixed dt |",
+                      "|---|---|---|---|"]
+            for s in res["scaling"]:
+                lines.append(f"| {s['nodes']} | {s['moordyn_fixed_dt']:.4f} | "
+                             f"{s['moordyn_stable_dt']:.4f} | {s['tetherdyn']:.4f}"
+                             f"{'' if s['tetherdyn_ok'] else ' (failed steps)'} |")
+        lines.append("")
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="30 s runs, smaller grids")
+    parser.add_argument("--cases", default="chain,taut,three_leg")
+    parser.add_argument("--no-write", action="store_true", help="do not write results/")
+    args = parser.parse_args(argv)
+    quick = args.quick
+    duration = 30.0 if quick else 100.0
+
+    def log(msg):
+        print(msg, file=sys.stderr, flush=True)
+
+    # compile tetherdyn's kernels before timing anything
+    run_tetherdyn(taut_case(), 11, 0.1, 0.2)
+    chain_md = [(20, 0.4), (40, 0.4), (40, 0.2), (80, 0.4), (80, 0.2)]
+    chain_td = [(21, 0.4), (21, 0.2), (41, 0.2), (41, 0.1), (81, 0.1)]
+    if not quick:
+        chain_md += [(160, 0.4)]
+        chain_td += [(41, 0.05)]
+    plan = {
+        "chain": (chain_case(), chain_md, (320 if not quick else 160, 0.2), chain_td,
+                  [(81, 0.025), (81, 0.05)] if not quick else [(81, 0.05)]),
+        "taut": (taut_case(), [(5, 0.4), (10, 0.4), (20, 0.4), (20, 0.2), (40, 0.2)],
+                 (160, 0.2), [(6, 0.4), (11, 0.4), (11, 0.2), (11, 0.1), (21, 0.05)],
+                 [(41, 0.025), (41, 0.05)]),
+        "three_leg": (three_leg_case(), chain_md[:5], (160, 0.2), chain_td[:5],
+                      [(81, 0.05), (41, 0.05)]),
+    }
+    results = {"mode": "quick" if quick else "full", "duration": duration,
+               "date": datetime.now(UTC).strftime("%Y-%m-%d %H:%M UTC"),
+               "machine": f"{platform.processor() or platform.machine()}, "
+                          f"python {platform.python_version()}", "cases": {}}
+    for name in args.cases.split(","):
+        case, md_grid, md_ref, td_grid, td_ref = plan[name]
+        log(f"{name}: accuracy search")
+        t0 = time.perf_counter()
+        res = {"accuracy": accuracy(case, duration, md_grid, md_ref, td_grid, td_ref, log)}
+        if name != "three_leg":
+            log(f"{name}: cost growth with nodes")
+            nodes = (20, 40, 80, 160) if quick else (20, 40, 80, 160, 320)
+            res["scaling"] = scaling(case, nodes, 5.0 if quick else 10.0,
+                                     0.1 if name == "chain" else 0.05, log)
+        res["bench_wall_s"] = time.perf_counter() - t0
+        results["cases"][name] = res
+    text = markdown(results)
+    print(text)
+    if not args.no_write:
+        out = HERE / "results"
+        out.mkdir(exist_ok=True)
+        stem = f"bench_cable_{results['mode']}"
+        (out / f"{stem}.json").write_text(json.dumps(results, indent=1, default=float))
+        (out / f"{stem}.md").write_text(text + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

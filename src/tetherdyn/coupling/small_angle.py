@@ -1,0 +1,497 @@
+"""Python API of the small-angle coupled formulation (thesis 2.4-2.7, program KBLDYNML).
+
+The buoy's six equations of motion with small rotations, discretized with the line's Newmark
+relations (2.31-2.34), are the nonlinear boundary condition at every leg's terminal end, solved
+monolithically by Newton on the six buoy unknowns :math:`X = (x_G, \\theta)` with each leg
+re-solved at the attachment points' small-angle positions (kernel and equations:
+:mod:`tetherdyn.coupling.small_angle_kernel`; derivation: ``docs/theory/small-angle.md``).
+
+:func:`run_small_angle` runs the compiled loop block by block and hands each block to
+``on_chunk`` in the same chunk format as the large-angle :func:`tetherdyn.coupling.run_coupled`
+(:data:`tetherdyn.coupling.results.CHUNK_KEYS`), so the results layer is shared; it returns a
+:class:`~tetherdyn.coupling.simulate.CoupledSummary`. :func:`simulate_small_angle` collects the
+chunks into a :class:`~tetherdyn.coupling.results.CoupledRun`. Chunk keys that belong to the
+large-angle loop are reused as follows: ``quaternion`` is the exact rotation of theta,
+``omega_body`` and the rotational part of ``acceleration`` are theta' and theta'' in body
+axes; ``buoy_corrector_iterations`` holds the number of Jacobian evaluations of the step and
+``buoy_unconverged_substeps`` is 1 if the step was retried with the damped Newton (0 otherwise).
+
+Multi-leg: any number of legs, several per attachment point; the legs are independent given the
+buoy's X, so each Newton evaluation solves them one after the other and the 6x6 system sums
+their end stiffnesses (thesis 5.1-5.2 applied to the small-angle loop). Rotations must stay
+small (the attachment kinematics are linearized): the run's message warns when |theta| exceeds
+:data:`SMALL_ANGLE_LIMIT`.
+"""
+
+from __future__ import annotations
+
+import math
+import time as _time
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from tetherdyn.buoy.params import R_IXX, R_IXY, R_IXZ, R_IYY, R_IYZ, R_IZZ, R_MASS, pack_buoy
+from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W
+from tetherdyn.cable.ends import ExternalEnd, FixedEnd
+from tetherdyn.cable.rhs import P_TSLACK
+from tetherdyn.cable.simulate import prepare_line
+from tetherdyn.coupling import small_angle_kernel as S
+from tetherdyn.coupling.results import CHUNK_KEYS, EVENT_NAMES, CoupledRun
+from tetherdyn.coupling.simulate import (
+    MAX_EVENTS,
+    CoupledSummary,
+    _events,
+    _initial_buoy_state,
+    _leg_tuple_dummy,
+    _typed_list,
+    _validate,
+)
+from tetherdyn.coupling.system import CoupledSystem
+from tetherdyn.errors import InputError
+from tetherdyn.kinematics.euler_parameters import rotate
+from tetherdyn.kinematics.orientation import (
+    rotation_vectors_into,
+    tait_bryan_into,
+    to_rotation_vector,
+)
+from tetherdyn.waves.field import G
+
+__all__ = ["SMALL_ANGLE_EVENT_NAMES", "SMALL_ANGLE_LIMIT", "run_small_angle",
+           "simulate_small_angle", "small_angle_jacobians"]
+
+#: Event names of the small-angle loop: those of the large-angle loop plus the retried step.
+SMALL_ANGLE_EVENT_NAMES = {**EVENT_NAMES, S.EV_RETRIED: "coupling_step_retried"}
+#: Rotation magnitude [rad] above which the run's message warns (about 17 degrees).
+SMALL_ANGLE_LIMIT = 0.3
+FIRST_BLOCK = 5
+_JAC = {"analytic": S.JAC_ANALYTIC, "finite_difference": S.JAC_FD}
+_JEVERY = {"step": 0, "iteration": 1}
+
+
+class _Prepared:
+    """Compiled pieces of a small-angle run (internal)."""
+
+    def __init__(self, **kw: Any) -> None:
+        self.__dict__.update(kw)
+
+
+def _body(bp: tuple) -> NDArray[np.float64]:
+    r = bp[1]
+    ixx, iyy, izz, ixy, ixz, iyz = (r[R_IXX], r[R_IYY], r[R_IZZ], r[R_IXY], r[R_IXZ],
+                                    r[R_IYZ])
+    return np.array([r[R_MASS], ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz])
+
+
+def _prepare(system: CoupledSystem, dt: float, alpha: float, initial: Any) -> _Prepared:
+    """Pack the buoy, compile the legs at the initial pose, initial X, X', X''."""
+    env = system.kernel_env
+    bp = pack_buoy(system.buoy).bp
+    body = _body(bp)
+    attach = np.ascontiguousarray(bp[4], dtype=np.float64)
+    y = _initial_buoy_state(system, initial)
+    x0 = np.zeros(6)
+    x0[0:3] = y[I_R:I_R + 3]
+    x0[3:6] = to_rotation_vector(y[I_P:I_P + 4])
+    v0 = np.zeros(6)
+    v0[0:3] = y[I_V:I_V + 3]
+    v0[3:6] = rotate(y[I_P:I_P + 4], y[I_W], y[I_W + 1], y[I_W + 2])
+    n_legs = len(system.legs)
+    legs_py = []
+    for i, lg in enumerate(system.legs):
+        pt = np.array(S.attachment_point(x0, attach, lg.attachment))
+        try:
+            prep = prepare_line(lg.line_type, lg.length, env, FixedEnd(lg.anchor),
+                                ExternalEnd(pt), float(dt), int(lg.n_points), float(alpha),
+                                system.seabed)
+        except InputError as exc:
+            raise InputError(f"system.legs[{i}]", lg, str(exc)) from exc
+        st = prep.state
+        backup = tuple(np.array(a, copy=True) for a in (st[0], st[1], st[2], st[1]))
+        legs_py.append((prep.props, st, prep.work, backup))
+    legs = _typed_list(legs_py if legs_py else [_leg_tuple_dummy()])
+    leg_att = np.array([lg.attachment for lg in system.legs] or [0], dtype=np.int64)
+    anchors = np.array([lg.anchor for lg in system.legs] or [[0.0, 0.0, 0.0]],
+                       dtype=np.float64).reshape(-1, 3)
+    # initial accelerations from the equations of motion at t = 0
+    ws = S.make_workspace(n_legs)
+    S.buoy_terms(bp, body, env, x0, v0, 0.0, ws)
+    rhs = np.array(ws[0], copy=True)
+    slack = np.zeros(max(n_legs, 1), dtype=np.int64)
+    fmax = 0.0
+    for i, t in enumerate(legs_py):
+        ynode = t[1][1]
+        f = -ynode[-1, 3:6]
+        fmax = max(fmax, float(np.linalg.norm(f)))
+        arm = np.array(S.attachment_point(x0, attach, leg_att[i])) - x0[0:3]
+        rhs[0:3] += f
+        rhs[3:6] += np.cross(arm, f)
+        if np.min(np.linalg.norm(ynode[:, 3:6], axis=1)) < t[0][0][P_TSLACK]:
+            slack[i] = 1
+    mt = np.array(ws[1], copy=True)
+    try:
+        a0 = np.linalg.solve(mt, rhs)
+    except np.linalg.LinAlgError:
+        raise InputError("system.buoy", "mass matrix",
+                         "a regular mass + added-mass matrix") from None
+    gval = float(env[1][G])
+    fref = max(float(bp[1][R_MASS]) * gval, fmax)
+    npts = np.array([len(t[0][5]) for t in legs_py], dtype=np.int64)
+    p_max = int(npts.max()) if n_legs else 0
+    shape_s = np.full((n_legs, p_max), np.nan)
+    for i, t in enumerate(legs_py):
+        shape_s[i, :npts[i]] = t[0][3][t[0][5]]
+    return _Prepared(env=env, bp=bp, body=body, attach=attach, legs=legs, n_legs=n_legs,
+                     leg_att=leg_att, anchors=anchors, x=x0, v=v0, a=a0, slack=slack,
+                     initial_residual=rhs,
+                     fref=fref, size=float(system.buoy.shape.max_radius), npts=npts,
+                     p_max=p_max, shape_s=shape_s)
+
+
+def small_angle_jacobians(system: CoupledSystem, dt: float, *, alpha: float = 0.5,
+                          initial: Any = None, tol: float = 1e-3, max_iter: int = 50,
+                          offset: ArrayLike | None = None) -> tuple[NDArray[np.float64], ...]:
+    """Both Jacobians dR/dX of the first step's buoy residual, at the predictor plus ``offset``.
+
+    Parameters
+    ----------
+    system : CoupledSystem
+    dt : float
+        Time step [s].
+    alpha : float, optional
+        Integration control (2.15).
+    initial : optional
+        Initial state as in :func:`simulate_small_angle`.
+    tol, max_iter : optional
+        Line tolerance and iteration limit.
+    offset : array_like (6,) or None
+        Added to the predicted X = (x_G [m], theta [rad]) before evaluating.
+
+    Returns
+    -------
+    (J_analytic, J_fd, R) : (6, 6), (6, 6), (6,) arrays
+        [N/m, N/rad, N m/m, N m/rad]; R the residual [N, N m] there.
+    """
+    p = _prepare(system, dt, alpha, initial)
+    n = max(p.n_legs, 1)
+    for i in range(p.n_legs):
+        st, bk = p.legs[i][1], p.legs[i][3]
+        for k in range(3):
+            bk[k][:, :] = st[k]
+    x = p.x + dt * p.v + 0.5 * dt * dt * p.a
+    if offset is not None:
+        x = x + np.asarray(offset, dtype=np.float64)
+    ws = S.make_workspace(p.n_legs)
+    force = np.zeros((n, 3))
+    lit = np.zeros(n, dtype=np.int64)
+    lres = np.zeros(n)
+    lst = np.zeros(n, dtype=np.int64)
+    r = np.zeros(6)
+    S.residual(p.legs, p.n_legs, p.leg_att, p.anchors, p.bp, p.body, p.env, p.attach, x, p.x,
+               p.v, p.a, dt, dt, alpha, tol, max_iter, True, p.fref, p.size, ws, force, lit,
+               lres, lst, r)
+    out = []
+    for mode in (S.JAC_ANALYTIC, S.JAC_FD):
+        jac = np.zeros((6, 6))
+        S.jacobian(p.legs, p.n_legs, p.leg_att, p.anchors, p.bp, p.body, p.env, p.attach, x,
+                   p.x, p.v, p.a, dt, dt, alpha, max_iter, p.fref, p.size, mode, ws, force,
+                   lit, jac)
+        out.append(jac)
+    return out[0], out[1], r
+
+
+
+def _to_chunk(out: dict, m: int, n_legs: int) -> dict:
+    th = out["x"][:m, 3:6]
+    phi = np.linalg.norm(th, axis=1)
+    safe = np.where(phi > 0.0, phi, 1.0)
+    n = th / safe[:, None]
+    q = np.empty((m, 4))
+    q[:, 0] = np.cos(0.5 * phi)
+    q[:, 1:] = n * np.sin(0.5 * phi)[:, None]
+
+    def to_body(w: NDArray[np.float64]) -> NDArray[np.float64]:
+        c, s = np.cos(phi)[:, None], np.sin(phi)[:, None]
+        nd = np.sum(n * w, axis=1)[:, None]
+        return w * c - s * np.cross(n, w) + (1.0 - c) * nd * n
+
+    acc = np.empty((m, 6))
+    acc[:, 0:3] = out["a"][:m, 0:3]
+    acc[:, 3:6] = to_body(out["a"][:m, 3:6])
+    return {
+        "time": out["time"][:m].copy(), "position": out["x"][:m, 0:3].copy(), "quaternion": q,
+        "velocity": out["v"][:m, 0:3].copy(), "omega_body": to_body(out["v"][:m, 3:6]),
+        "acceleration": acc, "wave_elevation": out["eta"][:m].copy(),
+        "tension": out["ten"][:m, :n_legs].copy(), "coupling_iterations": out["cit"][:m].copy(),
+        "coupling_error": out["cerr"][:m].copy(),
+        "buoy_corrector_iterations": out["jev"][:m].copy(),
+        "buoy_unconverged_substeps": out["retry"][:m].copy(),
+        "line_iterations": out["lit"][:m, :n_legs].copy(),
+        "line_residual": out["lres"][:m, :n_legs].copy(),
+        "line_status": out["lst"][:m, :n_legs].copy(),
+    }
+
+
+def run_small_angle(
+    system: CoupledSystem,
+    dt: float,
+    duration: float,
+    *,
+    alpha: float = 0.5,
+    tol: float = 1e-3,
+    max_iter: int = 50,
+    coupling_tol: float | None = None,
+    coupling_max_iter: int | None = None,
+    shape_interval: float | None = None,
+    initial: Any = None,
+    on_chunk: Callable[[dict], None] | None = None,
+    block_seconds: float = 2.0,
+    jacobian: str = "analytic",
+    jacobian_update: str = "step",
+    relaxation: float = 1.0,
+    retry: bool = True,
+    **ignored: Any,
+) -> CoupledSummary:
+    """Run the small-angle coupled simulation block by block, handing each block to ``on_chunk``.
+
+    Parameters are those of :func:`simulate_small_angle` plus ``block_seconds`` (target wall
+    time of one kernel call [s]). Chunks have the format of
+    :func:`tetherdyn.coupling.run_coupled`. Keywords of the large-angle loop only (``substeps``,
+    ``scheme``, ``starter``) are accepted and ignored (recorded in ``settings['ignored']``).
+
+    Returns
+    -------
+    CoupledSummary
+    """
+    if not isinstance(system, CoupledSystem):
+        raise InputError("system", system, "a CoupledSystem")
+    unknown = set(ignored) - {"substeps", "scheme", "starter"}
+    if unknown:
+        raise InputError("run_small_angle", sorted(unknown), "keywords of run_small_angle")
+    coupling_tol = tol if coupling_tol is None else float(coupling_tol)
+    coupling_max_iter = max_iter if coupling_max_iter is None else coupling_max_iter
+    _validate(float(dt), float(duration), 1, float(alpha), float(tol), max_iter, coupling_tol,
+              coupling_max_iter, shape_interval, float(block_seconds))
+    if jacobian not in _JAC:
+        raise InputError("jacobian", jacobian, "'analytic' or 'finite_difference'")
+    if jacobian_update not in _JEVERY:
+        raise InputError("jacobian_update", jacobian_update, "'step' or 'iteration'")
+    if not (0.0 < relaxation <= 1.0):
+        raise InputError("relaxation", relaxation, "a Newton relaxation in (0, 1]")
+    wall0 = _time.perf_counter()
+    p = _prepare(system, float(dt), float(alpha), initial)
+    n_legs = p.n_legs
+    legs_n = max(n_legs, 1)
+    ctrl_f = np.zeros(S.N_SF)
+    ctrl_f[S.SF_DT], ctrl_f[S.SF_ALPHA], ctrl_f[S.SF_TOL] = dt, alpha, tol
+    ctrl_f[S.SF_CTOL], ctrl_f[S.SF_FREF], ctrl_f[S.SF_SIZE] = coupling_tol, p.fref, p.size
+    ctrl_f[S.SF_LAM] = relaxation
+    ctrl_i = np.zeros(S.N_SI, dtype=np.int64)
+    ctrl_i[S.SI_MAXIT], ctrl_i[S.SI_CMAXIT] = max_iter, coupling_max_iter
+    ctrl_i[S.SI_JAC], ctrl_i[S.SI_JEVERY] = _JAC[jacobian], _JEVERY[jacobian_update]
+    ctrl_i[S.SI_RETRY] = 1 if retry else 0
+    counters = np.zeros(S.N_K, dtype=np.int64)
+    ev_time = np.zeros(MAX_EVENTS)
+    ev_leg = np.zeros(MAX_EVENTS, dtype=np.int64)
+    ev_kind = np.zeros(MAX_EVENTS, dtype=np.int64)
+    ev_value = np.zeros(MAX_EVENTS)
+    n_total = int(round(duration / dt))
+    shp_every = 1 if shape_interval is None else max(1, int(round(shape_interval / dt)))
+    if n_legs == 0:
+        shp_every = 0
+    settings = {"formulation": "small_angle", "dt": float(dt), "duration": n_total * float(dt),
+                "alpha": float(alpha), "tol": float(tol), "max_iter": int(max_iter),
+                "coupling_tol": float(coupling_tol),
+                "coupling_max_iter": int(coupling_max_iter), "jacobian": jacobian,
+                "jacobian_update": jacobian_update, "relaxation": float(relaxation),
+                "retry": bool(retry), "shape_every": int(shp_every),
+                "force_reference": float(p.fref), "length_reference": float(p.size),
+                "ignored": sorted(ignored)}
+    x, v, a, slack = p.x, p.v, p.a, p.slack
+    done = 0
+    n_ev_seen = 0
+    first_row = 0
+    block = FIRST_BLOCK
+    theta_max = float(np.linalg.norm(x[3:6]))
+    p_max = max(p.p_max, 1)
+    while True:
+        nb = min(block, n_total - done)
+        start_row = 1 if done == 0 else 0
+        if nb <= 0 and not start_row:
+            break
+        rows = nb + start_row
+        out = {"time": np.zeros(rows), "x": np.zeros((rows, 6)), "v": np.zeros((rows, 6)),
+               "a": np.zeros((rows, 6)), "eta": np.zeros(rows),
+               "ten": np.zeros((rows, legs_n, 2, 3)),
+               "cit": np.zeros(rows, dtype=np.int64), "cerr": np.zeros(rows),
+               "jev": np.zeros(rows, dtype=np.int64), "retry": np.zeros(rows, dtype=np.int64),
+               "lit": np.zeros((rows, legs_n), dtype=np.int64),
+               "lres": np.zeros((rows, legs_n)),
+               "lst": np.zeros((rows, legs_n), dtype=np.int64)}
+        n_shp = (rows // shp_every + 2) if shp_every > 0 else 1
+        shp_time = np.zeros(n_shp)
+        shp_pos = np.full((n_shp, legs_n, p_max, 3), np.nan)
+        shp_vel = np.full((n_shp, legs_n, p_max, 3), np.nan)
+        shp_ten = np.full((n_shp, legs_n, p_max), np.nan)
+        tic = _time.perf_counter()
+        nrow, nsrow = S.run_block_small_angle(
+            p.legs, n_legs, p.leg_att, p.anchors, p.bp, p.body, p.env, ctrl_f, ctrl_i, x, v, a,
+            slack, counters, nb, shp_every, out["time"], out["x"], out["v"], out["a"],
+            out["eta"], out["ten"], out["cit"], out["cerr"], out["jev"], out["retry"],
+            out["lit"], out["lres"], out["lst"], shp_time, shp_pos, shp_ten, shp_vel, ev_time,
+            ev_leg, ev_kind, ev_value)
+        wall = _time.perf_counter() - tic
+        nrow, nsrow = int(nrow), int(nsrow)
+        new_events = _events_sa(ev_time, ev_leg, ev_kind, ev_value, n_ev_seen,
+                                int(counters[S.K_NEV]), system.leg_names)
+        n_ev_seen = int(counters[S.K_NEV])
+        chunk = _to_chunk(out, nrow, n_legs)
+        if nrow:
+            theta_max = max(theta_max, float(np.max(np.linalg.norm(out["x"][:nrow, 3:6],
+                                                                   axis=1))))
+        chunk.update(shape_time=shp_time[:nsrow], shape_position=shp_pos[:nsrow, :n_legs],
+                     shape_velocity=shp_vel[:nsrow, :n_legs],
+                     shape_tension=shp_ten[:nsrow, :n_legs], events=new_events,
+                     first_row=first_row)
+        first_row += nrow
+        done = int(counters[S.K_STEP])
+        if on_chunk is not None:
+            on_chunk(chunk)
+        if counters[S.K_STATUS] != S.ST_OK or done >= n_total:
+            break
+        per_step = wall / max(nb, 1)
+        block = int(min(max(1, block_seconds / max(per_step, 1e-9)), 10 * max(nb, 10)))
+    status = int(counters[S.K_STATUS])
+    all_events = _events_sa(ev_time, ev_leg, ev_kind, ev_value, 0, int(counters[S.K_NEV]),
+                            system.leg_names)
+    n_bad = int(counters[S.K_NBAD])
+    n_retry = int(counters[S.K_NRETRY])
+    msg = {0: "completed", 1: "non-finite buoy state", 2: "singular mass matrix"}[status]
+    if status != 0:
+        msg += f" after t = {done * dt:.6g} s"
+    msg += (f"; {n_bad} of {done} steps accepted without coupling convergence" if n_bad else
+            f"; all {done} steps converged")
+    if n_retry:
+        msg += f" ({n_retry} after a damped retry)" if n_retry > n_bad else ""
+    n_line = sum(e.kind in ("line_no_convergence", "line_non_finite") for e in all_events)
+    if n_line:
+        msg += f"; {n_line} line solves failed (see events)"
+    if theta_max > SMALL_ANGLE_LIMIT:
+        msg += (f"; rotation reached {math.degrees(theta_max):.3g} deg: beyond the small-angle "
+                "range, use formulation large_angle")
+    if counters[S.K_NEV] > MAX_EVENTS:
+        msg += f"; {int(counters[S.K_NEV])} events, the first {MAX_EVENTS} kept"
+    settings["n_retried"] = n_retry
+    settings["max_rotation"] = theta_max
+    return CoupledSummary(
+        n_steps=done, events=all_events, n_events=int(counters[S.K_NEV]), n_unconverged=n_bad,
+        n_retried=n_retry, status=status, message=msg, initial_residual=p.initial_residual,
+        shape_s=p.shape_s, shape_n_points=p.npts, leg_names=system.leg_names,
+        settings=settings, wall_time=_time.perf_counter() - wall0)
+
+
+def _events_sa(ev_time, ev_leg, ev_kind, ev_value, lo, hi, names):  # noqa: ANN001, ANN202
+    evs = _events(ev_time, ev_leg, ev_kind, ev_value, lo, hi, names)
+    out = []
+    for e in evs:
+        if e.kind == "unknown":
+            code = int(ev_kind[lo + len(out)])
+            kind = SMALL_ANGLE_EVENT_NAMES.get(code, "unknown")
+            where = "buoy" if e.leg < 0 else names[e.leg]
+            e = type(e)(e.time, e.leg, kind, e.value,
+                        f"{kind} at t = {e.time:.6g} s ({where}, value {e.value:.3g})")
+        out.append(e)
+    return out
+
+
+def simulate_small_angle(
+    system: CoupledSystem,
+    dt: float,
+    duration: float,
+    *,
+    alpha: float = 0.5,
+    tol: float = 1e-3,
+    max_iter: int = 50,
+    coupling_tol: float | None = None,
+    coupling_max_iter: int | None = None,
+    shape_interval: float | None = None,
+    on_chunk: Callable[[dict], None] | None = None,
+    initial: Any = None,
+    jacobian: str = "analytic",
+    jacobian_update: str = "step",
+    relaxation: float = 1.0,
+    retry: bool = True,
+    block_seconds: float = 2.0,
+) -> CoupledRun:
+    """Simulate a moored buoy with the small-angle coupled formulation (thesis 2.4-2.7).
+
+    Parameters
+    ----------
+    system : CoupledSystem
+        Buoy, legs, sea and seabed.
+    dt : float
+        Time step of buoy and lines [s] (no sub-steps: one Newmark step for both).
+    duration : float
+        Simulated time [s]; ``round(duration / dt)`` steps.
+    alpha : float, optional
+        Integration control in [0.5, 1] of lines and buoy alike (2.15, 2.31-2.34).
+    tol, max_iter : optional
+        Tolerance and iteration limit of the line Newton iteration (thesis 0.001, 50).
+    coupling_tol : float or None, optional
+        Tolerance of the buoy Newton iteration on the scaled residual (forces / F_ref, moments /
+        (F_ref r_w), F_ref = max(M g, initial tether forces)) and on the scaled change (|dx| /
+        r_w, |d theta| [rad]); default ``tol``.
+    coupling_max_iter : int or None, optional
+        Newton iterations before the damped retry (which gets twice as many); default
+        ``max_iter``.
+    shape_interval : float or None, optional
+        Interval between stored line shapes [s]; default every step.
+    on_chunk : callable or None, optional
+        Called with each block's arrays (:func:`tetherdyn.coupling.run_coupled` format).
+    initial : array_like (13,) or object with ``buoy_state``, optional
+        Initial buoy state (r, p, v, omega'); p is converted to the rotation vector.
+    jacobian : {'analytic', 'finite_difference'}, optional
+        Jacobian of the buoy residual (appendix B with the line end stiffness, or forward
+        differences in all six unknowns); see :mod:`tetherdyn.coupling.small_angle_kernel`.
+    jacobian_update : {'step', 'iteration'}, optional
+        Jacobian once per step (chord Newton) or at every iteration.
+    relaxation : float, optional
+        Largest Newton step fraction (halved in the retry).
+    retry : bool, optional
+        Retry non-converged steps with the damped Newton before accepting the best iterate.
+    block_seconds : float, optional
+        Target wall time of one kernel call [s].
+
+    Returns
+    -------
+    CoupledRun
+        Same content as the large-angle :func:`tetherdyn.coupling.simulate_coupled`.
+    """
+    chunks: list[dict] = []
+
+    def keep(ch: dict) -> None:
+        chunks.append(ch)
+        if on_chunk is not None:
+            on_chunk(ch)
+
+    summ = run_small_angle(system, dt, duration, alpha=alpha, tol=tol, max_iter=max_iter,
+                           coupling_tol=coupling_tol, coupling_max_iter=coupling_max_iter,
+                           shape_interval=shape_interval, initial=initial, on_chunk=keep,
+                           block_seconds=block_seconds, jacobian=jacobian,
+                           jacobian_update=jacobian_update, relaxation=relaxation,
+                           retry=retry)
+    cat = {k: np.concatenate([c[k] for c in chunks]) for k in CHUNK_KEYS}
+    for k in ("shape_time", "shape_position", "shape_velocity", "shape_tension"):
+        cat[k] = np.concatenate([c[k] for c in chunks])
+    q = np.ascontiguousarray(cat["quaternion"])
+    rv = np.empty((q.shape[0], 3))
+    tb = np.empty((q.shape[0], 3))
+    rotation_vectors_into(q, rv)
+    tait_bryan_into(q, tb)
+    return CoupledRun(
+        **cat, rotation_vector=rv, tait_bryan=tb, shape_s=summ.shape_s,
+        shape_n_points=summ.shape_n_points, leg_names=summ.leg_names, events=summ.events,
+        n_unconverged=summ.n_unconverged, initial_residual=summ.initial_residual,
+        status=summ.status, message=summ.message, settings=summ.settings)
