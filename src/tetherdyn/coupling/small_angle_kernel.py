@@ -58,7 +58,8 @@ base solutions carry the same, negligible, solver error).
 \\tfrac12\\Delta t^2\\ddot X_n` (the legs start from their own extrapolation); 2 integrate every
 leg to the buoy at :math:`X^{(k)}`; 3 solve :math:`J\\,\\Delta X = -R`; 4 recombine
 :math:`X^{(k+1)} = X^{(k)} + \\lambda\\Delta X` (:math:`\\lambda \\le \\lambda_{max}` halved up to
-:data:`MAX_HALVINGS` times until the scaled residual decreases); 5 converged when the scaled
+:data:`MAX_HALVINGS` times until the scaled residual decreases or is below ``ctol``: at the
+lines' own noise floor, set by their tolerance, a decrease cannot be demanded); 5 converged when the scaled
 residual (forces / F_ref, moments / (F_ref r_w)) and the scaled change (|dx| / r_w, |d theta|
 [rad]) are both below ``ctol``. ``jac_every`` 0: Jacobian at the first iteration of the step only
 (chord Newton; refreshed if the line search fails), 1: every iteration.
@@ -586,6 +587,7 @@ def run_block_small_angle(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f,
                     fresh = False
                 # 3. solve the 6x6 system
                 if not _newton_step(jac, rk, dx, work):
+                    last_is_best = False
                     break
                 # 4. recombine with a damped step
                 lam = lam0
@@ -597,7 +599,7 @@ def run_block_small_angle(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f,
                     mt = residual(legs, n_legs, leg_att, anchors, bp, body, env, attach, xt, xs,
                                   vs, acs, t1, dt, alpha, tol, max_iter, False, fref, size, ws,
                                   force, lit, lres, lst, rt)
-                    if mt <= (1.0 - 1e-4 * lam) * mk or mt < 1e-3 * ctol:
+                    if mt <= (1.0 - 1e-4 * lam) * mk or mt < ctol:
                         ok = True
                         break
                     lam *= 0.5
