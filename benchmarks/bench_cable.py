@@ -202,12 +202,13 @@ def main(argv: list[str] | None = None) -> int:
         chain_td += [(41, 0.05)]
     plan = {
         "chain": (chain_case(), chain_md, (320 if not quick else 160, 0.2), chain_td,
-                  [(81, 0.025), (81, 0.05)] if not quick else [(81, 0.05)]),
+                  [(81, 0.025), (81, 0.05), (41, 0.1)] if not quick
+                  else [(81, 0.05), (41, 0.1)]),
         "taut": (taut_case(), [(5, 0.4), (10, 0.4), (20, 0.4), (20, 0.2), (40, 0.2)],
                  (160, 0.2), [(6, 0.4), (11, 0.4), (11, 0.2), (11, 0.1), (21, 0.05)],
                  [(41, 0.025), (41, 0.05)]),
         "three_leg": (three_leg_case(), chain_md[:5], (160, 0.2), chain_td[:5],
-                      [(81, 0.05), (41, 0.05)]),
+                      [(81, 0.05), (41, 0.1)]),
     }
     results = {"mode": "quick" if quick else "full", "duration": duration,
                "date": datetime.now(UTC).strftime("%Y-%m-%d %H:%M UTC"),

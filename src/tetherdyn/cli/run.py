@@ -142,12 +142,11 @@ def run(
     summary: Annotated[bool, typer.Option(help="Print the summary tables at the end.")] = True,
 ) -> None:
     """Run the coupled buoy-mooring simulation of CASE, writing results as it goes."""
-    from tetherdyn.coupling import run_coupled
     from tetherdyn.errors import ConvergenceError, InputError
     from tetherdyn.io.case import build_environment
     from tetherdyn.io.netcdf import ResultWriter, open_result
     from tetherdyn.model.result import COMPLETE, FAILED, INTERRUPTED, global_attributes
-    from tetherdyn.model.simulation import prepare_run
+    from tetherdyn.model.simulation import coupled_runner, prepare_run
     from tetherdyn.model.system import result_layout
 
     c = load(case)
@@ -187,8 +186,9 @@ def run(
             bar.update(chunk)
 
         try:
-            summ: Any = run_coupled(system, step, t_end, shape_interval=shape_interval,
-                                    initial=prep.initial, on_chunk=on_chunk, **prep.coupling)
+            summ: Any = coupled_runner(s)(system, step, t_end, shape_interval=shape_interval,
+                                          initial=prep.initial, on_chunk=on_chunk,
+                                          **prep.coupling)
             message = str(summ.message)
             if int(summ.status) != 0:
                 status = FAILED

@@ -28,6 +28,7 @@ from __future__ import annotations
 import math
 import time as _time
 from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -39,7 +40,7 @@ from tetherdyn.cable.ends import ExternalEnd, FixedEnd
 from tetherdyn.cable.rhs import P_TSLACK
 from tetherdyn.cable.simulate import prepare_line
 from tetherdyn.coupling import small_angle_kernel as S
-from tetherdyn.coupling.results import CHUNK_KEYS, EVENT_NAMES, CoupledRun
+from tetherdyn.coupling.results import CHUNK_KEYS, EVENT_NAMES, CoupledEvent, CoupledRun
 from tetherdyn.coupling.simulate import (
     MAX_EVENTS,
     CoupledSummary,
@@ -68,14 +69,31 @@ SMALL_ANGLE_EVENT_NAMES = {**EVENT_NAMES, S.EV_RETRIED: "coupling_step_retried"}
 SMALL_ANGLE_LIMIT = 0.3
 FIRST_BLOCK = 5
 _JAC = {"analytic": S.JAC_ANALYTIC, "finite_difference": S.JAC_FD}
-_JEVERY = {"step": 0, "iteration": 1}
+_JEVERY = {"step": 0, "iteration": 1, "reuse": 2}
 
 
+@dataclass
 class _Prepared:
     """Compiled pieces of a small-angle run (internal)."""
 
-    def __init__(self, **kw: Any) -> None:
-        self.__dict__.update(kw)
+    env: tuple
+    bp: tuple
+    body: NDArray[np.float64]
+    attach: NDArray[np.float64]
+    legs: Any
+    n_legs: int
+    leg_att: NDArray[np.int64]
+    anchors: NDArray[np.float64]
+    x: NDArray[np.float64]
+    v: NDArray[np.float64]
+    a: NDArray[np.float64]
+    slack: NDArray[np.int64]
+    initial_residual: NDArray[np.float64]
+    fref: float
+    size: float
+    npts: NDArray[np.int64]
+    p_max: int
+    shape_s: NDArray[np.float64]
 
 
 def _body(bp: tuple) -> NDArray[np.float64]:
@@ -249,7 +267,7 @@ def run_small_angle(
     on_chunk: Callable[[dict], None] | None = None,
     block_seconds: float = 2.0,
     jacobian: str = "analytic",
-    jacobian_update: str = "step",
+    jacobian_update: str = "reuse",
     relaxation: float = 1.0,
     retry: bool = True,
     **ignored: Any,
@@ -277,7 +295,7 @@ def run_small_angle(
     if jacobian not in _JAC:
         raise InputError("jacobian", jacobian, "'analytic' or 'finite_difference'")
     if jacobian_update not in _JEVERY:
-        raise InputError("jacobian_update", jacobian_update, "'step' or 'iteration'")
+        raise InputError("jacobian_update", jacobian_update, "'step', 'iteration' or 'reuse'")
     if not (0.0 < relaxation <= 1.0):
         raise InputError("relaxation", relaxation, "a Newton relaxation in (0, 1]")
     wall0 = _time.perf_counter()
@@ -293,6 +311,7 @@ def run_small_angle(
     ctrl_i[S.SI_JAC], ctrl_i[S.SI_JEVERY] = _JAC[jacobian], _JEVERY[jacobian_update]
     ctrl_i[S.SI_RETRY] = 1 if retry else 0
     counters = np.zeros(S.N_K, dtype=np.int64)
+    jac = np.zeros((6, 6))
     ev_time = np.zeros(MAX_EVENTS)
     ev_leg = np.zeros(MAX_EVENTS, dtype=np.int64)
     ev_kind = np.zeros(MAX_EVENTS, dtype=np.int64)
@@ -338,7 +357,7 @@ def run_small_angle(
         tic = _time.perf_counter()
         nrow, nsrow = S.run_block_small_angle(
             p.legs, n_legs, p.leg_att, p.anchors, p.bp, p.body, p.env, ctrl_f, ctrl_i, x, v, a,
-            slack, counters, nb, shp_every, out["time"], out["x"], out["v"], out["a"],
+            slack, counters, jac, nb, shp_every, out["time"], out["x"], out["v"], out["a"],
             out["eta"], out["ten"], out["cit"], out["cerr"], out["jev"], out["retry"],
             out["lit"], out["lres"], out["lst"], shp_time, shp_pos, shp_ten, shp_vel, ev_time,
             ev_leg, ev_kind, ev_value)
@@ -392,15 +411,17 @@ def run_small_angle(
         settings=settings, wall_time=_time.perf_counter() - wall0)
 
 
-def _events_sa(ev_time, ev_leg, ev_kind, ev_value, lo, hi, names):  # noqa: ANN001, ANN202
+def _events_sa(ev_time: NDArray[np.float64], ev_leg: NDArray[np.int64],
+               ev_kind: NDArray[np.int64], ev_value: NDArray[np.float64], lo: int, hi: int,
+               names: list[str]) -> list[CoupledEvent]:
     evs = _events(ev_time, ev_leg, ev_kind, ev_value, lo, hi, names)
-    out = []
+    out: list[CoupledEvent] = []
     for e in evs:
         if e.kind == "unknown":
             code = int(ev_kind[lo + len(out)])
             kind = SMALL_ANGLE_EVENT_NAMES.get(code, "unknown")
             where = "buoy" if e.leg < 0 else names[e.leg]
-            e = type(e)(e.time, e.leg, kind, e.value,
+            e = CoupledEvent(e.time, e.leg, kind, e.value,
                         f"{kind} at t = {e.time:.6g} s ({where}, value {e.value:.3g})")
         out.append(e)
     return out
@@ -420,7 +441,7 @@ def simulate_small_angle(
     on_chunk: Callable[[dict], None] | None = None,
     initial: Any = None,
     jacobian: str = "analytic",
-    jacobian_update: str = "step",
+    jacobian_update: str = "reuse",
     relaxation: float = 1.0,
     retry: bool = True,
     block_seconds: float = 2.0,
@@ -455,8 +476,10 @@ def simulate_small_angle(
     jacobian : {'analytic', 'finite_difference'}, optional
         Jacobian of the buoy residual (appendix B with the line end stiffness, or forward
         differences in all six unknowns); see :mod:`tetherdyn.coupling.small_angle_kernel`.
-    jacobian_update : {'step', 'iteration'}, optional
-        Jacobian once per step (chord Newton) or at every iteration.
+    jacobian_update : {'step', 'iteration', 'reuse'}, optional
+        Jacobian once per step (chord Newton), at every iteration, or kept from step to step
+        while steps converge within two iterations (refreshed otherwise and when the line
+        search fails; the fastest, see ``benchmarks/bench_formulations.py``).
     relaxation : float, optional
         Largest Newton step fraction (halved in the retry).
     retry : bool, optional

@@ -27,42 +27,20 @@ fluid inertia, drag, concentrated and wind loads (:func:`tetherdyn.buoy.loads.to
 and :math:`T_j(L)` the end tension of leg j solved by :func:`tetherdyn.cable.step.line_step`
 with the attachment point's small-angle position (2.19) as its terminal position.
 
-**Load evaluation.** The tether kinematics are the formulation's linearized ones (2.19,
-A.9: point and moment arm :math:`s' + \\theta\\times s'`), but the buoy's own loads are evaluated
-with the exact rotation matrix of :math:`\\theta` (Rodrigues): the hydrostatic and wetted-volume
-kernels need an orthonormal body axis (with :math:`I + \\tilde\\theta` the axis is not a unit
-vector and the immersion would be wrong to second order, a spurious heave force). The angular
-velocity is :math:`\\dot\\theta` and the gyroscopic term is dropped (both exact to first order).
-
-**Newton (2.37-2.45).** Eliminating the three recombination coefficients of the thesis's 6x6
-system (2.39) leaves the same Newton step on X with the Jacobian
-:math:`J = \\partial R/\\partial X`; the thesis's homogeneous solutions give the line's end
-stiffness :math:`K_j = \\partial F_j/\\partial r_L` that enters J. ``jac_mode``:
-
-* ``JAC_ANALYTIC`` (0, appendix B): :math:`\\mathcal M/(\\alpha\\Delta t)^2`, the hydrostatic
-  stiffness (:math:`\\rho g A_{wp}` in heave, :math:`\\rho g (I_{wp} + V z_{GB})` in roll and
-  pitch, A.8), the drag damping at the centre of buoyancy divided by :math:`\\alpha\\Delta t`
-  (linearized A.6), and the tether blocks
-  :math:`-[K_j, -K_j\\tilde s_j; \\tilde a_j K_j, -\\tilde a_j K_j \\tilde s_j + \\tilde F_j\\tilde s_j]`
-  (:math:`a_j = s'_j + \\theta\\times s'_j`), with :math:`K_j` from three re-solves of the leg
-  with its end moved by :math:`\\pm\\delta` along x, y, z from the same snapshot (the numerical
-  counterpart of the three homogeneous solutions: only the public line step is used).
-  Neglected: the gradients of the wave kinematics and of the added mass with X.
-* ``JAC_FD`` (1): forward differences of R in the six components of X, every evaluation
-  re-solving the legs from the same snapshot.
-
-Both re-solve the base point first with the tight tolerance :data:`FD_TOL` (so perturbed and
-base solutions carry the same, negligible, solver error).
+The equations, the leg solves and the Jacobians are in
+:mod:`tetherdyn.coupling.small_angle_equations`.
 
 **Loop of a step (2.7 steps 1-5).** 1 extrapolate :math:`X^{(0)} = X_n + \\Delta t\\dot X_n +
 \\tfrac12\\Delta t^2\\ddot X_n` (the legs start from their own extrapolation); 2 integrate every
 leg to the buoy at :math:`X^{(k)}`; 3 solve :math:`J\\,\\Delta X = -R`; 4 recombine
 :math:`X^{(k+1)} = X^{(k)} + \\lambda\\Delta X` (:math:`\\lambda \\le \\lambda_{max}` halved up to
 :data:`MAX_HALVINGS` times until the scaled residual decreases or is below ``ctol``: at the
-lines' own noise floor, set by their tolerance, a decrease cannot be demanded); 5 converged when the scaled
-residual (forces / F_ref, moments / (F_ref r_w)) and the scaled change (|dx| / r_w, |d theta|
-[rad]) are both below ``ctol``. ``jac_every`` 0: Jacobian at the first iteration of the step only
-(chord Newton; refreshed if the line search fails), 1: every iteration.
+lines' own noise floor, set by their tolerance, a decrease cannot be demanded); 5 converged
+when the scaled residual (forces / F_ref, moments / (F_ref r_w)) and the scaled change
+(|dx| / r_w, |d theta| [rad]) are both below ``ctol``. ``jac_every`` 0: Jacobian at the
+first iteration of the step only (chord Newton; refreshed if the line search fails), 1: at
+every iteration, 2: kept from step to step while steps converge in at most
+:data:`REUSE_MAX_ITER` iterations (refreshed otherwise, and when the line search fails).
 
 **Non-converged steps (spikes).** If ``cmax`` iterations do not converge, the step is retried
 once from the predictor with the relaxation capped at 1/2 (damped Newton), the Jacobian
@@ -82,18 +60,28 @@ import math
 import numpy as np
 
 from tetherdyn._jit import njit
-from tetherdyn.buoy.added_mass import added_mass_body
-from tetherdyn.buoy.geometry import radius_at, wet_properties
-from tetherdyn.buoy.hydrostatics import hydrostatic_load
-from tetherdyn.buoy.loads import total_loads_into
 from tetherdyn.buoy.rigid_body import solve6_inplace
 from tetherdyn.cable.rhs import P_TSLACK
 from tetherdyn.cable.shooting import NON_FINITE
-from tetherdyn.cable.step import line_step
 from tetherdyn.coupling.kernel import _min_tension, _store_shapes
-from tetherdyn.kinematics.euler_parameters import rotation_matrix_into
-from tetherdyn.kinematics.orientation import from_rotation_vector
-from tetherdyn.waves.field import RHO, G, elevation, fluid_kinematics
+from tetherdyn.coupling.small_angle_equations import (
+    FD_MAXIT,
+    FD_REL,
+    FD_TOL,
+    JAC_ANALYTIC,
+    JAC_FD,
+    attachment_point,
+    buoy_terms,
+    jacobian,
+    make_workspace,
+    make_workspace_jit,
+    newmark,
+    residual,
+)
+from tetherdyn.waves.field import elevation
+
+__all__ = ["FD_MAXIT", "FD_REL", "FD_TOL", "JAC_ANALYTIC", "JAC_FD", "attachment_point",
+           "buoy_terms", "jacobian", "make_workspace", "residual", "run_block_small_angle"]
 
 # ctrl_f indices
 SF_DT, SF_ALPHA, SF_TOL, SF_CTOL, SF_FREF, SF_SIZE, SF_LAM = 0, 1, 2, 3, 4, 5, 6
@@ -101,22 +89,17 @@ N_SF = 8
 # ctrl_i indices
 SI_MAXIT, SI_CMAXIT, SI_JAC, SI_JEVERY, SI_RETRY = 0, 1, 2, 3, 4
 N_SI = 8
-JAC_ANALYTIC, JAC_FD = 0, 1
 # counters: steps done, events, unconverged steps, status, retried steps
-K_STEP, K_NEV, K_NBAD, K_STATUS, K_NRETRY = 0, 1, 2, 3, 4
+K_STEP, K_NEV, K_NBAD, K_STATUS, K_NRETRY, K_JACOK = 0, 1, 2, 3, 4, 5
 N_K = 8
 ST_OK, ST_NONFINITE, ST_SINGULAR = 0, 1, 2
 # event kinds (codes 1-8 as tetherdyn.coupling.results.EVENT_NAMES; 9 added here)
 EV_COUPLING, EV_LINE_NO_CONV, EV_SLACK_START, EV_SLACK_END, EV_LINE_NONFINITE = 1, 2, 3, 4, 5
 EV_BUOY_NONFINITE, EV_BUOY_SINGULAR, EV_RETRIED = 7, 8, 9
-
-#: Tolerance and iteration limit of the line re-solves of a Jacobian (scaled residual).
-FD_TOL = 1e-9
-FD_MAXIT = 8
-#: Relative perturbation of the Jacobians (times r_w for positions, rad for rotations).
-FD_REL = 1e-6
 #: Step halvings of the Newton line search.
 MAX_HALVINGS = 4
+#: Iterations of a step up to which a reused Jacobian is kept for the next step.
+REUSE_MAX_ITER = 2
 
 
 @njit
@@ -125,328 +108,6 @@ def _event(ev_time, ev_leg, ev_kind, ev_value, counters, t, leg, kind, value):
     if i < ev_time.shape[0]:
         ev_time[i], ev_leg[i], ev_kind[i], ev_value[i] = t, leg, kind, value
     counters[K_NEV] = i + 1
-
-
-@njit
-def rotation_of(th0, th1, th2, pbuf, rot):
-    """Exact rotation matrix of the rotation vector theta [rad] into ``rot`` (3, 3)."""
-    q0, q1, q2, q3 = from_rotation_vector(th0, th1, th2)
-    pbuf[0], pbuf[1], pbuf[2], pbuf[3] = q0, q1, q2, q3
-    rotation_matrix_into(pbuf, rot)
-
-
-@njit
-def newmark(x, xn, vn, an, adt, gam, v, a):
-    """Newmark velocity and acceleration at t_{n+1} (2.31-2.34) of the 6 unknowns, into v, a."""
-    for i in range(6):
-        v[i] = (x[i] - xn[i]) / adt - gam * vn[i]
-        a[i] = (v[i] - vn[i]) / adt - gam * an[i]
-
-
-@njit
-def attachment_point(x, attach, j):
-    """Small-angle position of attachment point j, x + s' + theta x s' (2.19) [m]."""
-    sx, sy, sz = attach[j, 0], attach[j, 1], attach[j, 2]
-    tx, ty, tz = x[3], x[4], x[5]
-    return (x[0] + sx + ty * sz - tz * sy, x[1] + sy + tz * sx - tx * sz,
-            x[2] + sz + tx * sy - ty * sx)
-
-
-@njit
-def solve_leg(leg, env, anchor, px, py, pz, t1, dt, alpha, tol, max_iter, first, keep, val0,
-              val1):
-    """Solve one leg at t1 with its terminal end at (px, py, pz) from the step's snapshot.
-
-    ``first``: start from the line's own extrapolation (saved state), else from the last kept
-    solution; ``keep``: store the solution as the new last kept one. Returns ``(status,
-    iterations, residual, Fx, Fy, Fz)`` with F = -T(L) the force on the buoy [N].
-    """
-    props, state, work, bk = leg[0], leg[1], leg[2], leg[3]
-    hist, ynode, yprev = state[0], state[1], state[2]
-    hist[:, :] = bk[0]
-    if first:
-        ynode[:, :] = bk[1]
-        yprev[:, :] = bk[2]
-    else:
-        ynode[:, :] = bk[3]
-        yprev[:, :] = bk[3]
-    for c in range(3):
-        val0[c] = anchor[c]
-    val1[0], val1[1], val1[2] = px, py, pz
-    st, its, res = line_step(props, env, state, work, t1, dt, alpha, 0, val0, 0, val1, tol,
-                             max_iter)
-    if keep:
-        bk[3][:, :] = ynode
-    m = ynode.shape[0] - 1
-    return st, its, res, -ynode[m, 3], -ynode[m, 4], -ynode[m, 5]
-
-
-@njit
-def buoy_terms(bp, body, env, x, v, t, ws):
-    """External loads (ws[0], 6) and mass + added-mass matrix (ws[1], 6x6) at (x, v, t).
-
-    ``body``: ``[M, I_G (9, row-major)]``. Returns the wetted volume [m^3].
-    """
-    loads, mt, rot, pbuf, zf, out8 = ws[0], ws[1], ws[2], ws[3], ws[4], ws[5]
-    rotation_of(x[3], x[4], x[5], pbuf, rot)
-    total_loads_into(bp, env, x[0:3], rot, v[0:3], v[3:6], t, zf, out8)
-    for i in range(6):
-        loads[i] = out8[i]
-    added_mass_body(bp, env[1][RHO], out8[6], mt)
-    for i in range(3):
-        mt[i, i] += body[0]
-        for j in range(3):
-            mt[3 + i, 3 + j] += body[1 + 3 * i + j]
-    return out8[6]
-
-
-@njit
-def residual(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, an, t1, dt,
-             alpha, tol, max_iter, first, fref, size, ws, force, lit, lres, lst, rvec):
-    """Buoy residual R(X) (module docstring) into ``rvec``; legs solved (and kept) at X.
-
-    Returns the scaled residual max(|R_F| / F_ref, |R_M| / (F_ref r_w)) (inf if not finite).
-    """
-    adt = alpha * dt
-    gam = (1.0 - alpha) / alpha
-    v, a, val0, val1 = ws[6], ws[7], ws[8], ws[9]
-    newmark(x, xn, vn, an, adt, gam, v, a)
-    buoy_terms(bp, body, env, x, v, t1, ws)
-    loads, mt = ws[0], ws[1]
-    for i in range(6):
-        s = 0.0
-        for j in range(6):
-            s += mt[i, j] * a[j]
-        rvec[i] = s - loads[i]
-    for i in range(n_legs):
-        j = leg_att[i]
-        px, py, pz = attachment_point(x, attach, j)
-        st, its, res, fx, fy, fz = solve_leg(legs[i], env, anchors[i], px, py, pz, t1, dt,
-                                             alpha, tol, max_iter, first, True, val0, val1)
-        lit[i] += its
-        lres[i] = res
-        lst[i] = st
-        force[i, 0], force[i, 1], force[i, 2] = fx, fy, fz
-        ax, ay, az = px - x[0], py - x[1], pz - x[2]
-        rvec[0] -= fx
-        rvec[1] -= fy
-        rvec[2] -= fz
-        rvec[3] -= ay * fz - az * fy
-        rvec[4] -= az * fx - ax * fz
-        rvec[5] -= ax * fy - ay * fx
-    m = 0.0
-    for i in range(6):
-        sc = fref if i < 3 else fref * size
-        e = abs(rvec[i]) / sc
-        if not math.isfinite(e):
-            return math.inf
-        m = max(m, e)
-    return m
-
-
-@njit
-def _skew_into(sx, sy, sz, out):
-    out[0, 0], out[0, 1], out[0, 2] = 0.0, -sz, sy
-    out[1, 0], out[1, 1], out[1, 2] = sz, 0.0, -sx
-    out[2, 0], out[2, 1], out[2, 2] = -sy, sx, 0.0
-
-
-@njit
-def _buoy_jacobian(bp, env, x, v, t1, adt, mt, jac, rot):
-    """Analytic buoy part of dR/dX: inertia, hydrostatic stiffness, drag damping (appendix B)."""
-    for i in range(6):
-        for j in range(6):
-            jac[i, j] = mt[i, j] / (adt * adt)
-    ipar, rpar, prof = bp[0], bp[1], bp[2]
-    kind, sr, keel = ipar[0], rpar[8:11], rpar[7]
-    rho, g = env[1][RHO], env[1][G]
-    h = hydrostatic_load(bp, env, x[0:3], rot, t1)
-    vol, lo, hi = h[6], h[7], h[8]
-    if vol <= 0.0 or hi <= lo:
-        return
-    _, zb, a_perp, a_par = wet_properties(kind, sr, prof, lo, hi)
-    arm = keel + zb
-    awp = 0.0
-    iwp = 0.0
-    if lo <= 0.0 and hi < sr[2]:
-        rw = radius_at(kind, sr, prof, hi)
-        awp = math.pi * rw * rw
-        iwp = 0.25 * math.pi * rw ** 4
-    jac[2, 2] += rho * g * awp
-    jac[3, 3] += rho * g * (iwp + vol * arm)
-    jac[4, 4] += rho * g * (iwp + vol * arm)
-    # drag at B: F = R diag(k) R^T q |q|, q = u_B - v - theta' x b, b = arm e
-    bx, by, bz = arm * rot[0, 2], arm * rot[1, 2], arm * rot[2, 2]
-    u = fluid_kinematics(env, x[0] + bx, x[1] + by, x[2] + bz, t1)
-    wx, wy, wz = v[3], v[4], v[5]
-    q0 = u[0] - v[0] - (wy * bz - wz * by)
-    q1 = u[1] - v[1] - (wz * bx - wx * bz)
-    q2 = u[2] - v[2] - (wx * by - wy * bx)
-    qm = math.sqrt(q0 * q0 + q1 * q1 + q2 * q2)
-    if qm <= 0.0:
-        return
-    kt = 0.5 * rho * rpar[13] * a_perp
-    ka = 0.5 * rho * rpar[12] * a_par
-    kd = np.empty((3, 3))  # R diag(k) R^T
-    for i in range(3):
-        for j in range(3):
-            kd[i, j] = kt * (rot[i, 0] * rot[j, 0] + rot[i, 1] * rot[j, 1]) + ka * rot[i, 2] * rot[j, 2]
-    f = np.empty(3)
-    for i in range(3):
-        f[i] = kd[i, 0] * q0 + kd[i, 1] * q1 + kd[i, 2] * q2
-    q = (q0, q1, q2)
-    d = np.empty((3, 3))  # dF/dq
-    for i in range(3):
-        for j in range(3):
-            d[i, j] = kd[i, j] * qm + f[i] * q[j] / qm
-    bs = np.empty((3, 3))
-    _skew_into(bx, by, bz, bs)
-    # dq/dv = -I, dq/dtheta' = b~ ; dF/dX' = [-D, D b~]; dM/dX' = b~ dF/dX'
-    dfx = np.zeros((3, 6))
-    for i in range(3):
-        for j in range(3):
-            dfx[i, j] = -d[i, j]
-            s = 0.0
-            for k in range(3):
-                s += d[i, k] * bs[k, j]
-            dfx[i, 3 + j] = s
-    for i in range(3):
-        for j in range(6):
-            jac[i, j] -= dfx[i, j] / adt
-            s = 0.0
-            for k in range(3):
-                s += bs[i, k] * dfx[k, j]
-            jac[3 + i, j] -= s / adt
-
-
-@njit
-def jacobian(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, an, t1, dt,
-             alpha, max_iter, fref, size, mode, ws, force, lit, jac):
-    """dR/dX at X (module docstring), analytic (``mode`` 0) or by finite differences (1).
-
-    The legs are re-solved at X with :data:`FD_TOL` first (kept as the new base). Returns the
-    number of Jacobian line solves that did not converge.
-    """
-    adt = alpha * dt
-    val0, val1, r0, r1, xp = ws[8], ws[9], ws[10], ws[11], ws[12]
-    kmat, sk, ak, fk = ws[13], ws[14], ws[15], ws[16]
-    fwork = ws[17]
-    bad = 0
-    tmp_lres = np.zeros(max(n_legs, 1))
-    tmp_lst = np.zeros(max(n_legs, 1), dtype=np.int64)
-    if mode == JAC_FD:
-        m0 = residual(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, an, t1,
-                      dt, alpha, FD_TOL, FD_MAXIT, False, fref, size, ws, force, lit, tmp_lres,
-                      tmp_lst, r0)
-        for i in range(n_legs):
-            if tmp_lst[i] != 0:
-                bad += 1
-        if not math.isfinite(m0):
-            return bad + 1
-        for k in range(6):
-            h = FD_REL * (size if k < 3 else 1.0)
-            xp[:] = x
-            xp[k] += h
-            # perturbed solves start from the base solution and are not kept
-            _residual_nokeep(legs, n_legs, leg_att, anchors, bp, body, env, attach, xp, xn,
-                             vn, an, t1, dt, alpha, fref, size, ws, fwork, lit, r1)
-            for i in range(6):
-                jac[i, k] = (r1[i] - r0[i]) / h
-        return bad
-    # analytic: the buoy's own terms ...
-    v, a = ws[6], ws[7]
-    gam = (1.0 - alpha) / alpha
-    newmark(x, xn, vn, an, adt, gam, v, a)
-    buoy_terms(bp, body, env, x, v, t1, ws)
-    _buoy_jacobian(bp, env, x, v, t1, adt, ws[1], jac, ws[2])
-    # ... and the legs' end stiffness K = dF/dr_L, three re-solves each
-    for i in range(n_legs):
-        j = leg_att[i]
-        px, py, pz = attachment_point(x, attach, j)
-        st, its, res, fx, fy, fz = solve_leg(legs[i], env, anchors[i], px, py, pz, t1, dt,
-                                             alpha, FD_TOL, FD_MAXIT, False, True, val0, val1)
-        lit[i] += its
-        if st != 0:
-            bad += 1
-        force[i, 0], force[i, 1], force[i, 2] = fx, fy, fz
-        h = FD_REL * size
-        for c in range(3):
-            qx, qy, qz = px, py, pz
-            if c == 0:
-                qx += h
-            elif c == 1:
-                qy += h
-            else:
-                qz += h
-            st2, its2, _, gx, gy, gz = solve_leg(legs[i], env, anchors[i], qx, qy, qz, t1, dt,
-                                                 alpha, FD_TOL, FD_MAXIT, False, False, val0,
-                                                 val1)
-            lit[i] += its2
-            if st2 != 0:
-                bad += 1
-            kmat[0, c], kmat[1, c], kmat[2, c] = (gx - fx) / h, (gy - fy) / h, (gz - fz) / h
-        sx, sy, sz = attach[j, 0], attach[j, 1], attach[j, 2]
-        _skew_into(sx, sy, sz, sk)
-        _skew_into(px - x[0], py - x[1], pz - x[2], ak)
-        _skew_into(fx, fy, fz, fk)
-        for r in range(3):
-            for c in range(3):
-                ks = 0.0  # (K S)[r, c]
-                ak_ = 0.0  # (a~ K)[r, c]
-                aks = 0.0  # (a~ K S)[r, c]
-                fs = 0.0  # (F~ S)[r, c]
-                for m in range(3):
-                    ks += kmat[r, m] * sk[m, c]
-                    ak_ += ak[r, m] * kmat[m, c]
-                    fs += fk[r, m] * sk[m, c]
-                    for n in range(3):
-                        aks += ak[r, m] * kmat[m, n] * sk[n, c]
-                jac[r, c] -= kmat[r, c]
-                jac[r, 3 + c] += ks
-                jac[3 + r, c] -= ak_
-                jac[3 + r, 3 + c] -= -aks + fs
-    return bad
-
-
-@njit
-def _residual_nokeep(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, an, t1,
-                     dt, alpha, fref, size, ws, force, lit, rvec):
-    """R(X) with the legs solved from the kept base solution, which is not replaced."""
-    adt = alpha * dt
-    gam = (1.0 - alpha) / alpha
-    v, a, val0, val1 = ws[6], ws[7], ws[8], ws[9]
-    newmark(x, xn, vn, an, adt, gam, v, a)
-    buoy_terms(bp, body, env, x, v, t1, ws)
-    loads, mt = ws[0], ws[1]
-    for i in range(6):
-        s = 0.0
-        for j in range(6):
-            s += mt[i, j] * a[j]
-        rvec[i] = s - loads[i]
-    for i in range(n_legs):
-        j = leg_att[i]
-        px, py, pz = attachment_point(x, attach, j)
-        st, its, res, fx, fy, fz = solve_leg(legs[i], env, anchors[i], px, py, pz, t1, dt,
-                                             alpha, FD_TOL, FD_MAXIT, False, False, val0, val1)
-        lit[i] += its
-        ax, ay, az = px - x[0], py - x[1], pz - x[2]
-        rvec[0] -= fx
-        rvec[1] -= fy
-        rvec[2] -= fz
-        rvec[3] -= ay * fz - az * fy
-        rvec[4] -= az * fx - ax * fz
-        rvec[5] -= ax * fy - ay * fx
-
-
-def make_workspace(n_legs):
-    """Scratch tuple of the kernels (loads, mass matrix, rotation, ..., see the code)."""
-    return (np.zeros(6), np.zeros((6, 6)), np.zeros((3, 3)), np.zeros(4),
-            np.zeros((max(n_legs, 1), 3)), np.zeros(8), np.zeros(6), np.zeros(6), np.zeros(3),
-            np.zeros(3), np.zeros(6), np.zeros(6), np.zeros(6), np.zeros((3, 3)),
-            np.zeros((3, 3)), np.zeros((3, 3)), np.zeros((3, 3)), np.zeros((max(n_legs, 1), 3)))
-
-
-make_workspace_jit = njit(make_workspace)
 
 
 @njit
@@ -486,14 +147,15 @@ def _record(row, t, x, v, a, env, legs, n_legs, out_time, out_x, out_v, out_a, o
 
 @njit
 def run_block_small_angle(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, xs,
-                          vs, acs, slack, counters, n_steps, shp_every, out_time, out_x,
+                          vs, acs, slack, counters, jac, n_steps, shp_every, out_time, out_x,
                           out_v, out_a, out_eta, out_ten, out_cit, out_cerr, out_jev,
                           out_retry, out_lit, out_lres, out_lst, shp_time, shp_pos, shp_ten,
                           shp_vel, ev_time, ev_leg, ev_kind, ev_value):
     """Advance the coupled system by up to ``n_steps`` steps (module docstring).
 
     Carried state (in place): ``xs``, ``vs``, ``acs`` (6,) the buoy's X, X', X'' at the last
-    accepted time; ``slack`` (n_legs,); ``counters`` (``K_*``); the legs' states. When
+    accepted time; ``slack`` (n_legs,); ``counters`` (``K_*``); ``jac`` (6, 6) the last
+    Jacobian (reused across steps with ``jac_every`` 2); the legs' states. When
     ``counters[K_STEP] == 0`` the initial state is written first (row 0). Returns the numbers of
     output rows and of shape rows written.
     """
@@ -513,7 +175,6 @@ def run_block_small_angle(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f,
     dx = np.zeros(6)
     rk = np.zeros(6)
     rt = np.zeros(6)
-    jac = np.zeros((6, 6))
     work = np.zeros((6, 6))
     vnew = np.zeros(6)
     anew = np.zeros(6)
@@ -560,7 +221,7 @@ def run_block_small_angle(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f,
         n_att = 2 if allow_retry else 1
         for attempt in range(n_att):
             lam0 = lam_max if attempt == 0 else 0.5 * lam_max
-            every = jevery != 0 or attempt == 1
+            every = jevery == 1 or attempt == 1
             kmax = cmax if attempt == 0 else 2 * cmax
             xk[:] = xpred
             # 2. integrate the legs to the buoy at the estimate
@@ -573,7 +234,8 @@ def run_block_small_angle(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f,
                 best = mk
                 xbest[:] = xk
             last_is_best = mk <= best
-            have_jac = False
+            have_jac = jevery == 2 and attempt == 0 and counters[K_JACOK] == 1
+            fresh = False
             for _k in range(kmax):
                 k_tot += 1
                 if every or not have_jac:
@@ -660,6 +322,8 @@ def run_block_small_angle(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f,
             elif slack[i] == 1 and tmin > 2.0 * tsl:
                 slack[i] = 0
                 _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, i, EV_SLACK_END, tmin)
+        counters[K_JACOK] = 1 if (jevery == 2 and conv and retried == 0
+                                  and k_tot <= REUSE_MAX_ITER) else 0
         counters[K_STEP] = step + 1
         _record(row, t1, xs, vs, acs, env, legs, n_legs, out_time, out_x, out_v, out_a, out_eta,
                 out_ten)

@@ -8,6 +8,7 @@ pose the case gives. ``coupling`` and ``statics`` are sibling layers, so this br
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -19,7 +20,7 @@ from tetherdyn.model.compile import SolverSettings, compile_solver
 from tetherdyn.model.system import compile_system
 from tetherdyn.statics import SystemEquilibrium, solve_equilibrium
 
-__all__ = ["PreparedRun", "prepare_run", "initial_state"]
+__all__ = ["PreparedRun", "coupled_runner", "prepare_run", "initial_state"]
 
 
 @dataclass(frozen=True)
@@ -35,7 +36,9 @@ class PreparedRun:
     initial : SystemEquilibrium or None
         Static equilibrium the run starts from (``None``: the given pose at rest).
     coupling : dict
-        Keyword arguments of :func:`tetherdyn.coupling.run_coupled` from the settings.
+        Keyword arguments of :func:`tetherdyn.coupling.run_coupled` (or, for
+        ``solver.formulation: small_angle``, of :func:`tetherdyn.coupling.run_small_angle`,
+        which ignores the large-angle-only ``substeps`` and ``scheme``) from the settings.
     """
 
     system: CoupledSystem
@@ -77,9 +80,7 @@ def prepare_run(case: Case, env: Any = None) -> PreparedRun:
         The compiled sea (default compiled from the case).
     """
     settings = compile_solver(case)
-    if settings.formulation != CableFormulation.LARGE_ANGLE:
-        raise InputError("solver.formulation", case.solver.formulation,
-                         "large_angle (the small-angle formulation is not implemented yet)")
+    coupled_runner(settings)  # rejects an unknown formulation early
     system = compile_system(case, env)
     coupling = {
         "substeps": settings.substeps,
@@ -91,3 +92,18 @@ def prepare_run(case: Case, env: Any = None) -> PreparedRun:
         "coupling_max_iter": settings.coupling_max_iterations,
     }
     return PreparedRun(system, settings, initial_state(system, settings), coupling)
+
+
+def coupled_runner(settings: SolverSettings) -> Callable[..., Any]:
+    """The coupled loop ``solver.formulation`` selects (same arguments and chunk format).
+
+    ``large_angle``: :func:`tetherdyn.coupling.run_coupled` (thesis 3.5-3.7);
+    ``small_angle``: :func:`tetherdyn.coupling.run_small_angle` (thesis 2.4-2.7).
+    """
+    from tetherdyn.coupling import run_coupled, run_small_angle
+
+    if settings.formulation == CableFormulation.LARGE_ANGLE:
+        return run_coupled
+    if settings.formulation == CableFormulation.SMALL_ANGLE:
+        return run_small_angle
+    raise InputError("solver.formulation", settings.formulation, "large_angle or small_angle")

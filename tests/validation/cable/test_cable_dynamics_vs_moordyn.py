@@ -91,9 +91,12 @@ def _compare(case, md_runs, td_settings, duration):
     times = np.arange(0.0, duration + 1e-9, DT_OUT)
     n_md = sorted(md_runs)
     md_c, md_f = (_series(md_runs[n], times) for n in n_md)
-    td = [_series(run_tetherdyn(case, n_points=n, dt=dt, duration=duration,
-                                output_interval=DT_OUT if dt <= DT_OUT else None), times)
-          for n, dt in td_settings]
+    td = []
+    for n, dt in td_settings:
+        run = run_tetherdyn(case, n_points=n, dt=dt, duration=duration,
+                            output_interval=DT_OUT if dt <= DT_OUT else None)
+        assert all(r["status"] == 0 for r in run.info["runs"]), run.info  # every step converged
+        td.append(_series(run, times))
     err = {}
     for k, name in enumerate(("fairlead", "anchor")):
         rng = np.ptp(md_f[k])

@@ -1,0 +1,381 @@
+"""Equations of the small-angle formulation: buoy residual, leg solves and Jacobians (kernels).
+
+The residual R(X) of the buoy equations at t_{n+1} (with the Newmark relations and the legs'
+end forces, see :mod:`tetherdyn.coupling.small_angle_kernel`) and its Jacobian dR/dX.
+
+**Load evaluation.** The tether kinematics are the formulation's linearized ones (2.19,
+A.9: point and moment arm :math:`s' + \\theta\\times s'`), but the buoy's own loads are evaluated
+with the exact rotation matrix of :math:`\\theta` (Rodrigues): the hydrostatic and wetted-volume
+kernels need an orthonormal body axis (with :math:`I + \\tilde\\theta` the axis is not a unit
+vector and the immersion would be wrong to second order, a spurious heave force). The angular
+velocity is :math:`\\dot\\theta` and the gyroscopic term is dropped (both exact to first order).
+
+**Newton (2.37-2.45).** Eliminating the three recombination coefficients of the thesis's 6x6
+system (2.39) leaves the same Newton step on X with the Jacobian
+:math:`J = \\partial R/\\partial X`; the thesis's homogeneous solutions give the line's end
+stiffness :math:`K_j = \\partial F_j/\\partial r_L` that enters J. ``jac_mode``:
+
+* ``JAC_ANALYTIC`` (0, appendix B): :math:`\\mathcal M/(\\alpha\\Delta t)^2`, the hydrostatic
+  stiffness (:math:`\\rho g A_{wp}` in heave, :math:`\\rho g (I_{wp} + V z_{GB})` in roll and
+  pitch, A.8), the drag damping at the centre of buoyancy divided by :math:`\\alpha\\Delta t`
+  (linearized A.6), and the tether blocks
+  :math:`-[K_j, -K_j\\tilde s_j;\\ \\tilde a_j K_j,
+  -\\tilde a_j K_j \\tilde s_j + \\tilde F_j\\tilde s_j]`
+  (:math:`a_j = s'_j + \\theta\\times s'_j`), with :math:`K_j` from three re-solves of the leg
+  with its end moved by :math:`\\pm\\delta` along x, y, z from the same snapshot (the numerical
+  counterpart of the three homogeneous solutions: only the public line step is used).
+  Neglected: the gradients of the wave kinematics and of the added mass with X.
+* ``JAC_FD`` (1): forward differences of R in the six components of X, every evaluation
+  re-solving the legs from the same snapshot.
+
+Both re-solve the base point first with the tight tolerance :data:`FD_TOL` (so perturbed and
+base solutions carry the same, negligible, solver error).
+
+Scratch: the tuple of :func:`make_workspace`.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from tetherdyn._jit import njit
+from tetherdyn.buoy.added_mass import added_mass_body
+from tetherdyn.buoy.geometry import radius_at, wet_properties
+from tetherdyn.buoy.hydrostatics import hydrostatic_load
+from tetherdyn.buoy.loads import total_loads_into
+from tetherdyn.cable.step import line_step
+from tetherdyn.kinematics.euler_parameters import rotation_matrix_into
+from tetherdyn.kinematics.orientation import from_rotation_vector
+from tetherdyn.waves.field import RHO, G, fluid_kinematics
+
+JAC_ANALYTIC, JAC_FD = 0, 1
+#: Tolerance and iteration limit of the line re-solves of a Jacobian (scaled residual).
+FD_TOL = 1e-9
+FD_MAXIT = 8
+#: Relative perturbation of the Jacobians (times r_w for positions, rad for rotations).
+FD_REL = 1e-6
+
+
+@njit
+def rotation_of(th0, th1, th2, pbuf, rot):
+    """Exact rotation matrix of the rotation vector theta [rad] into ``rot`` (3, 3)."""
+    q0, q1, q2, q3 = from_rotation_vector(th0, th1, th2)
+    pbuf[0], pbuf[1], pbuf[2], pbuf[3] = q0, q1, q2, q3
+    rotation_matrix_into(pbuf, rot)
+
+
+@njit
+def newmark(x, xn, vn, an, adt, gam, v, a):
+    """Newmark velocity and acceleration at t_{n+1} (2.31-2.34) of the 6 unknowns, into v, a."""
+    for i in range(6):
+        v[i] = (x[i] - xn[i]) / adt - gam * vn[i]
+        a[i] = (v[i] - vn[i]) / adt - gam * an[i]
+
+
+@njit
+def attachment_point(x, attach, j):
+    """Small-angle position of attachment point j, x + s' + theta x s' (2.19) [m]."""
+    sx, sy, sz = attach[j, 0], attach[j, 1], attach[j, 2]
+    tx, ty, tz = x[3], x[4], x[5]
+    return (x[0] + sx + ty * sz - tz * sy, x[1] + sy + tz * sx - tx * sz,
+            x[2] + sz + tx * sy - ty * sx)
+
+
+@njit
+def solve_leg(leg, env, anchor, px, py, pz, t1, dt, alpha, tol, max_iter, first, keep, val0,
+              val1):
+    """Solve one leg at t1 with its terminal end at (px, py, pz) from the step's snapshot.
+
+    ``first``: start from the line's own extrapolation (saved state), else from the last kept
+    solution; ``keep``: store the solution as the new last kept one. Returns ``(status,
+    iterations, residual, Fx, Fy, Fz)`` with F = -T(L) the force on the buoy [N].
+    """
+    props, state, work, bk = leg[0], leg[1], leg[2], leg[3]
+    hist, ynode, yprev = state[0], state[1], state[2]
+    hist[:, :] = bk[0]
+    if first:
+        ynode[:, :] = bk[1]
+        yprev[:, :] = bk[2]
+    else:
+        ynode[:, :] = bk[3]
+        yprev[:, :] = bk[3]
+    for c in range(3):
+        val0[c] = anchor[c]
+    val1[0], val1[1], val1[2] = px, py, pz
+    st, its, res = line_step(props, env, state, work, t1, dt, alpha, 0, val0, 0, val1, tol,
+                             max_iter)
+    if keep:
+        bk[3][:, :] = ynode
+    m = ynode.shape[0] - 1
+    return st, its, res, -ynode[m, 3], -ynode[m, 4], -ynode[m, 5]
+
+
+@njit
+def buoy_terms(bp, body, env, x, v, t, ws):
+    """External loads (ws[0], 6) and mass + added-mass matrix (ws[1], 6x6) at (x, v, t).
+
+    ``body``: ``[M, I_G (9, row-major)]``. Returns the wetted volume [m^3].
+    """
+    loads, mt, rot, pbuf, zf, out8 = ws[0], ws[1], ws[2], ws[3], ws[4], ws[5]
+    rotation_of(x[3], x[4], x[5], pbuf, rot)
+    total_loads_into(bp, env, x[0:3], rot, v[0:3], v[3:6], t, zf, out8)
+    for i in range(6):
+        loads[i] = out8[i]
+    added_mass_body(bp, env[1][RHO], out8[6], mt)
+    for i in range(3):
+        mt[i, i] += body[0]
+        for j in range(3):
+            mt[3 + i, 3 + j] += body[1 + 3 * i + j]
+    return out8[6]
+
+
+@njit
+def residual(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, an, t1, dt,
+             alpha, tol, max_iter, first, fref, size, ws, force, lit, lres, lst, rvec):
+    """Buoy residual R(X) (module docstring) into ``rvec``; legs solved (and kept) at X.
+
+    Returns the scaled residual max(|R_F| / F_ref, |R_M| / (F_ref r_w)) (inf if not finite).
+    """
+    adt = alpha * dt
+    gam = (1.0 - alpha) / alpha
+    v, a, val0, val1 = ws[6], ws[7], ws[8], ws[9]
+    newmark(x, xn, vn, an, adt, gam, v, a)
+    buoy_terms(bp, body, env, x, v, t1, ws)
+    loads, mt = ws[0], ws[1]
+    for i in range(6):
+        s = 0.0
+        for j in range(6):
+            s += mt[i, j] * a[j]
+        rvec[i] = s - loads[i]
+    for i in range(n_legs):
+        j = leg_att[i]
+        px, py, pz = attachment_point(x, attach, j)
+        st, its, res, fx, fy, fz = solve_leg(legs[i], env, anchors[i], px, py, pz, t1, dt,
+                                             alpha, tol, max_iter, first, True, val0, val1)
+        lit[i] += its
+        lres[i] = res
+        lst[i] = st
+        force[i, 0], force[i, 1], force[i, 2] = fx, fy, fz
+        ax, ay, az = px - x[0], py - x[1], pz - x[2]
+        rvec[0] -= fx
+        rvec[1] -= fy
+        rvec[2] -= fz
+        rvec[3] -= ay * fz - az * fy
+        rvec[4] -= az * fx - ax * fz
+        rvec[5] -= ax * fy - ay * fx
+    m = 0.0
+    for i in range(6):
+        sc = fref if i < 3 else fref * size
+        e = abs(rvec[i]) / sc
+        if not math.isfinite(e):
+            return math.inf
+        m = max(m, e)
+    return m
+
+
+@njit
+def _skew_into(sx, sy, sz, out):
+    out[0, 0], out[0, 1], out[0, 2] = 0.0, -sz, sy
+    out[1, 0], out[1, 1], out[1, 2] = sz, 0.0, -sx
+    out[2, 0], out[2, 1], out[2, 2] = -sy, sx, 0.0
+
+
+@njit
+def _buoy_jacobian(bp, env, x, v, t1, adt, mt, jac, rot):
+    """Analytic buoy part of dR/dX: inertia, hydrostatic stiffness, drag damping (appendix B)."""
+    for i in range(6):
+        for j in range(6):
+            jac[i, j] = mt[i, j] / (adt * adt)
+    ipar, rpar, prof = bp[0], bp[1], bp[2]
+    kind, sr, keel = ipar[0], rpar[8:11], rpar[7]
+    rho, g = env[1][RHO], env[1][G]
+    h = hydrostatic_load(bp, env, x[0:3], rot, t1)
+    vol, lo, hi = h[6], h[7], h[8]
+    if vol <= 0.0 or hi <= lo:
+        return
+    _, zb, a_perp, a_par = wet_properties(kind, sr, prof, lo, hi)
+    arm = keel + zb
+    awp = 0.0
+    iwp = 0.0
+    if lo <= 0.0 and hi < sr[2]:
+        rw = radius_at(kind, sr, prof, hi)
+        awp = math.pi * rw * rw
+        iwp = 0.25 * math.pi * rw ** 4
+    jac[2, 2] += rho * g * awp
+    jac[3, 3] += rho * g * (iwp + vol * arm)
+    jac[4, 4] += rho * g * (iwp + vol * arm)
+    # drag at B: F = R diag(k) R^T q |q|, q = u_B - v - theta' x b, b = arm e
+    bx, by, bz = arm * rot[0, 2], arm * rot[1, 2], arm * rot[2, 2]
+    u = fluid_kinematics(env, x[0] + bx, x[1] + by, x[2] + bz, t1)
+    wx, wy, wz = v[3], v[4], v[5]
+    q0 = u[0] - v[0] - (wy * bz - wz * by)
+    q1 = u[1] - v[1] - (wz * bx - wx * bz)
+    q2 = u[2] - v[2] - (wx * by - wy * bx)
+    qm = math.sqrt(q0 * q0 + q1 * q1 + q2 * q2)
+    if qm <= 0.0:
+        return
+    kt = 0.5 * rho * rpar[13] * a_perp
+    ka = 0.5 * rho * rpar[12] * a_par
+    kd = np.empty((3, 3))  # R diag(k) R^T
+    for i in range(3):
+        for j in range(3):
+            kd[i, j] = (kt * (rot[i, 0] * rot[j, 0] + rot[i, 1] * rot[j, 1])
+                        + ka * rot[i, 2] * rot[j, 2])
+    f = np.empty(3)
+    for i in range(3):
+        f[i] = kd[i, 0] * q0 + kd[i, 1] * q1 + kd[i, 2] * q2
+    q = (q0, q1, q2)
+    d = np.empty((3, 3))  # dF/dq
+    for i in range(3):
+        for j in range(3):
+            d[i, j] = kd[i, j] * qm + f[i] * q[j] / qm
+    bs = np.empty((3, 3))
+    _skew_into(bx, by, bz, bs)
+    # dq/dv = -I, dq/dtheta' = b~ ; dF/dX' = [-D, D b~]; dM/dX' = b~ dF/dX'
+    dfx = np.zeros((3, 6))
+    for i in range(3):
+        for j in range(3):
+            dfx[i, j] = -d[i, j]
+            s = 0.0
+            for k in range(3):
+                s += d[i, k] * bs[k, j]
+            dfx[i, 3 + j] = s
+    for i in range(3):
+        for j in range(6):
+            jac[i, j] -= dfx[i, j] / adt
+            s = 0.0
+            for k in range(3):
+                s += bs[i, k] * dfx[k, j]
+            jac[3 + i, j] -= s / adt
+
+
+@njit
+def jacobian(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, an, t1, dt,
+             alpha, max_iter, fref, size, mode, ws, force, lit, jac):
+    """dR/dX at X (module docstring), analytic (``mode`` 0) or by finite differences (1).
+
+    The legs are re-solved at X with :data:`FD_TOL` first (kept as the new base). Returns the
+    number of Jacobian line solves that did not converge.
+    """
+    adt = alpha * dt
+    val0, val1, r0, r1, xp = ws[8], ws[9], ws[10], ws[11], ws[12]
+    kmat, sk, ak, fk = ws[13], ws[14], ws[15], ws[16]
+    fwork = ws[17]
+    bad = 0
+    tmp_lres = np.zeros(max(n_legs, 1))
+    tmp_lst = np.zeros(max(n_legs, 1), dtype=np.int64)
+    if mode == JAC_FD:
+        m0 = residual(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, an, t1,
+                      dt, alpha, FD_TOL, FD_MAXIT, False, fref, size, ws, force, lit, tmp_lres,
+                      tmp_lst, r0)
+        for i in range(n_legs):
+            if tmp_lst[i] != 0:
+                bad += 1
+        if not math.isfinite(m0):
+            return bad + 1
+        for k in range(6):
+            h = FD_REL * (size if k < 3 else 1.0)
+            xp[:] = x
+            xp[k] += h
+            # perturbed solves start from the base solution and are not kept
+            _residual_nokeep(legs, n_legs, leg_att, anchors, bp, body, env, attach, xp, xn,
+                             vn, an, t1, dt, alpha, fref, size, ws, fwork, lit, r1)
+            for i in range(6):
+                jac[i, k] = (r1[i] - r0[i]) / h
+        return bad
+    # analytic: the buoy's own terms ...
+    v, a = ws[6], ws[7]
+    gam = (1.0 - alpha) / alpha
+    newmark(x, xn, vn, an, adt, gam, v, a)
+    buoy_terms(bp, body, env, x, v, t1, ws)
+    _buoy_jacobian(bp, env, x, v, t1, adt, ws[1], jac, ws[2])
+    # ... and the legs' end stiffness K = dF/dr_L, three re-solves each
+    for i in range(n_legs):
+        j = leg_att[i]
+        px, py, pz = attachment_point(x, attach, j)
+        st, its, res, fx, fy, fz = solve_leg(legs[i], env, anchors[i], px, py, pz, t1, dt,
+                                             alpha, FD_TOL, FD_MAXIT, False, True, val0, val1)
+        lit[i] += its
+        if st != 0:
+            bad += 1
+        force[i, 0], force[i, 1], force[i, 2] = fx, fy, fz
+        h = FD_REL * size
+        for c in range(3):
+            qx, qy, qz = px, py, pz
+            if c == 0:
+                qx += h
+            elif c == 1:
+                qy += h
+            else:
+                qz += h
+            st2, its2, _, gx, gy, gz = solve_leg(legs[i], env, anchors[i], qx, qy, qz, t1, dt,
+                                                 alpha, FD_TOL, FD_MAXIT, False, False, val0,
+                                                 val1)
+            lit[i] += its2
+            if st2 != 0:
+                bad += 1
+            kmat[0, c], kmat[1, c], kmat[2, c] = (gx - fx) / h, (gy - fy) / h, (gz - fz) / h
+        sx, sy, sz = attach[j, 0], attach[j, 1], attach[j, 2]
+        _skew_into(sx, sy, sz, sk)
+        _skew_into(px - x[0], py - x[1], pz - x[2], ak)
+        _skew_into(fx, fy, fz, fk)
+        for r in range(3):
+            for c in range(3):
+                ks = 0.0  # (K S)[r, c]
+                ak_ = 0.0  # (a~ K)[r, c]
+                aks = 0.0  # (a~ K S)[r, c]
+                fs = 0.0  # (F~ S)[r, c]
+                for m in range(3):
+                    ks += kmat[r, m] * sk[m, c]
+                    ak_ += ak[r, m] * kmat[m, c]
+                    fs += fk[r, m] * sk[m, c]
+                    for n in range(3):
+                        aks += ak[r, m] * kmat[m, n] * sk[n, c]
+                jac[r, c] -= kmat[r, c]
+                jac[r, 3 + c] += ks
+                jac[3 + r, c] -= ak_
+                jac[3 + r, 3 + c] -= -aks + fs
+    return bad
+
+
+@njit
+def _residual_nokeep(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, an, t1,
+                     dt, alpha, fref, size, ws, force, lit, rvec):
+    """R(X) with the legs solved from the kept base solution, which is not replaced."""
+    adt = alpha * dt
+    gam = (1.0 - alpha) / alpha
+    v, a, val0, val1 = ws[6], ws[7], ws[8], ws[9]
+    newmark(x, xn, vn, an, adt, gam, v, a)
+    buoy_terms(bp, body, env, x, v, t1, ws)
+    loads, mt = ws[0], ws[1]
+    for i in range(6):
+        s = 0.0
+        for j in range(6):
+            s += mt[i, j] * a[j]
+        rvec[i] = s - loads[i]
+    for i in range(n_legs):
+        j = leg_att[i]
+        px, py, pz = attachment_point(x, attach, j)
+        st, its, res, fx, fy, fz = solve_leg(legs[i], env, anchors[i], px, py, pz, t1, dt,
+                                             alpha, FD_TOL, FD_MAXIT, False, False, val0, val1)
+        lit[i] += its
+        ax, ay, az = px - x[0], py - x[1], pz - x[2]
+        rvec[0] -= fx
+        rvec[1] -= fy
+        rvec[2] -= fz
+        rvec[3] -= ay * fz - az * fy
+        rvec[4] -= az * fx - ax * fz
+        rvec[5] -= ax * fy - ay * fx
+
+
+def make_workspace(n_legs):
+    """Scratch tuple of the kernels (loads, mass matrix, rotation, ..., see the code)."""
+    return (np.zeros(6), np.zeros((6, 6)), np.zeros((3, 3)), np.zeros(4),
+            np.zeros((max(n_legs, 1), 3)), np.zeros(8), np.zeros(6), np.zeros(6), np.zeros(3),
+            np.zeros(3), np.zeros(6), np.zeros(6), np.zeros(6), np.zeros((3, 3)),
+            np.zeros((3, 3)), np.zeros((3, 3)), np.zeros((3, 3)), np.zeros((max(n_legs, 1), 3)))
+
+
+make_workspace_jit = njit(make_workspace)

@@ -1,0 +1,142 @@
+"""Small-angle coupled API: chunk format, blocking, input errors, symmetry of a two-leg
+mooring, case dispatch through ``tetherdyn run``, the kernel as plain Python."""
+
+import math
+import os
+import subprocess
+import sys
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from tetherdyn.buoy.shapes import Sphere
+from tetherdyn.buoy.spec import AddedMassSpec, BuoySpec
+from tetherdyn.cable.properties import ElasticLaw, LineType
+from tetherdyn.coupling import (
+    CHUNK_KEYS,
+    CoupledSystem,
+    Leg,
+    run_coupled,
+    run_small_angle,
+    simulate_small_angle,
+)
+from tetherdyn.enums import CableFormulation
+from tetherdyn.errors import InputError
+from tetherdyn.statics import solve_equilibrium
+from tetherdyn.waves.field import empty_env
+
+RHO, G = 1025.0, 9.81
+HERE = Path(__file__).resolve().parents[2] / "verification" / "coupling"
+
+
+def _system():
+    r, m = 0.5, 200.0
+    vol = 4 / 3 * math.pi * r**3
+    am = AddedMassSpec(source="user", C_A11=0.5, C_A22=0.5, C_A33=0.5, C_A26=0.0, C_A66=0.0,
+                       scaling="constant", reference_volume=vol)
+    spec = BuoySpec(mass=m, shape=Sphere(r), keel_z=-r, inertia_axial=20.0,
+                    inertia_transverse=20.0, added_mass=am, attachment_points=[(0, 0, -r)],
+                    initial_position=(0.0, 0.0, -5.0))
+    lt = LineType(diameter=0.01, mass_per_length=0.1, cdn=1.0, cdt=0.0, can=1.0,
+                  law=ElasticLaw(3.7e5))
+    return CoupledSystem(spec, [Leg(lt, 19.8, (0.0, 0.0, -25.5), 0, 11)],
+                         empty_env(60.0, RHO, G))
+
+
+def test_chunks_have_the_large_angle_format_and_join_to_one_run():
+    s = _system()
+    y0 = solve_equilibrium(s).buoy_state.copy()
+    y0[0] += 0.1
+    y0[2] += 0.01
+    one = simulate_small_angle(s, 0.05, 1.0, initial=y0, block_seconds=100.0)
+    chunks = []
+    summ = run_small_angle(s, 0.05, 1.0, initial=y0, on_chunk=chunks.append,
+                           block_seconds=1e-6)
+    assert summ.status == 0 and len(chunks) > 2
+    for ch in chunks:
+        assert set(CHUNK_KEYS) <= set(ch)
+    for key in CHUNK_KEYS:
+        joined = np.concatenate([c[key] for c in chunks])
+        assert joined.shape == getattr(one, key).shape, key
+        # blocking carries the whole state between kernel calls: identical to the last bit
+        np.testing.assert_array_equal(joined, getattr(one, key), err_msg=key)
+    # the quaternion is the exact rotation of theta (unit norm to round-off)
+    np.testing.assert_allclose(np.linalg.norm(one.quaternion, axis=1), 1.0, rtol=1e-14)
+
+
+@pytest.mark.parametrize("kw", [{"jacobian": "secant"}, {"jacobian_update": "never"},
+                                {"relaxation": 0.0}, {"alpha": 0.4}, {"substep": 3},
+                                {"coupling_max_iter": 0}])
+def test_bad_input_names_the_field(kw):
+    with pytest.raises(InputError):
+        run_small_angle(_system(), 0.05, 0.1, **kw)
+
+
+def test_large_angle_only_keywords_are_ignored_and_recorded():
+    summ = run_small_angle(_system(), 0.05, 0.1, substeps=50, scheme="abm4")
+    assert summ.status == 0 and summ.settings["ignored"] == ["scheme", "substeps"]
+
+
+def test_two_leg_mooring_keeps_its_symmetry():
+    sys.path.insert(0, str(HERE))
+    from coupling_cases import two_leg_disc
+
+    s = two_leg_disc(height=0.4, ramp=3.0)
+    # 4 s at dt 0.2 s as the large-angle two-leg test (the line solver fails later in this
+    # case, events line_non_finite, in both formulations: reported to the cable layer)
+    run = simulate_small_angle(s, 0.2, 4.0, initial=solve_equilibrium(s), shape_interval=2.0,
+                               tol=1e-6)
+    assert run.success and run.n_unconverged == 0 and not run.events, run.message
+    # waves along +x, legs mirror images in y: sway, roll and yaw stay zero and the two legs
+    # carry mirrored tensions (reference: the symmetry). Measured sway 2e-12 m, roll/yaw
+    # 5e-12 rad, tension mismatch 7e-11 of the largest tension: the two legs' Newton paths
+    # differ by round-off, amplified by the 1e-6 line tolerance; 1e-9 bounds leave margin
+    assert np.max(np.abs(run.position[:, 1])) < 1e-9 * np.ptp(run.position[:, 0])
+    assert np.max(np.abs(run.rotation_vector[:, [0, 2]])) < 1e-9
+    ten = run.tension[:, :, 1, :]
+    scale = np.max(np.abs(ten))
+    np.testing.assert_allclose(ten[:, 0, [0, 2]], ten[:, 1, [0, 2]], atol=1e-9 * scale)
+    np.testing.assert_allclose(ten[:, 0, 1], -ten[:, 1, 1], atol=1e-9 * scale)
+    assert np.ptp(run.position[:, 0]) > 0.01  # it did move
+
+
+def test_formulation_selects_the_loop():
+    from tetherdyn.model.simulation import coupled_runner
+
+    class _S:
+        formulation = CableFormulation.SMALL_ANGLE
+
+    assert coupled_runner(_S()) is run_small_angle
+    _S.formulation = CableFormulation.LARGE_ANGLE
+    assert coupled_runner(_S()) is run_coupled
+
+
+def test_run_command_with_small_angle(tmp_path: Path):
+    from tetherdyn.cli.main import main
+    from tetherdyn.io.netcdf import open_result
+
+    text = resources.files("tetherdyn.examples").joinpath("osu_sphere_test5.yaml").read_text()
+    assert "formulation: large_angle" in text
+    case = tmp_path / "sphere_small.yaml"
+    case.write_text(text.replace("formulation: large_angle", "formulation: small_angle"))
+    out = tmp_path / "sa.nc"
+    code = main(["run", str(case), "-o", str(out), "--duration", "0.66 s", "--no-progress",
+                 "--no-summary"])
+    assert code == 0
+    ds = open_result(out)
+    assert ds.attrs["status"] == "complete" and ds.sizes["time"] == 11
+    assert np.all(np.isfinite(ds["tension"].values))
+
+
+def test_kernel_runs_as_plain_python():
+    code = (f"import sys; sys.path.insert(0, {str(Path(__file__).parent)!r})\n"
+            "from test_small_angle_api import _system\n"
+            "from tetherdyn.coupling import simulate_small_angle\n"
+            "r = simulate_small_angle(_system(), 0.05, 0.1)\n"
+            "assert r.success, r.message\n")
+    env = dict(os.environ, NUMBA_DISABLE_JIT="1")
+    res = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
+                         timeout=300)
+    assert res.returncode == 0, res.stderr[-2000:]
