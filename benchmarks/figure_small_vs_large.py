@@ -1,6 +1,7 @@
 """Figure for docs/theory/small-angle.md: pitch amplitude against wave slope, both formulations.
 
-Run: ``python benchmarks/figure_small_vs_large.py [--quick]`` -> docs/figures/small_vs_large_angle.png
+Run: ``python benchmarks/figure_small_vs_large.py [--quick]``
+(writes docs/figures/small_vs_large_angle.png).
 
 The thesis's sphere case (tests/verification/coupling/coupling_cases.py, T 4 s, 3.44 m depth,
 k = 0.31 1/m) in Airy waves of increasing height; 16 s runs (3 s ramp), amplitudes as half the
@@ -17,8 +18,8 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests/verification/coupling"))
@@ -46,10 +47,10 @@ def main(quick: bool) -> None:
         n = len(sa.time) // 2
         amp = [0.5 * np.degrees(np.ptp(r.rotation_vector[n:, 1])) for r in (sa, la)]
         diff = {}
-        for name, f in (("pitch", lambda r: r.rotation_vector[n:, 1]),
-                        ("heave", lambda r: r.position[n:, 2]),
-                        ("surge", lambda r: r.position[n:, 0])):
-            diff[name] = np.max(np.abs(f(sa) - f(la))) / np.ptp(f(la))
+        for name, a, b in (("pitch", sa.rotation_vector[n:, 1], la.rotation_vector[n:, 1]),
+                           ("heave", sa.position[n:, 2], la.position[n:, 2]),
+                           ("surge", sa.position[n:, 0], la.position[n:, 0])):
+            diff[name] = np.max(np.abs(a - b)) / np.ptp(b)
         slope = math.degrees(0.5 * k * h)
         rows.append((slope, amp[0], amp[1], diff))
         print(f"H {h:.2f} m, slope {slope:.2f} deg: pitch {amp[0]:.3f} / {amp[1]:.3f} deg, "

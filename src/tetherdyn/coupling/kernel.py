@@ -43,7 +43,7 @@ from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W, N_STATE
 from tetherdyn.buoy.time_loop import HYDRO, buoy_rhs, buoy_step
 from tetherdyn.cable.rhs import P_TSLACK
 from tetherdyn.cable.shooting import NON_FINITE
-from tetherdyn.cable.step import line_step
+from tetherdyn.cable.step import DAMPED, line_step
 from tetherdyn.integrate.steps import push_history, relative_change
 from tetherdyn.kinematics.euler_parameters import norm, rotate
 from tetherdyn.waves.field import elevation
@@ -62,6 +62,8 @@ N_K = 8
 ST_OK, ST_NONFINITE, ST_SINGULAR = 0, 1, 2
 # event kinds (tetherdyn.enums.CouplingEventKind)
 EV_COUPLING, EV_LINE_NO_CONV, EV_SLACK_START, EV_SLACK_END, EV_LINE_NONFINITE = 1, 2, 3, 4, 5
+#: A line step that converged only when retried with alpha = 1 (cable status DAMPED).
+EV_LINE_DAMPED = 9
 EV_BUOY_CORRECTOR, EV_BUOY_NONFINITE, EV_BUOY_SINGULAR = 6, 7, 8
 
 
@@ -344,8 +346,14 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
                 break
         if counters[K_STATUS] != ST_OK:
             break
-        if not (err < ctol):
+        line_failed = False
+        for i in range(n_legs):
+            if lst[i] != 0 and lst[i] != DAMPED:
+                line_failed = True
+        if not (err < ctol) or line_failed:
+            # a step whose buoy-line iteration or any line solve failed is not converged
             counters[K_NBAD] += 1
+        if not (err < ctol):
             _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, -1, EV_COUPLING, err)
         if bbad > 0:
             _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, -1, EV_BUOY_CORRECTOR,
@@ -359,7 +367,11 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
                 fbuoy[1, i, c] = fprev[i, c]
                 fbuoy[2, i, c] = fprev[i, c]
             if lst[i] != 0:
-                kind = EV_LINE_NONFINITE if lst[i] == NON_FINITE else EV_LINE_NO_CONV
+                kind = EV_LINE_NO_CONV
+                if lst[i] == NON_FINITE:
+                    kind = EV_LINE_NONFINITE
+                elif lst[i] == DAMPED:
+                    kind = EV_LINE_DAMPED
                 _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, i, kind, lres[i])
             tmin = _min_tension(state[1])
             tsl = legs[i][0][0][P_TSLACK]

@@ -330,8 +330,8 @@ def run_coupled(
     msg = {0: "completed", 1: "non-finite buoy state", 2: "singular mass matrix"}[status]
     if status != 0:
         msg += f" after t = {done * dt:.6g} s"
-    msg += (f"; {n_bad} of {done} steps accepted without coupling convergence" if n_bad else
-            f"; all {done} steps converged")
+    msg += (f"; {n_bad} of {done} steps accepted without convergence (buoy-line iteration or a "
+            "line solve)" if n_bad else f"; all {done} steps converged")
     n_line = sum(e.kind in ("line_no_convergence", "line_non_finite") for e in all_events)
     if n_line:
         msg += f"; {n_line} line solves failed (see events)"

@@ -64,7 +64,8 @@ __all__ = ["SMALL_ANGLE_EVENT_NAMES", "SMALL_ANGLE_LIMIT", "run_small_angle",
            "simulate_small_angle", "small_angle_jacobians"]
 
 #: Event names of the small-angle loop: those of the large-angle loop plus the retried step.
-SMALL_ANGLE_EVENT_NAMES = {**EVENT_NAMES, S.EV_RETRIED: "coupling_step_retried"}
+SMALL_ANGLE_EVENT_NAMES = {**EVENT_NAMES, S.EV_LINE_DAMPED: "line_damped_step",
+                           S.EV_RETRIED: "coupling_step_retried"}
 #: Rotation magnitude [rad] above which the run's message warns (about 17 degrees).
 SMALL_ANGLE_LIMIT = 0.3
 FIRST_BLOCK = 5
@@ -390,8 +391,8 @@ def run_small_angle(
     msg = {0: "completed", 1: "non-finite buoy state", 2: "singular mass matrix"}[status]
     if status != 0:
         msg += f" after t = {done * dt:.6g} s"
-    msg += (f"; {n_bad} of {done} steps accepted without coupling convergence" if n_bad else
-            f"; all {done} steps converged")
+    msg += (f"; {n_bad} of {done} steps accepted without convergence (buoy Newton iteration or "
+            "a line solve)" if n_bad else f"; all {done} steps converged")
     if n_retry:
         msg += f" ({n_retry} after a damped retry)" if n_retry > n_bad else ""
     n_line = sum(e.kind in ("line_no_convergence", "line_non_finite") for e in all_events)

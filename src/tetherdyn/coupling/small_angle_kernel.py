@@ -63,6 +63,7 @@ from tetherdyn._jit import njit
 from tetherdyn.buoy.rigid_body import solve6_inplace
 from tetherdyn.cable.rhs import P_TSLACK
 from tetherdyn.cable.shooting import NON_FINITE
+from tetherdyn.cable.step import DAMPED
 from tetherdyn.coupling.kernel import _min_tension, _store_shapes
 from tetherdyn.coupling.small_angle_equations import (
     FD_MAXIT,
@@ -93,9 +94,11 @@ N_SI = 8
 K_STEP, K_NEV, K_NBAD, K_STATUS, K_NRETRY, K_JACOK = 0, 1, 2, 3, 4, 5
 N_K = 8
 ST_OK, ST_NONFINITE, ST_SINGULAR = 0, 1, 2
-# event kinds (codes 1-8 as tetherdyn.coupling.results.EVENT_NAMES; 9 added here)
+# event kinds: codes of tetherdyn.coupling.results.EVENT_NAMES, plus EV_RETRIED (small-angle
+# codes start at 20 so that the large-angle loop can add codes without a clash)
 EV_COUPLING, EV_LINE_NO_CONV, EV_SLACK_START, EV_SLACK_END, EV_LINE_NONFINITE = 1, 2, 3, 4, 5
-EV_BUOY_NONFINITE, EV_BUOY_SINGULAR, EV_RETRIED = 7, 8, 9
+EV_BUOY_NONFINITE, EV_BUOY_SINGULAR, EV_LINE_DAMPED = 7, 8, 9
+EV_RETRIED = 20
 #: Step halvings of the Newton line search.
 MAX_HALVINGS = 4
 #: Iterations of a step up to which a reused Jacobian is kept for the next step.
@@ -294,8 +297,14 @@ def run_block_small_angle(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f,
             counters[K_STATUS] = ST_NONFINITE
             _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, -1, EV_BUOY_NONFINITE, 0.0)
             break
-        if not conv:
+        line_failed = False
+        for i in range(n_legs):
+            if lst[i] != 0 and lst[i] != DAMPED:
+                line_failed = True
+        if not conv or line_failed:
+            # a step whose Newton iteration or any line solve failed is not converged
             counters[K_NBAD] += 1
+        if not conv:
             _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, -1, EV_COUPLING, best)
             err = best
             xk[:] = xbest
@@ -312,7 +321,11 @@ def run_block_small_angle(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f,
             state, bk = legs[i][1], legs[i][3]
             state[2][:, :] = bk[1]
             if lst[i] != 0:
-                kind = EV_LINE_NONFINITE if lst[i] == NON_FINITE else EV_LINE_NO_CONV
+                kind = EV_LINE_NO_CONV
+                if lst[i] == NON_FINITE:
+                    kind = EV_LINE_NONFINITE
+                elif lst[i] == DAMPED:
+                    kind = EV_LINE_DAMPED
                 _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, i, kind, lres[i])
             tmin = _min_tension(state[1])
             tsl = legs[i][0][0][P_TSLACK]

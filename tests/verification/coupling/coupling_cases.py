@@ -96,3 +96,10 @@ def two_leg_disc(heading=0.0, height=1.0, period=6.0, ramp=5.0, ea=2e6):
                            waves=AiryWave(height=height, period=period, heading=heading),
                            ramp_duration=ramp)
     return CoupledSystem(spec, legs, env)
+
+
+def failures(run):
+    """Events of a coupled run that are failures: everything but the documented alpha = 1 retry
+    of a line step (``line_damped_step``, a converged step) and slack transitions."""
+    benign = ("line_damped_step", "slack_start", "slack_end")
+    return [e for e in run.events if e.kind not in benign]

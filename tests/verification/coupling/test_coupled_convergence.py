@@ -7,7 +7,7 @@ iteration must converge on every step.
 
 import numpy as np
 import pytest
-from coupling_cases import thesis_sphere
+from coupling_cases import failures, thesis_sphere
 
 from tetherdyn.coupling import simulate_coupled
 from tetherdyn.statics import solve_equilibrium
@@ -21,7 +21,7 @@ def test_substep_doubling_changes_less_than_one_percent():
     runs = [simulate_coupled(s, 0.066, 4.62, substeps=n, initial=eq, shape_interval=0.66)
             for n in (50, 100)]
     for run in runs:
-        assert run.success and run.n_unconverged == 0 and not run.events, run.message
+        assert run.success and run.n_unconverged == 0 and not failures(run), run.message
         assert np.all(run.coupling_iterations[1:] >= 1)
     a, b = runs
     for key in ("position", "velocity"):

@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 import pytest
-from coupling_cases import RHO, G
+from coupling_cases import RHO, G, failures
 
 from tetherdyn.buoy.rigid_body import initial_state
 from tetherdyn.buoy.shapes import Sphere
@@ -43,7 +43,7 @@ def test_heavy_buoy_reproduces_prescribed_motion_line():
     sysm = CoupledSystem(spec, [Leg(lt, 60.0, anchor, 0, 21)], env)
     dt, dur = 0.1, 12.0
     run = simulate_coupled(sysm, dt, dur, substeps=20, tol=1e-9, coupling_tol=1e-9)
-    assert run.success and run.n_unconverged == 0 and not run.events
+    assert run.success and run.n_unconverged == 0 and not failures(run)
     x_ref = amp * (1 - np.cos(w * run.time))
     # Heun with h = 5 ms: phase error (w h)^2/12 per radian ~ 1e-7 m over 12 s
     assert np.max(np.abs(run.position[:, 0] - x_ref)) < 1e-5 * amp

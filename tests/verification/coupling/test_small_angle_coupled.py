@@ -146,7 +146,7 @@ def test_spikes_are_counted_and_the_series_stays_continuous():
     assert kinds.count("coupling_not_converged") == n_steps
     assert kinds.count("coupling_step_retried") == n_steps
     assert np.all(bad.buoy_unconverged_substeps[1:] == 1)
-    assert "without coupling convergence" in bad.message
+    assert "without convergence" in bad.message
     for key, x in _series(bad).items():
         y = _series(ref)[key]
         assert np.all(np.isfinite(x))
