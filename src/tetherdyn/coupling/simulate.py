@@ -21,6 +21,7 @@ import functools
 import math
 import time as _time
 from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -48,6 +49,7 @@ MAX_EVENTS = 10000
 FIRST_BLOCK = 5
 
 
+@dataclass
 class CoupledSummary:
     """What :func:`run_coupled` returns besides the chunks: status, events, metadata.
 
@@ -74,8 +76,19 @@ class CoupledSummary:
         Wall time of the run [s].
     """
 
-    def __init__(self, **kw: Any) -> None:
-        self.__dict__.update(kw)
+    n_steps: int
+    events: list[CoupledEvent]
+    n_events: int
+    n_unconverged: int
+    status: int
+    message: str
+    initial_residual: NDArray[np.float64]
+    shape_s: NDArray[np.float64]
+    shape_n_points: NDArray[np.int64]
+    leg_names: list[str]
+    settings: dict[str, Any]
+    wall_time: float
+    n_retried: int = 0
 
 
 def _body_array(bp: tuple) -> NDArray[np.float64]:

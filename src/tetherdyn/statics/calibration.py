@@ -57,12 +57,17 @@ class Calibration:
 
 def _with_stiffness(line_type: LineType, value: float) -> LineType:
     law = line_type.law
+    new: ElasticLaw | PolynomialLaw
     if isinstance(law, ElasticLaw):
         new = ElasticLaw(value)
-    else:
+    elif isinstance(law, PolynomialLaw):
         c = list(law.coeffs)
         c[0] = value
         new = PolynomialLaw(tuple(c), law.max_strain)
+    else:
+        raise InputError("line_type.law", type(law).__name__,
+                         "calibration adjusts EA of an elastic law or the first coefficient of "
+                         "a polynomial law (thesis 4.2.5); a table law cannot be calibrated")
     return dataclasses.replace(line_type, law=new)
 
 
