@@ -7,11 +7,18 @@ semantics are needed for NaN detection).
 
 Set the documented environment variable ``NUMBA_DISABLE_JIT=1`` to run every kernel as plain
 Python (used in CI for coverage and to check that the kernels are valid Python).
+
+Numba checks a cached kernel only against its own source file, not against the kernels it calls
+in other modules, so an edit (or an upgrade that leaves old cache files behind) could run stale
+machine code. :func:`invalidate_stale_cache` therefore fingerprints every source file of the
+package at import and drops all of tetherdyn's cache files when any of them changed.
 """
 
 from __future__ import annotations
 
+import hashlib
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any, TypeVar, cast
 
 import numba
@@ -36,3 +43,38 @@ def njit_nocache(func: F) -> F:
     file in every process.
     """
     return cast(F, numba.njit(**{**JIT_OPTIONS, "cache": False})(func))
+
+
+_PACKAGE = Path(__file__).resolve().parent
+_STAMP = _PACKAGE / "__pycache__" / "numba-sources.sha1"
+
+
+def _fingerprint() -> str:
+    h = hashlib.sha1()
+    for f in sorted(_PACKAGE.rglob("*.py")):
+        st = f.stat()
+        h.update(f"{f.relative_to(_PACKAGE)}:{st.st_mtime_ns}:{st.st_size};".encode())
+    return h.hexdigest()
+
+
+def invalidate_stale_cache() -> bool:
+    """Delete tetherdyn's Numba cache files if any source file changed since they were written.
+
+    Returns True when the cache was cleared. Read-only installations are left alone (Numba then
+    caches elsewhere or not at all).
+    """
+    try:
+        stamp = _fingerprint()
+        if _STAMP.is_file() and _STAMP.read_text() == stamp:
+            return False
+        for pattern in ("*.nbi", "*.nbc"):
+            for f in _PACKAGE.rglob(pattern):
+                f.unlink(missing_ok=True)
+        _STAMP.parent.mkdir(exist_ok=True)
+        _STAMP.write_text(stamp)
+        return True
+    except OSError:
+        return False
+
+
+invalidate_stale_cache()

@@ -54,20 +54,10 @@ def test_surge_period_inverted_pendulum(system_eq):
     y0 = eq.buoy_state.copy()
     y0[0] += 0.2  # 0.56 degrees: amplitude correction theta^2/16 ~ 6e-6
     run = simulate_coupled(s, 0.2, 32.0, substeps=20, initial=y0, shape_interval=4.0)
-    assert run.success
+    assert run.success and run.n_unconverged == 0 and not failures(run), run.message
     t_ref = 10.713040  # validation-refs 3 worked example (with I_c)
     # 2 % (brief); measured 0.09 %: the line's own mass (2 kg, ~0.15 %) and weight (4 N of
     # 3303 N, ~0.1 %) are not in the point-pendulum formula
     assert period(run.time, run.position[:, 0]) == pytest.approx(t_ref, rel=2e-2)
     assert period(run.time, run.position[:, 0]) == pytest.approx(t_ref, rel=5e-3)
 
-
-@pytest.mark.xfail(strict=True, reason="known cable-solver weakness (issue 3): one line step at "
-                   "t = 29 s ends at scaled residual 0.0099 > tol 0.001; the best iterate is kept "
-                   "and recorded as an event")
-def test_surge_decay_has_no_failed_line_solve(system_eq):
-    s, eq = system_eq
-    y0 = eq.buoy_state.copy()
-    y0[0] += 0.2
-    run = simulate_coupled(s, 0.2, 32.0, substeps=20, initial=y0, shape_interval=4.0)
-    assert run.n_unconverged == 0 and not failures(run), run.message
