@@ -284,7 +284,8 @@ def simulate_line(
         msg += f"; {n_ev} events, the first {MAX_EVENTS} kept"
     return LineRun(
         time=np.arange(nt, dtype=np.float64) * dt, tension_start=t_start, tension_end=t_end,
-        shape_time=np.arange(n_out, dtype=np.float64) * (out_every * dt), shape_s=prep.props[3][prep.props[5]].copy(),
+        shape_time=np.arange(n_out, dtype=np.float64) * (out_every * dt),
+        shape_s=prep.props[3][prep.props[5]].copy(),
         shape_position=shp, shape_velocity=shv, shape_tension=sht, iterations=iters,
         residual=resid, step_status=stat, events=events, status=0 if n_fail == 0 else 1,
         message=msg, n_nodes=int(prep.props[3].size), n_segments=int(prep.props[4].size - 1),
