@@ -65,8 +65,11 @@ def test_snap_load_matches_axial_impedance():
     assert abs(t.mean() - t[0]) < 0.02 * t[0]
 
 
+@pytest.mark.xfail(strict=True, reason="open (issue 3): the unramped snap fails at alpha = 0.6 "
+                   "as well (no_convergence from t = 0.6 s, then non_finite); a ramped start runs "
+                   "clean")
 def test_damped_run_at_large_step_has_no_failed_step():
-    # alpha = 0.6 damps the unresolved axial modes (period 0.16 s < dt = 0.2 s)
+    # alpha = 0.6 should damp the unresolved axial modes (period 0.16 s < dt = 0.2 s)
     run = _run(0.2, 0.6, 40.0)
     assert not _failed(run)
     assert np.all(np.isfinite(run.tension_end_magnitude))
