@@ -35,9 +35,9 @@ buoy:
   centre_of_gravity: 1.5       # ft above the keel. ASSUMED: ballasted low (the hull takes
                                #   ballast, thesis 4.1); G must lie below about 1.9 ft for the
                                #   spar to be upright-stable at its draft
-  inertia:                     # ASSUMED: uniform solid cylinder, m (3 r^2 + L^2) / 12 = 2.06
+  inertia:                     # ASSUMED: uniform solid cylinder (about its middle)
     axial: 0.049               # slug*ft^2, m r^2 / 2
-    transverse: 2.0            # slug*ft^2
+    transverse: 2.0            # slug*ft^2, m (3 r^2 + L^2) / 12 = 2.06, rounded
   attachment_points:
     tether: [0, 0, 0]          # ASSUMED: at the keel, on the axis (hull frame: origin at the keel)
   drag_axial: 1.0              # table 4.2 (first value, along the vertical axis x1)

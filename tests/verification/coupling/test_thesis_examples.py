@@ -55,6 +55,6 @@ def test_thesis_example_short_run(name: str, formulation: str, tmp_path: Path) -
     draft = kg * FT - float(ds["position"].isel(time=0).sel(component="z"))
     pull = float(ds["tension"].isel(time=0, leg=0).sel(end="terminal"))
     buoyancy = RHO * G * area * draft
-    # 1e-3 relative: the static solve is converged to 1e-10, but the axial hydrostatics and the
-    # tether's end tension agree only to the tether's own weight/buoyancy over its last element
-    assert buoyancy == pytest.approx(m * SLUG * G + pull, rel=1e-3)
+    # 1e-8 relative: the static equilibrium is solved to a 1e-10 residual (solver.statics);
+    # the balance is exact for the upright cylinder (no inclined-waterplane terms at rest)
+    assert buoyancy == pytest.approx(m * SLUG * G + pull, rel=1e-8)
