@@ -194,6 +194,13 @@ def run(
                 status = FAILED
         except KeyboardInterrupt:
             status, message = INTERRUPTED, "interrupted by the user"
+        except (ValueError, ZeroDivisionError, FloatingPointError) as exc:
+            # raised inside a compiled kernel (e.g. a diverged buoy reaching below the seabed):
+            # the blocks already written stay in the file, which is marked failed
+            t_last = writer.n_steps * step
+            status = FAILED
+            message = (f"stopped near t = {t_last:.6g} s: {exc} (the simulated state diverged; "
+                       "the steps before are in the file)")
         except BaseException:
             writer.close(FAILED)
             raise

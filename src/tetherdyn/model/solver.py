@@ -66,7 +66,8 @@ class SolverSpec(Spec):
     formulation: Literal["large_angle", "small_angle"] = Field(
         "large_angle", description="Coupled formulation: the thesis's large-angle "
                                    "(KBLDYN94, Euler parameters, buoy sub-steps) or small-angle "
-                                   "(KBLDYNML) equations; only large_angle is implemented so far.")
+                                   "(KBLDYNML, buoy equations as the lines' terminal condition) "
+                                   "equations.")
     buoy_scheme: Literal["heun", "abm4", "rk4"] = Field(
         "heun", description="Buoy time integration: modified Euler/Heun (thesis 3.47-3.48), "
                             "Adams-Bashforth-Moulton 4 (3.53-3.54) or classical RK4.")
