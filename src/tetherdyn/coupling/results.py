@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["CHUNK_KEYS", "CoupledEvent", "CoupledRun", "EVENT_NAMES"]
+__all__ = ["CHUNK_KEYS", "CoupledEvent", "CoupledRun", "EVENT_NAMES", "run_message"]
 
 #: Event kind codes of the kernel -> names (codes as :class:`tetherdyn.enums.CouplingEventKind`).
 EVENT_NAMES = {1: "coupling_not_converged", 2: "line_no_convergence", 3: "slack_start",
@@ -142,3 +142,37 @@ class CoupledRun:
     def tension_magnitude(self) -> NDArray[np.float64]:
         """|T| at the anchor and at the buoy [N], (n, n_legs, 2)."""
         return np.linalg.norm(self.tension, axis=-1)
+
+
+def run_message(status: int, done: int, dt: float, n_bad: int, events: list, iteration: str,
+                n_retry: int = 0) -> str:
+    """The one-line summary of a coupled run (both formulations).
+
+    Parameters
+    ----------
+    status : int
+        Kernel status: 0 completed, 1 non-finite buoy state, 2 singular mass matrix.
+    done : int
+        Steps completed.
+    dt : float
+        Cable time step [s].
+    n_bad : int
+        Steps accepted without convergence.
+    events : list of CoupledEvent
+        All recorded events.
+    iteration : str
+        Name of the step's outer iteration ("buoy-line iteration", "buoy Newton iteration").
+    n_retry : int, optional
+        Steps that needed a damped retry (small-angle formulation).
+    """
+    msg = {0: "completed", 1: "non-finite buoy state", 2: "singular mass matrix"}[status]
+    if status != 0:
+        msg += f" after t = {done * dt:.6g} s"
+    msg += (f"; {n_bad} of {done} steps accepted without convergence ({iteration} or a line "
+            "solve)" if n_bad else f"; all {done} steps converged")
+    if n_retry > n_bad:
+        msg += f" ({n_retry} after a damped retry)"
+    n_line = sum(e.kind in ("line_no_convergence", "line_non_finite") for e in events)
+    if n_line:
+        msg += f"; {n_line} line solves failed (see events)"
+    return msg

@@ -34,7 +34,13 @@ from tetherdyn.cable.ends import ExternalEnd, FixedEnd
 from tetherdyn.cable.rhs import P_TSLACK
 from tetherdyn.cable.simulate import prepare_line
 from tetherdyn.coupling import kernel as K
-from tetherdyn.coupling.results import CHUNK_KEYS, EVENT_NAMES, CoupledEvent, CoupledRun
+from tetherdyn.coupling.results import (
+    CHUNK_KEYS,
+    EVENT_NAMES,
+    CoupledEvent,
+    CoupledRun,
+    run_message,
+)
 from tetherdyn.coupling.system import CoupledSystem
 from tetherdyn.errors import InputError
 from tetherdyn.integrate.schemes import scheme_code
@@ -340,14 +346,7 @@ def run_coupled(
     all_events = _events(ev_time, ev_leg, ev_kind, ev_value, 0, int(counters[K.K_NEV]),
                          system.leg_names)
     n_bad = int(counters[K.K_NBAD])
-    msg = {0: "completed", 1: "non-finite buoy state", 2: "singular mass matrix"}[status]
-    if status != 0:
-        msg += f" after t = {done * dt:.6g} s"
-    msg += (f"; {n_bad} of {done} steps accepted without convergence (buoy-line iteration or a "
-            "line solve)" if n_bad else f"; all {done} steps converged")
-    n_line = sum(e.kind in ("line_no_convergence", "line_non_finite") for e in all_events)
-    if n_line:
-        msg += f"; {n_line} line solves failed (see events)"
+    msg = run_message(status, done, dt, n_bad, all_events, "buoy-line iteration")
     if counters[K.K_NEV] > MAX_EVENTS:
         msg += f"; {int(counters[K.K_NEV])} events, the first {MAX_EVENTS} kept"
     return CoupledSummary(

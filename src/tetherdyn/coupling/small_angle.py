@@ -40,7 +40,13 @@ from tetherdyn.cable.ends import ExternalEnd, FixedEnd
 from tetherdyn.cable.rhs import P_TSLACK
 from tetherdyn.cable.simulate import prepare_line
 from tetherdyn.coupling import small_angle_kernel as S
-from tetherdyn.coupling.results import CHUNK_KEYS, EVENT_NAMES, CoupledEvent, CoupledRun
+from tetherdyn.coupling.results import (
+    CHUNK_KEYS,
+    EVENT_NAMES,
+    CoupledEvent,
+    CoupledRun,
+    run_message,
+)
 from tetherdyn.coupling.simulate import (
     MAX_EVENTS,
     CoupledSummary,
@@ -388,16 +394,7 @@ def run_small_angle(
                             system.leg_names)
     n_bad = int(counters[S.K_NBAD])
     n_retry = int(counters[S.K_NRETRY])
-    msg = {0: "completed", 1: "non-finite buoy state", 2: "singular mass matrix"}[status]
-    if status != 0:
-        msg += f" after t = {done * dt:.6g} s"
-    msg += (f"; {n_bad} of {done} steps accepted without convergence (buoy Newton iteration or "
-            "a line solve)" if n_bad else f"; all {done} steps converged")
-    if n_retry:
-        msg += f" ({n_retry} after a damped retry)" if n_retry > n_bad else ""
-    n_line = sum(e.kind in ("line_no_convergence", "line_non_finite") for e in all_events)
-    if n_line:
-        msg += f"; {n_line} line solves failed (see events)"
+    msg = run_message(status, done, dt, n_bad, all_events, "buoy Newton iteration", n_retry)
     if theta_max > SMALL_ANGLE_LIMIT:
         msg += (f"; rotation reached {math.degrees(theta_max):.3g} deg: beyond the small-angle "
                 "range, use formulation large_angle")
