@@ -7,7 +7,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["CHUNK_KEYS", "CoupledEvent", "CoupledRun", "EVENT_NAMES", "run_message"]
+__all__ = ["CHUNK_KEYS", "EVENT_NAMES", "CoupledEvent", "CoupledRun", "add_shapes",
+           "next_block_size", "run_message"]
 
 #: Event kind codes of the kernel -> names (codes as :class:`tetherdyn.enums.CouplingEventKind`).
 EVENT_NAMES = {1: "coupling_not_converged", 2: "line_no_convergence", 3: "slack_start",
@@ -176,3 +177,21 @@ def run_message(status: int, done: int, dt: float, n_bad: int, events: list, ite
     if n_line:
         msg += f"; {n_line} line solves failed (see events)"
     return msg
+
+
+def add_shapes(chunk: dict, shape_time, shape_position, shape_velocity, shape_tension,
+               n_shapes: int, n_legs: int, events: list, first_row: int) -> dict:
+    """Attach a block's line-shape snapshots, events and first row index to its chunk."""
+    chunk.update(shape_time=shape_time[:n_shapes],
+                 shape_position=shape_position[:n_shapes, :n_legs],
+                 shape_velocity=shape_velocity[:n_shapes, :n_legs],
+                 shape_tension=shape_tension[:n_shapes, :n_legs], events=events,
+                 first_row=first_row)
+    return chunk
+
+
+def next_block_size(wall: float, n_done: int, block_seconds: float) -> int:
+    """Steps in the next kernel call so that one call takes about ``block_seconds`` of wall time
+    (at most ten times the last block)."""
+    per_step = wall / max(n_done, 1)
+    return int(min(max(1, block_seconds / max(per_step, 1e-9)), 10 * max(n_done, 10)))

@@ -45,6 +45,8 @@ from tetherdyn.coupling.results import (
     EVENT_NAMES,
     CoupledEvent,
     CoupledRun,
+    add_shapes,
+    next_block_size,
     run_message,
 )
 from tetherdyn.coupling.simulate import (
@@ -377,18 +379,15 @@ def run_small_angle(
         if nrow:
             theta_max = max(theta_max, float(np.max(np.linalg.norm(out["x"][:nrow, 3:6],
                                                                    axis=1))))
-        chunk.update(shape_time=shp_time[:nsrow], shape_position=shp_pos[:nsrow, :n_legs],
-                     shape_velocity=shp_vel[:nsrow, :n_legs],
-                     shape_tension=shp_ten[:nsrow, :n_legs], events=new_events,
-                     first_row=first_row)
+        add_shapes(chunk, shp_time, shp_pos, shp_vel, shp_ten, nsrow, n_legs, new_events,
+                   first_row)
         first_row += nrow
         done = int(counters[S.K_STEP])
         if on_chunk is not None:
             on_chunk(chunk)
         if counters[S.K_STATUS] != S.ST_OK or done >= n_total:
             break
-        per_step = wall / max(nb, 1)
-        block = int(min(max(1, block_seconds / max(per_step, 1e-9)), 10 * max(nb, 10)))
+        block = next_block_size(wall, nb, block_seconds)
     status = int(counters[S.K_STATUS])
     all_events = _events_sa(ev_time, ev_leg, ev_kind, ev_value, 0, int(counters[S.K_NEV]),
                             system.leg_names)
