@@ -10,13 +10,16 @@ Python (used in CI for coverage and to check that the kernels are valid Python).
 
 Numba checks a cached kernel only against its own source file, not against the kernels it calls
 in other modules, so an edit (or an upgrade that leaves old cache files behind) could run stale
-machine code. :func:`invalidate_stale_cache` therefore fingerprints every source file of the
-package at import and drops all of tetherdyn's cache files when any of them changed.
+machine code. :func:`invalidate_stale_cache` therefore fingerprints every kernel-bearing source
+file of the package (those that use ``njit``) at import and drops all of tetherdyn's cache files
+when any of them changed. With Numba's ``NUMBA_CACHE_DIR`` set, the cache files and the stamp
+live in that directory instead (give each checkout its own directory).
 """
 
 from __future__ import annotations
 
 import hashlib
+import os
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any, TypeVar, cast
@@ -46,14 +49,22 @@ def njit_nocache(func: F) -> F:
 
 
 _PACKAGE = Path(__file__).resolve().parent
-_STAMP = _PACKAGE / "__pycache__" / "numba-sources.sha1"
+
+
+def _cache_root() -> Path:
+    """Where Numba writes tetherdyn's cache files (the package, or ``NUMBA_CACHE_DIR``)."""
+    custom = os.environ.get("NUMBA_CACHE_DIR", "")
+    return Path(custom) if custom else _PACKAGE
 
 
 def _fingerprint() -> str:
+    """Hash of the names, sizes and contents of every module that defines kernels."""
     h = hashlib.sha1()
     for f in sorted(_PACKAGE.rglob("*.py")):
-        st = f.stat()
-        h.update(f"{f.relative_to(_PACKAGE)}:{st.st_mtime_ns}:{st.st_size};".encode())
+        text = f.read_bytes()
+        if b"njit" in text:
+            h.update(f"{f.relative_to(_PACKAGE)}:{len(text)};".encode())
+            h.update(hashlib.sha1(text).digest())
     return h.hexdigest()
 
 
@@ -64,14 +75,16 @@ def invalidate_stale_cache() -> bool:
     caches elsewhere or not at all).
     """
     try:
+        root = _cache_root()
+        stamp_file = root / "__pycache__" / "numba-sources.sha1"
         stamp = _fingerprint()
-        if _STAMP.is_file() and _STAMP.read_text() == stamp:
+        if stamp_file.is_file() and stamp_file.read_text() == stamp:
             return False
         for pattern in ("*.nbi", "*.nbc"):
-            for f in _PACKAGE.rglob(pattern):
+            for f in root.rglob(pattern):
                 f.unlink(missing_ok=True)
-        _STAMP.parent.mkdir(exist_ok=True)
-        _STAMP.write_text(stamp)
+        stamp_file.parent.mkdir(parents=True, exist_ok=True)
+        stamp_file.write_text(stamp)
         return True
     except OSError:
         return False
