@@ -55,6 +55,8 @@ MAX_INNER = 30
 INNER_TOL = 1e-13
 #: Chord-Newton: refresh the stage Jacobian every this many iterations.
 REFRESH = 4
+#: Inner Newton: largest number of step halvings (globalization).
+MAX_HALVE = 20
 
 
 @njit
@@ -170,61 +172,112 @@ def _stage_rhs(props, env, hist, k, dyn, adt, gam, t, st, fst):
 
 
 @njit
+def _residual(props, env, hist, k, dyn, adt, gam, t, y, kk, h, st, fst, bb):
+    """Stage residual f(stages) - K into bb[:, 0]; returns its largest scaled entry (inf if not
+    finite)."""
+    rp = props[0]
+    lref, tref = rp[P_LREF], rp[P_TREF]
+    _stage_values(y, kk, h, st)
+    _stage_rhs(props, env, hist, k, dyn, adt, gam, t, st, fst)
+    res = 0.0
+    for i in range(2):
+        for c in range(6):
+            r = fst[i, c] - kk[6 * i + c]
+            bb[6 * i + c, 0] = r
+            x = abs(r) * h / (lref if c < 3 else tref)
+            if not (x <= 1e300):
+                return math.inf
+            if x > res:
+                res = x
+    return res
+
+
+@njit
 def _inner(props, env, hist, k, dyn, adt, gam, t, y, kk, cw, jac):
-    """Chord-Newton on the stage slopes kk (12,) of substep k.
+    """Globalized chord-Newton on the stage slopes kk (12,) of substep k.
 
     The factorized iteration matrix of each substep is kept (``cw[0][k]``, ``cw[5][k]``) and
     reused by later sweeps; it is refreshed when missing, every :data:`REFRESH` iterations, and
     -- with ``jac`` -- at the solution, where dK/dy is left in cw.B[:, 1:7]. A warm start that
     already satisfies the stage equations costs two right-hand-side evaluations.
+
+    Globalization: a step that does not decrease the largest scaled stage residual is taken
+    back; with a reused (chord) matrix the matrix is first refreshed at the last accepted
+    iterate, with a fresh one the step is halved (at most :data:`MAX_HALVE` times). Without
+    this, a matrix kept from an earlier time level or a strongly nonlinear stage (low tension,
+    large drag velocities after a snap) made the iteration diverge.
     """
     rp = props[0]
-    bb, jj, st, fst, valid = cw[1], cw[2], cw[3], cw[6], cw[7]
+    bb, jj, st, fst, valid, kold, dk = cw[1], cw[2], cw[3], cw[6], cw[7], cw[8], cw[9]
     mm = cw[0][k]
     piv = cw[5][k]
     h = props[3][k + 1] - props[3][k]
     lref, tref = rp[P_LREF], rp[P_TREF]
-    conv = math.inf
     ok = False
-    for it in range(MAX_INNER):
-        _stage_values(y, kk, h, st)
-        _stage_rhs(props, env, hist, k, dyn, adt, gam, t, st, fst)
-        res = 0.0
-        for i in range(2):
-            for c in range(6):
-                r = fst[i, c] - kk[6 * i + c]
-                bb[6 * i + c, 0] = r
-                x = abs(r) * h / (lref if c < 3 else tref)
-                if not (x <= 1e300):
-                    valid[k] = 0
-                    return False
-                if x > res:
-                    res = x
+    fresh = False
+    lam = 1.0
+    halvings = 0
+    since = 0
+    res_old = math.inf
+    for _ in range(MAX_INNER + MAX_HALVE):
+        res = _residual(props, env, hist, k, dyn, adt, gam, t, y, kk, h, st, fst, bb)
         if res <= INNER_TOL:
             ok = True
             break
-        if valid[k] == 0 or (it > 0 and it % REFRESH == 0):
+        if not (res < res_old):
+            if res_old == math.inf:
+                valid[k] = 0
+                return False
+            # take the step back
+            if not fresh:
+                for r in range(12):
+                    kk[r] = kold[r]
+                res = _residual(props, env, hist, k, dyn, adt, gam, t, y, kk, h, st, fst, bb)
+                valid[k] = 0
+            else:
+                halvings += 1
+                if halvings > MAX_HALVE:
+                    break
+                lam *= 0.5
+                for r in range(12):
+                    kk[r] = kold[r] + lam * dk[r]
+                continue
+        # accepted iterate: new Newton (or chord) step from here
+        res_old = res
+        for r in range(12):
+            kold[r] = kk[r]
+        if valid[k] == 0 or since >= REFRESH:
             if not _stage_jacobian(props, env, hist, k, dyn, adt, gam, t, h, st, jj, mm, piv,
                                    fst):
                 valid[k] = 0
                 return False
             valid[k] = 1
+            fresh = True
+            since = 0
+        else:
+            fresh = False
+        since += 1
         _lu_solve(mm, piv, bb, 0, 12)
         conv = 0.0
         for r in range(12):
-            kk[r] += bb[r, 0]
+            dk[r] = bb[r, 0]
             x = abs(bb[r, 0]) * h / (lref if (r % 6) < 3 else tref)
             if x > conv:
                 conv = x
         if not (conv <= 1e300):
             valid[k] = 0
             return False
+        lam = 1.0
+        for r in range(12):
+            kk[r] = kold[r] + dk[r]
         if conv <= INNER_TOL:
             ok = True
             break
-    if not ok and not (conv <= 1e3 * INNER_TOL):
-        valid[k] = 0
-        return False
+    if not ok:
+        res = _residual(props, env, hist, k, dyn, adt, gam, t, y, kk, h, st, fst, bb)
+        if not (res <= 1e3 * INNER_TOL):
+            valid[k] = 0
+            return False
     if jac:
         _stage_values(y, kk, h, st)
         _stage_rhs(props, env, hist, k, dyn, adt, gam, t, st, fst)
@@ -245,7 +298,7 @@ def gauss_substep(props, env, hist, k, dyn, adt, gam, t, y, yout, cw, jac, dphi)
     """One collocation substep from y (6,) into yout (6,); with ``jac`` dy_out/dy into dphi.
 
     ``cw = (LU (S,12,12), B (12,7), J (12,6), stages (2,6), slopes (S,12), pivots (S,12),
-    stage rhs (2,6), LU valid flags (S,))``. Returns False if the stage equations could not be
+    stage rhs (2,6), LU valid flags (S,), last slopes (12,), step (12,))``. Returns False if the stage equations could not be
     solved.
     """
     kk = cw[4][k]

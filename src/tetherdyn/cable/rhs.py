@@ -62,7 +62,13 @@ P_TFLOOR, P_LREF, P_TREF, P_TSLACK = 21, 22, 23, 24
 N_RP = 26
 # ---- integer properties ip[...] -----------------------------------------------------------
 I_LAW, I_NINT, I_NSUB, I_NSEG, I_BED = 0, 1, 2, 3, 4
+I_SCHEME = 5
 N_IP = 6
+# ---- Newmark history columns hist[e, ...] ----------------------------------------------------
+#: r^n, v^n, a^n at columns 0, 3, 6; the step's predictors P, Q (:func:`set_predictors`); the
+#: level before, r^(n-1), v^(n-1) (for BDF2).
+H_P, H_Q, H_RM, H_VM = 9, 12, 15, 18
+N_HIST = 21
 
 
 @njit
@@ -121,16 +127,48 @@ def strain(rp, ip, table, t):
 def newmark_va(hist, e, rx, ry, rz, adt, gam):
     """Velocity and acceleration at evaluation point ``e`` from its position (thesis 2.15).
 
-    ``hist[e]`` = (r^n, v^n, a^n) [m, m/s, m/s^2]; ``adt`` = alpha dt [s]; ``gam`` = gamma.
-    Returns ``(vx, vy, vz, ax, ay, az)``.
+    Both time schemes are linear in the new position, ``v = (r - P)/tau``, ``a = (v - Q)/tau``,
+    with the predictors P, Q of the step stored in ``hist[e, H_P:H_P+3]``,
+    ``hist[e, H_Q:H_Q+3]`` by :func:`set_predictors`; ``adt`` = tau [s] (alpha dt, or 2 dt / 3
+    for BDF2). ``gam`` is not used here (it is folded into the predictors). Returns
+    ``(vx, vy, vz, ax, ay, az)``.
     """
-    vx = (rx - hist[e, 0]) / adt - gam * hist[e, 3]
-    vy = (ry - hist[e, 1]) / adt - gam * hist[e, 4]
-    vz = (rz - hist[e, 2]) / adt - gam * hist[e, 5]
-    ax = (vx - hist[e, 3]) / adt - gam * hist[e, 6]
-    ay = (vy - hist[e, 4]) / adt - gam * hist[e, 7]
-    az = (vz - hist[e, 5]) / adt - gam * hist[e, 8]
+    vx = (rx - hist[e, H_P]) / adt
+    vy = (ry - hist[e, H_P + 1]) / adt
+    vz = (rz - hist[e, H_P + 2]) / adt
+    ax = (vx - hist[e, H_Q]) / adt
+    ay = (vy - hist[e, H_Q + 1]) / adt
+    az = (vz - hist[e, H_Q + 2]) / adt
     return vx, vy, vz, ax, ay, az
+
+
+@njit
+def set_predictors(hist, adt, gam, scheme):
+    """Fill the predictors P, Q of every evaluation point for one step (see :func:`newmark_va`).
+
+    ``scheme`` 0, the thesis's Newmark-like relations (2.15) with tau = alpha dt and
+    gamma = (1 - alpha)/alpha:
+
+    .. math:: \\mathbf v = \\frac{\\mathbf r - \\mathbf r^n}{\\alpha\\Delta t} - \\gamma
+       \\mathbf v^n \\Rightarrow \\mathbf P = \\mathbf r^n + \\tau\\gamma\\mathbf v^n,\\quad
+       \\mathbf Q = \\mathbf v^n + \\tau\\gamma\\mathbf a^n;
+
+    ``scheme`` 1, the second-order backward difference (BDF2, tau = 2 dt / 3):
+    :math:`\\mathbf v^{n+1} = (3\\mathbf r^{n+1} - 4\\mathbf r^n + \\mathbf r^{n-1})/(2\\Delta t)`
+    and the same for a from v, so :math:`\\mathbf P = (4\\mathbf r^n - \\mathbf r^{n-1})/3`,
+    :math:`\\mathbf Q = (4\\mathbf v^n - \\mathbf v^{n-1})/3`. BDF2 is second order and
+    L-stable: it damps the modes the step does not resolve (spectral radius 0 at infinite
+    frequency) where the trapezoidal rule (alpha = 1/2) keeps them undamped (Hairer & Wanner,
+    *Solving ODEs II*, sec. V.1; for structural dynamics e.g. Dong, 2010).
+    """
+    for e in range(hist.shape[0]):
+        for c in range(3):
+            if scheme == 1:
+                hist[e, H_P + c] = (4.0 * hist[e, c] - hist[e, H_RM + c]) / 3.0
+                hist[e, H_Q + c] = (4.0 * hist[e, 3 + c] - hist[e, H_VM + c]) / 3.0
+            else:
+                hist[e, H_P + c] = hist[e, c] + adt * gam * hist[e, 3 + c]
+                hist[e, H_Q + c] = hist[e, 3 + c] + adt * gam * hist[e, 6 + c]
 
 
 @njit

@@ -55,7 +55,7 @@ import numpy as np
 from tetherdyn._jit import njit
 from tetherdyn.cable.banded import KL, W, band_solve
 from tetherdyn.cable.collocation import gauss_substep, stage_positions
-from tetherdyn.cable.rhs import I_NSEG, I_NSUB, P_LREF, P_TREF, newmark_va
+from tetherdyn.cable.rhs import H_P, H_Q, H_RM, H_VM, I_NSEG, I_NSUB, P_LREF, P_TREF, newmark_va
 
 #: Line-search: Armijo constant and maximum number of halvings.
 ARMIJO = 1e-4
@@ -69,7 +69,7 @@ def make_work(props: tuple) -> tuple:
     """Scratch arrays of the Newton solver for a packed line (allocated once per line).
 
     ``(A, F, Ft, dz, Yt, LU, B, J, stages, slopes, ya, yb, dphi, gacc, gtmp, pivots,
-    stage_rhs, LU_valid)``.
+    stage_rhs, LU_valid, stage_old, stage_step)``.
     """
     m = int(props[1][I_NSEG])
     ns = int(props[1][I_NSUB])
@@ -78,7 +78,7 @@ def make_work(props: tuple) -> tuple:
             np.zeros((ns, 12, 12)), np.zeros((12, 7)), np.zeros((12, 6)), np.zeros((2, 6)),
             np.zeros((ns, 12)), np.zeros(6), np.zeros(6), np.zeros((6, 6)), np.zeros((6, 6)),
             np.zeros((6, 6)), np.zeros((ns, 12), dtype=np.int64), np.zeros((2, 6)),
-            np.zeros(ns, dtype=np.int64))
+            np.zeros(ns, dtype=np.int64), np.zeros(12), np.zeros(12))
 
 
 @njit
@@ -90,7 +90,8 @@ def shoot_segment(props, env, hist, j, dyn, adt, gam, t, y0, work, jac, rec, yno
     Returns False if a substep failed.
     """
     seg = props[4]
-    cw = (work[5], work[6], work[7], work[8], work[9], work[15], work[16], work[17])
+    cw = (work[5], work[6], work[7], work[8], work[9], work[15], work[16], work[17], work[18],
+          work[19])
     ya, yb, dphi, gacc, gtmp = work[10], work[11], work[12], work[13], work[14]
     for c in range(6):
         ya[c] = y0[c]
@@ -125,10 +126,20 @@ def shoot_segment(props, env, hist, j, dyn, adt, gam, t, y0, work, jac, rec, yno
 
 @njit
 def _commit_row(hist, e, x, y, z, adt, gam, mode):
+    """Advance the history of point e to position (x, y, z): mode 1 a time step (the level
+    before is kept for BDF2), mode 2 at rest there."""
     if mode == 1:
         vx, vy, vz, ax, ay, az = newmark_va(hist, e, x, y, z, adt, gam)
+        for c in range(3):
+            hist[e, H_RM + c] = hist[e, c]
+            hist[e, H_VM + c] = hist[e, 3 + c]
     else:
         vx = vy = vz = ax = ay = az = 0.0
+        hist[e, H_RM], hist[e, H_RM + 1], hist[e, H_RM + 2] = x, y, z
+        hist[e, H_P], hist[e, H_P + 1], hist[e, H_P + 2] = x, y, z
+        for c in range(3):
+            hist[e, H_VM + c] = 0.0
+            hist[e, H_Q + c] = 0.0
     hist[e, 0], hist[e, 1], hist[e, 2] = x, y, z
     hist[e, 3], hist[e, 4], hist[e, 5] = vx, vy, vz
     hist[e, 6], hist[e, 7], hist[e, 8] = ax, ay, az

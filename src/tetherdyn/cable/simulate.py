@@ -7,7 +7,9 @@ static equilibrium; :func:`simulate_line` runs the compiled time loop
 
 Time discretization: Newmark-like relations with integration control alpha (thesis 2.15,
 MODEL.md section 1; alpha = 1/2 trapezoidal, second order, no numerical damping; alpha > 1/2
-damps, first order at alpha = 1). Each step is a nonlinear BVP in s solved by multiple shooting
+damps, first order at alpha = 1), or ``scheme="bdf2"``: the second-order backward difference,
+which damps the modes the step does not resolve (:func:`tetherdyn.cable.rhs.set_predictors`).
+Each step is a nonlinear BVP in s solved by multiple shooting
 (:mod:`tetherdyn.cable.shooting`) on a layout chosen for this dt (:mod:`tetherdyn.cable.pack`).
 """
 
@@ -21,6 +23,7 @@ from tetherdyn.cable.ends import End, ExternalEnd, encode_end
 from tetherdyn.cable.pack import growth_rates, interval_stats, make_layout, pack, set_tension_scale
 from tetherdyn.cable.properties import LineType, Seabed
 from tetherdyn.cable.results import LineEvent, LineRun, LineStatics
+from tetherdyn.cable.rhs import I_SCHEME, N_HIST
 from tetherdyn.cable.shooting import CONVERGED, make_work, record_nodes
 from tetherdyn.cable.statics import (
     end_value,
@@ -49,6 +52,15 @@ CONTACT_MARGIN = 0.1
 #: Safety factor on the static tension in the growth-rate estimate of the dynamic layout [-].
 TENSION_SAFETY = 0.5
 MAX_EVENTS = 1000
+#: Time schemes of the line (code in ``ip[I_SCHEME]``) and the tau / dt each uses [-].
+SCHEMES = {"newmark": 0, "bdf2": 1}
+
+
+def scheme_code(scheme: str) -> int:
+    """Kernel code of a time scheme name; InputError naming the field otherwise."""
+    if scheme not in SCHEMES:
+        raise InputError("scheme", scheme, f"one of {sorted(SCHEMES)}")
+    return SCHEMES[scheme]
 
 _EVENT_NAMES = {EV_NO_CONVERGENCE: "no_convergence", EV_SLACK_START: "slack_start",
                 EV_SLACK_END: "slack_end", EV_NON_FINITE: "non_finite",
@@ -104,6 +116,7 @@ def prepare_line(
     initial: LineStatics | None = None,
     n_segments: int | None = None,
     substeps: int | None = None,
+    scheme: str = "newmark",
 ) -> PreparedLine:
     """Compile a line for time step ``dt``, at rest in static equilibrium (or ``initial``).
 
@@ -126,6 +139,7 @@ def prepare_line(
         raise InputError("n_segments", n_segments, f"an integer in [1, {n_points - 1}] or None")
     if substeps is not None and not (isinstance(substeps, int | np.integer) and substeps >= 1):
         raise InputError("substeps", substeps, "an integer >= 1 or None")
+    code = scheme_code(scheme)
     length = float(length)
     code0, v0 = end_value(start, 0.0)
     code1, v1 = end_value(end, 0.0)
@@ -145,12 +159,14 @@ def prepare_line(
         ynode_s = np.column_stack([np.interp(props_s[3], src_s, src_y[:, c]) for c in range(6)])
     rp = props_s[0]
     tmin, contact = interval_stats(props_s, ynode_s, seabed, CONTACT_MARGIN * length)
-    lam = growth_rates(rp, TENSION_SAFETY * tmin, contact, float(dt), float(alpha))
+    lam = growth_rates(rp, TENSION_SAFETY * tmin, contact, float(dt),
+                       2.0 / 3.0 if code == 1 else float(alpha))
     # the foundation substeps of the statics are kept as a minimum
     n_sub_s = np.diff(props_s[5]).astype(np.int64)
     sub_s, seg, outn, _ = make_layout(length, n_points, lam, n_segments, substeps,
                                       None if substeps is not None else n_sub_s)
     props = pack(rp, props_s[1], props_s[2], sub_s, seg, outn)
+    props[1][I_SCHEME] = code
     yi = np.column_stack([np.interp(sub_s, props_s[3], ynode_s[:, c]) for c in range(6)])
     env_s = static_env(envk)
     if initial is None:
@@ -162,7 +178,7 @@ def prepare_line(
     set_tension_scale(props[0], max(float(np.max(np.linalg.norm(yi[:, 3:6], axis=1))),
                                     abs(rp[2]) * length))
     n_nodes = sub_s.size
-    hist = np.zeros((3 * (n_nodes - 1) + 1, 9))
+    hist = np.zeros((3 * (n_nodes - 1) + 1, N_HIST))
     ynode = np.ascontiguousarray(yi)
     work = make_work(props)
     y_seg = np.ascontiguousarray(ynode[seg])
@@ -192,6 +208,7 @@ def simulate_line(
     tol: float = 1e-3,
     max_iter: int = 50,
     substeps: int | None = None,
+    scheme: str = "newmark",
 ) -> LineRun:
     """Simulate one line in the time domain with prescribed end conditions.
 
@@ -228,6 +245,10 @@ def simulate_line(
         Newton iteration limit per step (thesis: 50).
     substeps : int or None, optional
         Fixed number of collocation substeps per interval (default automatic).
+    scheme : {"newmark", "bdf2"}, optional
+        Time discretization: the thesis's Newmark-like relations with ``alpha`` (default), or
+        BDF2 (second order, L-stable: damps what the step does not resolve; ``alpha`` is then
+        used only for the alpha = 1 retry of a failed step, which both schemes make).
 
     Returns
     -------
@@ -243,7 +264,7 @@ def simulate_line(
     if output_interval is not None and not (output_interval > 0.0):
         raise InputError("output_interval", output_interval, "an interval > 0 [s] or None")
     prep = prepare_line(line_type, length, envk, start, end, float(dt), n_points, float(alpha),
-                        seabed, initial, n_segments, substeps)
+                        seabed, initial, n_segments, substeps, scheme)
     n_steps = int(round(duration / dt))
     out_every = 1 if output_interval is None else max(1, int(round(output_interval / dt)))
     n_out = n_steps // out_every + 1

@@ -48,7 +48,7 @@ import numpy as np
 
 from tetherdyn._jit import njit
 from tetherdyn.cable.ends import end_condition
-from tetherdyn.cable.rhs import P_TSLACK
+from tetherdyn.cable.rhs import I_SCHEME, P_TSLACK, set_predictors
 from tetherdyn.cable.shooting import NON_FINITE, assemble, record_nodes, solve_bvp
 
 EV_NO_CONVERGENCE, EV_SLACK_START, EV_SLACK_END, EV_NON_FINITE, EV_DAMPED = 1, 2, 3, 4, 5
@@ -71,13 +71,23 @@ def _fix_bcs(y, bc0, val0, bc1, val1):
 
 
 @njit
+def step_constants(scheme, dt, alpha):
+    """``(tau, gamma)`` of a time step: alpha dt and (1 - alpha)/alpha for the Newmark-like
+    relations (scheme 0, thesis 2.15), 2 dt / 3 and 0 for BDF2 (scheme 1)."""
+    if scheme == 1:
+        return 2.0 * dt / 3.0, 0.0
+    return alpha * dt, (1.0 - alpha) / alpha
+
+
+@njit
 def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, tol, max_iter):
     """Advance one line by one time step (see the module docstring for the arguments)."""
     hist, ynode, yprev, y = state[0], state[1], state[2], state[3]
     seg = props[4]
     m = y.shape[0] - 1
-    adt = alpha * dt
-    gam = (1.0 - alpha) / alpha
+    scheme = props[1][I_SCHEME]
+    adt, gam = step_constants(scheme, dt, alpha)
+    set_predictors(hist, adt, gam, scheme)
     f, a, yt = work[2], work[0], work[4]
     # candidate 1: linear extrapolation; candidate 2: previous solution
     for j in range(m + 1):
@@ -97,11 +107,12 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
                 y[j, c] = yt[j, c]
     status, its, res = solve_bvp(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1,
                                  y, work, tol, max_iter)
-    if status != 0 and alpha < 1.0:
+    if status != 0 and (alpha < 1.0 or scheme == 1):
         # retry this one step with alpha = 1 (backward Euler: strongly damped), from the best
         # iterate; the history is untouched until the commit below
         adt = dt
         gam = 0.0
+        set_predictors(hist, adt, gam, 0)
         st2, its2, res2 = solve_bvp(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1,
                                     y, work, tol, max_iter)
         its += its2
@@ -128,8 +139,7 @@ def worst_place(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1)
     hist, y = state[0], state[3]
     sub_s, seg = props[3], props[4]
     f, a = work[2], work[0]
-    adt = alpha * dt
-    gam = (1.0 - alpha) / alpha
+    adt, gam = step_constants(props[1][I_SCHEME], dt, alpha)
     assemble(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, y, f, a, False, work)
     n = 6 * y.shape[0]
     best = -1.0
