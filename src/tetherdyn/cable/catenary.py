@@ -302,6 +302,10 @@ def solve_catenary_kernel(length, w, ea, x_f, z_f, cb, seabed, tol, max_iter):
     d2 = x_f * x_f + z_f * z_f
     if d2 >= length * length:
         lam = 0.2
+    elif x_f * x_f == 0.0:
+        # (nearly) vertical chord that reaches this branch (only at the taut/slack boundary):
+        # the guess's limit x_F -> 0 (no division by zero)
+        lam = 1e6
     else:
         lam = math.sqrt(3.0 * ((length * length - z_f * z_f) / (x_f * x_f) - 1.0))
     h0 = max(abs(0.5 * w * x_f / lam), 1e-6 * wl)

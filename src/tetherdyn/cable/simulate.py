@@ -38,8 +38,10 @@ from tetherdyn.cable.step import (
     EV_DAMPED,
     EV_NO_CONVERGENCE,
     EV_NON_FINITE,
+    EV_RESTART,
     EV_SLACK_END,
     EV_SLACK_START,
+    RESTARTED,
     run_line,
 )
 from tetherdyn.errors import ConvergenceError, InputError
@@ -64,7 +66,7 @@ def scheme_code(scheme: str) -> int:
 
 _EVENT_NAMES = {EV_NO_CONVERGENCE: "no_convergence", EV_SLACK_START: "slack_start",
                 EV_SLACK_END: "slack_end", EV_NON_FINITE: "non_finite",
-                EV_DAMPED: "damped_step"}
+                EV_DAMPED: "damped_step", EV_RESTART: "quasi_static_restart"}
 
 
 class PreparedLine:
@@ -301,6 +303,10 @@ def simulate_line(
     msg = "all steps converged" if n_fail == 0 else f"{n_fail} of {n_steps} steps did not converge"
     if n_damped:
         msg += f"; {n_damped} converged only with alpha = 1 for that step"
+    n_restart = int(np.count_nonzero(stat == RESTARTED))
+    if n_restart:
+        msg += (f" ({n_restart} of them restarted the line from its quasi-static equilibrium "
+                f"at that time)")
     if n_ev > MAX_EVENTS:
         msg += f"; {n_ev} events, the first {MAX_EVENTS} kept"
     return LineRun(

@@ -19,7 +19,24 @@ Layout refinement: the substep layout needs the growth rate
 :math:`\\lambda = \\sqrt{k_b/T}` of the elastic foundation where the line rests on the seabed,
 known only after solving. The solver therefore lays out from the guess, solves, re-derives the
 layout from the solution and, if more substeps are needed, re-solves from the interpolated
-solution (at most :data:`MAX_PASSES` passes).
+solution (at most :data:`MAX_PASSES` passes). The layout's cost grows like
+:math:`\\sqrt{k_b}`: every interval in contact gets :math:`\\lambda h / 2.5` substeps, and where
+a slack line lies piled on the seabed (tension below the floor :math:`T_f`) :math:`\\lambda =
+\\sqrt{k_b/T_f}` is large (a 100 m line with 40 m piled: about 8 000 substep nodes at
+:math:`k_b` = 1e6 N/m/m, several seconds; 10 times more at 1e8).
+
+Slack lines (H = 0). The closed form's slack regime (the line hangs vertically from the fairlead
+and the rest is piled on the seabed at the anchor) is turned into a start guess consistent with
+the solver's slack model (:func:`_slack_bed_part`); vertical and folded lines without seabed
+(Irvine's H = 0 "vertical" limit) need no special treatment.
+
+Stiff seabed. The stage Jacobians are forward differences with a position step of
+``FD_REL`` (1e-7) times the position scale :math:`L_{ref}`; a step larger than the foundation's
+static penetration :math:`w/k_b` straddles the contact kink and spoils the Jacobian (measured:
+case B of validation-refs with :math:`k_b` = 1e8 N/m/m, penetration 1e-5 m against a 2.5e-5 m
+step, stalled in the line search). The statics therefore lowers :math:`L_{ref}` so that the
+step is at most :data:`LREF_PENETRATION` times :math:`w/k_b` (this changes only the scaling of
+the Newton unknowns, not the equations).
 """
 
 from __future__ import annotations
@@ -30,6 +47,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from tetherdyn.cable.catenary import catenary_shape_3d, solve_catenary
+from tetherdyn.cable.collocation import FD_REL
 from tetherdyn.cable.ends import (
     End,
     ExternalEnd,
@@ -48,7 +66,7 @@ from tetherdyn.cable.pack import (
 )
 from tetherdyn.cable.properties import LineType, Seabed
 from tetherdyn.cable.results import LineStatics
-from tetherdyn.cable.rhs import P_BEDDEPTH, P_EA, P_TANSLOPE, P_TFLOOR, P_W
+from tetherdyn.cable.rhs import P_BEDDEPTH, P_EA, P_KBED, P_LREF, P_TANSLOPE, P_TFLOOR, P_W
 from tetherdyn.cable.shooting import CONVERGED, make_work, solve_bvp
 from tetherdyn.errors import InputError
 from tetherdyn.waves.field import DEPTH, RHO, G
@@ -56,6 +74,9 @@ from tetherdyn.waves.field import DEPTH, RHO, G
 __all__ = ["solve_line_statics"]
 
 MAX_PASSES = 4
+#: Largest finite-difference step of the stage Jacobians in the positions, as a fraction of the
+#: seabed foundation's penetration w/k under the line's weight [-] (see the module docstring).
+LREF_PENETRATION = 0.1
 
 
 def kernel_env(env: object) -> tuple:
@@ -155,6 +176,31 @@ def _force_guess(sub_s, code0, v0, code1, v1, length, rp):
     return y
 
 
+def _slack_bed_part(pos, tv, s_c, sol, anchor, fair, rp, seabed_on):
+    """Make the piled seabed part of a slack (H = 0) catenary guess consistent with the solver.
+
+    The closed form leaves the part resting on the seabed with zero tension, spread straight
+    from the anchor towards the fairlead. In the solver's slack model (:mod:`tetherdyn.cable.rhs`)
+    a length element whose tension is below the floor T_f shrinks to |dr/ds| = T/T_f, so the
+    spread x_F/L_B of the pile needs a horizontal tension T_f x_F/L_B there, and the elastic
+    foundation holds the pile at the penetration p = w/k where it carries the weight. The part
+    in the bed is set accordingly (in place); the hanging part is kept.
+    """
+    lb = sol.touchdown_length
+    bed = s_c <= lb
+    dx, dy = fair[0] - anchor[0], fair[1] - anchor[1]
+    horiz = math.hypot(dx, dy)
+    ex, ey = (dx / horiz, dy / horiz) if horiz > 0.0 else (1.0, 0.0)
+    spread = min(sol.x_f / lb, 1.0)
+    th = rp[P_TFLOOR] * spread
+    tv[bed, 0] = ex * th
+    tv[bed, 1] = ey * th
+    tv[bed, 2] = 0.0
+    if seabed_on and rp[P_KBED] > 0.0:
+        pen = min(abs(rp[P_W]) / rp[P_KBED], 0.1 * lb)
+        pos[bed, 2] = anchor[2] - pen * np.minimum(s_c[bed] / max(0.01 * lb, 1e-12), 1.0)
+
+
 def _catenary_guess(sub_s, p0, p1, length, rp, seabed_on):
     w = rp[P_W]
     if w <= 0.0:
@@ -175,7 +221,10 @@ def _catenary_guess(sub_s, p0, p1, length, rp, seabed_on):
         return None
     if not sol.converged:
         return None
-    pos, tv = catenary_shape_3d(sol, np.clip(s_cat, 0.0, length), anchor, fair)
+    s_c = np.clip(s_cat, 0.0, length)
+    pos, tv = catenary_shape_3d(sol, s_c, anchor, fair)
+    if sol.regime == "slack" and sol.touchdown_length > 0.0:
+        _slack_bed_part(pos, tv, s_c, sol, anchor, fair, rp, seabed_on)
     y = np.empty((sub_s.size, 6))
     y[:, 0:3] = pos
     y[:, 3:6] = sign * tv
@@ -257,6 +306,33 @@ def touchdown(props: tuple, ynode: NDArray[np.float64], has_bed: bool) -> float:
     return float(sub_s[k] + f * (sub_s[k + 1] - sub_s[k]))
 
 
+def _layout_passes(props, ip, table, env_s, ynode, n_sub, length, n_points, seabed, code0, v0,
+                   code1, v1, tol, max_iter, n_segments, status):
+    """Solve / re-derive the layout / re-solve until the layout is stable (module docstring)."""
+    rp = props[0]
+    total_it = 0
+    res = math.inf
+    for _ in range(MAX_PASSES):
+        set_tension_scale(props[0], max(float(np.max(np.linalg.norm(ynode[:, 3:6], axis=1))),
+                                        abs(rp[P_W]) * length))
+        tmin, contact = interval_stats(props, ynode, seabed, 1e-3 * length)
+        lam = growth_rates(props[0], tmin, contact, None, 0.5)
+        new_s, new_seg, new_outn, new_sub = make_layout(length, n_points, lam, n_segments,
+                                                        min_substeps=n_sub)
+        if status == CONVERGED and np.array_equal(new_sub, n_sub):
+            break
+        if not np.array_equal(new_sub, n_sub) or status == -1:
+            yi = np.column_stack([np.interp(new_s, props[3], ynode[:, c]) for c in range(6)])
+            props = pack(props[0], ip, table, new_s, new_seg, new_outn)
+            n_sub, ynode = new_sub, yi
+        ynode, status, its, res = solve_on_layout(props, env_s, ynode, code0, v0, code1, v1,
+                                                  tol, max_iter)
+        total_it += its
+        if status != CONVERGED:
+            break
+    return props, ynode, n_sub, status, total_it, res
+
+
 def static_layout_solve(
     line_type: LineType,
     length: float,
@@ -272,35 +348,28 @@ def static_layout_solve(
     n_segments: int | None,
     guess: str,
 ) -> tuple[tuple, NDArray[np.float64], int, int, float]:
-    """Statics with layout refinement; returns ``(props, ynode, status, iterations, residual)``."""
+    """Statics with layout refinement; returns ``(props, ynode, status, iterations, residual)``.
+
+    On a stiff seabed the position scale ``rp[P_LREF]`` (Newton scaling and the finite-difference
+    step of the stage Jacobians, :data:`tetherdyn.cable.collocation.FD_REL` times it) is reduced
+    so that the difference step stays below :data:`LREF_PENETRATION` times the foundation's
+    static penetration w/k (module docstring); the returned ``props`` carry the standard scale
+    L again.
+    """
     env_s = static_env(env)
     rho, g, depth = float(env[1][RHO]), float(env[1][G]), float(env[1][DEPTH])
     rp, ip, table = line_arrays(line_type, length, rho, g, depth, seabed, 0.0)
+    if seabed is not None and rp[P_W] != 0.0:
+        rp[P_LREF] = min(rp[P_LREF], LREF_PENETRATION * abs(rp[P_W]) / rp[P_KBED] / FD_REL)
     n_int = n_points - 1
     sub_s, seg, outn, n_sub = make_layout(length, n_points, np.zeros(n_int), n_segments)
-    props = pack(rp, ip, table, sub_s, seg, outn)
+    props0 = pack(rp, ip, table, sub_s, seg, outn)
     yg = initial_guess(sub_s, length, rp, code0, v0, code1, v1, seabed is not None, guess)
-    total_it = 0
-    status, res = -1, math.inf
-    ynode = yg
-    for _ in range(MAX_PASSES):
-        set_tension_scale(props[0], max(float(np.max(np.linalg.norm(ynode[:, 3:6], axis=1))),
-                                        abs(rp[P_W]) * length))
-        tmin, contact = interval_stats(props, ynode, seabed, 1e-3 * length)
-        lam = growth_rates(props[0], tmin, contact, None, 0.5)
-        new_s, new_seg, new_outn, new_sub = make_layout(length, n_points, lam, n_segments,
-                                                        min_substeps=n_sub)
-        if status == CONVERGED and np.array_equal(new_sub, n_sub):
-            break
-        if not np.array_equal(new_sub, n_sub) or status == -1:
-            yi = np.column_stack([np.interp(new_s, props[3], ynode[:, c]) for c in range(6)])
-            props = pack(props[0], ip, table, new_s, new_seg, new_outn)
-            sub_s, n_sub, ynode = new_s, new_sub, yi
-        ynode, status, its, res = solve_on_layout(props, env_s, ynode, code0, v0, code1, v1,
-                                                  tol, max_iter)
-        total_it += its
-        if status != CONVERGED:
-            break
+    props, ynode, _, status, total_it, res = _layout_passes(
+        props0, ip, table, env_s, yg, n_sub, length, n_points, seabed, code0, v0, code1, v1,
+        tol, max_iter, n_segments, -1)
+    # hand back the standard position scale: callers (the dynamics) scale with it
+    props[0][P_LREF] = length
     return props, ynode, status, total_it, res
 
 

@@ -33,8 +33,16 @@ Start guess: the linear extrapolation ``2 y^n - y^(n-1)`` or the previous soluti
 has the lower merit (at large dt the previous solution is sometimes the better guess).
 
 **Failed steps** (no convergence within ``max_iter``, stalled line search, even with the
-alpha = 1 retry): the best (lowest-merit, always finite) iterate is accepted and the history
-advanced from it; the caller records an event. Halving the step is not attempted: a smaller
+alpha = 1 retry) are first handled by a **quasi-static restart** (status :data:`RESTARTED`,
+event ``quasi_static_restart``): the line's static equilibrium at the new end positions (drag
+of the fluid velocity at t_new on the line at rest), solved from the last accepted shape,
+becomes the state, at rest (giving it the velocity of its displacement over the step was
+tried and failed more often: the jump from the failed dynamic shape is not a motion). The
+line's own dynamics are lost at that step, but its shape and tensions stay physical and finite
+and the next step starts cleanly; the alternative, accepting a non-converged iterate, left
+kinked shapes that no later step could integrate. If even that fails, the best (lowest-merit,
+always finite) iterate is accepted and the history advanced from it;
+the caller records an event. Halving the step is not attempted: a smaller
 step makes the spatial problem stiffer (lambda ~ 1/(alpha dt)), which the fixed layout cannot
 follow. If even the start guess cannot be evaluated (non-finite), the line keeps its previous
 shape and its velocities and accelerations are set to zero (event NON_FINITE).
@@ -52,8 +60,14 @@ from tetherdyn.cable.rhs import I_SCHEME, P_TSLACK, set_predictors
 from tetherdyn.cable.shooting import NON_FINITE, assemble, record_nodes, solve_bvp
 
 EV_NO_CONVERGENCE, EV_SLACK_START, EV_SLACK_END, EV_NON_FINITE, EV_DAMPED = 1, 2, 3, 4, 5
+EV_RESTART = 6
 #: step status: converged only after retrying the step with alpha = 1
 DAMPED = 5
+#: step status: the dynamic step failed; the line was restarted at rest from its quasi-static
+#: equilibrium at the new end positions
+RESTARTED = 6
+#: Newton iteration limit of the quasi-static restart.
+RESTART_MAX_ITER = 100
 
 
 @njit
@@ -121,6 +135,23 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
             res = res2
         elif st2 != NON_FINITE:
             res = res2
+    if status != 0 and status != DAMPED:
+        # quasi-static restart: the equilibrium at the new end positions (fluid velocity at
+        # t_new for the drag), from the last accepted shape; the line is then at rest there
+        for j in range(m + 1):
+            k = seg[j]
+            for c in range(6):
+                y[j, c] = ynode[k, c]
+        _fix_bcs(y, bc0, val0, bc1, val1)
+        st3, its3, res3 = solve_bvp(props, env, hist, 0, adt, gam, t_new, bc0, val0, bc1, val1,
+                                    y, work, tol, RESTART_MAX_ITER)
+        its += its3
+        if st3 == 0:
+            record_nodes(props, env, hist, 0, adt, gam, t_new, y, ynode, work, 2)
+            for k in range(ynode.shape[0]):
+                for c in range(6):
+                    yprev[k, c] = ynode[k, c]
+            return RESTARTED, its, res3
     if status == NON_FINITE:
         for i in range(hist.shape[0]):
             for c in range(3, 9):
@@ -226,6 +257,9 @@ def run_line(props, env, state, work, dt, alpha, n_steps, code0, par0, tab0, cod
                 where = math.nan
             elif st == DAMPED:
                 kind = EV_DAMPED
+                where = math.nan
+            elif st == RESTARTED:
+                kind = EV_RESTART
                 where = math.nan
             else:
                 kind = EV_NO_CONVERGENCE

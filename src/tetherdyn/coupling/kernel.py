@@ -43,7 +43,7 @@ from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W, N_STATE
 from tetherdyn.buoy.time_loop import HYDRO, buoy_rhs, buoy_step
 from tetherdyn.cable.rhs import P_TSLACK
 from tetherdyn.cable.shooting import NON_FINITE
-from tetherdyn.cable.step import DAMPED, line_step
+from tetherdyn.cable.step import DAMPED, RESTARTED, line_step
 from tetherdyn.integrate.steps import push_history, relative_change
 from tetherdyn.kinematics.euler_parameters import norm, rotate
 from tetherdyn.waves.field import elevation
@@ -64,6 +64,8 @@ ST_OK, ST_NONFINITE, ST_SINGULAR = 0, 1, 2
 EV_COUPLING, EV_LINE_NO_CONV, EV_SLACK_START, EV_SLACK_END, EV_LINE_NONFINITE = 1, 2, 3, 4, 5
 #: A line step that converged only when retried with alpha = 1 (cable status DAMPED).
 EV_LINE_DAMPED = 9
+#: A failed line step handled by a quasi-static restart (cable status RESTARTED).
+EV_LINE_RESTART = 10
 EV_BUOY_CORRECTOR, EV_BUOY_NONFINITE, EV_BUOY_SINGULAR = 6, 7, 8
 
 
@@ -372,6 +374,8 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
                     kind = EV_LINE_NONFINITE
                 elif lst[i] == DAMPED:
                     kind = EV_LINE_DAMPED
+                elif lst[i] == RESTARTED:
+                    kind = EV_LINE_RESTART
                 _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, i, kind, lres[i])
             tmin = _min_tension(state[1])
             tsl = legs[i][0][0][P_TSLACK]

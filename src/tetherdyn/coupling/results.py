@@ -14,7 +14,7 @@ __all__ = ["CHUNK_KEYS", "EVENT_NAMES", "CoupledEvent", "CoupledRun", "add_shape
 EVENT_NAMES = {1: "coupling_not_converged", 2: "line_no_convergence", 3: "slack_start",
                4: "slack_end", 5: "line_non_finite", 6: "buoy_corrector_not_converged",
                7: "buoy_non_finite", 8: "buoy_singular_mass_matrix",
-               9: "line_damped_step"}
+               9: "line_damped_step", 10: "line_quasi_static_restart"}
 
 #: Keys of the per-step arrays of a chunk (and of :class:`CoupledRun`), with shape and unit.
 CHUNK_KEYS = {

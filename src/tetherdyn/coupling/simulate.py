@@ -184,6 +184,7 @@ def run_coupled(
     on_chunk: Callable[[dict], None] | None = None,
     block_seconds: float = 2.0,
     starter: str = "heun",
+    line_scheme: str = "newmark",
 ) -> CoupledSummary:
     """Run the coupled buoy-mooring simulation block by block, handing each block to ``on_chunk``.
 
@@ -221,7 +222,7 @@ def run_coupled(
         try:
             prep = prepare_line(lg.line_type, lg.length, env, FixedEnd(lg.anchor),
                                 ExternalEnd(pts[i]), float(dt), int(lg.n_points), float(alpha),
-                                system.seabed)
+                                system.seabed, scheme=line_scheme)
         except InputError as exc:
             raise InputError(f"system.legs[{i}]", exc.value if hasattr(exc, "value") else lg,
                              str(exc)) from exc
@@ -287,7 +288,8 @@ def run_coupled(
         shp_every = 0
     settings = {"dt": float(dt), "duration": n_total * float(dt), "substeps": int(substeps),
                 "scheme": str(scheme), "alpha": float(alpha), "tol": float(tol),
-                "max_iter": int(max_iter), "coupling_tol": float(coupling_tol),
+                "line_scheme": str(line_scheme), "max_iter": int(max_iter),
+                "coupling_tol": float(coupling_tol),
                 "coupling_max_iter": int(coupling_max_iter), "starter": starter,
                 "shape_every": int(shp_every), "relative_change_floor": floor.tolist(),
                 "force_floor": float(ctrl_f[K.CF_FFLOOR])}
@@ -396,6 +398,7 @@ def simulate_coupled(
     initial: Any = None,
     starter: str = "heun",
     block_seconds: float = 2.0,
+    line_scheme: str = "newmark",
 ) -> CoupledRun:
     """Simulate a moored buoy with the large-angle coupled algorithm (thesis 3.5-3.7, 5.2).
 
@@ -435,6 +438,10 @@ def simulate_coupled(
         Starter of ABM4.
     block_seconds : float, optional
         Target wall time of one kernel call [s].
+    line_scheme : {'newmark', 'bdf2'}, optional
+        Time scheme of the lines (:func:`tetherdyn.cable.simulate.simulate_line`): the thesis's
+        Newmark-like relations with ``alpha``, or BDF2, which damps the line modes the step
+        does not resolve (use it for stiff light lines at large dt).
 
     Returns
     -------
@@ -452,7 +459,7 @@ def simulate_coupled(
                        tol=tol, max_iter=max_iter, coupling_tol=coupling_tol,
                        coupling_max_iter=coupling_max_iter, shape_interval=shape_interval,
                        initial=initial, on_chunk=keep, block_seconds=block_seconds,
-                       starter=starter)
+                       starter=starter, line_scheme=line_scheme)
     cat = {k: np.concatenate([c[k] for c in chunks]) for k in CHUNK_KEYS}
     for k in ("shape_time", "shape_position", "shape_velocity", "shape_tension"):
         cat[k] = np.concatenate([c[k] for c in chunks])

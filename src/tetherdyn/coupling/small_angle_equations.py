@@ -23,8 +23,10 @@ stiffness :math:`K_j = \\partial F_j/\\partial r_L` that enters J. ``jac_mode``:
   -\\tilde a_j K_j \\tilde s_j + \\tilde F_j\\tilde s_j]`
   (:math:`a_j = s'_j + \\theta\\times s'_j`), with :math:`K_j` from three re-solves of the leg
   with its end moved by :math:`\\pm\\delta` along x, y, z from the same snapshot (the numerical
-  counterpart of the three homogeneous solutions: only the public line step is used).
-  Neglected: the gradients of the wave kinematics and of the added mass with X.
+  counterpart of the three homogeneous solutions: only the public line step is used), and the
+  turning of the global mass matrix with theta, :math:`\\partial (M_g X'')/\\partial\\theta_k
+  = E_k M_g X'' - M_g E_k X''` (E_k = diag(e_k~, e_k~), first order in theta).
+  Neglected: the gradients of the wave kinematics and of the added mass with immersion.
 * ``JAC_FD`` (1): forward differences of R in the six components of X, every evaluation
   re-solving the legs from the same snapshot.
 
@@ -41,14 +43,14 @@ import math
 import numpy as np
 
 from tetherdyn._jit import njit
-from tetherdyn.buoy.added_mass import added_mass_body
+from tetherdyn.buoy.added_mass import added_mass_body, rotate_6x6
 from tetherdyn.buoy.geometry import radius_at, wet_properties
 from tetherdyn.buoy.hydrostatics import hydrostatic_load
 from tetherdyn.buoy.loads import total_loads_into
 from tetherdyn.cable.step import line_step
 from tetherdyn.kinematics.euler_parameters import rotation_matrix_into
 from tetherdyn.kinematics.orientation import from_rotation_vector
-from tetherdyn.waves.field import RHO, G, fluid_kinematics
+from tetherdyn.waves.field import DEPTH, RHO, G, fluid_kinematics
 
 JAC_ANALYTIC, JAC_FD = 0, 1
 #: Tolerance and iteration limit of the line re-solves of a Jacobian (scaled residual).
@@ -116,6 +118,13 @@ def solve_leg(leg, env, anchor, px, py, pz, t1, dt, alpha, tol, max_iter, first,
 def buoy_terms(bp, body, env, x, v, t, ws):
     """External loads (ws[0], 6) and mass + added-mass matrix (ws[1], 6x6) at (x, v, t).
 
+    The matrix is :math:`T (M_{rb} + A) T^T`, T = diag(R, R) with R the exact rotation of
+    theta: rigid-body inertia about G and added mass (A.3-A.5) are given in body axes and the
+    equations are written in global axes. (Taking body = global axes, exact to first order,
+    leaves a second-order coupling of the tilt with the anisotropic added mass: a mean heave
+    set-down and a second harmonic, 1 % of the range on the spar in 1.9 degree waves against
+    the large-angle loop, 2.6-12 % of the sphere's pitch range at 3-10 degrees.)
+
     ``body``: ``[M, I_G (9, row-major)]``. Returns the wetted volume [m^3].
     """
     loads, mt, rot, pbuf, zf, out8 = ws[0], ws[1], ws[2], ws[3], ws[4], ws[5]
@@ -123,11 +132,13 @@ def buoy_terms(bp, body, env, x, v, t, ws):
     total_loads_into(bp, env, x[0:3], rot, v[0:3], v[3:6], t, zf, out8)
     for i in range(6):
         loads[i] = out8[i]
-    added_mass_body(bp, env[1][RHO], out8[6], mt)
+    mb = ws[18]
+    added_mass_body(bp, env[1][RHO], out8[6], mb)
     for i in range(3):
-        mt[i, i] += body[0]
+        mb[i, i] += body[0]
         for j in range(3):
-            mt[3 + i, 3 + j] += body[1 + 3 * i + j]
+            mb[3 + i, 3 + j] += body[1 + 3 * i + j]
+    rotate_6x6(mb, rot, mt)
     return out8[6]
 
 
@@ -208,7 +219,8 @@ def _buoy_jacobian(bp, env, x, v, t1, adt, mt, jac, rot):
     jac[4, 4] += rho * g * (iwp + vol * arm)
     # drag at B: F = R diag(k) R^T q |q|, q = u_B - v - theta' x b, b = arm e
     bx, by, bz = arm * rot[0, 2], arm * rot[1, 2], arm * rot[2, 2]
-    u = fluid_kinematics(env, x[0] + bx, x[1] + by, x[2] + bz, t1)
+    # query point clamped to the seabed as the line's loads do (cable.rhs)
+    u = fluid_kinematics(env, x[0] + bx, x[1] + by, max(x[2] + bz, -env[1][DEPTH]), t1)
     wx, wy, wz = v[3], v[4], v[5]
     q0 = u[0] - v[0] - (wy * bz - wz * by)
     q1 = u[1] - v[1] - (wz * bx - wx * bz)
@@ -252,6 +264,43 @@ def _buoy_jacobian(bp, env, x, v, t1, adt, mt, jac, rot):
 
 
 @njit
+def _cross_e(k, v0, v1, v2):
+    """e_k x v for the unit vector e_k (k = 0, 1, 2)."""
+    if k == 0:
+        return 0.0, -v2, v1
+    if k == 1:
+        return v2, 0.0, -v0
+    return -v1, v0, 0.0
+
+
+@njit
+def _rotated_mass_jacobian(mt, a, jac):
+    """Add d(M_g a)/dtheta to ``jac``: the global mass matrix M_g = T M_b T^T turns with theta.
+
+    With R(theta + d) = (I + d~) R(theta) to first order, dM_g/dtheta_k = E_k M_g - M_g E_k
+    (E_k = diag(e_k~, e_k~)), so column 3 + k gains E_k (M_g a) - M_g (E_k a).
+    """
+    f = np.empty(6)
+    for i in range(6):
+        s = 0.0
+        for j in range(6):
+            s += mt[i, j] * a[j]
+        f[i] = s
+    ea = np.empty(6)
+    for k in range(3):
+        c0, c1, c2 = _cross_e(k, f[0], f[1], f[2])
+        c3, c4, c5 = _cross_e(k, f[3], f[4], f[5])
+        ea[0], ea[1], ea[2] = _cross_e(k, a[0], a[1], a[2])
+        ea[3], ea[4], ea[5] = _cross_e(k, a[3], a[4], a[5])
+        col = (c0, c1, c2, c3, c4, c5)
+        for i in range(6):
+            s = 0.0
+            for j in range(6):
+                s += mt[i, j] * ea[j]
+            jac[i, 3 + k] += col[i] - s
+
+
+@njit
 def jacobian(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, an, t1, dt,
              alpha, max_iter, fref, size, mode, ws, force, lit, jac):
     """dR/dX at X (module docstring), analytic (``mode`` 0) or by finite differences (1).
@@ -291,6 +340,7 @@ def jacobian(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, a
     newmark(x, xn, vn, an, adt, gam, v, a)
     buoy_terms(bp, body, env, x, v, t1, ws)
     _buoy_jacobian(bp, env, x, v, t1, adt, ws[1], jac, ws[2])
+    _rotated_mass_jacobian(ws[1], a, jac)
     # ... and the legs' end stiffness K = dF/dr_L, three re-solves each
     for i in range(n_legs):
         j = leg_att[i]
@@ -375,7 +425,8 @@ def make_workspace(n_legs):
     return (np.zeros(6), np.zeros((6, 6)), np.zeros((3, 3)), np.zeros(4),
             np.zeros((max(n_legs, 1), 3)), np.zeros(8), np.zeros(6), np.zeros(6), np.zeros(3),
             np.zeros(3), np.zeros(6), np.zeros(6), np.zeros(6), np.zeros((3, 3)),
-            np.zeros((3, 3)), np.zeros((3, 3)), np.zeros((3, 3)), np.zeros((max(n_legs, 1), 3)))
+            np.zeros((3, 3)), np.zeros((3, 3)), np.zeros((3, 3)), np.zeros((max(n_legs, 1), 3)),
+            np.zeros((6, 6)))
 
 
 make_workspace_jit = njit(make_workspace)

@@ -169,6 +169,8 @@ class SolverSettings:
         Time step and simulated time [s] (``None``: not given; needed by runs only).
     alpha : float
         Cable integration control [-] (thesis 2.15).
+    line_scheme : str
+        Time scheme of the lines, ``"newmark"`` or ``"bdf2"`` (the cable API takes the name).
     tolerance : float
         Newton tolerance per cable time step [-].
     max_iterations : int
@@ -198,6 +200,7 @@ class SolverSettings:
     time_step: float | None
     duration: float | None
     alpha: float
+    line_scheme: str
     tolerance: float
     max_iterations: int
     n_segments: int | None
@@ -216,7 +219,8 @@ def compile_solver(case: Case) -> SolverSettings:
     """The solver section in the physics' terms."""
     s = case.solver
     return SolverSettings(
-        time_step=s.time_step, duration=s.duration, alpha=s.alpha, tolerance=s.tolerance,
+        time_step=s.time_step, duration=s.duration, alpha=s.alpha, line_scheme=s.line_scheme,
+        tolerance=s.tolerance,
         max_iterations=s.max_iterations, n_segments=s.n_segments, substeps=s.substeps,
         coupling_tolerance=s.coupling_tolerance, coupling_max_iterations=s.coupling_max_iterations,
         initial_state=s.initial_state,

@@ -81,6 +81,10 @@ def prepare_run(case: Case, env: Any = None) -> PreparedRun:
     """
     settings = compile_solver(case)
     coupled_runner(settings)  # rejects an unknown formulation early
+    if settings.line_scheme != "newmark" and settings.formulation != CableFormulation.LARGE_ANGLE:
+        raise InputError("solver.line_scheme", settings.line_scheme,
+                         "newmark with solver.formulation: small_angle (the thesis's "
+                         "small-angle equations share the lines' Newmark relations)")
     system = compile_system(case, env)
     coupling = {
         "substeps": settings.substeps,
@@ -91,6 +95,8 @@ def prepare_run(case: Case, env: Any = None) -> PreparedRun:
         "coupling_tol": settings.coupling_tolerance,
         "coupling_max_iter": settings.coupling_max_iterations,
     }
+    if settings.line_scheme != "newmark":
+        coupling["line_scheme"] = settings.line_scheme
     return PreparedRun(system, settings, initial_state(system, settings), coupling)
 
 

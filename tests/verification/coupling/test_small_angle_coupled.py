@@ -120,14 +120,16 @@ def test_small_waves_agree_with_large_angle():
 
 def test_difference_grows_with_wave_height():
     diffs = []
-    for h in (0.2, 0.5, 0.8):  # wave slopes 1.8, 4.4, 7.1 degrees
+    for h in (0.5, 0.8, 1.2):  # wave slopes 4.4, 7.1, 10.7 degrees
         sa, la = _pair(h, 8.0, tight=False)
         n = len(sa.time) // 2
         p_sa, p_la = sa.rotation_vector[n:, 1], la.rotation_vector[n:, 1]
         diffs.append(np.max(np.abs(p_sa - p_la)) / np.ptp(p_la))
     # the linearized kinematics (2.19) and the neglected gyroscopic/added-mass rotation terms
     # are second order in theta, so the relative pitch difference grows with the amplitude;
-    # measured 2.6 %, 6.8 %, 12.0 % (pitch amplitudes 3.2, 6.8, 9.6 degrees)
+    # measured 1.32 %, 2.03 %, 3.25 % (pitch amplitudes 6.1, 7.9, 9.6 degrees), since the
+    # small-angle mass matrix turns with theta; below ~6 degrees the difference (1.4 % at
+    # 3.2 degrees) is set by the time step and tolerance, not by the angle, so it is not used
     assert diffs[0] < diffs[1] < diffs[2]
 
 
