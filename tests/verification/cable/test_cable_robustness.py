@@ -10,8 +10,9 @@ along the line at its end raises the tension by sqrt(EA m) v_t at the wave front
 validation-refs 2 for the wave speed sqrt(EA/m)); and the mean tension of a small periodic
 motion about the static position equals the static tension to second order in the amplitude.
 
-Known open problem (see the xfail tests): at alpha = 1/2 the unramped start and the coupled
-two-leg mooring still fail (tetherdyn.cable maintainers' report).
+Known open problem (see the xfail tests): at alpha = 1/2 and 0.6 the unramped start still has
+failed steps, now recovered by quasi-static restarts; the L-stable BDF2 scheme runs it clean
+(tests/verification/cable/test_cable_time_schemes.py).
 """
 
 from __future__ import annotations
@@ -44,7 +45,9 @@ def _run(dt, alpha, duration, amp=AMP):
 
 
 def _failed(run):
-    return [e for e in run.events if e.kind in ("no_convergence", "non_finite")]
+    # a quasi-static restart is a failed dynamic step, handled (test_cable_time_schemes.py)
+    return [e for e in run.events
+            if e.kind in ("no_convergence", "non_finite", "quasi_static_restart")]
 
 
 def test_snap_load_matches_axial_impedance():
@@ -65,9 +68,9 @@ def test_snap_load_matches_axial_impedance():
     assert abs(t.mean() - t[0]) < 0.02 * t[0]
 
 
-@pytest.mark.xfail(strict=True, reason="open (issue 3): the unramped snap fails at alpha = 0.6 "
-                   "as well (no_convergence from t = 0.6 s, then non_finite); a ramped start runs "
-                   "clean")
+@pytest.mark.xfail(strict=True, reason="open (issue 3): the unramped snap at alpha = 0.6 still "
+                   "has failed steps (recovered by quasi-static restarts, "
+                   "test_cable_time_schemes.py); line_scheme bdf2 runs it clean")
 def test_damped_run_at_large_step_has_no_failed_step():
     # alpha = 0.6 should damp the unresolved axial modes (period 0.16 s < dt = 0.2 s)
     run = _run(0.2, 0.6, 40.0)
@@ -76,7 +79,8 @@ def test_damped_run_at_large_step_has_no_failed_step():
     assert np.all(np.isfinite(run.shape_position))
 
 
-@pytest.mark.xfail(strict=True, reason="open: alpha = 1/2 unramped snap fails (repro 1)")
+@pytest.mark.xfail(strict=True, reason="open: the alpha = 1/2 unramped snap at dt > axial period "
+                   "has failed steps (recovered by quasi-static restarts); bdf2 runs it clean")
 def test_unramped_snap_at_trapezoidal_has_no_failed_step():
     run = _run(0.2, 0.5, 12.0)
     assert not _failed(run)
@@ -84,8 +88,8 @@ def test_unramped_snap_at_trapezoidal_has_no_failed_step():
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="open: coupled two-leg disc fails at alpha = 1/2")
 def test_two_leg_disc_in_waves_has_no_failed_line_solve():
+    # failed from 4-8 s before the stage Newton was globalized (tetherdyn.cable.collocation)
     sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "coupling"))
     from coupling_cases import two_leg_disc
 
@@ -96,6 +100,7 @@ def test_two_leg_disc_in_waves_has_no_failed_line_solve():
     eq = solve_equilibrium(s)
     run = simulate_coupled(s, 0.2, 10.0, substeps=20, initial=eq, shape_interval=1.0,
                            alpha=0.5)
-    bad = [e for e in run.events if e.kind in ("line_non_finite", "line_no_convergence")]
+    bad = [e for e in run.events if e.kind in ("line_non_finite", "line_no_convergence",
+                                               "line_quasi_static_restart")]
     assert not bad
     assert np.all(np.isfinite(run.tension))
