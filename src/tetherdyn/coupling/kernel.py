@@ -20,6 +20,9 @@ simulation block by block and write results as it goes). Every cable step t_n ->
    F^{(k)}_{n+1}`; repeat 4-5 until both the buoy state (relative change 3.58 with floors) and
    the forces (change relative to max(|F|, force floor)) change by less than ``coupling_tol``,
    or ``coupling_max_iter`` is reached (the step is then accepted and recorded as an event).
+   The force iterate of the next pass is relaxed with Aitken's factor (:func:`aitken_update`;
+   the thesis takes the new forces as they are, which diverges when a buoy mode held by the
+   legs is faster than the step).
 
 The interpolant is sampled at the sub-step times and their midpoints (2N + 1 samples), so the
 buoy's linear force table reproduces it exactly at every point the schemes evaluate.
@@ -117,6 +120,49 @@ def solve_legs(legs, n_legs, leg_att, anchors, env, attach, rx, p, t_new, dt, al
         m = ynode.shape[0] - 1
         for c in range(3):
             force[i, c] = -ynode[m, 3 + c]
+
+
+#: Aitken relaxation of the buoy-line iteration: first factor and bounds [-].
+AITKEN_W0, AITKEN_MIN, AITKEN_MAX = 1.0, 0.02, 1.5
+
+
+@njit
+def aitken_update(fprev, fnew, rprev, omega, first, n_legs):
+    """Relaxed update of the tether-force iterate, in place; returns the new factor.
+
+    With the residual r_k = F(f_k) - f_k of the buoy-line fixed point (``fnew - fprev``),
+    f_{k+1} = f_k + omega_k r_k with Aitken's dynamic factor (Irons & Tuck 1969; Kuettler &
+    Wall 2008, for strongly coupled fluid-structure problems)
+
+    .. math:: \\omega_k = -\\omega_{k-1}\\,
+       \\frac{\\mathbf r_{k-1}\\cdot(\\mathbf r_k - \\mathbf r_{k-1})}
+            {|\\mathbf r_k - \\mathbf r_{k-1}|^2},
+
+    omega_1 = :data:`AITKEN_W0` (the thesis's plain iteration) and omega clipped to
+    [:data:`AITKEN_MIN`, :data:`AITKEN_MAX`]. The plain iteration diverges when a buoy mode held
+    by the legs is faster than the step (legs stiffness x dt^2 / buoy inertia > ~1, e.g. the
+    two-leg disc rolling in the legs' plane at dt = 0.5 s); the relaxed one converges there, and
+    where the plain one converges it converges in fewer iterations. ``rprev`` (n_legs, 3) keeps
+    r_{k-1}.
+    """
+    if first:
+        w = AITKEN_W0
+    else:
+        num = 0.0
+        den = 0.0
+        for i in range(n_legs):
+            for c in range(3):
+                d = (fnew[i, c] - fprev[i, c]) - rprev[i, c]
+                num += rprev[i, c] * d
+                den += d * d
+        w = -omega * num / den if den > 0.0 else omega
+        w = min(max(w, AITKEN_MIN), AITKEN_MAX)
+    for i in range(n_legs):
+        for c in range(3):
+            r = fnew[i, c] - fprev[i, c]
+            rprev[i, c] = r
+            fprev[i, c] += w * r
+    return w
 
 
 @njit
@@ -258,6 +304,8 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
     stages = np.empty((4, n))
     fprev = np.zeros((max(n_legs, 1), 3))
     fnew = np.zeros((max(n_legs, 1), 3))
+    rprev = np.zeros((max(n_legs, 1), 3))
+    omega = 1.0
     lit = np.zeros(max(n_legs, 1), dtype=np.int64)
     lres = np.zeros(max(n_legs, 1))
     lst = np.zeros(max(n_legs, 1), dtype=np.int64)
@@ -312,7 +360,7 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
         bbad = 0
         err = math.inf
         k = 0
-        for k in range(1, cmax + 1):  # noqa: B007 - k is reported
+        for k in range(1, cmax + 1):
             # 4. buoy over the N sub-steps with the interpolated forces
             _fill_table(tt, tf, t_n, dt, n_sub, fbuoy[0], fbuoy[1], fprev, parabolic, n_legs,
                         leg_att)
@@ -340,12 +388,13 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
                 sc = max(fm, ffloor)
                 for c in range(3):
                     err_f = max(err_f, abs(fnew[i, c] - fprev[i, c]) / sc)
-                    fprev[i, c] = fnew[i, c]
             err_y = relative_change(y, y_old, floor)
             y_old[:] = y
             err = max(err_f, err_y)
-            if err < ctol:
+            if err < ctol or k == cmax:
+                fprev[:, :] = fnew
                 break
+            omega = aitken_update(fprev, fnew, rprev, omega, k == 1, n_legs)
         if counters[K_STATUS] != ST_OK:
             break
         line_failed = False
