@@ -2,11 +2,34 @@
 
 Local free surface
 ------------------
-At each evaluation the free surface near the buoy is replaced by its tangent plane: the plane
-through the surface point :math:`S = (x_s, y_s, \\eta(x_s, y_s, t))` with the local slope
-:math:`(\\eta_x, \\eta_y)`, upward unit normal :math:`n \\propto (-\\eta_x, -\\eta_y, 1)`. The
-point :math:`(x_s, y_s)` is where the body axis pierces the surface, found by two fixed-point
-passes starting from G's horizontal position. Heights above the plane are
+At each evaluation the free surface near the buoy is replaced by a plane
+:math:`\\eta \\approx \\bar\\eta + \\bar\\eta_x (x - x_s) + \\bar\\eta_y (y - y_s)` through
+:math:`S = (x_s, y_s, \\bar\\eta)`, upward unit normal
+:math:`n \\propto (-\\bar\\eta_x, -\\bar\\eta_y, 1)`. The point :math:`(x_s, y_s)` is where the
+body axis pierces the surface, found by two fixed-point passes with the point elevation and
+slope starting from G's horizontal position. The plane is then the least-squares fit of
+:math:`\\eta` over the waterplane disc of radius :math:`r_w` about :math:`(x_s, y_s)`:
+
+.. math::
+
+    \\bar\\eta = \\frac{1}{\\pi r_w^2}\\int \\eta\\, dA,\\qquad
+    \\bar\\eta_x = \\frac{1}{I_{wp}}\\int \\eta\\,(x - x_s)\\, dA,\\qquad
+    I_{wp} = \\frac{\\pi r_w^4}{4},
+
+so that the plane's buoyancy :math:`\\rho g \\pi r_w^2 \\bar\\eta` and waterplane moment
+:math:`\\rho g I_{wp} \\bar\\eta_x` are the linear hydrostatic force and moment of the actual
+surface over the waterplane, :math:`\\rho g \\int \\eta\\, dA` and
+:math:`\\rho g \\int \\eta\\, x\\, dA`: the waterplane term of the wave pressure split by
+Gauss's theorem, whose volume term is the Froude-Krylov load of :mod:`tetherdyn.buoy.loads`.
+For a plane wave of wavenumber k and amplitude a this gives
+:math:`\\bar\\eta_x = k a\\,8 J_2(k r_w)/(k r_w)^2` and
+:math:`\\bar\\eta = a\\, 2 J_1(k r_w)/(k r_w)` times the point values; a tangent plane at one
+point kept the full slope :math:`k a` even for waves as short as the buoy. Quadrature:
+3 Gauss-Legendre radii times 8 angles (slope within 0.5 % of :math:`k a` up to
+:math:`k r_w = 4`). When the axis does not cross the surface inside the hull the point values
+are kept.
+
+Heights above the plane are
 :math:`s(p) = n\\cdot(p - S)`; along the axis, :math:`s(\\zeta) = s_K + c\\,\\zeta` with
 :math:`c = n\\cdot e` (:math:`e = R e_z` the body axis) and :math:`s_K` the keel's height, so the
 axis crosses the plane at :math:`\\zeta_w = -s_K/c`.
@@ -59,14 +82,60 @@ _GL_X = np.array([-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 
 _GL_W = np.array([0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538])
 
 
-@njit
-def local_plane(keel, hgt, env, r, rot, t):
-    """Tangent plane of the free surface where the body axis pierces it (module notes).
+_GL3_X = np.array([-0.7745966692414834, 0.0, 0.7745966692414834])
+_GL3_W = np.array([0.5555555555555556, 0.8888888888888888, 0.5555555555555556])
+_N_ANGLES = 8
 
-    Returns ``(nx, ny, nz, s_k, c, zeta_w)``: the plane's upward unit normal, the keel's height
-    above the plane [m], :math:`c = n\\cdot e` and the axis crossing :math:`\\zeta_w = -s_K/c` [m]
-    (``inf``-free: :math:`\\pm 10^{30}` if the axis is parallel to the plane).
+
+@njit
+def waterplane_fit(env, xs, ys, rw, t):
+    """Least-squares plane of the surface over the disc of radius ``rw`` about (xs, ys).
+
+    Returns ``(eta_mean [m], deta/dx [-], deta/dy [-])``: the area mean of :math:`\\eta` and
+    its first moments divided by :math:`I_{wp} = \\pi r_w^4/4` (module notes; polar quadrature,
+    3 Gauss-Legendre radii times 8 angles).
     """
+    s0 = sx = sy = 0.0
+    for i in range(3):
+        rr = 0.5 * rw * (_GL3_X[i] + 1.0)
+        wr = 0.5 * rw * _GL3_W[i] * rr * (2.0 * math.pi / _N_ANGLES)
+        for j in range(_N_ANGLES):
+            ph = 2.0 * math.pi * j / _N_ANGLES
+            dx, dy = rr * math.cos(ph), rr * math.sin(ph)
+            eta = elevation(env, xs + dx, ys + dy, t)
+            s0 += wr * eta
+            sx += wr * eta * dx
+            sy += wr * eta * dy
+    area = math.pi * rw * rw
+    iwp = 0.25 * area * rw * rw
+    return s0 / area, sx / iwp, sy / iwp
+
+
+@njit
+def _plane(kx, ky, kz, ex, ey, ez, xs, ys, eta, dx, dy):
+    """Normal, keel height, n.e and axis crossing of the plane through (xs, ys, eta)."""
+    nn = math.sqrt(dx * dx + dy * dy + 1.0)
+    nx, ny, nz = -dx / nn, -dy / nn, 1.0 / nn
+    sk = nx * (kx - xs) + ny * (ky - ys) + nz * (kz - eta)
+    c = nx * ex + ny * ey + nz * ez
+    if abs(c) > 1e-9:
+        zw = -sk / c
+    else:
+        zw = 1e30 if sk < 0.0 else -1e30
+    return nx, ny, nz, sk, c, zw
+
+
+@njit
+def local_plane(kind, sr, prof, keel, env, r, rot, t):
+    """Plane of the free surface at the buoy's waterplane (module notes).
+
+    Parameters ``kind, sr, prof`` are the packed shape (for the waterplane radius), ``keel``
+    the keel's z' [m]. Returns ``(nx, ny, nz, s_k, c, zeta_w)``: the plane's upward unit
+    normal, the keel's height above the plane [m], :math:`c = n\\cdot e` and the axis crossing
+    :math:`\\zeta_w = -s_K/c` [m] (``inf``-free: :math:`\\pm 10^{30}` if the axis is parallel
+    to the plane).
+    """
+    hgt = sr[2]
     ex, ey, ez = rot[0, 2], rot[1, 2], rot[2, 2]
     kx, ky, kz = r[0] + keel * ex, r[1] + keel * ey, r[2] + keel * ez
     xs, ys = r[0], r[1]
@@ -75,21 +144,22 @@ def local_plane(keel, hgt, env, r, rot, t):
     sk = 0.0
     c = 1.0
     zw = 0.0
-    for _ in range(3):
+    for _ in range(2):
         eta = elevation(env, xs, ys, t)
         dx, dy = surface_slope(env, xs, ys, t)
-        nn = math.sqrt(dx * dx + dy * dy + 1.0)
-        nx, ny, nz = -dx / nn, -dy / nn, 1.0 / nn
-        sk = nx * (kx - xs) + ny * (ky - ys) + nz * (kz - eta)
-        c = nx * ex + ny * ey + nz * ez
-        if abs(c) > 1e-9:
-            zw = -sk / c
-        else:
-            zw = 1e30 if sk < 0.0 else -1e30
+        nx, ny, nz, sk, c, zw = _plane(kx, ky, kz, ex, ey, ez, xs, ys, eta, dx, dy)
         if abs(c) < 1e-6 or zw < -hgt or zw > 2.0 * hgt:
-            break  # axis nearly parallel to the surface or far from it: keep G's position
+            return nx, ny, nz, sk, c, zw  # axis nearly parallel to the surface or far from it
         xs, ys = kx + zw * ex, ky + zw * ey
-    return nx, ny, nz, sk, c, zw
+    if 0.0 < zw < hgt:
+        rw = radius_at(kind, sr, prof, zw)
+        if rw > 0.0:
+            eta, dx, dy = waterplane_fit(env, xs, ys, rw, t)
+            nx, ny, nz, sk, c, zw = _plane(kx, ky, kz, ex, ey, ez, xs, ys, eta, dx, dy)
+            return nx, ny, nz, sk, c, zw
+    eta = elevation(env, xs, ys, t)
+    dx, dy = surface_slope(env, xs, ys, t)
+    return _plane(kx, ky, kz, ex, ey, ez, xs, ys, eta, dx, dy)
 
 
 @njit
@@ -132,7 +202,7 @@ def axial_hydrostatics(kind, sr, prof, keel, tan_max, env, r, rot, t):
     """
     hgt = sr[2]
     rho, g = env[1][RHO], env[1][G]
-    nx, ny, nz, sk, c, zw = local_plane(keel, hgt, env, r, rot, t)
+    nx, ny, nz, sk, c, zw = local_plane(kind, sr, prof, keel, env, r, rot, t)
     lo, hi = wet_interval(hgt, sk, c, zw)
     v1, m1, _ = cumulative(kind, sr, prof, hi)
     v0, m0, _ = cumulative(kind, sr, prof, lo)
@@ -259,7 +329,7 @@ def exact_hydrostatics(kind, sr, prof, keel, n_slices, env, r, rot, t):
     """
     hgt = sr[2]
     rho, g = env[1][RHO], env[1][G]
-    nx, ny, nz, sk, c, zw = local_plane(keel, hgt, env, r, rot, t)
+    nx, ny, nz, sk, c, zw = local_plane(kind, sr, prof, keel, env, r, rot, t)
     lo_ax, hi_ax = wet_interval(hgt, sk, c, zw)
     ex, ey, ez = rot[0, 2], rot[1, 2], rot[2, 2]
     # in-disc direction of steepest ascent m = (n - c e)/|n - c e|, sin(alpha) = |n - c e|

@@ -30,9 +30,9 @@ import math
 import numpy as np
 
 from tetherdyn._jit import njit
-from tetherdyn.buoy.geometry import cumulative, wet_properties
+from tetherdyn.buoy.geometry import cumulative, radius_at, wet_properties
 from tetherdyn.buoy.hydrostatics import hydrostatic_load
-from tetherdyn.waves.field import RHO, G, elevation, fluid_kinematics
+from tetherdyn.waves.field import DEPTH, RHO, G, elevation, fluid_kinematics
 
 
 @njit
@@ -94,6 +94,58 @@ def _drag_point(bp, rho, rot, qx, qy, qz, a_perp, a_par):
 
 
 @njit
+def froude_krylov_spread_moment(bp, env, rot, t, lo, hi, bx, by, bz):
+    """Moment of the Froude-Krylov load from its variation across the hull's discs [N m].
+
+    The axis strips put each disc's fluid acceleration at its centre on the axis; across a
+    disc the acceleration varies, :math:`\\dot u(p_a + x') \\approx \\dot u(p_a) + \\nabla\\dot u\\,
+    x'`, which adds the moment
+
+    .. math:: M = \\rho\\, J \\sum_{i=1,2} m_i \\times (\\nabla\\dot u\\; m_i),\\qquad
+              J = \\int_{\\zeta_{lo}}^{\\zeta_{hi}} \\frac{\\pi r^4}{4}\\, d\\zeta,
+
+    :math:`m_{1,2} = R e_{x'}, R e_{y'}` the in-disc directions (for an upright hull:
+    :math:`M_y = -\\rho J\\, \\partial\\dot u_z/\\partial x`, the moment of the vertical
+    Froude-Krylov force about the axis). Without it the hydrostatic waterplane moment
+    (:mod:`tetherdyn.buoy.hydrostatics`) is not balanced: for a floating sphere, whose pressure
+    loads all pass through its centre, the two then left a pitch moment of about 0.4 k r_w
+    times the waterplane moment. :math:`\\nabla\\dot u\\, m_i` is the central difference of
+    the fluid acceleration at the centre of buoyancy ``(bx, by, bz)`` over
+    :math:`\\pm r_{max}/2` along :math:`m_i`; :math:`J` by the midpoint rule on
+    ``ipar[I_NSTRIPS]`` strips.
+    """
+    ipar, rpar, prof = bp[0], bp[1], bp[2]
+    kind = ipar[0]
+    sr = rpar[8:11]
+    rho = env[1][RHO]
+    zfloor = -env[1][DEPTH]
+    n = ipar[4]
+    dz = (hi - lo) / n
+    jj = 0.0
+    for i in range(n):
+        rr = radius_at(kind, sr, prof, lo + (i + 0.5) * dz)
+        jj += 0.25 * math.pi * rr * rr * rr * rr * dz
+    hh = 0.5 * rpar[11]
+    mx = my = mz = 0.0
+    if jj <= 0.0 or hh <= 0.0:
+        return mx, my, mz
+    for i in range(2):
+        m0, m1, m2 = rot[0, i], rot[1, i], rot[2, i]
+        _, _, _, pax, pay, paz = fluid_kinematics(
+            env, bx + hh * m0, by + hh * m1, max(bz + hh * m2, zfloor), t
+        )
+        _, _, _, qax, qay, qaz = fluid_kinematics(
+            env, bx - hh * m0, by - hh * m1, max(bz - hh * m2, zfloor), t
+        )
+        k = rho * jj / (2.0 * hh)
+        cx, cy, cz = _cross(m0, m1, m2, k * (pax - qax), k * (pay - qay), k * (paz - qaz))
+        mx += cx
+        my += cy
+        mz += cz
+    return mx, my, mz
+
+
+@njit
 def hydrodynamic_load(bp, env, r, rot, v, omega, t, lo, hi, want_drag, want_inertia):
     """Drag plus Froude-Krylov and fluid-inertia loads on the wet interval [lo, hi].
 
@@ -102,7 +154,9 @@ def hydrodynamic_load(bp, env, r, rot, v, omega, t, lo, hi, want_drag, want_iner
     :math:`\\rho V C_G [\\bar{\\dot u}_b; 0]` with the body-axes coefficients about G (so the
     coupled :math:`C_{A26}` gives its moment), :math:`\\bar{\\dot u}` the volume-weighted mean
     fluid acceleration. For a uniform acceleration this is
-    :math:`\\rho V (1 + C_{A,i}) \\dot u_i` per body axis.
+    :math:`\\rho V (1 + C_{A,i}) \\dot u_i` per body axis. The Froude-Krylov moment adds
+    the variation of the acceleration across the hull's discs
+    (:func:`froude_krylov_spread_moment`), the volume counterpart of the waterplane moment.
 
     Drag (2.7-2.8, A.6, C.14-C.17, C.30-C.32): relative velocity
     :math:`q = u - (v + \\omega\\times(p - r))` (waves + current minus body);
@@ -133,7 +187,10 @@ def hydrodynamic_load(bp, env, r, rot, v, omega, t, lo, hi, want_drag, want_iner
     # centre of buoyancy on the axis
     arm_b = keel + zb
     bx, by, bz = r[0] + arm_b * ex, r[1] + arm_b * ey, r[2] + arm_b * ez
-    ubx, uby, ubz, abx, aby, abz = fluid_kinematics(env, bx, by, bz, t)
+    # a part of the hull below the seabed (a diverging or grounded buoy) queries the water at
+    # the bed, as the line kernels do (cable/rhs.py), never the wave field below it
+    zfloor = -env[1][DEPTH]
+    ubx, uby, ubz, abx, aby, abz = fluid_kinematics(env, bx, by, max(bz, zfloor), t)
     wx, wy, wz = _cross(omega[0], omega[1], omega[2], arm_b * ex, arm_b * ey, arm_b * ez)
     qbx, qby, qbz = ubx - v[0] - wx, uby - v[1] - wy, ubz - v[2] - wz
     strips_i = want_inertia and ipar[3] == 1
@@ -148,6 +205,10 @@ def hydrodynamic_load(bp, env, r, rot, v, omega, t, lo, hi, want_drag, want_iner
         mx += cx + bx_
         my += cy + by_
         mz += cz + bz_
+        sx_, sy_, sz_ = froude_krylov_spread_moment(bp, env, rot, t, lo, hi, bx, by, bz)
+        mx += sx_
+        my += sy_
+        mz += sz_
     if want_drag:
         # axial component always at B; transverse at B unless strips
         a_tr = 0.0 if strips_d else a_perp
@@ -172,7 +233,9 @@ def hydrodynamic_load(bp, env, r, rot, v, omega, t, lo, hi, want_drag, want_iner
             v_prev, a_prev = v_next, a_next
             arm = keel + lo + (i + 0.5) * dz_
             lx, ly, lz = arm * ex, arm * ey, arm * ez
-            ux, uy, uz, ax, ay, az = fluid_kinematics(env, r[0] + lx, r[1] + ly, r[2] + lz, t)
+            ux, uy, uz, ax, ay, az = fluid_kinematics(
+                env, r[0] + lx, r[1] + ly, max(r[2] + lz, zfloor), t
+            )
             if strips_i:
                 kx, ky, kz = rho * dv * ax, rho * dv * ay, rho * dv * az
                 cx, cy, cz = _cross(lx, ly, lz, kx, ky, kz)
@@ -207,6 +270,10 @@ def hydrodynamic_load(bp, env, r, rot, v, omega, t, lo, hi, want_drag, want_iner
             mx += bx_
             my += by_
             mz += bz_
+            sx_, sy_, sz_ = froude_krylov_spread_moment(bp, env, rot, t, lo, hi, bx, by, bz)
+            mx += sx_
+            my += sy_
+            mz += sz_
     return fx, fy, fz, mx, my, mz
 
 

@@ -24,10 +24,11 @@ stable; being A-stable it also stays bounded for stiff boundary layers (large
 Irvine to ~1e-8 at 41 points).
 
 The stage equations (12 unknowns) are solved by a chord-Newton method with the stage Jacobians
-:math:`\\mathbf J_i = \\partial \\mathbf f/\\partial \\mathbf y` by forward differences
-(relative step :data:`FD_REL` of the column scale: the line length for positions, the reference
-tension for tensions), refreshed every :data:`REFRESH` iterations, warm-started from the
-substep's previous slopes, to :data:`INNER_TOL` (far below any outer tolerance). The
+:math:`\\mathbf J_i = \\partial \\mathbf f/\\partial \\mathbf y`, analytic
+(:mod:`tetherdyn.cable.rhs_jacobian`; or, with :data:`ANALYTIC_JACOBIAN` off, by forward
+differences, relative step :data:`FD_REL` of the column scale: the line length for positions,
+the reference tension for tensions), refreshed every :data:`REFRESH` iterations, warm-started
+from the substep's previous slopes, to :data:`INNER_TOL` (far below any outer tolerance). The
 sensitivity of the
 step follows from the implicit-function theorem with the same factorization:
 :math:`(\\mathbf I - h[a_{ij}\\mathbf J_i])\\, \\partial \\mathbf K/\\partial \\mathbf y_k =
@@ -45,10 +46,18 @@ import math
 
 from tetherdyn._jit import njit
 from tetherdyn.cable.rhs import P_LREF, P_TREF, line_rhs
+from tetherdyn.cable.rhs_jacobian import line_rhs_jacobian
 
 SQ3_6 = math.sqrt(3.0) / 6.0
 A11, A12, A21, A22 = 0.25, 0.25 - SQ3_6, 0.25 + SQ3_6, 0.25
-#: Relative finite-difference step of the stage Jacobians [-].
+#: Stage Jacobians from :mod:`tetherdyn.cable.rhs_jacobian` (True) or by forward differences.
+ANALYTIC_JACOBIAN = True
+#: Include the wave part of the fluid-velocity gradient in the analytic stage Jacobian of the
+#: stage Newton (chord iterations converge either way; neglecting it saves three wave-field
+#: evaluations per refresh) and of the step sensitivity (the shooting Newton's Jacobian).
+WAVE_GRADIENT_NEWTON = False
+WAVE_GRADIENT_SENS = True
+#: Relative finite-difference step of the forward-difference stage Jacobians [-].
 FD_REL = 1e-7
 #: Inner Newton: iteration limit and tolerance on h |dK| / scale.
 MAX_INNER = 30
@@ -116,8 +125,12 @@ def _stage_values(y, kk, h, st):
 
 
 @njit
-def _stage_jacobian(props, env, hist, k, dyn, adt, gam, t, h, st, jj, mm, piv, fst):
-    """FD stage Jacobians into jj (12, 6), then M = I - h [a_ij J_i] factorized in mm."""
+def stage_jacobian_fd(props, env, hist, k, dyn, adt, gam, t, st, jj, fst):
+    """Forward-difference stage Jacobians of substep k into jj (12, 6) (reference for tests).
+
+    Column steps :data:`FD_REL` times the line length (positions) or the reference tension
+    (tensions); ``fst`` (2, 6) holds f at the stage values ``st`` (2, 6).
+    """
     rp, ip, table = props[0], props[1], props[2]
     lref, tref = rp[P_LREF], rp[P_TREF]
     for i in range(2):
@@ -145,6 +158,25 @@ def _stage_jacobian(props, env, hist, k, dyn, adt, gam, t, h, st, jj, mm, piv, f
             jj[6 * i + 3, col] = (g3 - fst[i, 3]) / d
             jj[6 * i + 4, col] = (g4 - fst[i, 4]) / d
             jj[6 * i + 5, col] = (g5 - fst[i, 5]) / d
+
+
+@njit
+def _stage_jacobian(props, env, hist, k, dyn, adt, gam, t, h, st, jj, mm, piv, fst, sens):
+    """Stage Jacobians into jj (12, 6), then M = I - h [a_ij J_i] factorized in mm.
+
+    Analytic (:func:`~tetherdyn.cable.rhs_jacobian.line_rhs_jacobian`) unless
+    :data:`ANALYTIC_JACOBIAN` is False (then :func:`stage_jacobian_fd`); the wave part of the
+    fluid-velocity gradient is included for the step sensitivity (``sens``) if
+    :data:`WAVE_GRADIENT_SENS`, for the stage Newton if :data:`WAVE_GRADIENT_NEWTON`.
+    """
+    if ANALYTIC_JACOBIAN:
+        rp, ip, table = props[0], props[1], props[2]
+        for i in range(2):
+            line_rhs_jacobian(rp, ip, table, env, hist, 2 * k + i, dyn, adt, gam, t,
+                              st[i, 0], st[i, 1], st[i, 2], st[i, 3], st[i, 4], st[i, 5],
+                              jj, 6 * i, WAVE_GRADIENT_SENS if sens else WAVE_GRADIENT_NEWTON)
+    else:
+        stage_jacobian_fd(props, env, hist, k, dyn, adt, gam, t, st, jj, fst)
     for i in range(2):
         for j in range(2):
             if i == 0:
@@ -248,7 +280,7 @@ def _inner(props, env, hist, k, dyn, adt, gam, t, y, kk, cw, jac):
             kold[r] = kk[r]
         if valid[k] == 0 or since >= REFRESH:
             if not _stage_jacobian(props, env, hist, k, dyn, adt, gam, t, h, st, jj, mm, piv,
-                                   fst):
+                                   fst, False):
                 valid[k] = 0
                 return False
             valid[k] = 1
@@ -281,7 +313,8 @@ def _inner(props, env, hist, k, dyn, adt, gam, t, y, kk, cw, jac):
     if jac:
         _stage_values(y, kk, h, st)
         _stage_rhs(props, env, hist, k, dyn, adt, gam, t, st, fst)
-        if not _stage_jacobian(props, env, hist, k, dyn, adt, gam, t, h, st, jj, mm, piv, fst):
+        if not _stage_jacobian(props, env, hist, k, dyn, adt, gam, t, h, st, jj, mm, piv, fst,
+                               True):
             valid[k] = 0
             return False
         valid[k] = 1
@@ -298,8 +331,8 @@ def gauss_substep(props, env, hist, k, dyn, adt, gam, t, y, yout, cw, jac, dphi)
     """One collocation substep from y (6,) into yout (6,); with ``jac`` dy_out/dy into dphi.
 
     ``cw = (LU (S,12,12), B (12,7), J (12,6), stages (2,6), slopes (S,12), pivots (S,12),
-    stage rhs (2,6), LU valid flags (S,), last slopes (12,), step (12,))``. Returns False if the stage equations could not be
-    solved.
+    stage rhs (2,6), LU valid flags (S,), last slopes (12,), step (12,))``. Returns False if
+    the stage equations could not be solved.
     """
     kk = cw[4][k]
     ok = _inner(props, env, hist, k, dyn, adt, gam, t, y, kk, cw, jac)

@@ -11,8 +11,10 @@ simulation block by block and write results as it goes). Every cable step t_n ->
 3. solve every leg (:func:`tetherdyn.cable.step.line_step`, kinematic terminal condition = its
    attachment point) and take the forces :math:`\\mathbf F^{(0)}_{n+1}` on the buoy;
 4. interpolate the tether forces over the interval -- linear between
-   :math:`\\mathbf F_n` and :math:`\\mathbf F_{n+1}` on the first interval, the parabola through
-   :math:`\\mathbf F_{n-1}, \\mathbf F_n, \\mathbf F_{n+1}` afterwards -- and integrate the buoy
+   :math:`\\mathbf F_n` and :math:`\\mathbf F_{n+1}` (default), or as in the thesis linear on
+   the first interval and the parabola through :math:`\\mathbf F_{n-1}, \\mathbf F_n,
+   \\mathbf F_{n+1}` afterwards (``ctrl_i[CI_PARABOLIC]``; unstable for undamped modes, see
+   docs/theory/coupling.md) -- and integrate the buoy
    over N sub-steps dt/N with the predictor-corrector (Heun 3.47-3.48, ABM4 3.53-3.54, or RK4;
    :func:`tetherdyn.buoy.time_loop.buoy_step`), wetted properties and wave loads updated at
    every evaluation;
@@ -56,6 +58,8 @@ CF_DT, CF_ALPHA, CF_TOL, CF_CTOL, CF_BTOL, CF_FFLOOR = 0, 1, 2, 3, 4, 5
 N_CF = 8
 # ctrl_i indices
 CI_SUB, CI_SCHEME, CI_MAXIT, CI_CMAXIT, CI_BMAXIT, CI_RK4START = 0, 1, 2, 3, 4, 5
+#: ctrl_i[CI_PARABOLIC] = 1: the thesis's parabolic force interpolation after the first step.
+CI_PARABOLIC = 6
 N_CI = 8
 # counters (carried): steps done, buoy steps taken (ABM4 start), events, unconverged steps,
 # status
@@ -355,7 +359,7 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
         # 3. legs with the predicted kinematics
         solve_legs(legs, n_legs, leg_att, anchors, env, attach, rx, y[I_P:I_P + 4], t1, dt,
                    alpha, tol, max_iter, True, fprev, lit, lres, lst, val0, val1)
-        parabolic = step > 0
+        parabolic = step > 0 and ctrl_i[CI_PARABOLIC] != 0
         passes = 0
         bbad = 0
         err = math.inf

@@ -185,6 +185,7 @@ def run_coupled(
     block_seconds: float = 2.0,
     starter: str = "heun",
     line_scheme: str = "newmark",
+    force_interpolation: str = "linear",
 ) -> CoupledSummary:
     """Run the coupled buoy-mooring simulation block by block, handing each block to ``on_chunk``.
 
@@ -206,6 +207,8 @@ def run_coupled(
     _validate(float(dt), float(duration), substeps, float(alpha), float(tol), max_iter,
               coupling_tol, coupling_max_iter, shape_interval, float(block_seconds))
     code = scheme_code(scheme)
+    if force_interpolation not in ("linear", "parabolic"):
+        raise InputError("force_interpolation", force_interpolation, "'linear' or 'parabolic'")
     if starter not in ("heun", "rk4"):
         raise InputError("starter", starter, "'heun' or 'rk4'")
     wall0 = _time.perf_counter()
@@ -277,6 +280,7 @@ def run_coupled(
     ctrl_i[K.CI_SUB], ctrl_i[K.CI_SCHEME], ctrl_i[K.CI_MAXIT] = substeps, code, max_iter
     ctrl_i[K.CI_CMAXIT], ctrl_i[K.CI_BMAXIT] = coupling_max_iter, max_iter
     ctrl_i[K.CI_RK4START] = 1 if starter == "rk4" else 0
+    ctrl_i[K.CI_PARABOLIC] = 1 if force_interpolation == "parabolic" else 0
     counters = np.zeros(K.N_K, dtype=np.int64)
     ev_time = np.zeros(MAX_EVENTS)
     ev_leg = np.zeros(MAX_EVENTS, dtype=np.int64)
@@ -288,7 +292,8 @@ def run_coupled(
         shp_every = 0
     settings = {"dt": float(dt), "duration": n_total * float(dt), "substeps": int(substeps),
                 "scheme": str(scheme), "alpha": float(alpha), "tol": float(tol),
-                "line_scheme": str(line_scheme), "max_iter": int(max_iter),
+                "line_scheme": str(line_scheme), "force_interpolation": force_interpolation,
+                "max_iter": int(max_iter),
                 "coupling_tol": float(coupling_tol),
                 "coupling_max_iter": int(coupling_max_iter), "starter": starter,
                 "shape_every": int(shp_every), "relative_change_floor": floor.tolist(),
@@ -399,6 +404,7 @@ def simulate_coupled(
     starter: str = "heun",
     block_seconds: float = 2.0,
     line_scheme: str = "newmark",
+    force_interpolation: str = "linear",
 ) -> CoupledRun:
     """Simulate a moored buoy with the large-angle coupled algorithm (thesis 3.5-3.7, 5.2).
 
@@ -442,6 +448,12 @@ def simulate_coupled(
         Time scheme of the lines (:func:`tetherdyn.cable.simulate.simulate_line`): the thesis's
         Newmark-like relations with ``alpha``, or BDF2, which damps the line modes the step
         does not resolve (use it for stiff light lines at large dt).
+    force_interpolation : {'linear', 'parabolic'}, optional
+        Tether forces over a step for the buoy sub-steps: linear between t_n and t_n+1, or the
+        thesis's parabola through t_n-1, t_n, t_n+1 after the first step. The parabolic rule
+        amplifies an undamped mode by 1.017 per step at omega dt = 1 (1.0005 at 0.4) even with
+        a converged iteration, the linear one is neutral (docs/theory/coupling.md), so linear
+        is the default.
 
     Returns
     -------
@@ -459,7 +471,8 @@ def simulate_coupled(
                        tol=tol, max_iter=max_iter, coupling_tol=coupling_tol,
                        coupling_max_iter=coupling_max_iter, shape_interval=shape_interval,
                        initial=initial, on_chunk=keep, block_seconds=block_seconds,
-                       starter=starter, line_scheme=line_scheme)
+                       starter=starter, line_scheme=line_scheme,
+                       force_interpolation=force_interpolation)
     cat = {k: np.concatenate([c[k] for c in chunks]) for k in CHUNK_KEYS}
     for k in ("shape_time", "shape_position", "shape_velocity", "shape_tension"):
         cat[k] = np.concatenate([c[k] for c in chunks])

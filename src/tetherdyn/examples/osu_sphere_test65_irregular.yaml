@@ -22,11 +22,20 @@ environment:
     gamma: 3.3                 # ASSUMED: mean JONSWAP peak enhancement (not stated in the thesis)
     seed: 65                   # ASSUMED: any seed; fixed so that the sea is reproducible
     n_components: 200          # ASSUMED
+    f_max: 1.0                 # Hz = 2/Tp, ASSUMED: the buoy's strip model (Froude-Krylov and
+                               #   drag on axis strips, waterplane plane fit) assumes waves long
+                               #   against the sphere; at 1 Hz the wave is 5.1 ft = 4.6 diameters
+                               #   (k r = 0.69). Shorter components (the default cut is 5/Tp,
+                               #   waves down to 0.7 diameter) gave the model a wave pitch moment
+                               #   about the centre the real sphere has not, at its 0.9 s pitch
+                               #   period on the tether
+                               #   (the cut drops 4.8 % of the variance: Hs 2.4 % lower)
     heading: 0                 # deg, along the channel
     ramp: 30 s                 # thesis 4.2.1
     stretching: wheeler        # ASSUMED
 
-# buoy, tether and solver as in osu_sphere_test5.yaml (see the notes there)
+# buoy, tether and solver as in osu_sphere_test5.yaml (see the notes there), except the
+# rotational added mass (see added_mass below)
 buoy:
   mass: 0.531                  # slug (table 4.2)
   shape: {kind: sphere, diameter: 13.5 in}
@@ -41,8 +50,12 @@ buoy:
   added_mass:
     source: hulme_hemisphere   # thesis: computed by the program for the sphere; ASSUMED here
     frequency: zero            #   as the half-immersed sphere's closed form, low-frequency limit
-    C_A26: -0.5                # tuned coupled coefficient (thesis's C_A62, parametric study)
-    C_A66: 0.044               # tuned rotational coefficient (parametric study)
+    # C_A26 = C_A66 = 0 (the closed form's values): a sphere's pressure loads all pass through
+    #   its centre, here G, so it has no surge-pitch or pitch added mass about G. NOT the
+    #   thesis's C_A62 = -0.5, C_A66 = 0.044, which were tuned to the pitch of the regular
+    #   test 5 (T = 3 s): with them the coupled pitch mode's effective inertia falls from 0.090
+    #   to 0.042 slug ft^2 (pitch period 0.94 -> 0.64 s, inside this sea's spectrum), and the
+    #   fluid-inertia term C_A26 u_dot drives it; the run diverged in pitch (33 deg by 15 s).
   hydrostatics: axial          # thesis: axial immersion plus waterplane moment
   initial_position: [0, 0, 0]  # ft, G; ASSUMED half-immersed (thesis: from the measured draft)
   initial_orientation: {roll: 0, pitch: 0, yaw: 0}   # deg, upright

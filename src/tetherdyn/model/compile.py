@@ -171,6 +171,8 @@ class SolverSettings:
         Cable integration control [-] (thesis 2.15).
     line_scheme : str
         Time scheme of the lines, ``"newmark"`` or ``"bdf2"`` (the cable API takes the name).
+    force_interpolation : str
+        ``"linear"`` or ``"parabolic"`` tether forces over a step (large-angle formulation).
     tolerance : float
         Newton tolerance per cable time step [-].
     max_iterations : int
@@ -201,6 +203,7 @@ class SolverSettings:
     duration: float | None
     alpha: float
     line_scheme: str
+    force_interpolation: str
     tolerance: float
     max_iterations: int
     n_segments: int | None
@@ -220,6 +223,7 @@ def compile_solver(case: Case) -> SolverSettings:
     s = case.solver
     return SolverSettings(
         time_step=s.time_step, duration=s.duration, alpha=s.alpha, line_scheme=s.line_scheme,
+        force_interpolation=s.force_interpolation,
         tolerance=s.tolerance,
         max_iterations=s.max_iterations, n_segments=s.n_segments, substeps=s.substeps,
         coupling_tolerance=s.coupling_tolerance, coupling_max_iterations=s.coupling_max_iterations,

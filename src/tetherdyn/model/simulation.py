@@ -97,6 +97,8 @@ def prepare_run(case: Case, env: Any = None) -> PreparedRun:
     }
     if settings.line_scheme != "newmark":
         coupling["line_scheme"] = settings.line_scheme
+    if settings.formulation == CableFormulation.LARGE_ANGLE:
+        coupling["force_interpolation"] = settings.force_interpolation
     return PreparedRun(system, settings, initial_state(system, settings), coupling)
 
 

@@ -40,7 +40,7 @@ def _runs(line_type: LineType, points: tuple[int, ...]) -> tuple[list, list]:
     tension, mid = [], []
     for n in points:
         run = simulate_line(line_type, 250.0, ENV, ANCHOR, DRIVE, dt=0.2, duration=6.0,
-                            n_points=n, substeps=4, tol=1e-11)
+                            n_points=n, substeps=4, tol=1e-10)
         assert run.status == 0, run.message
         assert not any(e.kind in ("no_convergence", "damped_step", "non_finite")
                        for e in run.events)

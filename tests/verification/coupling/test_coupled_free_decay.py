@@ -43,10 +43,15 @@ def test_heave_period_axial_end_mass(system_eq):
     mt = 200.0 + 0.5 * RHO * 4 / 3 * math.pi * 0.5**3
     bl = brentq(lambda b: b * math.tan(b) - m * lg.length / mt, 1e-9, 1.5)
     t_ref = 2 * math.pi / (bl / lg.length * math.sqrt(ea / m))
-    # 2 % (brief); measured 3e-6: trapezoidal cable + Heun buoy phase errors at 40 steps per
-    # period, the axial model is linear, so 1e-3 is ample
+    # 2 % (brief)
     assert period(run.time, run.position[:, 2]) == pytest.approx(t_ref, rel=2e-2)
-    assert period(run.time, run.position[:, 2]) == pytest.approx(t_ref, rel=1e-3)
+    # with the tether force linear over each step and the step converged, the buoy sees the
+    # Newmark linear-acceleration method (beta = 1/6, gamma = 1/2), whose period elongation is
+    # (omega dt)^2 / 24 (Newmark 1959; Bathe & Wilson 1973): 1.03e-3 here; measured within
+    # 1e-5 of it, 1e-4 leaves room for the cable's own trapezoidal phase error (~1e-5)
+    wdt = 2 * math.pi / t_ref * 0.025
+    assert period(run.time, run.position[:, 2]) == pytest.approx(t_ref * (1 + wdt**2 / 24),
+                                                                 rel=1e-4)
 
 
 def test_surge_period_inverted_pendulum(system_eq):
@@ -61,3 +66,31 @@ def test_surge_period_inverted_pendulum(system_eq):
     assert period(run.time, run.position[:, 0]) == pytest.approx(t_ref, rel=2e-2)
     assert period(run.time, run.position[:, 0]) == pytest.approx(t_ref, rel=5e-3)
 
+
+
+def test_force_interpolation_linear_is_stable_parabolic_grows(system_eq):
+    # Undamped (no drag) surge/axial decay at dt 0.2 s: the buoy-on-tether axial mode
+    # (omega ~ 6 rad/s, omega dt ~ 1.2) carries the tension modulation. For x'' = -omega^2 x
+    # with the force interpolated over each step and the step converged, the amplification
+    # per step is exactly 1 for the linear interpolant (the trapezoidal-like neutral scheme) and
+    # 1.03 for the thesis's parabola through t_n-1, t_n, t_n+1 at omega dt = 1.2 (eigenvalues
+    # of the 3x3 step matrix; docs/theory/coupling.md), i.e. e^4 over 140 steps. Reference:
+    # energy conservation of the undamped physics, so the envelope cannot grow.
+    s, eq = system_eq
+    y0 = eq.buoy_state.copy()
+    y0[0] += 0.2
+    env = {}
+    for interp in ("linear", "parabolic"):
+        run = simulate_coupled(s, 0.2, 32.0, substeps=20, initial=y0, shape_interval=8.0,
+                               force_interpolation=interp)
+        t = np.linalg.norm(run.tension[:, 0, 1, :], axis=-1)
+        dev = np.abs(t - t[0])
+        n8 = int(round(8.0 / 0.2))
+        env[interp] = (dev[:n8].max(), dev[-n8:].max())
+    first, last = env["linear"]
+    # linear: no growth; 1.5 allows the beating of the surge and axial modulations
+    # (measured 40 N both)
+    assert last < 1.5 * first
+    first_p, last_p = env["parabolic"]
+    # parabolic: the predicted growth (measured 40 N -> ~3000 N)
+    assert last_p > 10.0 * first_p
