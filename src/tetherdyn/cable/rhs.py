@@ -107,10 +107,19 @@ def strain(rp, ip, table, t):
                 return en
             e = en
         return e
+    lo, hi = table_segment(table, t)
+    f = (t - table[lo, 1]) / (table[hi, 1] - table[lo, 1])
+    return table[lo, 0] + f * (table[hi, 0] - table[lo, 0])
+
+
+@njit
+def table_segment(table, t):
+    """Rows ``(lo, hi)`` of the (strain, tension) table segment that holds tension ``t`` [N]:
+    bisection, the right-hand segment at a breakpoint, the last segment beyond the table (the
+    law is continued with its slope there)."""
     n = table.shape[0]
     if t >= table[n - 1, 1]:
-        sl = (table[n - 1, 1] - table[n - 2, 1]) / (table[n - 1, 0] - table[n - 2, 0])
-        return table[n - 1, 0] + (t - table[n - 1, 1]) / sl
+        return n - 2, n - 1
     lo = 0
     hi = n - 1
     while hi - lo > 1:
@@ -119,8 +128,7 @@ def strain(rp, ip, table, t):
             lo = mid
         else:
             hi = mid
-    f = (t - table[lo, 1]) / (table[hi, 1] - table[lo, 1])
-    return table[lo, 0] + f * (table[hi, 0] - table[lo, 0])
+    return lo, hi
 
 
 @njit

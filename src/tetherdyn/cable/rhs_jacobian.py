@@ -110,6 +110,7 @@ from tetherdyn.cable.rhs import (
     P_W,
     newmark_va,
     strain,
+    table_segment,
 )
 from tetherdyn.current.profile import profile_speed
 from tetherdyn.waves.field import (
@@ -147,18 +148,7 @@ def strain_slope(rp, ip, table, t):
         c1, c2, c3, em = rp[P_C1], rp[P_C2], rp[P_C3], rp[P_EMAX]
         e = min(eps, em)
         return eps, 1.0 / (c1 + 2.0 * c2 * e + 3.0 * c3 * e * e)
-    n = table.shape[0]
-    if tt >= table[n - 1, 1]:
-        lo, hi = n - 2, n - 1
-    else:
-        lo = 0
-        hi = n - 1
-        while hi - lo > 1:
-            mid = (lo + hi) // 2
-            if table[mid, 1] <= tt:
-                lo = mid
-            else:
-                hi = mid
+    lo, hi = table_segment(table, tt)
     return eps, (table[hi, 0] - table[lo, 0]) / (table[hi, 1] - table[lo, 1])
 
 

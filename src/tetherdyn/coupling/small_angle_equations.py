@@ -143,16 +143,22 @@ def buoy_terms(bp, body, env, x, v, t, ws):
 
 
 @njit
-def residual(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, an, t1, dt,
-             alpha, tol, max_iter, first, fref, size, ws, force, lit, lres, lst, rvec):
-    """Buoy residual R(X) (module docstring) into ``rvec``; legs solved (and kept) at X.
+def _subtract_tether(rvec, x, px, py, pz, fx, fy, fz):
+    """Subtract a tether force F on the buoy at (px, py, pz) and its moment about G from R."""
+    ax, ay, az = px - x[0], py - x[1], pz - x[2]
+    rvec[0] -= fx
+    rvec[1] -= fy
+    rvec[2] -= fz
+    rvec[3] -= ay * fz - az * fy
+    rvec[4] -= az * fx - ax * fz
+    rvec[5] -= ax * fy - ay * fx
 
-    Returns the scaled residual max(|R_F| / F_ref, |R_M| / (F_ref r_w)) (inf if not finite).
-    """
-    adt = alpha * dt
-    gam = (1.0 - alpha) / alpha
-    v, a, val0, val1 = ws[6], ws[7], ws[8], ws[9]
-    newmark(x, xn, vn, an, adt, gam, v, a)
+
+@njit
+def _buoy_residual(bp, body, env, x, xn, vn, an, t1, dt, alpha, ws, rvec):
+    """The buoy's part of R(X), M X'' - F_ext, into ``rvec`` (Newmark X', X'' into ws[6], ws[7])."""
+    v, a = ws[6], ws[7]
+    newmark(x, xn, vn, an, alpha * dt, (1.0 - alpha) / alpha, v, a)
     buoy_terms(bp, body, env, x, v, t1, ws)
     loads, mt = ws[0], ws[1]
     for i in range(6):
@@ -160,6 +166,17 @@ def residual(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, a
         for j in range(6):
             s += mt[i, j] * a[j]
         rvec[i] = s - loads[i]
+
+
+@njit
+def residual(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, an, t1, dt,
+             alpha, tol, max_iter, first, fref, size, ws, force, lit, lres, lst, rvec):
+    """Buoy residual R(X) (module docstring) into ``rvec``; legs solved (and kept) at X.
+
+    Returns the scaled residual max(|R_F| / F_ref, |R_M| / (F_ref r_w)) (inf if not finite).
+    """
+    _buoy_residual(bp, body, env, x, xn, vn, an, t1, dt, alpha, ws, rvec)
+    val0, val1 = ws[8], ws[9]
     for i in range(n_legs):
         j = leg_att[i]
         px, py, pz = attachment_point(x, attach, j)
@@ -169,13 +186,7 @@ def residual(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, a
         lres[i] = res
         lst[i] = st
         force[i, 0], force[i, 1], force[i, 2] = fx, fy, fz
-        ax, ay, az = px - x[0], py - x[1], pz - x[2]
-        rvec[0] -= fx
-        rvec[1] -= fy
-        rvec[2] -= fz
-        rvec[3] -= ay * fz - az * fy
-        rvec[4] -= az * fx - ax * fz
-        rvec[5] -= ax * fy - ay * fx
+        _subtract_tether(rvec, x, px, py, pz, fx, fy, fz)
     m = 0.0
     for i in range(6):
         sc = fref if i < 3 else fref * size
@@ -394,30 +405,15 @@ def jacobian(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, a
 def _residual_nokeep(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, an, t1,
                      dt, alpha, fref, size, ws, force, lit, rvec):
     """R(X) with the legs solved from the kept base solution, which is not replaced."""
-    adt = alpha * dt
-    gam = (1.0 - alpha) / alpha
-    v, a, val0, val1 = ws[6], ws[7], ws[8], ws[9]
-    newmark(x, xn, vn, an, adt, gam, v, a)
-    buoy_terms(bp, body, env, x, v, t1, ws)
-    loads, mt = ws[0], ws[1]
-    for i in range(6):
-        s = 0.0
-        for j in range(6):
-            s += mt[i, j] * a[j]
-        rvec[i] = s - loads[i]
+    _buoy_residual(bp, body, env, x, xn, vn, an, t1, dt, alpha, ws, rvec)
+    val0, val1 = ws[8], ws[9]
     for i in range(n_legs):
         j = leg_att[i]
         px, py, pz = attachment_point(x, attach, j)
         st, its, res, fx, fy, fz = solve_leg(legs[i], env, anchors[i], px, py, pz, t1, dt,
                                              alpha, FD_TOL, FD_MAXIT, False, False, val0, val1)
         lit[i] += its
-        ax, ay, az = px - x[0], py - x[1], pz - x[2]
-        rvec[0] -= fx
-        rvec[1] -= fy
-        rvec[2] -= fz
-        rvec[3] -= ay * fz - az * fy
-        rvec[4] -= az * fx - ax * fz
-        rvec[5] -= ax * fy - ay * fx
+        _subtract_tether(rvec, x, px, py, pz, fx, fy, fz)
 
 
 def make_workspace(n_legs):
