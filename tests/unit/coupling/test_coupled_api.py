@@ -83,6 +83,10 @@ def test_input_errors_name_the_field():
         simulate_coupled(s, 0.1, 1.0, alpha=0.3)
     with pytest.raises(InputError, match="substeps"):
         simulate_coupled(s, 0.1, 1.0, substeps=0)
+    with pytest.raises(InputError, match="force_interpolation"):
+        simulate_coupled(s, 0.1, 1.0, force_interpolation="cubic")
+    with pytest.raises(InputError, match="scheme"):
+        simulate_coupled(s, 0.1, 1.0, line_scheme="bdf3")
     with pytest.raises(InputError, match="attachment"):
         CoupledSystem(s.buoy, [Leg(s.legs[0].line_type, 19.8, (0, 0, -25.5), 3)], s.env)
 

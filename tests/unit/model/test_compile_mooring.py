@@ -131,3 +131,13 @@ def test_sinusoidal_end_and_solver_codes():
     assert (s.alpha, s.buoy_scheme, s.formulation) == (0.6, IntegrationScheme.ABM4,
                                                         CableFormulation.SMALL_ANGLE)
     assert s.time_step is None and s.statics_tolerance == 1e-10
+
+
+def test_line_scheme_and_force_interpolation_reach_the_settings():
+    data = copy.deepcopy(BASE)
+    data["solver"] = {"line_scheme": "bdf2", "force_interpolation": "parabolic"}
+    s = compile_solver(_case(data))
+    assert (s.line_scheme, s.force_interpolation) == ("bdf2", "parabolic")
+    # defaults: the thesis's Newmark lines, the stable linear force interpolation
+    s = compile_solver(_case(copy.deepcopy(BASE)))
+    assert (s.line_scheme, s.force_interpolation) == ("newmark", "linear")
