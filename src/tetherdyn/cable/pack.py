@@ -61,6 +61,7 @@ from tetherdyn.cable.rhs import (
     P_C3,
     P_CBED,
     P_D,
+    P_DAMPDEPTH,
     P_EA,
     P_EMAX,
     P_KBED,
@@ -87,6 +88,9 @@ MAX_NODES = 100_000
 T_FLOOR_FRACTION = 1e-4
 #: Tension below which a line counts as slack (event), fraction of the weight scale [-].
 T_SLACK_FRACTION = 1e-2
+#: Depth of the seabed-damping ramp as a fraction of the line's resting penetration w/k [-]
+#: (:func:`tetherdyn.cable.rhs.damping_ramp`): a resting line feels the full damping.
+DAMPING_RAMP_FRACTION = 0.5
 
 
 def line_arrays(
@@ -147,6 +151,7 @@ def line_arrays(
         rp[P_MU], rp[P_VREF] = seabed.friction, seabed.friction_velocity
         rp[P_TANSLOPE] = math.tan(seabed.slope)
         rp[P_BEDDEPTH] = env_depth if seabed.depth is None else seabed.depth
+        rp[P_DAMPDEPTH] = DAMPING_RAMP_FRACTION * max(w, 0.0) / seabed.stiffness
     weight_scale = max(abs(w) * length, line_type.mass_per_length * abs(g) * length)
     rp[P_LREF] = length
     set_tension_scale(rp, max(t_ref, weight_scale, 1e-6))

@@ -58,7 +58,7 @@ P_L, P_M, P_W, P_D = 0, 1, 2, 3
 P_A1, P_A2, P_A3N, P_A4N, P_A3T, P_A4T = 4, 5, 6, 7, 8, 9
 P_EA, P_C1, P_C2, P_C3, P_EMAX = 10, 11, 12, 13, 14
 P_KBED, P_CBED, P_MU, P_VREF, P_TANSLOPE, P_BEDDEPTH = 15, 16, 17, 18, 19, 20
-P_TFLOOR, P_LREF, P_TREF, P_TSLACK = 21, 22, 23, 24
+P_TFLOOR, P_LREF, P_TREF, P_TSLACK, P_DAMPDEPTH = 21, 22, 23, 24, 25
 N_RP = 26
 # ---- integer properties ip[...] -----------------------------------------------------------
 I_LAW, I_NINT, I_NSUB, I_NSEG, I_BED = 0, 1, 2, 3, 4
@@ -129,6 +129,24 @@ def table_segment(table, t):
         else:
             hi = mid
     return lo, hi
+
+
+@njit
+def damping_ramp(rp, pen):
+    """Share rho(p) [-] of the seabed damping felt at penetration ``pen`` [m] (``pen > 0``).
+
+    :math:`\\rho = \\min(p/p_d, 1)` with the ramp depth :math:`p_d` = ``rp[P_DAMPDEPTH]``
+    (:data:`tetherdyn.cable.pack.DAMPING_RAMP_FRACTION` of the line's resting penetration
+    w/k; 0: no ramp). Without it the foundation force :math:`k p - c v_n` jumps by
+    :math:`c |v_n|` where a moving point crosses the seabed plane, a discontinuity in the
+    step's residual at which the shooting Newton stalls (seen on the two-leg disc mooring of
+    the thesis, chapter 5). With it the force is continuous in position; a line resting in the
+    bed (p ~ w/k) feels the full damping.
+    """
+    pd = rp[P_DAMPDEPTH]
+    if pd > 0.0 and pen < pd:
+        return pen / pd
+    return 1.0
 
 
 @njit
@@ -248,7 +266,7 @@ def line_rhs(rp, ip, table, env, hist, e, dynamic, adt, gam, t, rx, ry, rz, tx, 
             nx, nz = -tsl * c, c  # outward seabed normal
             pen = (zb - rz) * c
             vn = vx * nx + vz * nz
-            fn = rp[P_KBED] * pen - rp[P_CBED] * vn
+            fn = rp[P_KBED] * pen - rp[P_CBED] * damping_ramp(rp, pen) * vn
             if fn > 0.0:
                 bx, by, bz = fn * nx, 0.0, fn * nz
                 mu = rp[P_MU]

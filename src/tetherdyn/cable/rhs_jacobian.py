@@ -62,8 +62,10 @@ s_1 (\\partial\\mathbf f_h/\\partial\\mathbf e)\\mathsf P/T`.
 
 **Seabed** (in contact, :math:`f_n > 0`): normal :math:`\\mathbf n`, penetration
 :math:`p = (z_b(x) - z)\\,c` with :math:`\\partial p/\\partial\\mathbf r = -\\mathbf n^\\top`,
-:math:`f_n = k p - c_b\\,\\mathbf v\\cdot\\mathbf n`, so
-:math:`\\nabla f_n = -(k + [\\text{dyn}] c_b/\\tau)\\,\\mathbf n`; sliding velocity
+:math:`f_n = k p - c_b\\,\\rho(p)\\,\\mathbf v\\cdot\\mathbf n` (damping ramp
+:math:`\\rho`, :func:`~tetherdyn.cable.rhs.damping_ramp`), so
+:math:`\\nabla f_n = -(k - c_b v_n \\rho' + [\\text{dyn}] c_b\\rho/\\tau)\\,\\mathbf n`;
+sliding velocity
 :math:`\\mathbf s = (\\mathsf I - \\mathbf n\\mathbf n^\\top)\\mathbf v`, friction
 :math:`-\\phi\\mathbf s` with :math:`\\phi = \\mu f_n g(|\\mathbf s|)`,
 :math:`g(x) = \\tanh(x/v_r)/x`:
@@ -99,6 +101,7 @@ from tetherdyn.cable.rhs import (
     P_C2,
     P_C3,
     P_CBED,
+    P_DAMPDEPTH,
     P_EA,
     P_EMAX,
     P_KBED,
@@ -108,6 +111,7 @@ from tetherdyn.cable.rhs import (
     P_TFLOOR,
     P_VREF,
     P_W,
+    damping_ramp,
     newmark_va,
     strain,
     table_segment,
@@ -375,9 +379,13 @@ def line_rhs_jacobian(rp, ip, table, env, hist, e, dynamic, adt, gam, t, rx, ry,
             nx, nz = -tsl * cth, cth
             pen = (zb - rz) * cth
             vn = vx * nx + vz * nz
-            fn = rp[P_KBED] * pen - rp[P_CBED] * vn
+            rho = damping_ramp(rp, pen)
+            fn = rp[P_KBED] * pen - rp[P_CBED] * rho * vn
             if fn > 0.0:
-                kf = rp[P_KBED] + (rp[P_CBED] / adt if dyn else 0.0)
+                # d rho / d p on the ramp (the one-sided slope at its end, as for kinks)
+                drho = 1.0 / rp[P_DAMPDEPTH] if rho < 1.0 else 0.0
+                kf = rp[P_KBED] - rp[P_CBED] * vn * drho + (rp[P_CBED] * rho / adt if dyn
+                                                              else 0.0)
                 gfx, gfz = -kf * nx, -kf * nz  # grad f_n (y-component 0)
                 bx, by, bz = fn * nx, 0.0, fn * nz
                 dfb = _outer(1.0, nx, 0.0, nz, gfx, 0.0, gfz)
