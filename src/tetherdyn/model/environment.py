@@ -302,7 +302,9 @@ class SeabedSpec(Spec):
                     "penetration). A stiffer bed is closer to rigid but needs finer "
                     "integration where the line rests on it.")
     damping: NonNegative[FoundationDamping] = Field(
-        0.0, description="Foundation damping per unit length (dynamics only).")
+        0.0, description="Foundation damping per unit length (dynamics only). It ramps in "
+        "over the first half of the line's resting penetration w/k, so the force is continuous "
+        "where a moving point reaches the seabed.")
     friction: bounded(Dimensionless, Range(ge=0.0, le=10.0)) = Field(  # type: ignore[valid-type]
         0.0, description="Coulomb friction coefficient (dynamics only; statics is frictionless).")
     friction_velocity: Positive[Velocity] = Field(
