@@ -121,6 +121,7 @@ def buoy_rhs(t, y, mode, body, bp, env, attach, tt, tf, ws, out):
     """
     fbuf, added, work, loads, acc = ws[0], ws[1], ws[2], ws[3], ws[4]
     interpolate_forces(tt, tf, t, fbuf)
+    stiffness_correction(t, y, attach, ws, fbuf)
     p = y[I_P : I_P + 4]
     if mode == HYDRO:
         _hydro_loads_into(bp, env, y, t, fbuf, ws)
@@ -160,9 +161,44 @@ def buoy_rhs(t, y, mode, body, bp, env, attach, tt, tf, ws, out):
 @njit
 def make_workspace(n_points):
     """Scratch arrays of :func:`buoy_rhs`: (tether forces (n, 3), added mass (6, 6), 6x6 work,
-    loads (6), accelerations (6), rotation matrix (3, 3), kinematics (9), load output (8))."""
+    loads (6), accelerations (6), rotation matrix (3, 3), kinematics (9), load output (8),
+    then the tether-stiffness correction of :func:`stiffness_correction`: stiffness (n, 3, 3),
+    reference path (n, 6), control (3,) = (t_n, dt, on))."""
     return (np.zeros((n_points, 3)), np.zeros((6, 6)), np.zeros((6, 6)), np.zeros(6),
-            np.zeros(6), np.zeros((3, 3)), np.zeros(9), np.zeros(8))
+            np.zeros(6), np.zeros((3, 3)), np.zeros(9), np.zeros(8), np.zeros((n_points, 3, 3)),
+            np.zeros((n_points, 6)), np.zeros(3))
+
+
+@njit
+def stiffness_correction(t, y, attach, ws, forces):
+    """Add the tethers' step stiffness times the attachment points' deviation from their
+    reference path to the interpolated tether forces ``forces`` (n, 3) [N], in place.
+
+    .. math:: \\mathbf F_j(t) = \\mathbf F_j^{interp}(t) + \\mathbf K_j\\,
+       \\big(\\mathbf x_j(t) - \\bar{\\mathbf x}_j(t)\\big), \\qquad
+       \\bar{\\mathbf x}_j = (1-u)\\,\\mathbf x_j^n + u\\,\\mathbf x_j^{*},\\;
+       u = (t - t_n)/\\Delta t,
+
+    with :math:`\\mathbf x_j(t)` the attachment point of the buoy state y, :math:`\\mathbf
+    x_j^n` its position at t_n and :math:`\\mathbf x_j^*` the position the legs were last
+    solved with (whose forces end the interpolant), :math:`\\mathbf K_j` = ``ws[8][j]``
+    (:func:`tetherdyn.cable.step.end_stiffness`, summed over the legs at point j), the path in
+    ``ws[9]``, and ``ws[10] = (t_n, dt, on)``; nothing is added unless ``on``. See
+    :mod:`tetherdyn.coupling.kernel` and docs/theory/coupling.md.
+    """
+    ctl = ws[10]
+    if ctl[2] == 0.0:
+        return
+    kk, path = ws[8], ws[9]
+    u = min(max((t - ctl[0]) / ctl[1], 0.0), 1.0)
+    p = y[I_P : I_P + 4]
+    for j in range(attach.shape[0]):
+        dx, dy, dz = rotate(p, attach[j, 0], attach[j, 1], attach[j, 2])
+        ex = y[I_R] + dx - ((1.0 - u) * path[j, 0] + u * path[j, 3])
+        ey = y[I_R + 1] + dy - ((1.0 - u) * path[j, 1] + u * path[j, 4])
+        ez = y[I_R + 2] + dz - ((1.0 - u) * path[j, 2] + u * path[j, 5])
+        for c in range(3):
+            forces[j, c] += kk[j, c, 0] * ex + kk[j, c, 1] * ey + kk[j, c, 2] * ez
 
 
 @njit

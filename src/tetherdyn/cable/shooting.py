@@ -69,7 +69,7 @@ def make_work(props: tuple) -> tuple:
     """Scratch arrays of the Newton solver for a packed line (allocated once per line).
 
     ``(A, F, Ft, dz, Yt, LU, B, J, stages, slopes, ya, yb, dphi, gacc, gtmp, pivots,
-    stage_rhs, LU_valid, stage_old, stage_step)``.
+    stage_rhs, LU_valid, stage_old, stage_step, slopes_base)``.
     """
     m = int(props[1][I_NSEG])
     ns = int(props[1][I_NSUB])
@@ -78,7 +78,7 @@ def make_work(props: tuple) -> tuple:
             np.zeros((ns, 12, 12)), np.zeros((12, 7)), np.zeros((12, 6)), np.zeros((2, 6)),
             np.zeros((ns, 12)), np.zeros(6), np.zeros(6), np.zeros((6, 6)), np.zeros((6, 6)),
             np.zeros((6, 6)), np.zeros((ns, 12), dtype=np.int64), np.zeros((2, 6)),
-            np.zeros(ns, dtype=np.int64), np.zeros(12), np.zeros(12))
+            np.zeros(ns, dtype=np.int64), np.zeros(12), np.zeros(12), np.zeros((ns, 12)))
 
 
 @njit
@@ -226,8 +226,18 @@ def solve_bvp(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, work, tol
     2 line search failed, 3 singular matrix, 4 non-finite at the start guess; ``residual`` is the
     largest scaled residual. On failure ``y`` holds the best (lowest-merit) iterate, which is
     always finite unless status is 4.
+
+    Every trial point of the line search starts its stage equations (collocation slopes) from
+    the solution at the current iterate (``work[20]``), not from the last trial: with stiff
+    stages (seabed contact, low tension) the stage equations can have more than one root, and
+    warm-starting from a rejected trial found another one, so that the residual at the *same*
+    unknowns changed from one evaluation to the next and the search stalled at lam ~ 1e-9
+    (seen on the thesis's two-leg mooring, where re-evaluating an iterate after a full-step
+    trial raised its merit from 2.0e-3 to 2.4e-2). With it the residual along the search
+    direction is continuous at lam -> 0 and the Armijo condition can always be met.
     """
     a, f, ft, dz, yt = work[0], work[1], work[2], work[3], work[4]
+    slopes, base = work[9], work[20]
     rp = props[0]
     m = y.shape[0] - 1
     n = 6 * (m + 1)
@@ -246,7 +256,9 @@ def solve_bvp(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, work, tol
         lam = 1.0
         accepted = False
         mt = math.inf
+        base[:, :] = slopes
         for _ in range(MAX_HALVINGS):
+            slopes[:, :] = base
             for j in range(m + 1):
                 for c in range(6):
                     sc = lref if c < 3 else tref

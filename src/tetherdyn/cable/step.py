@@ -55,8 +55,9 @@ import math
 import numpy as np
 
 from tetherdyn._jit import njit
+from tetherdyn.cable.banded import band_solve
 from tetherdyn.cable.ends import end_condition
-from tetherdyn.cable.rhs import I_SCHEME, P_TSLACK, set_predictors
+from tetherdyn.cable.rhs import I_SCHEME, P_LREF, P_TREF, P_TSLACK, set_predictors
 from tetherdyn.cable.shooting import NON_FINITE, assemble, record_nodes, solve_bvp
 
 EV_NO_CONVERGENCE, EV_SLACK_START, EV_SLACK_END, EV_NON_FINITE, EV_DAMPED = 1, 2, 3, 4, 5
@@ -162,6 +163,57 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
             yprev[k, c] = ynode[k, c]
     record_nodes(props, env, hist, 1, adt, gam, t_new, y, ynode, work, 1)
     return status, its, res
+
+
+@njit
+def end_stiffness(props, env, state, work, t_new, dt, alpha, status, bc0, val0, bc1, val1,
+                  kout):
+    """Step stiffness of the terminal end after :func:`line_step`: kout (3, 3) [N/m].
+
+    ``kout[i, j]`` = :math:`\\partial F_i/\\partial x_j`, the change of the force the line
+    exerts on its terminal attachment, :math:`\\mathbf F = -\\mathbf T(L)`, with the
+    terminal position :math:`\\mathbf x` at t_new, the history at t_n fixed: the discrete
+    dynamic stiffness of this time step (elastic, geometric, inertial, drag and seabed terms,
+    as the step's equations have them). From the implicit-function theorem on the converged
+    shooting system :math:`\\mathbf F(\\mathbf Y, \\mathbf x) = 0`:
+    :math:`d\\mathbf Y/d\\mathbf x = -\\mathbf A^{-1}\\partial\\mathbf F/\\partial
+    \\mathbf x`, one Jacobian assembly and three banded solves. Returns False (kout = 0)
+    unless the step converged (status 0 or :data:`DAMPED`) with a position end condition at
+    the terminal end.
+    """
+    for i in range(3):
+        for j in range(3):
+            kout[i, j] = 0.0
+    if bc1 != 0 or not (status == 0 or status == DAMPED):
+        return False
+    hist, y = state[0], state[3]
+    if status == DAMPED:
+        adt, gam = dt, 0.0  # the retry's predictors (alpha = 1) are in hist
+    else:
+        adt, gam = step_constants(props[1][I_SCHEME], dt, alpha)
+    a, f = work[0], work[1]
+    merit = assemble(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, y, f, a, True,
+                     work)
+    if not math.isfinite(merit):
+        return False
+    rp = props[0]
+    lref, tref = rp[P_LREF], rp[P_TREF]
+    m = y.shape[0] - 1
+    n = 6 * (m + 1)
+    acopy = np.empty_like(a)
+    rhs = np.empty(n)
+    for j in range(3):
+        acopy[:, :] = a
+        rhs[:] = 0.0
+        rhs[n - 3 + j] = 1.0 / lref  # -dF/dx_j of the row (Y_M - x)/lref, scaled units
+        if not band_solve(acopy, rhs, n):
+            for i in range(3):
+                for c in range(3):
+                    kout[i, c] = 0.0
+            return False
+        for i in range(3):
+            kout[i, j] = -tref * rhs[6 * m + 3 + i]
+    return True
 
 
 @njit

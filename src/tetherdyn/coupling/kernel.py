@@ -45,10 +45,10 @@ import numpy as np
 
 from tetherdyn._jit import njit
 from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W, N_STATE
-from tetherdyn.buoy.time_loop import HYDRO, buoy_rhs, buoy_step
+from tetherdyn.buoy.time_loop import HYDRO, buoy_rhs, buoy_step, make_workspace
 from tetherdyn.cable.rhs import P_TSLACK
 from tetherdyn.cable.shooting import NON_FINITE
-from tetherdyn.cable.step import DAMPED, RESTARTED, line_step
+from tetherdyn.cable.step import DAMPED, RESTARTED, end_stiffness, line_step
 from tetherdyn.integrate.steps import push_history, relative_change
 from tetherdyn.kinematics.euler_parameters import norm, rotate
 from tetherdyn.waves.field import elevation
@@ -60,6 +60,10 @@ N_CF = 8
 CI_SUB, CI_SCHEME, CI_MAXIT, CI_CMAXIT, CI_BMAXIT, CI_RK4START = 0, 1, 2, 3, 4, 5
 #: ctrl_i[CI_PARABOLIC] = 1: the thesis's parabolic force interpolation after the first step.
 CI_PARABOLIC = 6
+#: ctrl_i[CI_TANGENT] = 1: add the legs' step stiffness times the attachment points' deviation
+#: from their linear path to the interpolated forces (:func:`tetherdyn.buoy.time_loop.
+#: stiffness_correction`), and update the forces without relaxation.
+CI_TANGENT = 7
 N_CI = 8
 # counters (carried): steps done, buoy steps taken (ABM4 start), events, unconverged steps,
 # status
@@ -92,13 +96,15 @@ def _attach_point(y, attach, j):
 
 @njit
 def solve_legs(legs, n_legs, leg_att, anchors, env, attach, rx, p, t_new, dt, alpha, tol,
-               max_iter, first, force, lit, lres, lst, val0, val1):
+               max_iter, first, force, lit, lres, lst, val0, val1, kleg, want_k):
     """Solve every leg at t_new with the attachment points of the buoy pose (rx, p).
 
     The legs' states are restored from their backups first (re-solving the same step);
     ``first``: start from the extrapolation of the saved states, else from the last iterate.
     Writes the forces on the buoy ``-T(L)`` into ``force`` (n_legs, 3) and adds the Newton
-    iterations to ``lit``; the last residual and status go to ``lres``, ``lst``.
+    iterations to ``lit``; the last residual and status go to ``lres``, ``lst``. With
+    ``want_k`` each leg's terminal step stiffness goes to ``kleg[i]`` (3, 3)
+    (:func:`tetherdyn.cable.step.end_stiffness`; zero for a failed step).
     """
     for i in range(n_legs):
         props, state, work, bk = legs[i]
@@ -120,6 +126,9 @@ def solve_legs(legs, n_legs, leg_att, anchors, env, attach, rx, p, t_new, dt, al
         lit[i] += its
         lres[i] = res
         lst[i] = st
+        if want_k:
+            end_stiffness(props, env, state, work, t_new, dt, alpha, st, 0, val0, 0, val1,
+                          kleg[i])
         ylast[:, :] = ynode
         m = ynode.shape[0] - 1
         for c in range(3):
@@ -186,6 +195,28 @@ def _fill_table(tt, tf, t_n, dt, n_sub, fm1, f0, f1, parabolic, n_legs, leg_att)
             for c in range(3):
                 tf[k, j, c] += wm * fm1[i, c] + w0 * f0[i, c] + w1 * f1[i, c]
     tt[n_s - 1] = t_n + dt
+
+
+@njit
+def _set_correction(ws, kleg, n_legs, leg_att, attach, y_n, rx, p, t_n, dt, on):
+    """Load the stiffness correction of the buoy's tether forces into ``ws``: the legs'
+    stiffnesses summed per attachment point, the points' path from their position at t_n
+    (buoy state ``y_n``) to the one of the pose (rx, p) the legs were last solved with."""
+    kk, path, ctl = ws[8], ws[9], ws[10]
+    ctl[0], ctl[1], ctl[2] = t_n, dt, 1.0 if on else 0.0
+    if not on:
+        return
+    kk[:, :, :] = 0.0
+    for i in range(n_legs):
+        j = leg_att[i]
+        for r in range(3):
+            for c in range(3):
+                kk[j, r, c] += kleg[i, r, c]
+    for j in range(attach.shape[0]):
+        x0, y0, z0 = _attach_point(y_n, attach, j)
+        dx, dy, dz = rotate(p, attach[j, 0], attach[j, 1], attach[j, 2])
+        path[j, 0], path[j, 1], path[j, 2] = x0, y0, z0
+        path[j, 3], path[j, 4], path[j, 5] = rx[0] + dx, rx[1] + dy, rx[2] + dz
 
 
 @njit
@@ -291,8 +322,10 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
     attach = bp[4]
     n_att = attach.shape[0]
     n = N_STATE
-    ws = (np.zeros((n_att, 3)), np.zeros((6, 6)), np.zeros((6, 6)), np.zeros(6), np.zeros(6),
-          np.zeros((3, 3)), np.zeros(9), np.zeros(8))
+    ws = make_workspace(n_att)
+    tangent = ctrl_i[CI_TANGENT] != 0
+    kleg = np.zeros((max(n_legs, 1), 3, 3))
+    p_sol = np.zeros(4)
     n_s = 2 * n_sub + 1
     tt = np.zeros(n_s)
     tf = np.zeros((n_s, n_att, 3))
@@ -358,7 +391,10 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
             y_old[I_W + c] = y[I_W + c] + dt * acc[3 + c]
         # 3. legs with the predicted kinematics
         solve_legs(legs, n_legs, leg_att, anchors, env, attach, rx, y[I_P:I_P + 4], t1, dt,
-                   alpha, tol, max_iter, True, fprev, lit, lres, lst, val0, val1)
+                   alpha, tol, max_iter, True, fprev, lit, lres, lst, val0, val1, kleg,
+                   tangent)
+        p_sol[:] = y[I_P:I_P + 4]
+        _set_correction(ws, kleg, n_legs, leg_att, attach, y_save, rx, p_sol, t_n, dt, tangent)
         parabolic = step > 0 and ctrl_i[CI_PARABOLIC] != 0
         passes = 0
         bbad = 0
@@ -385,7 +421,8 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
             for c in range(3):
                 rx[c] = y[I_R + c]
             solve_legs(legs, n_legs, leg_att, anchors, env, attach, rx, y[I_P:I_P + 4], t1,
-                       dt, alpha, tol, max_iter, False, fnew, lit, lres, lst, val0, val1)
+                       dt, alpha, tol, max_iter, False, fnew, lit, lres, lst, val0, val1, kleg,
+                       False)
             err_f = 0.0
             for i in range(n_legs):
                 fm = math.sqrt(fnew[i, 0] ** 2 + fnew[i, 1] ** 2 + fnew[i, 2] ** 2)
@@ -398,7 +435,15 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
             if err < ctol or k == cmax:
                 fprev[:, :] = fnew
                 break
-            omega = aitken_update(fprev, fnew, rprev, omega, k == 1, n_legs)
+            if tangent:
+                # Newton-like update: the forces at the pose just solved, the correction
+                # carries their change with the pose
+                fprev[:, :] = fnew
+                p_sol[:] = y[I_P:I_P + 4]
+                _set_correction(ws, kleg, n_legs, leg_att, attach, y_save, rx, p_sol, t_n, dt,
+                                True)
+            else:
+                omega = aitken_update(fprev, fnew, rprev, omega, k == 1, n_legs)
         if counters[K_STATUS] != ST_OK:
             break
         line_failed = False
@@ -439,6 +484,7 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
                 slack[i] = 0
                 _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, i, EV_SLACK_END, tmin)
         # derivative and accelerations at t1 with the accepted forces
+        ws[10][2] = 0.0  # the accepted forces at t1, no correction
         tt1[0] = t1
         tf1[:, :, :] = 0.0
         for i in range(n_legs):

@@ -99,6 +99,9 @@ class CoupledSummary:
     n_retried: int = 0
 
 
+#: Tether-force interpolations over a cable step (large-angle formulation).
+FORCE_INTERPOLATIONS = ("tangent", "linear", "parabolic")
+
 def _body_array(bp: tuple) -> NDArray[np.float64]:
     arr = np.zeros(tl.N_BODY)
     rpar = bp[1]
@@ -185,7 +188,7 @@ def run_coupled(
     block_seconds: float = 2.0,
     starter: str = "heun",
     line_scheme: str = "newmark",
-    force_interpolation: str = "linear",
+    force_interpolation: str = "tangent",
 ) -> CoupledSummary:
     """Run the coupled buoy-mooring simulation block by block, handing each block to ``on_chunk``.
 
@@ -207,8 +210,9 @@ def run_coupled(
     _validate(float(dt), float(duration), substeps, float(alpha), float(tol), max_iter,
               coupling_tol, coupling_max_iter, shape_interval, float(block_seconds))
     code = scheme_code(scheme)
-    if force_interpolation not in ("linear", "parabolic"):
-        raise InputError("force_interpolation", force_interpolation, "'linear' or 'parabolic'")
+    if force_interpolation not in FORCE_INTERPOLATIONS:
+        raise InputError("force_interpolation", force_interpolation,
+                         "one of " + ", ".join(repr(k) for k in FORCE_INTERPOLATIONS))
     if starter not in ("heun", "rk4"):
         raise InputError("starter", starter, "'heun' or 'rk4'")
     wall0 = _time.perf_counter()
@@ -281,6 +285,7 @@ def run_coupled(
     ctrl_i[K.CI_CMAXIT], ctrl_i[K.CI_BMAXIT] = coupling_max_iter, max_iter
     ctrl_i[K.CI_RK4START] = 1 if starter == "rk4" else 0
     ctrl_i[K.CI_PARABOLIC] = 1 if force_interpolation == "parabolic" else 0
+    ctrl_i[K.CI_TANGENT] = 1 if force_interpolation == "tangent" else 0
     counters = np.zeros(K.N_K, dtype=np.int64)
     ev_time = np.zeros(MAX_EVENTS)
     ev_leg = np.zeros(MAX_EVENTS, dtype=np.int64)
@@ -404,7 +409,7 @@ def simulate_coupled(
     starter: str = "heun",
     block_seconds: float = 2.0,
     line_scheme: str = "newmark",
-    force_interpolation: str = "linear",
+    force_interpolation: str = "tangent",
 ) -> CoupledRun:
     """Simulate a moored buoy with the large-angle coupled algorithm (thesis 3.5-3.7, 5.2).
 
@@ -448,12 +453,15 @@ def simulate_coupled(
         Time scheme of the lines (:func:`tetherdyn.cable.simulate.simulate_line`): the thesis's
         Newmark-like relations with ``alpha``, or BDF2, which damps the line modes the step
         does not resolve (use it for stiff light lines at large dt).
-    force_interpolation : {'linear', 'parabolic'}, optional
-        Tether forces over a step for the buoy sub-steps: linear between t_n and t_n+1, or the
-        thesis's parabola through t_n-1, t_n, t_n+1 after the first step. The parabolic rule
-        amplifies an undamped mode by 1.017 per step at omega dt = 1 (1.0005 at 0.4) even with
-        a converged iteration, the linear one is neutral (docs/theory/coupling.md), so linear
-        is the default.
+    force_interpolation : {'tangent', 'linear', 'parabolic'}, optional
+        Tether forces over a step for the buoy sub-steps: ``linear`` between t_n and t_n+1;
+        ``tangent`` (default), linear plus each leg's step stiffness times the attachment
+        point's deviation from its linear path (:func:`tetherdyn.buoy.time_loop.
+        stiffness_correction`); or the thesis's ``parabolic`` through t_n-1, t_n, t_n+1 after
+        the first step. The parabolic rule amplifies an undamped mode by 1.017 per step at
+        omega dt = 1 (1.0005 at 0.4) even with a converged iteration. The linear one is neutral
+        only up to omega dt = 2 sqrt(3) (Newmark's linear-acceleration method) for a mode held
+        by the legs; the tangent one follows such a mode at the sub-step (docs/theory/coupling.md).
 
     Returns
     -------

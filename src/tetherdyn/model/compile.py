@@ -172,7 +172,8 @@ class SolverSettings:
     line_scheme : str
         Time scheme of the lines, ``"newmark"`` or ``"bdf2"`` (the cable API takes the name).
     force_interpolation : str
-        ``"linear"`` or ``"parabolic"`` tether forces over a step (large-angle formulation).
+        ``"tangent"``, ``"linear"`` or ``"parabolic"`` tether forces over a step (large-angle
+        formulation).
     tolerance : float
         Newton tolerance per cable time step [-].
     max_iterations : int

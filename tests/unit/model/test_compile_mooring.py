@@ -140,4 +140,4 @@ def test_line_scheme_and_force_interpolation_reach_the_settings():
     assert (s.line_scheme, s.force_interpolation) == ("bdf2", "parabolic")
     # defaults: the thesis's Newmark lines, the stable linear force interpolation
     s = compile_solver(_case(copy.deepcopy(BASE)))
-    assert (s.line_scheme, s.force_interpolation) == ("newmark", "linear")
+    assert (s.line_scheme, s.force_interpolation) == ("newmark", "tangent")

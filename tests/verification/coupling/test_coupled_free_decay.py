@@ -36,7 +36,8 @@ def test_heave_period_axial_end_mass(system_eq):
     s, eq = system_eq
     y0 = eq.buoy_state.copy()
     y0[2] += 0.01
-    run = simulate_coupled(s, 0.025, 5.0, substeps=20, initial=y0, shape_interval=1.0)
+    run = simulate_coupled(s, 0.025, 5.0, substeps=20, initial=y0, shape_interval=1.0,
+                           force_interpolation="linear")
     assert run.success and run.n_unconverged == 0 and not failures(run)
     lg = s.legs[0]
     ea, m = lg.line_type.law.ea, lg.line_type.mass_per_length
@@ -66,6 +67,57 @@ def test_surge_period_inverted_pendulum(system_eq):
     assert period(run.time, run.position[:, 0]) == pytest.approx(t_ref, rel=2e-2)
     assert period(run.time, run.position[:, 0]) == pytest.approx(t_ref, rel=5e-3)
 
+
+
+def test_tangent_interpolation_heave_period(system_eq):
+    # the default interpolation: the tether's step stiffness acts on the buoy at every
+    # sub-step, so the buoy no longer sees the linear-acceleration error of the interpolant
+    s, eq = system_eq
+    y0 = eq.buoy_state.copy()
+    y0[2] += 0.01
+    run = simulate_coupled(s, 0.025, 5.0, substeps=20, initial=y0, shape_interval=1.0)
+    assert run.success and run.n_unconverged == 0 and not failures(run)
+    lg = s.legs[0]
+    ea, m = lg.line_type.law.ea, lg.line_type.mass_per_length
+    mt = 200.0 + 0.5 * RHO * 4 / 3 * math.pi * 0.5**3
+    bl = brentq(lambda b: b * math.tan(b) - m * lg.length / mt, 1e-9, 1.5)
+    t_ref = 2 * math.pi / (bl / lg.length * math.sqrt(ea / m))
+    wdt = 2 * math.pi / t_ref * 0.025
+    err = abs(period(run.time, run.position[:, 2]) / t_ref - 1.0)
+    # below a quarter of the linear interpolant's (omega dt)^2 / 24 = 1.03e-3: what is left is
+    # the cable's own trapezoidal phase error, (omega dt)^2 / 12 of the tether's share of the
+    # inertia (its mass is 1.6 % of M_t here) and the sub-steps' (omega dt / 20)^2 / 24
+    assert err < 0.25 * wdt**2 / 24, err
+
+
+def test_linear_interpolation_unstable_beyond_its_limit_tangent_stable(system_eq):
+    # Newmark's linear-acceleration method, which the linear interpolant gives the buoy, is
+    # stable only for omega dt < 2 sqrt(3) = 3.46 (Newmark 1959; Bathe & Wilson 1973). At
+    # dt = 0.7 s the buoy-on-tether axial mode (omega ~ 6 rad/s) has omega dt ~ 4.2, beyond
+    # it: the tension modulation must grow without bound, while the undamped physics conserves
+    # energy. The tangent interpolation integrates the tether's stiffness at the sub-step
+    # (omega dt / N = 0.2) and stays bounded.
+    s, eq = system_eq
+    y0 = eq.buoy_state.copy()
+    y0[2] += 0.01
+    dev = {}
+    runs = {}
+    for interp in ("linear", "tangent"):
+        run = simulate_coupled(s, 0.7, 28.0, substeps=20, initial=y0, shape_interval=7.0,
+                               force_interpolation=interp)
+        t = np.linalg.norm(run.tension[:, 0, 1, :], axis=-1)
+        dev[interp] = np.abs(t - t[0])
+        runs[interp] = run
+    # linear: the modulation grows step by step until the tether goes slack (measured: 19x the
+    # first steps' modulation within 9 steps, then slack and unconverged steps); 5x is far
+    # beyond what the undamped physics allows (the modulation of a free decay cannot grow)
+    d = dev["linear"]
+    assert d.max() > 5.0 * d[1:4].max()
+    # tangent: bounded, every step converged; 1.5x allows the beating of the heave and surge
+    # modulations (measured 1.2x)
+    d = dev["tangent"]
+    assert runs["tangent"].n_unconverged == 0 and not failures(runs["tangent"])
+    assert d.max() < 1.5 * d[1:4].max()
 
 
 def test_force_interpolation_linear_is_stable_parabolic_grows(system_eq):
