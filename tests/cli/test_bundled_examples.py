@@ -30,15 +30,15 @@ BUNDLED = sorted([
 # (a few wave periods' worth of ramp-up; short enough to keep this file near a minute warm)
 NEW_COUPLED = {
     "osu_spar_test48_irregular": "2 s",
-    "two_leg_disc_0deg": "4 s",
+    "two_leg_disc_0deg": "8 s",
+    "two_leg_disc_45deg": "8 s",
+    "two_leg_disc_90deg": "8 s",
     "three_leg_buoy_jonswap_current": "4 s",
 }
 
-# Known problem (docs/examples.md, CHANGELOG): on the chapter-5 two-leg mooring at the thesis's
-# dt = 0.5 s the 45- and 90-degree runs have non-converged coupling steps and failed line
-# solves from t ~ 2 s, and at 0 degrees a round-off roll grows (1.5e-6 rad at 4 s). The tests
-# of those properties are not shipped until the cases run clean (no non-strict xfails here:
-# they could not fail); the 0-degree health and mirror tests below hold over 4 s.
+# Known problem (docs/examples.md, CHANGELOG): on the chapter-5 two-leg mooring a few leg
+# solves fail once the ramped wave reaches full height (t > 26 s at 45 degrees); the runs
+# here stop well before (the first 8 s of the 30 s ramp).
 
 
 def test_every_example_is_shipped_and_listed(capsys) -> None:
@@ -101,9 +101,42 @@ def test_two_leg_0deg_legs_are_mirror_images(runs: dict) -> None:
     # under waves travelling in the mirror plane; thesis 5.3: "both mooring tether show
     # identical responses"). Numerically the mirror holds to the solver tolerance, not to
     # round-off: each leg's Newton iteration and the buoy-line iteration stop at the case's
-    # tolerance 1e-3, and the two legs' iteration errors need not be mirror images (measured:
-    # 3.6e-6 of the tension at 4 s, growing with the roll instability noted above). 1e-3 of
-    # the largest tension is that tolerance.
-    np.testing.assert_allclose(t1, t2 * np.array([1.0, -1.0, 1.0]), rtol=0.0, atol=1e-3 * scale)
+    # tolerance 1e-3, but the two legs' solves are mirror images operation by operation, so
+    # their errors are too, up to round-off (measured over 40 s: 3e-9 N of 5e3 N). 1e-7 of the
+    # largest tension leaves room for round-off growth and still fails for any physical
+    # asymmetry (the 45-degree legs differ by more than 1e-2, below)
+    np.testing.assert_allclose(t1, t2 * np.array([1.0, -1.0, 1.0]), rtol=0.0, atol=1e-7 * scale)
+    # and the buoy neither rolls nor yaws (measured 1e-13 rad); it pitches
+    assert float(np.max(np.abs(ds["roll"].values))) < 1e-9
+    assert float(np.max(np.abs(ds["yaw"].values))) < 1e-9
+    assert float(np.max(np.abs(ds["pitch"].values))) > 1e-3
     # the waves did load the legs (the comparison is not trivial)
     assert float(np.ptp(ds["tension"].sel(end="terminal").values[:, 0])) > 1e-2 * scale
+
+
+@pytest.mark.slow
+def test_two_leg_90deg_moves_only_in_the_legs_plane(runs: dict) -> None:
+    # waves along +y, in the legs' plane: the layout is symmetric under x -> -x, so the buoy
+    # neither pitches (about y) nor yaws (thesis 5.3, figures 5.7-5.11); it rolls in the plane.
+    # 1e-9 rad: round-off carried through the buoy's moment balance (measured 0 over 40 s)
+    ds = runs["two_leg_disc_90deg"]
+    assert float(np.max(np.abs(ds["pitch"].values))) < 1e-9
+    assert float(np.max(np.abs(ds["yaw"].values))) < 1e-9
+    assert float(np.max(np.abs(ds["roll"].values))) > 1e-3
+
+
+@pytest.mark.slow
+def test_two_leg_45deg_rolls_and_yaws(runs: dict) -> None:
+    # oblique waves break both mirrors: all six modes, with roll and yaw (thesis 5.3, figures
+    # 5.12-5.16). Qualitative like the thesis's statement: roll of the order of pitch (measured
+    # 0.55x at 8 s) and a yaw far above round-off (measured 0.33x pitch); the legs' tensions
+    # differ (measured by ~10 % of the tension)
+    ds = runs["two_leg_disc_45deg"]
+    pitch = float(np.max(np.abs(ds["pitch"].values)))
+    assert pitch > 1e-3
+    assert float(np.max(np.abs(ds["roll"].values))) > 0.2 * pitch
+    assert float(np.max(np.abs(ds["yaw"].values))) > 0.05 * pitch
+    t = ds["tension_vector"].sel(end="terminal").values
+    legs = list(ds["leg"].values)
+    d = t[:, legs.index("leg_1")] - t[:, legs.index("leg_2")] * np.array([1.0, -1.0, 1.0])
+    assert float(np.max(np.abs(d))) > 1e-2 * float(np.max(np.abs(t)))

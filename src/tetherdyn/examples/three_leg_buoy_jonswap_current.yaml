@@ -24,11 +24,12 @@
 #   (`tetherdyn statics three_leg_buoy_jonswap_current` shows the lines' static state).
 # - the seabed: an elastic foundation 1e4 N/m^2 (chain rests 8 mm deep), Coulomb friction 0.5.
 # - the solver: dt 0.2 s (45 steps a peak period), 20 buoy sub-steps, a 10 min sea state, and
-#   the cable's integration control alpha = 0.6 (0.5 is the undamped trapezoidal rule): with
-#   0.5 these stiff chains take up a step-to-step oscillation of their tensions from about 6 s
-#   (numerical, reported as a known problem in docs/examples.md); 0.6 damps it. As a theta
-#   rule it damps modes much shorter than a step by (1 - alpha)/alpha = 0.67 a step and the
-#   wave-frequency response by about (alpha - 1/2)(omega dt)^2 = 0.2 % a step at Tp = 9 s.
+#   the legs' time scheme BDF2 (`line_scheme: bdf2`, second order, L-stable) instead of the
+#   thesis's Newmark-like relations: with those at alpha = 0.5 (the undamped trapezoidal rule)
+#   these chains, resting on the seabed, took up a step-to-step oscillation of their tensions
+#   from about 6 s (the foundation mode, omega = sqrt(k/m) ~ 12 rad/s, is not resolved by the
+#   step; docs/examples.md); alpha = 0.6 damped it but is first order. Measured with BDF2:
+#   20 s, every step converged, at most 3 coupling and 16 line iterations, no events.
 name: three_leg_buoy_jonswap_current
 description: >
   3 m discus buoy (2500 kg) on three 120 m chain catenary legs 120 deg apart in 50 m of water,
@@ -121,7 +122,8 @@ solver:
   time_step: 0.2 s
   duration: 600 s
   substeps: 20
-  alpha: 0.6                   # slightly damped (see the note above)
+  alpha: 0.5                   # not used by the bdf2 legs
+  line_scheme: bdf2            # see the note above
   tolerance: 0.001
   max_iterations: 50
   formulation: large_angle

@@ -34,10 +34,16 @@
 #   its length is long enough for zero-frequency added mass: here 330 ft, 41 buoy diameters),
 #   with the thesis's 30 s ramp from rest (4.2.1).
 #
-# KNOWN PROBLEM (Dec 2026, reported): with these settings the coupled large-angle loop is not yet
-# stable on this case: the buoy's rotation in the legs' plane takes up a growing step-to-step
-# oscillation (at 45 and 90 deg the buoy-line iteration stops converging from t = 2.0 s; at 0 deg
-# the legs stay mirror images but a roll seeded by round-off grows). See docs/examples.md.
+# - the legs' time scheme: BDF2 (`solver.line_scheme: bdf2`) instead of the thesis's
+#   Newmark-like relations with alpha = 0.5. Where a leg rests on the seabed the foundation
+#   makes a mode of omega = sqrt(k/m) ~ 12 rad/s (omega dt ~ 6 at dt 0.5 s) that the step
+#   cannot resolve; the trapezoidal rule (alpha = 0.5) keeps it undamped and the legs' tensions
+#   then alternate from step to step until line solves fail (measured: 21 failed solves in
+#   20 s at 45 deg). BDF2 is second order too and damps what the step does not resolve.
+#
+# KNOWN PROBLEM (Dec 2026, reported in docs/examples.md): once the ramped wave is at full
+# height (t > 30 s), a few leg solves per 10 s still fail and are handled by quasi-static
+# restarts (reported as line_quasi_static_restart events), e.g. 4 in the first 40 s here.
 name: two_leg_disc_0deg
 description: >
   Thesis chapter 5 two-leg, two-point mooring: 8 ft x 2 ft disc buoy (25.84 slug) on two 252 ft
@@ -124,7 +130,8 @@ solver:                        # table 5.1
   time_step: 0.5 s
   duration: 100 s              # 200 steps
   substeps: 50
-  alpha: 0.5
+  alpha: 0.5                   # table 5.1 (not used by the bdf2 legs)
+  line_scheme: bdf2            # NOT the thesis's: see the note at the top
   tolerance: 0.001
   max_iterations: 50
   formulation: large_angle     # thesis chapter 5 extends the large-angle algorithm

@@ -4,7 +4,8 @@
 # (the thesis's x3 direction, figures 5.7-5.11): the buoy surges, heaves and pitches in that
 # plane (no roll or yaw by symmetry under x -> -x), the up-wave and down-wave legs' tensions
 # differ slightly (thesis 5.3).
-# It is two_leg_disc_0deg.yaml with another wave heading (all notes there apply).
+# It is two_leg_disc_0deg.yaml with another wave heading (all notes there apply, including
+# the legs' BDF2 time scheme and the known problem).
 #
 # FROM TABLE 5.1: the buoy's mass (25.84 slug) and drag coefficients (0.5, 0.5, 0.5); each leg's
 # unstretched length (252 ft), integration points (41), unit buoyant weight (6.856 lb/ft),
@@ -35,10 +36,6 @@
 #   its length is long enough for zero-frequency added mass: here 330 ft, 41 buoy diameters),
 #   with the thesis's 30 s ramp from rest (4.2.1).
 #
-# KNOWN PROBLEM (Dec 2026, reported): with these settings the coupled large-angle loop is not yet
-# stable on this case: the buoy's rotation in the legs' plane takes up a growing step-to-step
-# oscillation (at 45 and 90 deg the buoy-line iteration stops converging from t = 2.0 s; at 0 deg
-# the legs stay mirror images but a roll seeded by round-off grows). See docs/examples.md.
 name: two_leg_disc_90deg
 description: >
   Thesis chapter 5 two-leg, two-point mooring: 8 ft x 2 ft disc buoy (25.84 slug) on two 252 ft
@@ -125,7 +122,8 @@ solver:                        # table 5.1
   time_step: 0.5 s
   duration: 100 s              # 200 steps
   substeps: 50
-  alpha: 0.5
+  alpha: 0.5                   # table 5.1 (not used by the bdf2 legs)
+  line_scheme: bdf2            # NOT the thesis's: see the note at the top
   tolerance: 0.001
   max_iterations: 50
   formulation: large_angle     # thesis chapter 5 extends the large-angle algorithm
