@@ -4,6 +4,9 @@ Cases (SI, assumptions in tests/verification/coupling/coupling_cases.py):
 1. the thesis's sphere case (31 integration points, dt 0.066 s, 1500 steps, 50 sub-steps);
 2. the two-leg disc case (dt 0.2 s, 20 sub-steps), 20 steps;
 3. cost versus the number of legs, 1..8 legs evenly spread around the disc, 10 steps.
+Cases 1 and 2 run with the default (tangent) and the linear force interpolation in the same
+process, so their ratio is the cost of the step stiffness (one Jacobian assembly and three
+banded solves per leg and step) net of the iterations it saves.
 The first call of each kernel specialization is excluded (a warm-up run).
 """
 
@@ -21,10 +24,12 @@ from tetherdyn.coupling import Leg, simulate_coupled
 from tetherdyn.statics import solve_equilibrium
 
 
-def timed(system, dt, n, sub, eq):
-    simulate_coupled(system, dt, 2 * dt, substeps=sub, initial=eq)  # warm-up
+def timed(system, dt, n, sub, eq, interp="tangent"):
+    simulate_coupled(system, dt, 2 * dt, substeps=sub, initial=eq,
+                     force_interpolation=interp)  # warm-up
     t = time.perf_counter()
-    run = simulate_coupled(system, dt, n * dt, substeps=sub, initial=eq, shape_interval=10 * dt)
+    run = simulate_coupled(system, dt, n * dt, substeps=sub, initial=eq, shape_interval=10 * dt,
+                           force_interpolation=interp)
     return time.perf_counter() - t, run
 
 
@@ -32,14 +37,18 @@ def main(quick: bool) -> None:
     s = thesis_sphere(ramp=10.0)
     eq = solve_equilibrium(s)
     n = 150 if quick else 1500
-    w, run = timed(s, 0.066, n, 50, eq)
-    print(f"sphere, {n} steps x 50 sub-steps: {w:.2f} s ({1e3 * w / n:.2f} ms/step), "
-          f"{run.message}, mean coupling iterations {run.coupling_iterations[1:].mean():.2f}")
+    for interp in ("tangent", "linear"):
+        w, run = timed(s, 0.066, n, 50, eq, interp)
+        print(f"sphere ({interp}), {n} steps x 50 sub-steps: {w:.2f} s "
+              f"({1e3 * w / n:.2f} ms/step), {run.message}, mean coupling iterations "
+              f"{run.coupling_iterations[1:].mean():.2f}")
     s2 = two_leg_disc(height=0.4, ramp=3.0)
     eq2 = solve_equilibrium(s2)
-    w, run = timed(s2, 0.2, 20, 20, eq2)
-    print(f"two-leg disc, 20 steps x 20 sub-steps: {w:.2f} s ({1e3 * w / 20:.1f} ms/step), "
-          f"{run.message}")
+    for interp in ("tangent", "linear"):
+        w, run = timed(s2, 0.2, 20, 20, eq2, interp)
+        print(f"two-leg disc ({interp}), 20 steps x 20 sub-steps: {w:.2f} s "
+              f"({1e3 * w / 20:.1f} ms/step), {run.message}, mean coupling iterations "
+              f"{run.coupling_iterations[1:].mean():.2f}")
     lt = s2.legs[0].line_type
     for k in range(1, 9):
         pts, legs = [], []

@@ -292,11 +292,11 @@ def simulate_line(
     events = []
     for i in range(min(int(n_ev), MAX_EVENTS)):
         kind = _EVENT_NAMES.get(int(ev_k[i]), "unknown")
-        what = ("scaled residual" if kind in ("no_convergence", "non_finite", "damped_step")
-                else "tension")
-        unit = "" if what == "scaled residual" else " N"
+        what = ("tension" if kind in ("slack_start", "slack_end") else "scaled residual")
+        unit = " N" if what == "tension" else ""
+        where = f", s = {ev_s[i]:.6g} m" if math.isfinite(ev_s[i]) else ""
         events.append(LineEvent(float(ev_t[i]), float(ev_s[i]), kind,
-                                f"{kind} at t = {ev_t[i]:.6g} s, s = {ev_s[i]:.6g} m "
+                                f"{kind} at t = {ev_t[i]:.6g} s{where} "
                                 f"({what} {ev_v[i]:.3g}{unit})"))
     n_damped = int(np.count_nonzero(stat == DAMPED))
     n_fail = int(np.count_nonzero(stat)) - n_damped

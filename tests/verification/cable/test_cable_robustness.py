@@ -10,9 +10,9 @@ along the line at its end raises the tension by sqrt(EA m) v_t at the wave front
 validation-refs 2 for the wave speed sqrt(EA/m)); and the mean tension of a small periodic
 motion about the static position equals the static tension to second order in the amplitude.
 
-Known open problem (see the xfail tests): at alpha = 1/2 and 0.6 the unramped start still has
-failed steps, now recovered by quasi-static restarts; the L-stable BDF2 scheme runs it clean
-(tests/verification/cable/test_cable_time_schemes.py).
+Known open problem (see the xfail test): at alpha = 1/2 the unramped start still has failed
+steps, recovered by quasi-static restarts; alpha = 0.6 and the L-stable BDF2 scheme run it
+clean (tests/verification/cable/test_cable_time_schemes.py).
 """
 
 from __future__ import annotations
@@ -68,11 +68,10 @@ def test_snap_load_matches_axial_impedance():
     assert abs(t.mean() - t[0]) < 0.02 * t[0]
 
 
-@pytest.mark.xfail(strict=True, reason="open (issue 3): the unramped snap at alpha = 0.6 still "
-                   "has failed steps (recovered by quasi-static restarts, "
-                   "test_cable_time_schemes.py); line_scheme bdf2 runs it clean")
 def test_damped_run_at_large_step_has_no_failed_step():
-    # alpha = 0.6 should damp the unresolved axial modes (period 0.16 s < dt = 0.2 s)
+    # alpha = 0.6 damps the unresolved axial modes (period 0.16 s < dt = 0.2 s). It failed
+    # steps until the line search started its trials' stage equations from the iterate's
+    # roots (cable.shooting.solve_bvp; third session)
     run = _run(0.2, 0.6, 40.0)
     assert not _failed(run)
     assert np.all(np.isfinite(run.tension_end_magnitude))
