@@ -26,6 +26,15 @@ def period(t, x):
     return (tc[-1] - tc[0]) / (len(tc) - 1)
 
 
+def heave_period(s):
+    """Closed-form heave period [s] of the sphere on its tether (validation-refs 2d, k = 0)."""
+    lg = s.legs[0]
+    ea, m = lg.line_type.law.ea, lg.line_type.mass_per_length
+    mt = 200.0 + 0.5 * RHO * 4 / 3 * math.pi * 0.5**3
+    bl = brentq(lambda b: b * math.tan(b) - m * lg.length / mt, 1e-9, 1.5)
+    return 2 * math.pi / (bl / lg.length * math.sqrt(ea / m))
+
+
 @pytest.fixture(scope="module")
 def system_eq():
     s = submerged_sphere()
@@ -39,11 +48,7 @@ def test_heave_period_axial_end_mass(system_eq):
     run = simulate_coupled(s, 0.025, 5.0, substeps=20, initial=y0, shape_interval=1.0,
                            force_interpolation="linear")
     assert run.success and run.n_unconverged == 0 and not failures(run)
-    lg = s.legs[0]
-    ea, m = lg.line_type.law.ea, lg.line_type.mass_per_length
-    mt = 200.0 + 0.5 * RHO * 4 / 3 * math.pi * 0.5**3
-    bl = brentq(lambda b: b * math.tan(b) - m * lg.length / mt, 1e-9, 1.5)
-    t_ref = 2 * math.pi / (bl / lg.length * math.sqrt(ea / m))
+    t_ref = heave_period(s)
     # 2 % (brief)
     assert period(run.time, run.position[:, 2]) == pytest.approx(t_ref, rel=2e-2)
     # with the tether force linear over each step and the step converged, the buoy sees the
@@ -77,11 +82,7 @@ def test_tangent_interpolation_heave_period(system_eq):
     y0[2] += 0.01
     run = simulate_coupled(s, 0.025, 5.0, substeps=20, initial=y0, shape_interval=1.0)
     assert run.success and run.n_unconverged == 0 and not failures(run)
-    lg = s.legs[0]
-    ea, m = lg.line_type.law.ea, lg.line_type.mass_per_length
-    mt = 200.0 + 0.5 * RHO * 4 / 3 * math.pi * 0.5**3
-    bl = brentq(lambda b: b * math.tan(b) - m * lg.length / mt, 1e-9, 1.5)
-    t_ref = 2 * math.pi / (bl / lg.length * math.sqrt(ea / m))
+    t_ref = heave_period(s)
     wdt = 2 * math.pi / t_ref * 0.025
     err = abs(period(run.time, run.position[:, 2]) / t_ref - 1.0)
     # below a quarter of the linear interpolant's (omega dt)^2 / 24 = 1.03e-3: what is left is
