@@ -11,7 +11,10 @@ simulation block by block and write results as it goes). Every cable step t_n ->
 3. solve every leg (:func:`tetherdyn.cable.step.line_step`, kinematic terminal condition = its
    attachment point) and take the forces :math:`\\mathbf F^{(0)}_{n+1}` on the buoy;
 4. interpolate the tether forces over the interval -- linear between
-   :math:`\\mathbf F_n` and :math:`\\mathbf F_{n+1}` (default), or as in the thesis linear on
+   :math:`\\mathbf F_n` and :math:`\\mathbf F_{n+1}`, by default (``ctrl_i[CI_TANGENT]``)
+   plus each leg's step stiffness times the attachment point's deviation from its linear path
+   (:func:`tetherdyn.buoy.time_loop.stiffness_correction`, stiffness from
+   :func:`tetherdyn.cable.step.end_stiffness` at the predicted pose), or as in the thesis linear on
    the first interval and the parabola through :math:`\\mathbf F_{n-1}, \\mathbf F_n,
    \\mathbf F_{n+1}` afterwards (``ctrl_i[CI_PARABOLIC]``; unstable for undamped modes, see
    docs/theory/coupling.md) -- and integrate the buoy
@@ -22,9 +25,10 @@ simulation block by block and write results as it goes). Every cable step t_n ->
    F^{(k)}_{n+1}`; repeat 4-5 until both the buoy state (relative change 3.58 with floors) and
    the forces (change relative to max(|F|, force floor)) change by less than ``coupling_tol``,
    or ``coupling_max_iter`` is reached (the step is then accepted and recorded as an event).
-   The force iterate of the next pass is relaxed with Aitken's factor (:func:`aitken_update`;
-   the thesis takes the new forces as they are, which diverges when a buoy mode held by the
-   legs is faster than the step).
+   Without the tangent correction the force iterate of the next pass is relaxed with
+   Aitken's factor (:func:`aitken_update`; the thesis takes the new forces as they are, which
+   diverges when a buoy mode held by the legs is faster than the step); with it the new
+   forces are taken as they are, the correction's reference pose moving with them.
 
 The interpolant is sampled at the sub-step times and their midpoints (2N + 1 samples), so the
 buoy's linear force table reproduces it exactly at every point the schemes evaluate.
