@@ -189,6 +189,7 @@ def run_coupled(
     starter: str = "heun",
     line_scheme: str = "newmark",
     force_interpolation: str = "tangent",
+    n_segments: int | None = None,
 ) -> CoupledSummary:
     """Run the coupled buoy-mooring simulation block by block, handing each block to ``on_chunk``.
 
@@ -229,7 +230,7 @@ def run_coupled(
         try:
             prep = prepare_line(lg.line_type, lg.length, env, FixedEnd(lg.anchor),
                                 ExternalEnd(pts[i]), float(dt), int(lg.n_points), float(alpha),
-                                system.seabed, scheme=line_scheme)
+                                system.seabed, n_segments=n_segments, scheme=line_scheme)
         except InputError as exc:
             raise InputError(f"system.legs[{i}]", exc.value if hasattr(exc, "value") else lg,
                              str(exc)) from exc
@@ -302,7 +303,8 @@ def run_coupled(
                 "coupling_tol": float(coupling_tol),
                 "coupling_max_iter": int(coupling_max_iter), "starter": starter,
                 "shape_every": int(shp_every), "relative_change_floor": floor.tolist(),
-                "force_floor": float(ctrl_f[K.CF_FFLOOR])}
+                "force_floor": float(ctrl_f[K.CF_FFLOOR]),
+                "leg_segments": [int(lp[0][4].size - 1) for lp in legs_py]}
     done = 0
     n_ev_seen = 0
     first_row = 0
@@ -410,6 +412,7 @@ def simulate_coupled(
     block_seconds: float = 2.0,
     line_scheme: str = "newmark",
     force_interpolation: str = "tangent",
+    n_segments: int | None = None,
 ) -> CoupledRun:
     """Simulate a moored buoy with the large-angle coupled algorithm (thesis 3.5-3.7, 5.2).
 
@@ -462,6 +465,10 @@ def simulate_coupled(
         omega dt = 1 (1.0005 at 0.4) even with a converged iteration. The linear one is neutral
         only up to omega dt = 2 sqrt(3) (Newmark's linear-acceleration method) for a mode held
         by the legs; the tangent one follows such a mode at the sub-step (docs/theory/coupling.md).
+    n_segments : int or None, optional
+        Shooting segments of every leg (1 = the thesis's single shooting); default chosen per
+        leg from its growth estimate exp(lambda L) at this time step
+        (:func:`tetherdyn.cable.simulate.simulate_line`).
 
     Returns
     -------
@@ -480,7 +487,7 @@ def simulate_coupled(
                        coupling_max_iter=coupling_max_iter, shape_interval=shape_interval,
                        initial=initial, on_chunk=keep, block_seconds=block_seconds,
                        starter=starter, line_scheme=line_scheme,
-                       force_interpolation=force_interpolation)
+                       force_interpolation=force_interpolation, n_segments=n_segments)
     cat = {k: np.concatenate([c[k] for c in chunks]) for k in CHUNK_KEYS}
     for k in ("shape_time", "shape_position", "shape_velocity", "shape_tension"):
         cat[k] = np.concatenate([c[k] for c in chunks])

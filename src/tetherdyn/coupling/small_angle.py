@@ -112,7 +112,8 @@ def _body(bp: tuple) -> NDArray[np.float64]:
     return np.array([r[R_MASS], ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz])
 
 
-def _prepare(system: CoupledSystem, dt: float, alpha: float, initial: Any) -> _Prepared:
+def _prepare(system: CoupledSystem, dt: float, alpha: float, initial: Any,
+             n_segments: int | None = None) -> _Prepared:
     """Pack the buoy, compile the legs at the initial pose, initial X, X', X''."""
     env = system.kernel_env
     bp = pack_buoy(system.buoy).bp
@@ -132,7 +133,7 @@ def _prepare(system: CoupledSystem, dt: float, alpha: float, initial: Any) -> _P
         try:
             prep = prepare_line(lg.line_type, lg.length, env, FixedEnd(lg.anchor),
                                 ExternalEnd(pt), float(dt), int(lg.n_points), float(alpha),
-                                system.seabed)
+                                system.seabed, n_segments=n_segments)
         except InputError as exc:
             raise InputError(f"system.legs[{i}]", lg, str(exc)) from exc
         st = prep.state
@@ -279,6 +280,7 @@ def run_small_angle(
     jacobian_update: str = "reuse",
     relaxation: float = 1.0,
     retry: bool = True,
+    n_segments: int | None = None,
     **ignored: Any,
 ) -> CoupledSummary:
     """Run the small-angle coupled simulation block by block, handing each block to ``on_chunk``.
@@ -308,7 +310,7 @@ def run_small_angle(
     if not (0.0 < relaxation <= 1.0):
         raise InputError("relaxation", relaxation, "a Newton relaxation in (0, 1]")
     wall0 = _time.perf_counter()
-    p = _prepare(system, float(dt), float(alpha), initial)
+    p = _prepare(system, float(dt), float(alpha), initial, n_segments)
     n_legs = p.n_legs
     legs_n = max(n_legs, 1)
     ctrl_f = np.zeros(S.N_SF)
@@ -335,6 +337,7 @@ def run_small_angle(
                 "coupling_max_iter": int(coupling_max_iter), "jacobian": jacobian,
                 "jacobian_update": jacobian_update, "relaxation": float(relaxation),
                 "retry": bool(retry), "shape_every": int(shp_every),
+                "leg_segments": [int(p.legs[i][0][4].size - 1) for i in range(p.n_legs)],
                 "force_reference": float(p.fref), "length_reference": float(p.size),
                 "ignored": sorted(ignored)}
     x, v, a, slack = p.x, p.v, p.a, p.slack
@@ -442,6 +445,7 @@ def simulate_small_angle(
     relaxation: float = 1.0,
     retry: bool = True,
     block_seconds: float = 2.0,
+    n_segments: int | None = None,
 ) -> CoupledRun:
     """Simulate a moored buoy with the small-angle coupled formulation (thesis 2.4-2.7).
 
@@ -483,6 +487,9 @@ def simulate_small_angle(
         Retry non-converged steps with the damped Newton before accepting the best iterate.
     block_seconds : float, optional
         Target wall time of one kernel call [s].
+    n_segments : int or None, optional
+        Shooting segments of every leg (1 = the thesis's single shooting); default chosen per
+        leg from its growth estimate (:func:`tetherdyn.cable.simulate.simulate_line`).
 
     Returns
     -------
@@ -501,7 +508,7 @@ def simulate_small_angle(
                            shape_interval=shape_interval, initial=initial, on_chunk=keep,
                            block_seconds=block_seconds, jacobian=jacobian,
                            jacobian_update=jacobian_update, relaxation=relaxation,
-                           retry=retry)
+                           retry=retry, n_segments=n_segments)
     cat = {k: np.concatenate([c[k] for c in chunks]) for k in CHUNK_KEYS}
     for k in ("shape_time", "shape_position", "shape_velocity", "shape_tension"):
         cat[k] = np.concatenate([c[k] for c in chunks])

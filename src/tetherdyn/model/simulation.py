@@ -95,6 +95,8 @@ def prepare_run(case: Case, env: Any = None) -> PreparedRun:
         "coupling_tol": settings.coupling_tolerance,
         "coupling_max_iter": settings.coupling_max_iterations,
     }
+    if settings.n_segments is not None:
+        coupling["n_segments"] = settings.n_segments
     if settings.line_scheme != "newmark":
         coupling["line_scheme"] = settings.line_scheme
     if settings.formulation == CableFormulation.LARGE_ANGLE:

@@ -91,6 +91,27 @@ def test_input_errors_name_the_field():
         CoupledSystem(s.buoy, [Leg(s.legs[0].line_type, 19.8, (0, 0, -25.5), 3)], s.env)
 
 
+def test_n_segments_sets_the_legs_shooting_segments():
+    s = _system()
+    eq = solve_equilibrium(s)
+    y0 = eq.buoy_state.copy()
+    y0[2] += 0.05
+    kw = dict(substeps=10, initial=y0, tol=1e-9, coupling_tol=1e-9)
+    auto = simulate_coupled(s, 0.1, 1.0, **kw)
+    single = simulate_coupled(s, 0.1, 1.0, n_segments=1, **kw)
+    multi = simulate_coupled(s, 0.1, 1.0, n_segments=5, **kw)
+    assert single.settings["leg_segments"] == [1]
+    assert multi.settings["leg_segments"] == [5]
+    # single and multiple shooting solve the same collocation equations; with the Newton
+    # tolerances at 1e-9 the tensions agree to 1e-6 of their value (round-off of the longer
+    # single-shooting transfer through the 19.8 m taut tether)
+    for run in (single, multi):
+        np.testing.assert_allclose(run.tension_magnitude, auto.tension_magnitude,
+                                   rtol=1e-6)
+    with pytest.raises(InputError, match="n_segments"):
+        simulate_coupled(s, 0.1, 1.0, n_segments=11)
+
+
 @pytest.mark.slow
 def test_kernel_runs_as_plain_python():
     here = os.path.dirname(__file__)

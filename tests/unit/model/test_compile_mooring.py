@@ -141,3 +141,14 @@ def test_line_scheme_and_force_interpolation_reach_the_settings():
     # defaults: the thesis's Newmark lines, the stable linear force interpolation
     s = compile_solver(_case(copy.deepcopy(BASE)))
     assert (s.line_scheme, s.force_interpolation) == ("newmark", "tangent")
+
+
+def test_n_segments_reaches_the_coupled_run():
+    from tetherdyn.model.simulation import prepare_run
+
+    data = copy.deepcopy(BASE)
+    data["solver"] = {"n_segments": 4, "initial_state": "as_given"}
+    assert prepare_run(_case(data)).coupling["n_segments"] == 4
+    # default: chosen per leg by the cable layer (not passed)
+    data["solver"] = {"initial_state": "as_given"}
+    assert "n_segments" not in prepare_run(_case(data)).coupling
