@@ -69,7 +69,7 @@ def make_work(props: tuple) -> tuple:
     """Scratch arrays of the Newton solver for a packed line (allocated once per line).
 
     ``(A, F, Ft, dz, Yt, LU, B, J, stages, slopes, ya, yb, dphi, gacc, gtmp, pivots,
-    stage_rhs, LU_valid, stage_old, stage_step, slopes_base)``.
+    stage_rhs, LU_valid, stage_old, stage_step, slopes_base, band_pivots)``.
     """
     m = int(props[1][I_NSEG])
     ns = int(props[1][I_NSUB])
@@ -78,7 +78,8 @@ def make_work(props: tuple) -> tuple:
             np.zeros((ns, 12, 12)), np.zeros((12, 7)), np.zeros((12, 6)), np.zeros((2, 6)),
             np.zeros((ns, 12)), np.zeros(6), np.zeros(6), np.zeros((6, 6)), np.zeros((6, 6)),
             np.zeros((6, 6)), np.zeros((ns, 12), dtype=np.int64), np.zeros((2, 6)),
-            np.zeros(ns, dtype=np.int64), np.zeros(12), np.zeros(12), np.zeros((ns, 12)))
+            np.zeros(ns, dtype=np.int64), np.zeros(12), np.zeros(12), np.zeros((ns, 12)),
+            np.zeros(n, dtype=np.int64))
 
 
 @njit
@@ -250,7 +251,7 @@ def solve_bvp(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, work, tol
     for it in range(1, max_iter + 1):
         for i in range(n):
             dz[i] = -f[i]
-        if not band_solve(a, dz, n):
+        if not band_solve(a, dz, n, work[21]):
             return SINGULAR, it, res
         change = _maxabs(dz, n)
         lam = 1.0

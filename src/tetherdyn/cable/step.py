@@ -55,7 +55,7 @@ import math
 import numpy as np
 
 from tetherdyn._jit import njit
-from tetherdyn.cable.banded import band_solve
+from tetherdyn.cable.banded import band_apply, band_factor
 from tetherdyn.cable.ends import end_condition
 from tetherdyn.cable.rhs import I_SCHEME, P_LREF, P_TREF, P_TSLACK, set_predictors
 from tetherdyn.cable.shooting import NON_FINITE, assemble, record_nodes, solve_bvp
@@ -200,17 +200,13 @@ def end_stiffness(props, env, state, work, t_new, dt, alpha, status, bc0, val0, 
     lref, tref = rp[P_LREF], rp[P_TREF]
     m = y.shape[0] - 1
     n = 6 * (m + 1)
-    acopy = np.empty_like(a)
-    rhs = np.empty(n)
+    rhs = work[3]  # the Newton correction's scratch, free once the step is done
+    if not band_factor(a, work[21], n):
+        return False
     for j in range(3):
-        acopy[:, :] = a
-        rhs[:] = 0.0
+        rhs[:n] = 0.0
         rhs[n - 3 + j] = 1.0 / lref  # -dF/dx_j of the row (Y_M - x)/lref, scaled units
-        if not band_solve(acopy, rhs, n):
-            for i in range(3):
-                for c in range(3):
-                    kout[i, c] = 0.0
-            return False
+        band_apply(a, work[21], rhs, n)
         for i in range(3):
             kout[i, j] = -tref * rhs[6 * m + 3 + i]
     return True
