@@ -49,6 +49,7 @@ from tetherdyn.integrate.steps import (
 )
 from tetherdyn.kinematics.euler_parameters import norm, rotate, rotation_matrix_into
 from tetherdyn.kinematics.orientation import to_rotation_vector
+from tetherdyn.kinematics.points import point_position
 from tetherdyn.waves.field import RHO
 
 FREE, LINEAR, HYDRO = 0, 1, 2
@@ -191,12 +192,12 @@ def stiffness_correction(t, y, attach, ws, forces):
         return
     kk, path = ws[8], ws[9]
     u = min(max((t - ctl[0]) / ctl[1], 0.0), 1.0)
-    p = y[I_P : I_P + 4]
+    r, p = y[I_R : I_R + 3], y[I_P : I_P + 4]
     for j in range(attach.shape[0]):
-        dx, dy, dz = rotate(p, attach[j, 0], attach[j, 1], attach[j, 2])
-        ex = y[I_R] + dx - ((1.0 - u) * path[j, 0] + u * path[j, 3])
-        ey = y[I_R + 1] + dy - ((1.0 - u) * path[j, 1] + u * path[j, 4])
-        ez = y[I_R + 2] + dz - ((1.0 - u) * path[j, 2] + u * path[j, 5])
+        xj, yj, zj = point_position(r, p, attach[j])
+        ex = xj - ((1.0 - u) * path[j, 0] + u * path[j, 3])
+        ey = yj - ((1.0 - u) * path[j, 1] + u * path[j, 4])
+        ez = zj - ((1.0 - u) * path[j, 2] + u * path[j, 5])
         for c in range(3):
             forces[j, c] += kk[j, c, 0] * ex + kk[j, c, 1] * ey + kk[j, c, 2] * ez
 

@@ -54,7 +54,8 @@ from tetherdyn.cable.rhs import P_TSLACK
 from tetherdyn.cable.shooting import NON_FINITE
 from tetherdyn.cable.step import DAMPED, RESTARTED, end_stiffness, line_step
 from tetherdyn.integrate.steps import push_history, relative_change
-from tetherdyn.kinematics.euler_parameters import norm, rotate
+from tetherdyn.kinematics.euler_parameters import norm
+from tetherdyn.kinematics.points import point_position
 from tetherdyn.waves.field import elevation
 
 # ctrl_f indices
@@ -93,12 +94,6 @@ def _event(ev_time, ev_leg, ev_kind, ev_value, counters, t, leg, kind, value):
 
 
 @njit
-def _attach_point(y, attach, j):
-    dx, dy, dz = rotate(y[I_P:I_P + 4], attach[j, 0], attach[j, 1], attach[j, 2])
-    return y[I_R] + dx, y[I_R + 1] + dy, y[I_R + 2] + dz
-
-
-@njit
 def solve_legs(legs, n_legs, leg_att, anchors, env, attach, rx, p, t_new, dt, alpha, tol,
                max_iter, first, force, lit, lres, lst, val0, val1, kleg, want_k):
     """Solve every leg at t_new with the attachment points of the buoy pose (rx, p).
@@ -122,8 +117,7 @@ def solve_legs(legs, n_legs, leg_att, anchors, env, attach, rx, p, t_new, dt, al
             ynode[:, :] = ylast
             yprev[:, :] = ylast
         j = leg_att[i]
-        dx, dy, dz = rotate(p, attach[j, 0], attach[j, 1], attach[j, 2])
-        val1[0], val1[1], val1[2] = rx[0] + dx, rx[1] + dy, rx[2] + dz
+        val1[0], val1[1], val1[2] = point_position(rx, p, attach[j])
         val0[0], val0[1], val0[2] = anchors[i, 0], anchors[i, 1], anchors[i, 2]
         st, its, res = line_step(props, env, state, work, t_new, dt, alpha, 0, val0, 0, val1,
                                  tol, max_iter)
@@ -202,25 +196,32 @@ def _fill_table(tt, tf, t_n, dt, n_sub, fm1, f0, f1, parabolic, n_legs, leg_att)
 
 
 @njit
-def _set_correction(ws, kleg, n_legs, leg_att, attach, y_n, rx, p, t_n, dt, on):
-    """Load the stiffness correction of the buoy's tether forces into ``ws``: the legs'
-    stiffnesses summed per attachment point, the points' path from their position at t_n
-    (buoy state ``y_n``) to the one of the pose (rx, p) the legs were last solved with."""
-    kk, path, ctl = ws[8], ws[9], ws[10]
-    ctl[0], ctl[1], ctl[2] = t_n, dt, 1.0 if on else 0.0
-    if not on:
-        return
+def _sum_stiffness(ws, kleg, n_legs, leg_att):
+    """Sum the legs' step stiffnesses ``kleg`` (n_legs, 3, 3) per attachment point into
+    ``ws[8]`` (once per step: they come from the predictor solve)."""
+    kk = ws[8]
     kk[:, :, :] = 0.0
     for i in range(n_legs):
         j = leg_att[i]
         for r in range(3):
             for c in range(3):
                 kk[j, r, c] += kleg[i, r, c]
+
+
+@njit
+def _set_path(ws, attach, y_n, rx, p, t_n, dt, on):
+    """Load the reference path of the stiffness correction into ``ws``: the attachment points
+    from their position at t_n (buoy state ``y_n``) to the one of the pose (rx, p) the legs
+    were last solved with, and the control ``ws[10] = (t_n, dt, on)``."""
+    path, ctl = ws[9], ws[10]
+    ctl[0], ctl[1], ctl[2] = t_n, dt, 1.0 if on else 0.0
+    if not on:
+        return
     for j in range(attach.shape[0]):
-        x0, y0, z0 = _attach_point(y_n, attach, j)
-        dx, dy, dz = rotate(p, attach[j, 0], attach[j, 1], attach[j, 2])
+        x0, y0, z0 = point_position(y_n[I_R:I_R + 3], y_n[I_P:I_P + 4], attach[j])
+        x1, y1, z1 = point_position(rx, p, attach[j])
         path[j, 0], path[j, 1], path[j, 2] = x0, y0, z0
-        path[j, 3], path[j, 4], path[j, 5] = rx[0] + dx, rx[1] + dy, rx[2] + dz
+        path[j, 3], path[j, 4], path[j, 5] = x1, y1, z1
 
 
 @njit
@@ -398,7 +399,9 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
                    alpha, tol, max_iter, True, fprev, lit, lres, lst, val0, val1, kleg,
                    tangent)
         p_sol[:] = y[I_P:I_P + 4]
-        _set_correction(ws, kleg, n_legs, leg_att, attach, y_save, rx, p_sol, t_n, dt, tangent)
+        if tangent:
+            _sum_stiffness(ws, kleg, n_legs, leg_att)
+        _set_path(ws, attach, y_save, rx, p_sol, t_n, dt, tangent)
         parabolic = step > 0 and ctrl_i[CI_PARABOLIC] != 0
         passes = 0
         bbad = 0
@@ -444,8 +447,7 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
                 # carries their change with the pose
                 fprev[:, :] = fnew
                 p_sol[:] = y[I_P:I_P + 4]
-                _set_correction(ws, kleg, n_legs, leg_att, attach, y_save, rx, p_sol, t_n, dt,
-                                True)
+                _set_path(ws, attach, y_save, rx, p_sol, t_n, dt, True)
             else:
                 omega = aitken_update(fprev, fnew, rprev, omega, k == 1, n_legs)
         if counters[K_STATUS] != ST_OK:
