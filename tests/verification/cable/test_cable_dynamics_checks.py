@@ -78,14 +78,20 @@ def test_observed_order_in_dt_backward_euler():
 
 
 @pytest.mark.slow
-def test_energy_balance_without_damping():
-    # drag off, no fluid (rho = 0: no added mass), alpha = 1/2. A sagging cable is shaken at one
-    # end (ramped sinusoid, smooth start); the mechanical energy
-    # E = int (m |v|^2/2 + EA eps^2/2 + w z) ds must change by exactly the work done by the
-    # moving attachment on the line, W = int T(L) . v_end dt (the force on the line end is +T(L))
-    m, ea, length, g = 10.0, 1e7, 110.0, 9.81
-    lt = LineType(0.05, m, 0.0, 0.0, 0.0, law=ElasticLaw(ea))
-    env = empty_env(200.0, 0.0, g)
+@pytest.mark.parametrize(("rho", "ca"), [(0.0, 0.0), (1025.0, 1.0)], ids=["air", "water"])
+def test_energy_balance_without_damping(rho, ca):
+    # drag off, alpha = 1/2. A sagging cable is shaken at one end (ramped sinusoid, smooth
+    # start); the mechanical energy
+    # E = int ((m + m_a) |v|^2/2 + EA eps^2/2 + w z) ds must change by exactly the work done by
+    # the moving attachment on the line, W = int T(L) . v_end dt (the force on the line end is
+    # +T(L)). "air": no fluid (rho = 0: no added mass, w = m g). "water": still water, added
+    # mass rho A C_a in both directions (can = cat: the inertia is isotropic, so its kinetic
+    # energy is (m + m_a) |v|^2/2 exactly), weight reduced by the buoyancy, w = (m - rho A) g.
+    m, ea, length, g, d = 10.0, 1e7, 110.0, 9.81, 0.05
+    lt = LineType(d, m, 0.0, 0.0, ca, cat=ca, law=ElasticLaw(ea))
+    m_a = rho * np.pi * d**2 / 4 * ca
+    w = (m - rho * np.pi * d**2 / 4) * g
+    env = empty_env(200.0, rho, g)
     p1 = np.array([100.0, 0.0, -10.0])
     amp, period, ramp = np.array([0.0, 0.3, 0.4]), 4.0, 2.0
     drive = SinusoidalMotion(p1, amp, period, ramp=ramp)
@@ -97,15 +103,15 @@ def test_energy_balance_without_damping():
         FixedEnd([0.0, 0.0, -10.0]),
         drive,
         dt=dt,
-        duration=6.0,
+        duration=4.0,
         n_points=81,
         tol=1e-9,
     )
     assert run.status == 0
     s = run.shape_s
-    ke = 0.5 * m * np.trapezoid(np.sum(run.shape_velocity**2, axis=2), s, axis=1)
+    ke = 0.5 * (m + m_a) * np.trapezoid(np.sum(run.shape_velocity**2, axis=2), s, axis=1)
     se = np.trapezoid(0.5 * ea * (run.shape_tension / ea) ** 2, s, axis=1)
-    pe = m * g * np.trapezoid(run.shape_position[:, :, 2], s, axis=1)
+    pe = w * np.trapezoid(run.shape_position[:, :, 2], s, axis=1)
     e = ke + se + pe
     # closed-form end velocity of the prescribed motion
     t = run.time
@@ -116,10 +122,12 @@ def test_energy_balance_without_damping():
     power = np.sum(run.tension_end * v_end, axis=1)
     work = np.concatenate(([0.0], np.cumsum(0.5 * dt * (power[1:] + power[:-1]))))
     imbalance = np.abs(e - e[0] - work)
-    # 2 % of the energy put in: the trapezoidal rule is exactly conservative only for linear
-    # systems, and the 81-point quadrature of E and of the end power are approximations
+    # 2e-4 of the energy put in (measured: 2.7e-5 in air, 3.6e-5 in water over 6 s): the
+    # trapezoidal rule is exactly conservative only for linear systems, and E (trapezoidal
+    # quadrature over the 81 output points) and the work (trapezoidal in time) are O(h^2)
+    # approximations
     assert np.abs(work).max() > 0.0
-    assert imbalance.max() < 2e-2 * np.abs(work).max()
+    assert imbalance.max() < 2e-4 * np.abs(work).max()
 
 
 @pytest.mark.parametrize(("dt", "duration"), [(1e-3, 0.004), (1e-2, 0.2), (0.1, 3.0), (1.0, 30.0)])
