@@ -84,7 +84,10 @@ def invalidate_stale_cache() -> bool:
             for f in root.rglob(pattern):
                 f.unlink(missing_ok=True)
         stamp_file.parent.mkdir(parents=True, exist_ok=True)
-        stamp_file.write_text(stamp)
+        # written whole or not at all: test workers (pytest-xdist) import side by side
+        tmp = stamp_file.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_text(stamp)
+        os.replace(tmp, stamp_file)
         return True
     except OSError:
         return False
