@@ -42,8 +42,16 @@
 #   20 s at 45 deg). BDF2 is second order too and damps what the step does not resolve.
 #
 # KNOWN PROBLEM (Dec 2026, reported in docs/examples.md): once the ramped wave is at full
-# height (t > 30 s), a few leg solves per 10 s still fail and are handled by quasi-static
-# restarts (reported as line_quasi_static_restart events), e.g. 4 in the first 40 s here.
+# height (t > 26 s), a few leg solves per 10 s fail (all three headings, whatever the legs'
+# time scheme, seabed damping or resolution) and are handled by quasi-static restarts
+# (line_quasi_static_restart events): 2-4 in the first 40 s. Each restart drops the leg's
+# dynamic tension and kicks the buoy; the disc's roll (period ~1.2 s) and yaw are barely
+# damped, so beyond about 40 s (45 deg) or 56 s (0 deg, where the first restart of one leg
+# only breaks the mirror symmetry) the kicks build up roll and yaw, and over the thesis's
+# full 100 s the run ends with steps without coupling convergence and an unphysical state
+# (measured: at 0 deg roll passes 2 rad after 88 s; 45 deg reaches roll 0.59 rad, yaw 1.2 rad). The
+# duration is therefore 40 s (80 steps), where every coupling step converges; the thesis ran
+# 200 steps (100 s): `--duration "100 s"` reproduces the problem.
 name: two_leg_disc_0deg
 description: >
   Thesis chapter 5 two-leg, two-point mooring: 8 ft x 2 ft disc buoy (25.84 slug) on two 252 ft
@@ -128,7 +136,7 @@ lines:
 
 solver:                        # table 5.1
   time_step: 0.5 s
-  duration: 100 s              # 200 steps
+  duration: 40 s               # 80 steps; the thesis: 200 (100 s), see KNOWN PROBLEM
   substeps: 50
   alpha: 0.5                   # table 5.1 (not used by the bdf2 legs)
   line_scheme: bdf2            # NOT the thesis's: see the note at the top

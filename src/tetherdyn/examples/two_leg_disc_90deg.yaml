@@ -120,7 +120,7 @@ lines:
 
 solver:                        # table 5.1
   time_step: 0.5 s
-  duration: 100 s              # 200 steps
+  duration: 40 s               # 80 steps; the thesis: 200 (100 s), see KNOWN PROBLEM
   substeps: 50
   alpha: 0.5                   # table 5.1 (not used by the bdf2 legs)
   line_scheme: bdf2            # NOT the thesis's: see the note at the top
