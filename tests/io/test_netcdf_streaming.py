@@ -113,3 +113,25 @@ def test_sigkill_leaves_a_readable_file_with_the_steps_so_far(tmp_path: Path) ->
     ds.attrs.pop("status")
     ref.attrs.pop("status")
     assert ds.identical(ref)
+
+
+def test_a_file_another_process_is_writing_reads_its_committed_steps(tmp_path: Path) -> None:
+    # HDF5 locks a file its writer holds open; open_result reads it through a copy
+    p = tmp_path / "live.nc"
+    proc = subprocess.Popen([sys.executable, str(_HELPER), str(p)], stdout=subprocess.PIPE,
+                            text=True)
+    try:
+        assert proc.stdout is not None and proc.stdout.readline().strip() == "ready"
+        time.sleep(0.3)
+        assert proc.poll() is None  # still writing
+        with pytest.warns(InterruptedResultWarning):
+            ds = open_result(p)
+    finally:
+        proc.send_signal(signal.SIGKILL)
+        proc.wait(timeout=30)
+    n = ds.sizes["time"]
+    assert n >= 64 and n % 64 == 0  # whole committed chunks only
+    ref = assemble(S.chunks(n), S.layout())
+    ds.attrs.pop("status")
+    ref.attrs.pop("status")
+    assert ds.identical(ref)

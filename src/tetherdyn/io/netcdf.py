@@ -219,15 +219,13 @@ def open_result(path: str | Path) -> Any:
     killed or is still going) gets ``status = "interrupted"`` and an
     :class:`InterruptedResultWarning` giving the number of steps available.
     """
-    import xarray as xr
-
     p = Path(path)
-    with xr.open_dataset(p, engine="netcdf4", decode_times=False) as ds:
-        sel = {}
-        for dim, key in COUNTS.items():
-            if dim in ds.dims and key in ds.attrs:
-                sel[dim] = slice(0, int(ds.attrs[key]))
-        out = ds.isel(sel).load()
+    try:
+        out = _load_committed(p)
+    except OSError:
+        if not p.is_file():
+            raise
+        out = _load_live_copy(p)
     for var in out.variables.values():
         var.encoding = {}
     status = str(out.attrs.get("status", RUNNING))
@@ -243,6 +241,45 @@ def open_result(path: str | Path) -> Any:
         if key in out.attrs:
             out.attrs[key] = int(out.attrs[key])
     return out
+
+
+#: Attempts and pause [s] when reading a copy of a file another process is writing.
+LIVE_COPY_ATTEMPTS, LIVE_COPY_PAUSE = 5, 0.2
+
+
+def _load_committed(p: Path) -> Any:
+    """The committed records of a result file, loaded into memory."""
+    import xarray as xr
+
+    with xr.open_dataset(p, engine="netcdf4", decode_times=False) as ds:
+        sel = {}
+        for dim, key in COUNTS.items():
+            if dim in ds.dims and key in ds.attrs:
+                sel[dim] = slice(0, int(ds.attrs[key]))
+        return ds.isel(sel).load()
+
+
+def _load_live_copy(p: Path) -> Any:
+    """Read a file that another process is writing (HDF5 locks it) through a copy.
+
+    The writer flushes whole chunks and then commits the record counts, so a copy taken
+    between two flushes is consistent; a copy caught mid-write is retried.
+    """
+    import shutil
+    import tempfile
+
+    last: OSError | None = None
+    with tempfile.TemporaryDirectory(prefix="tetherdyn-live-") as tmp:
+        copy = Path(tmp) / p.name
+        for _ in range(LIVE_COPY_ATTEMPTS):
+            shutil.copyfile(p, copy)
+            try:
+                return _load_committed(copy)
+            except OSError as exc:
+                last = exc
+                _time.sleep(LIVE_COPY_PAUSE)
+    raise OSError(f"{p}: cannot be read while it is being written ({last}); try again "
+                  "after the run's next flush or when it ends") from last
 
 
 def write_dataset(ds: Any, path: str | Path) -> Path:
