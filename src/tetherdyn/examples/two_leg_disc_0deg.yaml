@@ -45,11 +45,11 @@
 # height (t > 26 s), a few leg solves per 10 s fail (all three headings, whatever the legs'
 # time scheme, seabed damping or resolution) and are handled by quasi-static restarts
 # (line_quasi_static_restart events): 2-4 in the first 40 s. Each restart drops the leg's
-# dynamic tension and kicks the buoy; the disc's roll (period ~1.2 s) and yaw are barely
-# damped, so beyond about 40 s (45 deg) or 56 s (0 deg, where the first restart of one leg
-# only breaks the mirror symmetry) the kicks build up roll and yaw, and over the thesis's
-# full 100 s the run ends with steps without coupling convergence and an unphysical state
-# (measured: at 0 deg roll passes 2 rad after 88 s; 45 deg reaches roll 0.59 rad, yaw 1.2 rad). The
+# dynamic tension and kicks the buoy; the disc's roll (natural period about 1.2 s, from
+# GM ~ 4 ft) and yaw are barely damped, so beyond about 40 s (45 deg) or 56 s (0 deg, where
+# the first restart of one leg only breaks the mirror symmetry) the kicks build up roll and
+# yaw, and over the thesis's full 100 s the motion turns unphysical (measured: at 0 deg roll passes 2 rad after 88 s; 45 deg reaches roll 0.59 rad, yaw 1.2 rad;
+# at 90 deg every coupling step converges but the roll grows to 3-5 times the wave slope). The
 # duration is therefore 40 s (80 steps), where every coupling step converges; the thesis ran
 # 200 steps (100 s): `--duration "100 s"` reproduces the problem.
 name: two_leg_disc_0deg
