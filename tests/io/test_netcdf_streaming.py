@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import importlib.util
 import signal
@@ -9,6 +10,7 @@ import subprocess
 import sys
 import time
 import warnings
+from collections.abc import Iterator
 from pathlib import Path
 
 import netCDF4
@@ -95,43 +97,44 @@ def test_empty_run_gives_a_readable_file(tmp_path: Path) -> None:
     assert ds.sizes["time"] == 0 and list(ds["leg"].values) == list(S.LEGS)
 
 
-def test_sigkill_leaves_a_readable_file_with_the_steps_so_far(tmp_path: Path) -> None:
-    p = tmp_path / "kill.nc"
-    proc = subprocess.Popen([sys.executable, str(_HELPER), str(p)], stdout=subprocess.PIPE,
+@contextlib.contextmanager
+def _writer_process(path: Path) -> Iterator[subprocess.Popen]:
+    """A separate process streaming chunks of 64 steps into ``path`` until it is SIGKILLed
+    (at the end of the block)."""
+    proc = subprocess.Popen([sys.executable, str(_HELPER), str(path)], stdout=subprocess.PIPE,
                             text=True)
     try:
         assert proc.stdout is not None and proc.stdout.readline().strip() == "ready"
-        time.sleep(0.5)  # let it write many more chunks: the kill lands mid-stream
+        yield proc
     finally:
         proc.send_signal(signal.SIGKILL)
         proc.wait(timeout=30)
-    with pytest.warns(InterruptedResultWarning):
-        ds = open_result(p)
-    n = ds.sizes["time"]
-    assert n >= 64 and n % 64 == 0  # whole chunks only
-    ref = assemble(S.chunks(n), S.layout())
-    ds.attrs.pop("status")
-    ref.attrs.pop("status")
-    assert ds.identical(ref)
 
 
-def test_a_file_another_process_is_writing_reads_its_committed_steps(tmp_path: Path) -> None:
-    # HDF5 locks a file its writer holds open; open_result reads it through a copy
-    p = tmp_path / "live.nc"
-    proc = subprocess.Popen([sys.executable, str(_HELPER), str(p)], stdout=subprocess.PIPE,
-                            text=True)
-    try:
-        assert proc.stdout is not None and proc.stdout.readline().strip() == "ready"
-        time.sleep(0.3)
-        assert proc.poll() is None  # still writing
-        with pytest.warns(InterruptedResultWarning):
-            ds = open_result(p)
-    finally:
-        proc.send_signal(signal.SIGKILL)
-        proc.wait(timeout=30)
+def _assert_whole_chunks_as_written(ds) -> None:
     n = ds.sizes["time"]
     assert n >= 64 and n % 64 == 0  # whole committed chunks only
     ref = assemble(S.chunks(n), S.layout())
     ds.attrs.pop("status")
     ref.attrs.pop("status")
     assert ds.identical(ref)
+
+
+def test_sigkill_leaves_a_readable_file_with_the_steps_so_far(tmp_path: Path) -> None:
+    p = tmp_path / "kill.nc"
+    with _writer_process(p):
+        time.sleep(0.5)  # let it write many more chunks: the kill lands mid-stream
+    with pytest.warns(InterruptedResultWarning):
+        ds = open_result(p)
+    _assert_whole_chunks_as_written(ds)
+
+
+def test_a_file_another_process_is_writing_reads_its_committed_steps(tmp_path: Path) -> None:
+    # HDF5 locks a file its writer holds open; open_result reads it through a copy
+    p = tmp_path / "live.nc"
+    with _writer_process(p) as proc:
+        time.sleep(0.3)
+        assert proc.poll() is None  # still writing
+        with pytest.warns(InterruptedResultWarning):
+            ds = open_result(p)
+    _assert_whole_chunks_as_written(ds)
