@@ -96,6 +96,11 @@ def prepare_run(case: Case, env: Any = None) -> PreparedRun:
         "coupling_max_iter": settings.coupling_max_iterations,
     }
     if settings.n_segments is not None:
+        most = min((lg.n_points - 1 for lg in system.legs), default=settings.n_segments)
+        if settings.n_segments > most:
+            raise InputError("solver.n_segments", settings.n_segments,
+                             f"an integer in [1, {most}]: at most the integration intervals "
+                             "(n_points - 1) of the leg with the fewest points")
         coupling["n_segments"] = settings.n_segments
     if settings.line_scheme != "newmark":
         coupling["line_scheme"] = settings.line_scheme

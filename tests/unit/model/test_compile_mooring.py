@@ -18,6 +18,7 @@ from scipy.spatial.transform import Rotation
 
 from tetherdyn.cable import ExternalEnd, FixedEnd, PolynomialLaw, SinusoidalMotion, TableLaw
 from tetherdyn.enums import CableFormulation, IntegrationScheme
+from tetherdyn.errors import InputError
 from tetherdyn.io.case import validate_case
 from tetherdyn.model.compile import (
     BuoyAttachedEnd,
@@ -152,3 +153,7 @@ def test_n_segments_reaches_the_coupled_run():
     # default: chosen per leg by the cable layer (not passed)
     data["solver"] = {"initial_state": "as_given"}
     assert "n_segments" not in prepare_run(_case(data)).coupling
+    # more segments than the leg has intervals (41 points: 40) names the field and the range
+    data["solver"] = {"n_segments": 41, "initial_state": "as_given"}
+    with pytest.raises(InputError, match=r"solver\.n_segments.*\[1, 40\]"):
+        prepare_run(_case(data))
