@@ -60,7 +60,10 @@ from tetherdyn.waves.field import elevation
 
 # ctrl_f indices
 CF_DT, CF_ALPHA, CF_TOL, CF_CTOL, CF_BTOL, CF_FFLOOR = 0, 1, 2, 3, 4, 5
-N_CF = 8
+#: ctrl_f[CF_WEIGHTS:CF_WEIGHTS + 4] = (p0, q0, p1, q1): the consistent force profile
+#: F(t) = (p0 + q0 u) F_n + (p1 + q1 u) F_n+1 (:func:`consistent_weights`).
+CF_WEIGHTS = 6
+N_CF = 10
 # ctrl_i indices
 CI_SUB, CI_SCHEME, CI_MAXIT, CI_CMAXIT, CI_BMAXIT, CI_RK4START = 0, 1, 2, 3, 4, 5
 #: ctrl_i[CI_PARABOLIC] = 1: the thesis's parabolic force interpolation after the first step.
@@ -69,7 +72,11 @@ CI_PARABOLIC = 6
 #: from their linear path to the interpolated forces (:func:`tetherdyn.buoy.time_loop.
 #: stiffness_correction`), and update the forces without relaxation.
 CI_TANGENT = 7
-N_CI = 8
+#: ctrl_i[CI_CONSISTENT] = 1: the tether forces over the step follow the profile whose first two
+#: moments match the legs' time scheme (:func:`consistent_weights`); the buoy's derivative at
+#: t_n is re-evaluated with it and multistep buoy schemes restart at every step.
+CI_CONSISTENT = 8
+N_CI = 10
 # counters (carried): steps done, buoy steps taken (ABM4 start), events, unconverged steps,
 # status
 K_STEP, K_TAKEN, K_NEV, K_NBAD, K_STATUS = 0, 1, 2, 3, 4
@@ -176,15 +183,52 @@ def aitken_update(fprev, fnew, rprev, omega, first, n_legs):
     return w
 
 
+def consistent_weights(line_scheme: str, alpha: float) -> tuple[float, float, float, float]:
+    """Coefficients (p0, q0, p1, q1) of the consistent tether-force profile over a cable step,
+
+    .. math:: \mathbf F(t_n + u\,\Delta t) = (p_0 + q_0 u)\,\mathbf F_n
+       + (p_1 + q_1 u)\,\mathbf F_{n+1}, \qquad 0 \le u \le 1.
+
+    The buoy integrates F over the step (its sub-steps do so exactly for an affine profile),
+    so its velocity and position change by :math:`\Delta t\int_0^1 F\,du / m` and
+    :math:`\Delta t^2\int_0^1 (1-u)\,F\,du / m`. The coefficients make these two moments
+    those of the legs' time scheme. For the thesis's relations (2.15),
+    :math:`r^{n+1} = r^n + \Delta t\,v^n + \Delta t^2[\alpha(1-\alpha)\,a^n + \alpha^2
+    a^{n+1}]` and :math:`v^{n+1} = v^n + \Delta t[(1-\alpha)\,a^n + \alpha\,a^{n+1}]`, so a
+    weight with velocity moment V and position moment P is :math:`(6P - 2V) + (6V - 12P)\,u`
+    with (V, P) = (1 - alpha, alpha (1 - alpha)) for F_n and (alpha, alpha^2) for F_n+1.
+    At alpha = 1/2 the profile is the constant mean (F_n + F_n+1)/2. BDF2 legs (a two-step
+    scheme with no one-step moments) take the alpha = 1/2 profile, second order like BDF2.
+
+    Why: the legs' reaction at the fairlead is mostly inertial when the suspended line is heavy
+    against the buoy. With the linear interpolant the buoy and the legs then integrate the same
+    point's motion with two different discrete relations, and the mismatch grows even when the
+    buoy-line iteration converges at every step (the added-mass instability of partitioned
+    schemes). With matching moments, and the iteration converged, the buoy's translation and
+    the legs' ends obey the same relations, as one implicit scheme would (docs/theory/
+    coupling.md, "Consistent force profile").
+    """
+    a = 0.5 if line_scheme == "bdf2" else float(alpha)
+    v0, m0 = 1.0 - a, a * (1.0 - a)
+    v1, m1 = a, a * a
+    return 6.0 * m0 - 2.0 * v0, 6.0 * v0 - 12.0 * m0, 6.0 * m1 - 2.0 * v1, 6.0 * v1 - 12.0 * m1
+
+
 @njit
-def _fill_table(tt, tf, t_n, dt, n_sub, fm1, f0, f1, parabolic, n_legs, leg_att):
-    """Sample the force interpolant at t_n + k dt/(2N), k = 0..2N, summed per attachment."""
+def _fill_table(tt, tf, t_n, dt, n_sub, fm1, f0, f1, parabolic, n_legs, leg_att, wts):
+    """Sample the force interpolant at t_n + k dt/(2N), k = 0..2N, summed per attachment.
+
+    ``wts`` (4,): the consistent profile's (p0, q0, p1, q1) when ``wts[0]`` is finite, else the
+    linear or (``parabolic``) parabolic interpolant."""
     n_s = 2 * n_sub + 1
     tf[:, :, :] = 0.0
+    consistent = math.isfinite(wts[0])
     for k in range(n_s):
         u = k / (2.0 * n_sub)
         tt[k] = t_n + u * dt
-        if parabolic:
+        if consistent:
+            wm, w0, w1 = 0.0, wts[0] + wts[1] * u, wts[2] + wts[3] * u
+        elif parabolic:
             wm, w0, w1 = 0.5 * u * (u - 1.0), 1.0 - u * u, 0.5 * u * (u + 1.0)
         else:
             wm, w0, w1 = 0.0, 1.0 - u, u
@@ -329,6 +373,10 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
     n = N_STATE
     ws = make_workspace(n_att)
     tangent = ctrl_i[CI_TANGENT] != 0
+    consistent = ctrl_i[CI_CONSISTENT] != 0
+    wts = np.full(4, np.nan)
+    if consistent:
+        wts[:] = ctrl_f[CF_WEIGHTS:CF_WEIGHTS + 4]
     kleg = np.zeros((max(n_legs, 1), 3, 3))
     p_sol = np.zeros(4)
     n_s = 2 * n_sub + 1
@@ -410,13 +458,20 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
         for k in range(1, cmax + 1):
             # 4. buoy over the N sub-steps with the interpolated forces
             _fill_table(tt, tf, t_n, dt, n_sub, fbuoy[0], fbuoy[1], fprev, parabolic, n_legs,
-                        leg_att)
+                        leg_att, wts)
             y[:] = y_save
             f0[:] = f0_save
             fhist[:, :] = fh_save
+            taken = taken0
+            if consistent:
+                # the profile starts at t_n with its own value, not F_n; a multistep buoy
+                # scheme restarts (its history would straddle the profile's jump at t_n)
+                buoy_rhs(t_n, y, HYDRO, body, bp, env, attach, tt, tf, ws, f0)
+                fhist[0, :] = f0
+                taken = 0
             ps, bb, status = _integrate_buoy(y, t_n, dt, n_sub, scheme, rk4_start, btol, bmax,
                                              floor, body, bp, env, attach, tt, tf, ws, f0,
-                                             fhist, taken0, tmp, f1, stages, out)
+                                             fhist, taken, tmp, f1, stages, out)
             passes += ps
             bbad = bb
             if status != ST_OK:

@@ -100,7 +100,7 @@ class CoupledSummary:
 
 
 #: Tether-force interpolations over a cable step (large-angle formulation).
-FORCE_INTERPOLATIONS = ("tangent", "linear", "parabolic")
+FORCE_INTERPOLATIONS = ("tangent", "linear", "parabolic", "consistent")
 
 def _body_array(bp: tuple) -> NDArray[np.float64]:
     arr = np.zeros(tl.N_BODY)
@@ -287,6 +287,8 @@ def run_coupled(
     ctrl_i[K.CI_RK4START] = 1 if starter == "rk4" else 0
     ctrl_i[K.CI_PARABOLIC] = 1 if force_interpolation == "parabolic" else 0
     ctrl_i[K.CI_TANGENT] = 1 if force_interpolation == "tangent" else 0
+    ctrl_i[K.CI_CONSISTENT] = 1 if force_interpolation == "consistent" else 0
+    ctrl_f[K.CF_WEIGHTS:K.CF_WEIGHTS + 4] = K.consistent_weights(line_scheme, alpha)
     counters = np.zeros(K.N_K, dtype=np.int64)
     ev_time = np.zeros(MAX_EVENTS)
     ev_leg = np.zeros(MAX_EVENTS, dtype=np.int64)

@@ -74,7 +74,7 @@ class SolverSpec(Spec):
                                    "(KBLDYN94, Euler parameters, buoy sub-steps) or small-angle "
                                    "(KBLDYNML, buoy equations as the lines' terminal condition) "
                                    "equations.")
-    force_interpolation: Literal["tangent", "linear", "parabolic"] = Field(
+    force_interpolation: Literal["tangent", "linear", "parabolic", "consistent"] = Field(
         "tangent", description="Tether forces over a cable step, as the buoy sub-steps see "
                                "them (large-angle formulation): `linear` between t_n and "
                                "t_n+1; `tangent`, linear plus each leg's step stiffness times "
