@@ -186,16 +186,16 @@ def aitken_update(fprev, fnew, rprev, omega, first, n_legs):
 def consistent_weights(line_scheme: str, alpha: float) -> tuple[float, float, float, float]:
     """Coefficients (p0, q0, p1, q1) of the consistent tether-force profile over a cable step,
 
-    .. math:: \mathbf F(t_n + u\,\Delta t) = (p_0 + q_0 u)\,\mathbf F_n
-       + (p_1 + q_1 u)\,\mathbf F_{n+1}, \qquad 0 \le u \le 1.
+    .. math:: \\mathbf F(t_n + u\\,\\Delta t) = (p_0 + q_0 u)\\,\\mathbf F_n
+       + (p_1 + q_1 u)\\,\\mathbf F_{n+1}, \\qquad 0 \\le u \\le 1.
 
     The buoy integrates F over the step (its sub-steps do so exactly for an affine profile),
-    so its velocity and position change by :math:`\Delta t\int_0^1 F\,du / m` and
-    :math:`\Delta t^2\int_0^1 (1-u)\,F\,du / m`. The coefficients make these two moments
+    so its velocity and position change by :math:`\\Delta t\\int_0^1 F\\,du / m` and
+    :math:`\\Delta t^2\\int_0^1 (1-u)\\,F\\,du / m`. The coefficients make these two moments
     those of the legs' time scheme. For the thesis's relations (2.15),
-    :math:`r^{n+1} = r^n + \Delta t\,v^n + \Delta t^2[\alpha(1-\alpha)\,a^n + \alpha^2
-    a^{n+1}]` and :math:`v^{n+1} = v^n + \Delta t[(1-\alpha)\,a^n + \alpha\,a^{n+1}]`, so a
-    weight with velocity moment V and position moment P is :math:`(6P - 2V) + (6V - 12P)\,u`
+    :math:`r^{n+1} = r^n + \\Delta t\\,v^n + \\Delta t^2[\\alpha(1-\\alpha)\\,a^n + \\alpha^2
+    a^{n+1}]` and :math:`v^{n+1} = v^n + \\Delta t[(1-\\alpha)\\,a^n + \\alpha\\,a^{n+1}]`, so a
+    weight with velocity moment V and position moment P is :math:`(6P - 2V) + (6V - 12P)\\,u`
     with (V, P) = (1 - alpha, alpha (1 - alpha)) for F_n and (alpha, alpha^2) for F_n+1.
     At alpha = 1/2 the profile is the constant mean (F_n + F_n+1)/2. BDF2 legs (a two-step
     scheme with no one-step moments) take the alpha = 1/2 profile, second order like BDF2.

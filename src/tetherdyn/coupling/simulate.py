@@ -188,7 +188,7 @@ def run_coupled(
     block_seconds: float = 2.0,
     starter: str = "heun",
     line_scheme: str = "newmark",
-    force_interpolation: str = "tangent",
+    force_interpolation: str = "consistent",
     n_segments: int | None = None,
 ) -> CoupledSummary:
     """Run the coupled buoy-mooring simulation block by block, handing each block to ``on_chunk``.
@@ -413,7 +413,7 @@ def simulate_coupled(
     starter: str = "heun",
     block_seconds: float = 2.0,
     line_scheme: str = "newmark",
-    force_interpolation: str = "tangent",
+    force_interpolation: str = "consistent",
     n_segments: int | None = None,
 ) -> CoupledRun:
     """Simulate a moored buoy with the large-angle coupled algorithm (thesis 3.5-3.7, 5.2).
@@ -458,15 +458,22 @@ def simulate_coupled(
         Time scheme of the lines (:func:`tetherdyn.cable.simulate.simulate_line`): the thesis's
         Newmark-like relations with ``alpha``, or BDF2, which damps the line modes the step
         does not resolve (use it for stiff light lines at large dt).
-    force_interpolation : {'tangent', 'linear', 'parabolic'}, optional
-        Tether forces over a step for the buoy sub-steps: ``linear`` between t_n and t_n+1;
-        ``tangent`` (default), linear plus each leg's step stiffness times the attachment
-        point's deviation from its linear path (:func:`tetherdyn.buoy.time_loop.
+    force_interpolation : {'consistent', 'tangent', 'linear', 'parabolic'}, optional
+        Tether forces over a step for the buoy sub-steps. ``consistent`` (default): the
+        profile whose first two moments over the step are those of the legs' time scheme
+        (:func:`tetherdyn.coupling.kernel.consistent_weights`; the constant mean of F_n and
+        F_n+1 at alpha = 1/2 and for BDF2), so that with the iteration converged the buoy's
+        translation and the legs' ends follow the same discrete relations; it stays stable when
+        the legs' inertia at the fairlead exceeds the buoy's (the added-mass instability of the
+        other three) and for legs stiff against the step. ``linear`` between t_n and t_n+1;
+        ``tangent``, linear plus each leg's step stiffness times the attachment point's
+        deviation from its linear path (:func:`tetherdyn.buoy.time_loop.
         stiffness_correction`); or the thesis's ``parabolic`` through t_n-1, t_n, t_n+1 after
         the first step. The parabolic rule amplifies an undamped mode by 1.017 per step at
         omega dt = 1 (1.0005 at 0.4) even with a converged iteration. The linear one is neutral
         only up to omega dt = 2 sqrt(3) (Newmark's linear-acceleration method) for a mode held
-        by the legs; the tangent one follows such a mode at the sub-step (docs/theory/coupling.md).
+        by the legs; the tangent one follows such a mode at the sub-step. Linear and tangent
+        both grow when the legs are heavier than the buoy (docs/theory/coupling.md).
     n_segments : int or None, optional
         Shooting segments of every leg (1 = the thesis's single shooting); default chosen per
         leg from its growth estimate exp(lambda L) at this time step

@@ -17,10 +17,12 @@ RHO, G = 1025.0, 9.81
 FT, SLUG, LBF = 0.3048, 14.5939, 4.44822
 
 
-def submerged_sphere(ea=3.7e5, zc=-5.0, lstr=20.0, m=0.1, d=0.01, radius=0.5, mass=200.0):
+def submerged_sphere(ea=3.7e5, zc=-5.0, lstr=20.0, m=0.1, d=0.01, radius=0.5, mass=200.0,
+                     weight=None):
     """validation-refs 3 (inverted pendulum) / 2(d) (axial end mass): a fully submerged sphere
     (R 0.5 m, M 200 kg, C_A 0.5, no drag) on a vertical taut elastic tether of stretched
-    length ``lstr`` from its bottom point; a light line (0.1 kg/m, no drag, no added mass)."""
+    length ``lstr`` from its bottom point; a light line (0.1 kg/m, no drag, no added mass).
+    ``weight``: the line's submerged weight per length [N/m] (default: from m, d, rho)."""
     vol = 4.0 / 3.0 * math.pi * radius**3
     am = AddedMassSpec(source="user", C_A11=0.5, C_A22=0.5, C_A33=0.5, C_A26=0.0, C_A66=0.0,
                        scaling="constant", reference_volume=vol)
@@ -30,7 +32,8 @@ def submerged_sphere(ea=3.7e5, zc=-5.0, lstr=20.0, m=0.1, d=0.01, radius=0.5, ma
                     inertia_axial=0.4 * mass * radius**2, inertia_transverse=0.4 * mass * radius**2,
                     added_mass=am, attachment_points=[(0.0, 0.0, -radius)],
                     initial_position=(0.0, 0.0, zc))
-    lt = LineType(diameter=d, mass_per_length=m, cdn=0.0, cdt=0.0, can=0.0, law=ElasticLaw(ea))
+    lt = LineType(diameter=d, mass_per_length=m, cdn=0.0, cdt=0.0, can=0.0, law=ElasticLaw(ea),
+                  weight_per_length=weight)
     leg = Leg(lt, length, (0.0, 0.0, zc - radius - lstr), 0, 21)
     return CoupledSystem(spec, [leg], empty_env(60.0, RHO, G))
 

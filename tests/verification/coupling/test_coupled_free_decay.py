@@ -75,12 +75,13 @@ def test_surge_period_inverted_pendulum(system_eq):
 
 
 def test_tangent_interpolation_heave_period(system_eq):
-    # the default interpolation: the tether's step stiffness acts on the buoy at every
-    # sub-step, so the buoy no longer sees the linear-acceleration error of the interpolant
+    # the tether's step stiffness acts on the buoy at every sub-step, so the buoy no longer
+    # sees the linear-acceleration error of the interpolant
     s, eq = system_eq
     y0 = eq.buoy_state.copy()
     y0[2] += 0.01
-    run = simulate_coupled(s, 0.025, 5.0, substeps=20, initial=y0, shape_interval=1.0)
+    run = simulate_coupled(s, 0.025, 5.0, substeps=20, initial=y0, shape_interval=1.0,
+                           force_interpolation="tangent")
     assert run.success and run.n_unconverged == 0 and not failures(run)
     t_ref = heave_period(s)
     wdt = 2 * math.pi / t_ref * 0.025
@@ -103,7 +104,7 @@ def test_linear_interpolation_unstable_beyond_its_limit_tangent_stable(system_eq
     y0[2] += 0.01
     dev = {}
     runs = {}
-    for interp in ("linear", "tangent"):
+    for interp in ("linear", "tangent", "consistent"):
         run = simulate_coupled(s, 0.7, 28.0, substeps=20, initial=y0, shape_interval=7.0,
                                force_interpolation=interp)
         t = np.linalg.norm(run.tension[:, 0, 1, :], axis=-1)
@@ -119,6 +120,30 @@ def test_linear_interpolation_unstable_beyond_its_limit_tangent_stable(system_eq
     d = dev["tangent"]
     assert runs["tangent"].n_unconverged == 0 and not failures(runs["tangent"])
     assert d.max() < 1.5 * d[1:4].max()
+    # consistent: the trapezoidal rule for the buoy-tether pair, unconditionally stable; the
+    # same 1.5x
+    d = dev["consistent"]
+    assert runs["consistent"].n_unconverged == 0 and not failures(runs["consistent"])
+    assert d.max() < 1.5 * d[1:4].max()
+
+
+def test_consistent_profile_heave_period_is_trapezoidal(system_eq):
+    # the default profile with trapezoidal legs: buoy and tether advance as one trapezoidal
+    # scheme, period elongation omega dt / (2 atan(omega dt / 2)) - 1 = (omega dt)^2 / 12 to
+    # leading order (Hughes 1987, sec. 9.3): 2.05e-3 here
+    s, eq = system_eq
+    y0 = eq.buoy_state.copy()
+    y0[2] += 0.01
+    run = simulate_coupled(s, 0.025, 5.0, substeps=20, initial=y0, shape_interval=1.0)
+    assert run.success and run.n_unconverged == 0 and not failures(run)
+    t_ref = heave_period(s)
+    wdt = 2 * math.pi / t_ref * 0.025
+    t_trap = t_ref * wdt / (2.0 * math.atan(wdt / 2.0))
+    # 2 % (brief)
+    assert period(run.time, run.position[:, 2]) == pytest.approx(t_ref, rel=2e-2)
+    # 2e-4, a tenth of the elongation: the tether's 21-point axial discretization (its mass is
+    # 1.6 % of the inertia) and the zero-crossing estimate
+    assert period(run.time, run.position[:, 2]) == pytest.approx(t_trap, rel=2e-4)
 
 
 def test_force_interpolation_linear_is_stable_parabolic_grows(system_eq):
@@ -147,3 +172,68 @@ def test_force_interpolation_linear_is_stable_parabolic_grows(system_eq):
     first_p, last_p = env["parabolic"]
     # parabolic: the predicted growth (measured 40 N -> ~3000 N)
     assert last_p > 10.0 * first_p
+
+
+# --- a tether heavier than the buoy (the added-mass instability of the partitioned step) ---
+#: 46 kg/m over 19.8 m: mu = m L / M_t = 1.95 against the sphere's mass plus added mass
+#: (468 kg); neutrally buoyant (no submerged weight), so the static state is the light case's.
+HEAVY_M = 46.0
+
+
+@pytest.fixture(scope="module")
+def heavy_eq():
+    s = submerged_sphere(m=HEAVY_M, weight=0.0)
+    eq = solve_equilibrium(s)
+    y0 = eq.buoy_state.copy()
+    y0[2] += 0.01
+    return s, y0
+
+
+def _heave_envelopes(run, quarter):
+    z = run.position[:, 2]
+    return np.ptp(z[:quarter]), np.ptp(z[-quarter:])
+
+
+def test_heavy_tether_linear_and_tangent_grow_consistent_bounded(heavy_eq):
+    # At dt 0.025 s the heave mode (omega 4.8 rad/s) has omega dt = 0.12, far inside every
+    # single-mode stability limit, and the physics is undamped (no drag), so the heave envelope
+    # cannot grow. With the tether's inertia at the fairlead twice the buoy's, the linear and
+    # tangent interpolants still let it grow (measured 4.0x and 3.7x in 5 s with the
+    # trapezoidal legs): the buoy and the legs integrate the same point's motion with different
+    # discrete relations (docs/theory/coupling.md). The consistent profile gives both the legs'
+    # relations and stays bounded (measured 0.97x).
+    s, y0 = heavy_eq
+    growth = {}
+    for interp in ("linear", "tangent", "consistent"):
+        run = simulate_coupled(s, 0.025, 5.0, substeps=20, initial=y0, shape_interval=5.0,
+                               force_interpolation=interp)
+        assert run.success and not failures(run), (interp, run.message)
+        first, last = _heave_envelopes(run, len(run.time) // 4)
+        growth[interp] = last / first
+    # 2x: far above what the beating of heave with the tether's axial modes gives a bounded
+    # run, far below the measured growth
+    assert growth["linear"] > 2.0 and growth["tangent"] > 2.0, growth
+    # 1.1: the same beating, no growth
+    assert growth["consistent"] < 1.1, growth
+
+
+def test_heavy_tether_consistent_is_the_trapezoidal_rule(heavy_eq):
+    # With the consistent profile and the step converged, buoy and trapezoidal legs (alpha 1/2)
+    # advance as one trapezoidal scheme, whose period for a mode omega is that of
+    # omega_h dt = 2 atan(omega dt / 2) (Hughes, *The Finite Element Method*, 1987, sec. 9.3).
+    # At dt 0.25 s (omega dt 1.21) the predicted elongation is 11.3 %, so the check is sharp.
+    s, y0 = heavy_eq
+    dt = 0.25
+    run = simulate_coupled(s, dt, 20.0, substeps=20, initial=y0, shape_interval=20.0,
+                           force_interpolation="consistent")
+    assert run.success and run.n_unconverged == 0 and not failures(run), run.message
+    t_ref = heave_period(s)
+    wdt = 2 * math.pi / t_ref * dt
+    t_trap = t_ref * wdt / (2.0 * math.atan(wdt / 2.0))
+    # 3e-3: the tether's 21-point axial discretization (its wave speed, ~1e-3) and the
+    # zero-crossing estimate over 13 periods sampled at dt (measured 6.5e-4)
+    assert period(run.time, run.position[:, 2]) == pytest.approx(t_trap, rel=3e-3)
+    # undamped physics, neutral scheme: the envelope neither grows nor decays; 10 % allows the
+    # beating with the tether's axial modes (measured 0.99x)
+    first, last = _heave_envelopes(run, len(run.time) // 4)
+    assert 0.9 < last / first < 1.1
