@@ -41,17 +41,16 @@
 #   then alternate from step to step until line solves fail (measured: 21 failed solves in
 #   20 s at 45 deg). BDF2 is second order too and damps what the step does not resolve.
 #
-# KNOWN PROBLEM (Dec 2026, reported in docs/examples.md): once the ramped wave is at full
-# height (t > 26 s), a few leg solves per 10 s fail (all three headings, whatever the legs'
-# time scheme, seabed damping or resolution) and are handled by quasi-static restarts
-# (line_quasi_static_restart events): 2-4 in the first 40 s. Each restart drops the leg's
-# dynamic tension and kicks the buoy; the disc's roll (natural period about 1.2 s, from
-# GM ~ 4 ft) and yaw are barely damped, so beyond about 40 s (45 deg) or 56 s (0 deg, where
-# the first restart of one leg only breaks the mirror symmetry) the kicks build up roll and
-# yaw, and over the thesis's full 100 s the motion turns unphysical (measured: at 0 deg roll passes 2 rad after 88 s; 45 deg reaches roll 0.59 rad, yaw 1.2 rad;
-# at 90 deg every coupling step converges but the roll grows to 3-5 times the wave slope). The
-# duration is therefore 40 s (80 steps), where every coupling step converges; the thesis ran
-# 200 steps (100 s): `--duration "100 s"` reproduces the problem.
+# THE LEGS ARE HEAVIER THAN THE BUOY (about 890 kg suspended each against the 377 kg disc): their
+# reaction at the fairleads is mostly inertial. With the tether forces interpolated linearly over
+# the step (the thesis) or with the tangent correction, the buoy and the legs then integrate the
+# fairlead's motion with different discrete relations and the mismatch grows (the added-mass
+# instability of partitioned schemes): the fairlead tensions alternated from step to step, leg
+# solves failed, and over 100 s the roll and yaw turned unphysical (docs/examples.md, fourth
+# session). The default `solver.force_interpolation: consistent` gives the buoy the legs' own
+# relations (docs/theory/coupling.md). Measured over the thesis's full 100 s (Dec 2026):
+# 0 deg and 45 deg, every step converged and no event; 90 deg, every coupling step converged,
+# 5 quasi-static restarts and 1 alpha = 1 retry of leg 2's solve (at 26.5-27.5 s and 42.5-43.5 s).
 name: two_leg_disc_0deg
 description: >
   Thesis chapter 5 two-leg, two-point mooring: 8 ft x 2 ft disc buoy (25.84 slug) on two 252 ft
@@ -136,7 +135,7 @@ lines:
 
 solver:                        # table 5.1
   time_step: 0.5 s
-  duration: 40 s               # 80 steps; the thesis: 200 (100 s), see KNOWN PROBLEM
+  duration: 100 s              # 200 steps (table 5.1)
   substeps: 50
   alpha: 0.5                   # table 5.1 (not used by the bdf2 legs)
   line_scheme: bdf2            # NOT the thesis's: see the note at the top

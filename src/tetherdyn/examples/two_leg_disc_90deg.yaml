@@ -5,7 +5,7 @@
 # plane (no roll or yaw by symmetry under x -> -x), the up-wave and down-wave legs' tensions
 # differ slightly (thesis 5.3).
 # It is two_leg_disc_0deg.yaml with another wave heading (all notes there apply, including
-# the legs' BDF2 time scheme and the known problem).
+# the legs' BDF2 time scheme and the legs' inertia).
 #
 # FROM TABLE 5.1: the buoy's mass (25.84 slug) and drag coefficients (0.5, 0.5, 0.5); each leg's
 # unstretched length (252 ft), integration points (41), unit buoyant weight (6.856 lb/ft),
@@ -120,7 +120,7 @@ lines:
 
 solver:                        # table 5.1
   time_step: 0.5 s
-  duration: 40 s               # 80 steps; the thesis: 200 (100 s), see KNOWN PROBLEM
+  duration: 100 s              # 200 steps (table 5.1)
   substeps: 50
   alpha: 0.5                   # table 5.1 (not used by the bdf2 legs)
   line_scheme: bdf2            # NOT the thesis's: see the note at the top

@@ -17,20 +17,23 @@ from tetherdyn.coupling import simulate_coupled
 from tetherdyn.statics import solve_equilibrium
 
 
-def _run(heading, tol=1e-3):
+def _run(heading, tol=1e-3, duration=4.0):
     s = two_leg_disc(heading=heading, height=0.4, ramp=3.0)
     eq = solve_equilibrium(s)
     assert eq.converged
-    # 4 s: at 45 degrees the line solver fails from t = 4.2 s on in this case (events
-    # line_non_finite; reported to the cable layer), so the run stops before
-    run = simulate_coupled(s, 0.2, 4.0, substeps=20, initial=eq, shape_interval=1.0, tol=tol)
+    run = simulate_coupled(s, 0.2, duration, substeps=20, initial=eq, shape_interval=1.0,
+                           tol=tol)
     assert run.success and run.n_unconverged == 0 and not failures(run), run.message
     return run
 
 
 @pytest.fixture(scope="module")
 def runs():
-    return _run(0.0, tol=1e-7), _run(math.pi / 4)
+    # 45 degrees over two wave periods (12 s). With the tangent interpolation one step missed
+    # coupling convergence at 7.4 s (measured), and before the line-solver fixes of the third
+    # session the line solves failed from 4.2 s on; with the consistent profile every step
+    # converges (docs/theory/coupling.md)
+    return _run(0.0, tol=1e-7), _run(math.pi / 4, duration=12.0)
 
 
 def test_waves_along_symmetry_plane_identical_legs(runs):
