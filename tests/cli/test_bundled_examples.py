@@ -128,15 +128,17 @@ def test_two_leg_90deg_moves_only_in_the_legs_plane(runs: dict) -> None:
 @pytest.mark.slow
 def test_two_leg_45deg_rolls_and_yaws(runs: dict) -> None:
     # oblique waves break both mirrors: all six modes, with roll and yaw (thesis 5.3, figures
-    # 5.12-5.16). Qualitative like the thesis's statement: roll of the order of pitch (measured
-    # 0.55x at 8 s) and a yaw far above round-off (measured 0.33x pitch); the legs' tensions
-    # differ (measured by ~10 % of the tension)
+    # 5.12-5.16). Qualitative like the thesis's statement: a roll and a yaw far above
+    # round-off (1e-9 rad in the mirror cases; measured 0.25x and 0.31x the pitch at 8 s), and
+    # the legs' tensions differ (measured by 1.0 % of the largest component; 0 in the mirror
+    # case). With the tangent interpolation these were 0.55x and ~10 %, inflated by the
+    # growing step-to-step alternation of that run (docs/theory/coupling.md).
     ds = runs["two_leg_disc_45deg"]
     pitch = float(np.max(np.abs(ds["pitch"].values)))
     assert pitch > 1e-3
-    assert float(np.max(np.abs(ds["roll"].values))) > 0.2 * pitch
-    assert float(np.max(np.abs(ds["yaw"].values))) > 0.05 * pitch
+    assert float(np.max(np.abs(ds["roll"].values))) > 0.1 * pitch
+    assert float(np.max(np.abs(ds["yaw"].values))) > 0.1 * pitch
     t = ds["tension_vector"].sel(end="terminal").values
     legs = list(ds["leg"].values)
     d = t[:, legs.index("leg_1")] - t[:, legs.index("leg_2")] * np.array([1.0, -1.0, 1.0])
-    assert float(np.max(np.abs(d))) > 1e-2 * float(np.max(np.abs(t)))
+    assert float(np.max(np.abs(d))) > 2e-3 * float(np.max(np.abs(t)))

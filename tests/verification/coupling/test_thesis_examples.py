@@ -58,3 +58,37 @@ def test_thesis_example_short_run(name: str, formulation: str, tmp_path: Path) -
     # 1e-8 relative: the static equilibrium is solved to a 1e-10 residual (solver.statics);
     # the balance is exact for the upright cylinder (no inclined-waterplane terms at rest)
     assert buoyancy == pytest.approx(m * SLUG * G + pull, rel=1e-8)
+
+
+def _wave_slope(height_ft: float, period: float, depth_ft: float) -> float:
+    """Linear-wave maximum slope k H / 2 from the dispersion relation w^2 = g k tanh(k h)."""
+    from scipy.optimize import brentq
+
+    w = 2.0 * math.pi / period
+    k = brentq(lambda k: G * k * math.tanh(k * depth_ft * FT) - w * w, 1e-6, 10.0)
+    return k * height_ft * FT / 2.0
+
+
+@pytest.mark.slow
+def test_chapter5_oblique_waves_full_thesis_run(tmp_path: Path) -> None:
+    # The shipped 45-degree two-leg case over the thesis's full 100 s (200 steps). Its legs are
+    # heavier than the disc; with the tangent interpolation this run had 46 failed line solves
+    # and the roll reached 0.59 rad, the yaw 1.2 rad (fourth session). With the consistent
+    # profile (default) every step must converge with no failed line solve.
+    out = tmp_path / "two_leg_45.nc"
+    code = main(["run", str(example_path("two_leg_disc_45deg")), "-o", str(out),
+                 "--no-progress", "--no-summary"])
+    assert code == 0
+    ds = open_result(out)
+    assert ds.attrs["status"] == "complete" and float(ds["time"][-1]) == pytest.approx(100.0)
+    assert int(ds["not_converged"].sum()) == 0
+    assert int((ds["line_status"] != 0).sum()) == 0
+    # The disc (8 ft, 1/41 of the 330 ft wave length) pitches and rolls well below resonance
+    # (natural period ~1.2 s against the wave's 8 s), so it follows the wave slope k H / 2 =
+    # 0.038 rad quasi-statically, with the legs' moments on top: 1.5 k H / 2 bounds that
+    # (measured roll 0.021, pitch 0.031 rad) and is 15 times below the tangent run's roll.
+    # Yaw has no wave moment on an axisymmetric hull; it comes only from the legs' unequal
+    # pulls (measured 0.015 rad), bounded by the same figure.
+    slope = _wave_slope(4.0, 8.0, 100.0)
+    for var in ("roll", "pitch", "yaw"):
+        assert float(np.abs(ds[var]).max()) < 1.5 * slope, var
