@@ -373,7 +373,7 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
     n = N_STATE
     ws = make_workspace(n_att)
     tangent = ctrl_i[CI_TANGENT] != 0
-    consistent = ctrl_i[CI_CONSISTENT] != 0
+    consistent = ctrl_i[CI_CONSISTENT] != 0 and n_legs > 0
     wts = np.full(4, np.nan)
     if consistent:
         wts[:] = ctrl_f[CF_WEIGHTS:CF_WEIGHTS + 4]

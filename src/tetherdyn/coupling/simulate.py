@@ -47,7 +47,7 @@ from tetherdyn.coupling.system import CoupledSystem
 from tetherdyn.errors import InputError
 from tetherdyn.integrate.schemes import scheme_code
 from tetherdyn.kinematics.orientation import rotation_vectors_into, tait_bryan_into
-from tetherdyn.waves.field import G
+from tetherdyn.waves.field import G, RHO
 
 __all__ = ["CoupledSummary", "run_coupled", "simulate_coupled"]
 
@@ -100,7 +100,32 @@ class CoupledSummary:
 
 
 #: Tether-force interpolations over a cable step (large-angle formulation).
-FORCE_INTERPOLATIONS = ("tangent", "linear", "parabolic", "consistent")
+FORCE_INTERPOLATIONS = ("auto", "consistent", "tangent", "linear", "parabolic")
+
+#: ``auto`` takes the consistent profile above this ratio of the legs' mass (with their
+#: normal added mass) to the buoy's mass [-]: a buoy carrying a rigid line mass is stable
+#: with the linear interpolant up to 0.5 and grows from 1 (docs/theory/coupling.md).
+HEAVY_LEGS_RATIO = 0.5
+
+
+def legs_mass_ratio(system: CoupledSystem, rho: float) -> float:
+    """Sum over the legs of (m + rho pi d^2/4 C_an) L, over the buoy's mass [-]."""
+    total = 0.0
+    for lg in system.legs:
+        lt = lg.line_type
+        total += (lt.mass_per_length + rho * math.pi * lt.diameter**2 / 4.0 * lt.can) * lg.length
+    return total / float(system.buoy.mass)
+
+
+def resolve_force_interpolation(name: str, system: CoupledSystem, rho: float) -> str:
+    """The interpolation a run uses: ``auto`` is ``consistent`` for legs heavier than
+    :data:`HEAVY_LEGS_RATIO` times the buoy (where the others let the legs' inertia grow),
+    else ``tangent`` (more accurate for light tethers stiff against the step: it integrates
+    their stiffness at the sub-step)."""
+    if name != "auto":
+        return name
+    return "consistent" if legs_mass_ratio(system, rho) > HEAVY_LEGS_RATIO else "tangent"
+
 
 def _body_array(bp: tuple) -> NDArray[np.float64]:
     arr = np.zeros(tl.N_BODY)
@@ -188,7 +213,7 @@ def run_coupled(
     block_seconds: float = 2.0,
     starter: str = "heun",
     line_scheme: str = "newmark",
-    force_interpolation: str = "consistent",
+    force_interpolation: str = "auto",
     n_segments: int | None = None,
 ) -> CoupledSummary:
     """Run the coupled buoy-mooring simulation block by block, handing each block to ``on_chunk``.
@@ -218,6 +243,8 @@ def run_coupled(
         raise InputError("starter", starter, "'heun' or 'rk4'")
     wall0 = _time.perf_counter()
     env = system.kernel_env
+    requested = force_interpolation
+    force_interpolation = resolve_force_interpolation(requested, system, float(env[1][RHO]))
     bp = pack_buoy(system.buoy).bp
     body = _body_array(bp)
     attach = np.ascontiguousarray(bp[4], dtype=np.float64)
@@ -301,6 +328,7 @@ def run_coupled(
     settings = {"dt": float(dt), "duration": n_total * float(dt), "substeps": int(substeps),
                 "scheme": str(scheme), "alpha": float(alpha), "tol": float(tol),
                 "line_scheme": str(line_scheme), "force_interpolation": force_interpolation,
+                "force_interpolation_requested": requested,
                 "max_iter": int(max_iter),
                 "coupling_tol": float(coupling_tol),
                 "coupling_max_iter": int(coupling_max_iter), "starter": starter,
@@ -413,7 +441,7 @@ def simulate_coupled(
     starter: str = "heun",
     block_seconds: float = 2.0,
     line_scheme: str = "newmark",
-    force_interpolation: str = "consistent",
+    force_interpolation: str = "auto",
     n_segments: int | None = None,
 ) -> CoupledRun:
     """Simulate a moored buoy with the large-angle coupled algorithm (thesis 3.5-3.7, 5.2).
@@ -458,8 +486,11 @@ def simulate_coupled(
         Time scheme of the lines (:func:`tetherdyn.cable.simulate.simulate_line`): the thesis's
         Newmark-like relations with ``alpha``, or BDF2, which damps the line modes the step
         does not resolve (use it for stiff light lines at large dt).
-    force_interpolation : {'consistent', 'tangent', 'linear', 'parabolic'}, optional
-        Tether forces over a step for the buoy sub-steps. ``consistent`` (default): the
+    force_interpolation : {'auto', 'consistent', 'tangent', 'linear', 'parabolic'}, optional
+        Tether forces over a step for the buoy sub-steps. ``auto`` (default):
+        ``consistent`` when the legs' mass exceeds :data:`HEAVY_LEGS_RATIO` times the buoy's
+        (:func:`legs_mass_ratio`), else ``tangent``; the run's settings record the choice.
+        ``consistent``: the
         profile whose first two moments over the step are those of the legs' time scheme
         (:func:`tetherdyn.coupling.kernel.consistent_weights`; the constant mean of F_n and
         F_n+1 at alpha = 1/2 and for BDF2), so that with the iteration converged the buoy's

@@ -74,19 +74,20 @@ class SolverSpec(Spec):
                                    "(KBLDYN94, Euler parameters, buoy sub-steps) or small-angle "
                                    "(KBLDYNML, buoy equations as the lines' terminal condition) "
                                    "equations.")
-    force_interpolation: Literal["consistent", "tangent", "linear", "parabolic"] = Field(
-        "consistent", description="Tether forces over a cable step, as the buoy sub-steps see "
-                                  "them (large-angle formulation): `consistent`, the profile "
-                                  "whose first two moments over the step match the legs' time "
-                                  "scheme (the mean of F_n and F_n+1 for alpha = 1/2 and "
-                                  "BDF2), so that buoy and legs advance the fairlead with the "
-                                  "same discrete relations, stable for legs heavier than the "
-                                  "buoy; `linear` between t_n and t_n+1; `tangent`, linear "
-                                  "plus each leg's step stiffness times the attachment point's "
-                                  "deviation from its linear path; or the thesis's `parabolic` "
-                                  "through t_n-1, t_n, t_n+1 (3.7), which slowly amplifies "
-                                  "undamped modes even when every step converges "
-                                  "(docs/theory/coupling.md).")
+    force_interpolation: Literal["auto", "consistent", "tangent", "linear", "parabolic"] = Field(
+        "auto", description="Tether forces over a cable step, as the buoy sub-steps see them "
+                            "(large-angle formulation): `auto`, `consistent` when the legs' "
+                            "mass (with their normal added mass) exceeds half the buoy's, else "
+                            "`tangent`; `consistent`, the profile whose first two moments over "
+                            "the step match the legs' time scheme (the mean of F_n and F_n+1 "
+                            "for alpha = 1/2 and BDF2), so that buoy and legs advance the "
+                            "fairlead with the same discrete relations, stable for legs heavier "
+                            "than the buoy; `linear` between t_n and t_n+1; `tangent`, linear "
+                            "plus each leg's step stiffness times the attachment point's "
+                            "deviation from its linear path, which integrates a light stiff "
+                            "tether at the sub-step; or the thesis's `parabolic` through t_n-1, "
+                            "t_n, t_n+1 (3.7), which slowly amplifies undamped modes even when "
+                            "every step converges (docs/theory/coupling.md).")
     buoy_scheme: Literal["heun", "abm4", "rk4"] = Field(
         "heun", description="Buoy time integration: modified Euler/Heun (thesis 3.47-3.48), "
                             "Adams-Bashforth-Moulton 4 (3.53-3.54) or classical RK4.")

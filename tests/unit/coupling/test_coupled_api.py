@@ -124,3 +124,23 @@ def test_kernel_runs_as_plain_python():
     out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
                          timeout=600)
     assert out.returncode == 0 and "ok" in out.stdout, out.stderr[-2000:]
+
+
+def test_auto_force_interpolation_picks_consistent_for_heavy_legs():
+    # (m + rho pi d^2/4 C_an) L / M: (0.1 + 1025 pi 0.01^2/4) 19.8 / 200 = 0.0179 for the light
+    # tether (tangent), 50x the mass per length gives 0.50 + 0.0080 = 0.51 > 0.5 (consistent)
+    from tetherdyn.coupling.simulate import legs_mass_ratio
+
+    light = _system()
+    ratio = legs_mass_ratio(light, RHO)
+    assert ratio == pytest.approx((0.1 + RHO * math.pi * 0.01**2 / 4) * 19.8 / 200.0, rel=1e-12)
+    lt = LineType(diameter=0.01, mass_per_length=5.0, cdn=1.0, cdt=0.0, can=1.0,
+                  law=ElasticLaw(3.7e5), weight_per_length=0.0)
+    heavy = CoupledSystem(light.buoy, [Leg(lt, 19.8, (0.0, 0.0, -25.5), 0, 11)], light.env)
+    y0 = solve_equilibrium(light).buoy_state
+    chosen = {}
+    for name, s in (("light", light), ("heavy", heavy)):
+        run = simulate_coupled(s, 0.1, 0.2, substeps=4, initial=y0, shape_interval=0.2)
+        chosen[name] = (run.settings["force_interpolation"],
+                        run.settings["force_interpolation_requested"])
+    assert chosen == {"light": ("tangent", "auto"), "heavy": ("consistent", "auto")}

@@ -141,7 +141,7 @@ def test_line_scheme_and_force_interpolation_reach_the_settings():
     assert (s.line_scheme, s.force_interpolation) == ("bdf2", "parabolic")
     # defaults: the thesis's Newmark lines, the stable linear force interpolation
     s = compile_solver(_case(copy.deepcopy(BASE)))
-    assert (s.line_scheme, s.force_interpolation) == ("newmark", "consistent")
+    assert (s.line_scheme, s.force_interpolation) == ("newmark", "auto")
 
 
 def test_n_segments_reaches_the_coupled_run():

@@ -128,13 +128,14 @@ def test_linear_interpolation_unstable_beyond_its_limit_tangent_stable(system_eq
 
 
 def test_consistent_profile_heave_period_is_trapezoidal(system_eq):
-    # the default profile with trapezoidal legs: buoy and tether advance as one trapezoidal
+    # the consistent profile with trapezoidal legs: buoy and tether advance as one trapezoidal
     # scheme, period elongation omega dt / (2 atan(omega dt / 2)) - 1 = (omega dt)^2 / 12 to
     # leading order (Hughes 1987, sec. 9.3): 2.05e-3 here
     s, eq = system_eq
     y0 = eq.buoy_state.copy()
     y0[2] += 0.01
-    run = simulate_coupled(s, 0.025, 5.0, substeps=20, initial=y0, shape_interval=1.0)
+    run = simulate_coupled(s, 0.025, 5.0, substeps=20, initial=y0, shape_interval=1.0,
+                           force_interpolation="consistent")
     assert run.success and run.n_unconverged == 0 and not failures(run)
     t_ref = heave_period(s)
     wdt = 2 * math.pi / t_ref * 0.025
