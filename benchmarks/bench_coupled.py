@@ -3,10 +3,15 @@
 Cases (SI, assumptions in tests/verification/coupling/coupling_cases.py):
 1. the thesis's sphere case (31 integration points, dt 0.066 s, 1500 steps, 50 sub-steps);
 2. the two-leg disc case (dt 0.2 s, 20 sub-steps), 20 steps;
-3. cost versus the number of legs, 1..8 legs evenly spread around the disc, 10 steps.
-Cases 1 and 2 run with the default (tangent) and the linear force interpolation in the same
-process, so their ratio is the cost of the step stiffness (one Jacobian assembly and three
-banded solves per leg and step) net of the iterations it saves.
+3. cost versus the number of legs, 1..8 legs evenly spread around the disc, 10 steps (tangent
+   interpolation throughout, so that the sweep measures the legs and not the ``auto`` rule);
+4. the shipped chapter-5 two-leg case at 45 degrees (BDF2 legs heavier than the disc, dt 0.5 s,
+   50 sub-steps), 40 steps.
+Cases 1, 2 and 4 run with the consistent, tangent and linear force interpolations in the same
+process: tangent against linear is the cost of the step stiffness (one Jacobian assembly and
+three banded solves per leg and step) net of the iterations it saves; consistent against
+tangent is the cost of its relaxed (Aitken) iteration. ``auto`` picks tangent for case 1 and
+consistent for cases 2 and 4.
 The first call of each kernel specialization is excluded (a warm-up run).
 """
 
@@ -21,15 +26,19 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests/verification
 from coupling_cases import thesis_sphere, two_leg_disc
 
 from tetherdyn.coupling import Leg, simulate_coupled
+from tetherdyn.io.case import example_path, load_case
+from tetherdyn.model.simulation import prepare_run
 from tetherdyn.statics import solve_equilibrium
 
+INTERPOLATIONS = ("consistent", "tangent", "linear")
 
-def timed(system, dt, n, sub, eq, interp="tangent"):
+
+def timed(system, dt, n, sub, eq, interp="tangent", **kw):
     simulate_coupled(system, dt, 2 * dt, substeps=sub, initial=eq,
-                     force_interpolation=interp)  # warm-up
+                     force_interpolation=interp, **kw)  # warm-up
     t = time.perf_counter()
     run = simulate_coupled(system, dt, n * dt, substeps=sub, initial=eq, shape_interval=10 * dt,
-                           force_interpolation=interp)
+                           force_interpolation=interp, **kw)
     return time.perf_counter() - t, run
 
 
@@ -37,14 +46,14 @@ def main(quick: bool) -> None:
     s = thesis_sphere(ramp=10.0)
     eq = solve_equilibrium(s)
     n = 150 if quick else 1500
-    for interp in ("tangent", "linear"):
+    for interp in INTERPOLATIONS:
         w, run = timed(s, 0.066, n, 50, eq, interp)
         print(f"sphere ({interp}), {n} steps x 50 sub-steps: {w:.2f} s "
               f"({1e3 * w / n:.2f} ms/step), {run.message}, mean coupling iterations "
               f"{run.coupling_iterations[1:].mean():.2f}")
     s2 = two_leg_disc(height=0.4, ramp=3.0)
     eq2 = solve_equilibrium(s2)
-    for interp in ("tangent", "linear"):
+    for interp in INTERPOLATIONS:
         w, run = timed(s2, 0.2, 20, 20, eq2, interp)
         print(f"two-leg disc ({interp}), 20 steps x 20 sub-steps: {w:.2f} s "
               f"({1e3 * w / 20:.1f} ms/step), {run.message}, mean coupling iterations "
@@ -60,6 +69,21 @@ def main(quick: bool) -> None:
         eqk = solve_equilibrium(sk)
         w, run = timed(sk, 0.2, 10, 20, eqk)
         print(f"{k} legs: {1e3 * w / 10:.1f} ms/step ({run.message})")
+    chapter5(10 if quick else 40)
+
+
+def chapter5(n: int) -> None:
+    """The shipped 45-degree two-leg case, n steps of 0.5 s."""
+    prep = prepare_run(load_case(example_path("two_leg_disc_45deg")))
+    kw = dict(prep.coupling)
+    kw.pop("force_interpolation", None)
+    sub = kw.pop("substeps")
+    dt = prep.settings.time_step
+    for interp in INTERPOLATIONS:
+        w, run = timed(prep.system, dt, n, sub, prep.initial, interp, **kw)
+        print(f"chapter-5 45 deg ({interp}), {n} steps x {sub} sub-steps: {w:.2f} s "
+              f"({1e3 * w / n:.1f} ms/step), {run.message}, mean coupling iterations "
+              f"{run.coupling_iterations[1:].mean():.2f}")
 
 
 if __name__ == "__main__":
