@@ -47,8 +47,8 @@
 # fairlead's motion with different discrete relations and the mismatch grows (the added-mass
 # instability of partitioned schemes): the fairlead tensions alternated from step to step, leg
 # solves failed, and over 100 s the roll and yaw turned unphysical (docs/examples.md, fourth
-# session). The default `solver.force_interpolation: consistent` gives the buoy the legs' own
-# relations (docs/theory/coupling.md). Measured over the thesis's full 100 s (Dec 2026):
+# session). The default `solver.force_interpolation: auto` takes `consistent` here (legs over
+# half the buoy's mass), which gives the buoy the legs' own relations (docs/theory/coupling.md). Measured over the thesis's full 100 s (Dec 2026):
 # 0 deg and 45 deg, every step converged and no event; 90 deg, every coupling step converged,
 # 5 quasi-static restarts and 1 alpha = 1 retry of leg 2's solve (at 26.5-27.5 s and 42.5-43.5 s).
 name: two_leg_disc_0deg
