@@ -35,6 +35,23 @@ def heave_period(s):
     return 2 * math.pi / (bl / lg.length * math.sqrt(ea / m))
 
 
+def trapezoidal_period(t_ref, dt):
+    """Period [s] the trapezoidal rule gives a mode of period t_ref at step dt:
+    omega_h dt = 2 atan(omega dt / 2) (Hughes, *The Finite Element Method*, 1987, sec. 9.3)."""
+    wdt = 2 * math.pi / t_ref * dt
+    return t_ref * wdt / (2.0 * math.atan(wdt / 2.0))
+
+
+def heave_decay(s, eq, interp, dt=0.025, duration=5.0):
+    """Undamped heave decay from the equilibrium raised by 1 cm; every step must converge."""
+    y0 = eq.buoy_state.copy()
+    y0[2] += 0.01
+    run = simulate_coupled(s, dt, duration, substeps=20, initial=y0, shape_interval=1.0,
+                           force_interpolation=interp)
+    assert run.success and run.n_unconverged == 0 and not failures(run), run.message
+    return run
+
+
 @pytest.fixture(scope="module")
 def system_eq():
     s = submerged_sphere()
@@ -43,11 +60,7 @@ def system_eq():
 
 def test_heave_period_axial_end_mass(system_eq):
     s, eq = system_eq
-    y0 = eq.buoy_state.copy()
-    y0[2] += 0.01
-    run = simulate_coupled(s, 0.025, 5.0, substeps=20, initial=y0, shape_interval=1.0,
-                           force_interpolation="linear")
-    assert run.success and run.n_unconverged == 0 and not failures(run)
+    run = heave_decay(s, eq, "linear")
     t_ref = heave_period(s)
     # 2 % (brief)
     assert period(run.time, run.position[:, 2]) == pytest.approx(t_ref, rel=2e-2)
@@ -78,11 +91,7 @@ def test_tangent_interpolation_heave_period(system_eq):
     # the tether's step stiffness acts on the buoy at every sub-step, so the buoy no longer
     # sees the linear-acceleration error of the interpolant
     s, eq = system_eq
-    y0 = eq.buoy_state.copy()
-    y0[2] += 0.01
-    run = simulate_coupled(s, 0.025, 5.0, substeps=20, initial=y0, shape_interval=1.0,
-                           force_interpolation="tangent")
-    assert run.success and run.n_unconverged == 0 and not failures(run)
+    run = heave_decay(s, eq, "tangent")
     t_ref = heave_period(s)
     wdt = 2 * math.pi / t_ref * 0.025
     err = abs(period(run.time, run.position[:, 2]) / t_ref - 1.0)
@@ -130,16 +139,11 @@ def test_linear_interpolation_unstable_beyond_its_limit_tangent_stable(system_eq
 def test_consistent_profile_heave_period_is_trapezoidal(system_eq):
     # the consistent profile with trapezoidal legs: buoy and tether advance as one trapezoidal
     # scheme, period elongation omega dt / (2 atan(omega dt / 2)) - 1 = (omega dt)^2 / 12 to
-    # leading order (Hughes 1987, sec. 9.3): 2.05e-3 here
+    # leading order (trapezoidal_period): 2.05e-3 here
     s, eq = system_eq
-    y0 = eq.buoy_state.copy()
-    y0[2] += 0.01
-    run = simulate_coupled(s, 0.025, 5.0, substeps=20, initial=y0, shape_interval=1.0,
-                           force_interpolation="consistent")
-    assert run.success and run.n_unconverged == 0 and not failures(run)
+    run = heave_decay(s, eq, "consistent")
     t_ref = heave_period(s)
-    wdt = 2 * math.pi / t_ref * 0.025
-    t_trap = t_ref * wdt / (2.0 * math.atan(wdt / 2.0))
+    t_trap = trapezoidal_period(t_ref, 0.025)
     # 2 % (brief)
     assert period(run.time, run.position[:, 2]) == pytest.approx(t_ref, rel=2e-2)
     # 2e-4, a tenth of the elongation: the tether's 21-point axial discretization (its mass is
@@ -221,16 +225,14 @@ def test_heavy_tether_linear_and_tangent_grow_consistent_bounded(heavy_eq):
 def test_heavy_tether_consistent_is_the_trapezoidal_rule(heavy_eq):
     # With the consistent profile and the step converged, buoy and trapezoidal legs (alpha 1/2)
     # advance as one trapezoidal scheme, whose period for a mode omega is that of
-    # omega_h dt = 2 atan(omega dt / 2) (Hughes, *The Finite Element Method*, 1987, sec. 9.3).
-    # At dt 0.25 s (omega dt 1.21) the predicted elongation is 11.3 %, so the check is sharp.
+    # omega_h dt = 2 atan(omega dt / 2) (trapezoidal_period). At dt 0.25 s (omega dt 1.21)
+    # the predicted elongation is 11.3 %, so the check is sharp.
     s, y0 = heavy_eq
     dt = 0.25
     run = simulate_coupled(s, dt, 20.0, substeps=20, initial=y0, shape_interval=20.0,
                            force_interpolation="consistent")
     assert run.success and run.n_unconverged == 0 and not failures(run), run.message
-    t_ref = heave_period(s)
-    wdt = 2 * math.pi / t_ref * dt
-    t_trap = t_ref * wdt / (2.0 * math.atan(wdt / 2.0))
+    t_trap = trapezoidal_period(heave_period(s), dt)
     # 3e-3: the tether's 21-point axial discretization (its wave speed, ~1e-3) and the
     # zero-crossing estimate over 13 periods sampled at dt (measured 6.5e-4)
     assert period(run.time, run.position[:, 2]) == pytest.approx(t_trap, rel=3e-3)
