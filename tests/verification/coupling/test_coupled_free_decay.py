@@ -240,3 +240,21 @@ def test_heavy_tether_consistent_is_the_trapezoidal_rule(heavy_eq):
     # beating with the tether's axial modes (measured 0.99x)
     first, last = _heave_envelopes(run, len(run.time) // 4)
     assert 0.9 < last / first < 1.1
+
+
+def test_heavy_tether_consistent_with_abm4_buoy(heavy_eq):
+    # The consistent profile jumps at every step start, so ABM4 restarts its history there
+    # (its first three sub-steps use the starter). This heave has no buoy load but the
+    # tether's affine profile and constant buoyancy, which Heun and ABM4 both integrate
+    # exactly, so the two runs must agree to round-off (measured 1.4e-12 of the amplitude;
+    # 1e-9 allows its growth over 40 steps). An ABM4 history straddling the jump would
+    # extrapolate the previous step's profile into the first sub-steps, an O(h) error.
+    s, y0 = heavy_eq
+    runs = {}
+    for scheme in ("heun", "abm4"):
+        run = simulate_coupled(s, 0.25, 10.0, substeps=20, initial=y0, shape_interval=10.0,
+                               force_interpolation="consistent", scheme=scheme)
+        assert run.success and run.n_unconverged == 0 and not failures(run), run.message
+        runs[scheme] = run.position[:, 2]
+    amp = np.ptp(runs["heun"])
+    assert np.max(np.abs(runs["abm4"] - runs["heun"])) < 1e-9 * amp
