@@ -47,7 +47,7 @@ from tetherdyn.coupling.system import CoupledSystem
 from tetherdyn.errors import InputError
 from tetherdyn.integrate.schemes import scheme_code
 from tetherdyn.kinematics.orientation import rotation_vectors_into, tait_bryan_into
-from tetherdyn.waves.field import G, RHO
+from tetherdyn.waves.field import RHO, G
 
 __all__ = ["CoupledSummary", "run_coupled", "simulate_coupled"]
 
