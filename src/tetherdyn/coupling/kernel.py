@@ -60,8 +60,9 @@ from tetherdyn.waves.field import elevation
 
 # ctrl_f indices
 CF_DT, CF_ALPHA, CF_TOL, CF_CTOL, CF_BTOL, CF_FFLOOR = 0, 1, 2, 3, 4, 5
-#: ctrl_f[CF_WEIGHTS:CF_WEIGHTS + 4] = (p0, q0, p1, q1): the consistent force profile
-#: F(t) = (p0 + q0 u) F_n + (p1 + q1 u) F_n+1 (:func:`consistent_weights`).
+#: ctrl_f[CF_WEIGHTS:CF_WEIGHTS + 4] = (p0, q0, p1, q1): the affine force profile
+#: F(t) = (p0 + q0 u) F_n + (p1 + q1 u) F_n+1 over a step (:data:`LINEAR_WEIGHTS` or
+#: :func:`consistent_weights`; the parabolic interpolant does not use it).
 CF_WEIGHTS = 6
 N_CF = 10
 # ctrl_i indices
@@ -183,6 +184,10 @@ def aitken_update(fprev, fnew, rprev, omega, first, n_legs):
     return w
 
 
+#: The linear interpolant (1 - u) F_n + u F_n+1 as an affine profile (p0, q0, p1, q1).
+LINEAR_WEIGHTS = (1.0, -1.0, 0.0, 1.0)
+
+
 def consistent_weights(line_scheme: str, alpha: float) -> tuple[float, float, float, float]:
     """Coefficients (p0, q0, p1, q1) of the consistent tether-force profile over a cable step,
 
@@ -216,22 +221,18 @@ def consistent_weights(line_scheme: str, alpha: float) -> tuple[float, float, fl
 
 @njit
 def _fill_table(tt, tf, t_n, dt, n_sub, fm1, f0, f1, parabolic, n_legs, leg_att, wts):
-    """Sample the force interpolant at t_n + k dt/(2N), k = 0..2N, summed per attachment.
-
-    ``wts`` (4,): the consistent profile's (p0, q0, p1, q1) when ``wts[0]`` is finite, else the
-    linear or (``parabolic``) parabolic interpolant."""
+    """Sample the force interpolant at t_n + k dt/(2N), k = 0..2N, summed per attachment:
+    the parabola through F_n-1, F_n, F_n+1 if ``parabolic``, else the affine profile of
+    ``wts`` = (p0, q0, p1, q1) (:data:`CF_WEIGHTS`)."""
     n_s = 2 * n_sub + 1
     tf[:, :, :] = 0.0
-    consistent = math.isfinite(wts[0])
     for k in range(n_s):
         u = k / (2.0 * n_sub)
         tt[k] = t_n + u * dt
-        if consistent:
-            wm, w0, w1 = 0.0, wts[0] + wts[1] * u, wts[2] + wts[3] * u
-        elif parabolic:
+        if parabolic:
             wm, w0, w1 = 0.5 * u * (u - 1.0), 1.0 - u * u, 0.5 * u * (u + 1.0)
         else:
-            wm, w0, w1 = 0.0, 1.0 - u, u
+            wm, w0, w1 = 0.0, wts[0] + wts[1] * u, wts[2] + wts[3] * u
         for i in range(n_legs):
             j = leg_att[i]
             for c in range(3):
@@ -374,9 +375,7 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
     ws = make_workspace(n_att)
     tangent = ctrl_i[CI_TANGENT] != 0
     consistent = ctrl_i[CI_CONSISTENT] != 0 and n_legs > 0
-    wts = np.full(4, np.nan)
-    if consistent:
-        wts[:] = ctrl_f[CF_WEIGHTS:CF_WEIGHTS + 4]
+    wts = ctrl_f[CF_WEIGHTS:CF_WEIGHTS + 4]
     kleg = np.zeros((max(n_legs, 1), 3, 3))
     p_sol = np.zeros(4)
     n_s = 2 * n_sub + 1

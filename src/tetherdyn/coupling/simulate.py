@@ -315,7 +315,9 @@ def run_coupled(
     ctrl_i[K.CI_PARABOLIC] = 1 if force_interpolation == "parabolic" else 0
     ctrl_i[K.CI_TANGENT] = 1 if force_interpolation == "tangent" else 0
     ctrl_i[K.CI_CONSISTENT] = 1 if force_interpolation == "consistent" else 0
-    ctrl_f[K.CF_WEIGHTS:K.CF_WEIGHTS + 4] = K.consistent_weights(line_scheme, alpha)
+    ctrl_f[K.CF_WEIGHTS:K.CF_WEIGHTS + 4] = (K.consistent_weights(line_scheme, alpha)
+                                             if force_interpolation == "consistent"
+                                             else K.LINEAR_WEIGHTS)
     counters = np.zeros(K.N_K, dtype=np.int64)
     ev_time = np.zeros(MAX_EVENTS)
     ev_leg = np.zeros(MAX_EVENTS, dtype=np.int64)

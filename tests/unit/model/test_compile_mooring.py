@@ -139,7 +139,7 @@ def test_line_scheme_and_force_interpolation_reach_the_settings():
     data["solver"] = {"line_scheme": "bdf2", "force_interpolation": "parabolic"}
     s = compile_solver(_case(data))
     assert (s.line_scheme, s.force_interpolation) == ("bdf2", "parabolic")
-    # defaults: the thesis's Newmark lines, the stable linear force interpolation
+    # defaults: the thesis's Newmark lines, the automatic force interpolation
     s = compile_solver(_case(copy.deepcopy(BASE)))
     assert (s.line_scheme, s.force_interpolation) == ("newmark", "auto")
 
