@@ -89,8 +89,10 @@ T_FLOOR_FRACTION = 1e-4
 #: Tension below which a line counts as slack (event), fraction of the weight scale [-].
 T_SLACK_FRACTION = 1e-2
 #: Depth of the seabed-damping ramp as a fraction of the line's resting penetration w/k [-]
-#: (:func:`tetherdyn.cable.rhs.damping_ramp`): a resting line feels the full damping.
-DAMPING_RAMP_FRACTION = 0.5
+#: (:func:`tetherdyn.cable.rhs.damping_ramp`): a resting line feels the full damping. Measured
+#: on the bundled multi-leg cases (each leg alone on its coupled fairlead path): 0.5 with a
+#: linear ramp, 20 failed line steps; 1 or 2 with the smooth step, 1 (docs/theory/cable.md).
+DAMPING_RAMP_FRACTION = 1.0
 
 
 def line_arrays(

@@ -133,20 +133,26 @@ def table_segment(table, t):
 
 @njit
 def damping_ramp(rp, pen):
-    """Share rho(p) [-] of the seabed damping felt at penetration ``pen`` [m] (``pen > 0``).
+    """Share rho(p) [-] of the seabed damping felt at penetration ``pen`` [m] (``pen > 0``), and
+    its slope d rho/dp [1/m].
 
-    :math:`\\rho = \\min(p/p_d, 1)` with the ramp depth :math:`p_d` = ``rp[P_DAMPDEPTH]``
-    (:data:`tetherdyn.cable.pack.DAMPING_RAMP_FRACTION` of the line's resting penetration
-    w/k; 0: no ramp). Without it the foundation force :math:`k p - c v_n` jumps by
-    :math:`c |v_n|` where a moving point crosses the seabed plane, a discontinuity in the
-    step's residual at which the shooting Newton stalls (seen on the two-leg disc mooring of
-    the thesis, chapter 5). With it the force is continuous in position; a line resting in the
-    bed (p ~ w/k) feels the full damping.
+    The smooth step :math:`\\rho = 3x^2 - 2x^3`, :math:`x = \\min(p/p_d, 1)`, over the ramp
+    depth :math:`p_d` = ``rp[P_DAMPDEPTH]`` (:data:`tetherdyn.cable.pack.DAMPING_RAMP_FRACTION`
+    of the line's resting penetration w/k; 0: no ramp), so the normal force
+    :math:`k p - c\\,\\rho(p)\\,v_n` is continuous where a moving point crosses the seabed
+    plane (without a ramp it jumps by :math:`c |v_n|` there) and its slope has no jump at either
+    end of the ramp (rho' = 0 at p = 0 and p = p_d). The linear ramp min(p/p_d, 1) over half
+    the resting depth, used before, put jumps of :math:`c v_n/p_d` in the slope at both ends,
+    many times k for a point moving at a fraction of a metre per second; at those kinks of the
+    step's residual the shooting Newton stalled (the thesis's chapter-5 two-leg mooring, 90
+    degrees; docs/theory/cable.md has the counts). A line resting in the bed (p ~ w/k) feels
+    the full damping.
     """
     pd = rp[P_DAMPDEPTH]
     if pd > 0.0 and pen < pd:
-        return pen / pd
-    return 1.0
+        x = pen / pd
+        return x * x * (3.0 - 2.0 * x), 6.0 * x * (1.0 - x) / pd
+    return 1.0, 0.0
 
 
 @njit
@@ -266,7 +272,7 @@ def line_rhs(rp, ip, table, env, hist, e, dynamic, adt, gam, t, rx, ry, rz, tx, 
             nx, nz = -tsl * c, c  # outward seabed normal
             pen = (zb - rz) * c
             vn = vx * nx + vz * nz
-            fn = rp[P_KBED] * pen - rp[P_CBED] * damping_ramp(rp, pen) * vn
+            fn = rp[P_KBED] * pen - rp[P_CBED] * damping_ramp(rp, pen)[0] * vn
             if fn > 0.0:
                 bx, by, bz = fn * nx, 0.0, fn * nz
                 mu = rp[P_MU]

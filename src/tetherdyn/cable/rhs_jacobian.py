@@ -101,7 +101,6 @@ from tetherdyn.cable.rhs import (
     P_C2,
     P_C3,
     P_CBED,
-    P_DAMPDEPTH,
     P_EA,
     P_EMAX,
     P_KBED,
@@ -379,11 +378,9 @@ def line_rhs_jacobian(rp, ip, table, env, hist, e, dynamic, adt, gam, t, rx, ry,
             nx, nz = -tsl * cth, cth
             pen = (zb - rz) * cth
             vn = vx * nx + vz * nz
-            rho = damping_ramp(rp, pen)
+            rho, drho = damping_ramp(rp, pen)
             fn = rp[P_KBED] * pen - rp[P_CBED] * rho * vn
             if fn > 0.0:
-                # d rho / d p on the ramp (the one-sided slope at its end, as for kinks)
-                drho = 1.0 / rp[P_DAMPDEPTH] if rho < 1.0 else 0.0
                 kf = rp[P_KBED] - rp[P_CBED] * vn * drho + (rp[P_CBED] * rho / adt if dyn
                                                               else 0.0)
                 gfx, gfz = -kf * nx, -kf * nz  # grad f_n (y-component 0)

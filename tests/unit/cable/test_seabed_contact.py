@@ -2,10 +2,12 @@
 
 Reference: the law stated in :class:`tetherdyn.cable.Seabed` and
 :func:`tetherdyn.cable.rhs.damping_ramp`: normal force per unit length
-max(k p - c rho(p) v_n, 0) with rho = min(p / p_d, 1), p_d = 0.5 w / k. The property pinned
-here is the one the ramp exists for: the force of a point crossing the seabed plane is
-continuous (it tends to 0 with the penetration whatever the velocity), and a point resting in
-the bed (p >= p_d) feels the plain Kelvin-Voigt force k p - c v_n (MoorDyn's kBot / cBot).
+max(k p - c rho(p) v_n, 0) with the smooth step rho = 3x^2 - 2x^3, x = min(p / p_d, 1),
+p_d = w / k. The properties pinned here are the ones the ramp exists for: the force of a point
+crossing the seabed plane is continuous (it tends to 0 with the penetration whatever the
+velocity), its slope has no jump at either end of the ramp (a kink there stalled the shooting
+Newton), and a point resting in the bed (p >= p_d) feels the plain Kelvin-Voigt force
+k p - c v_n (MoorDyn's kBot / cBot).
 """
 
 from __future__ import annotations
@@ -65,8 +67,26 @@ def test_plain_kelvin_voigt_force_beyond_the_ramp():
         assert _bed_force_z(pen, vz) == pytest.approx(expected, rel=1e-9, abs=1e-7)
 
 
-def test_damping_grows_linearly_on_the_ramp():
+@pytest.mark.parametrize("x", [0.25, 0.5, 0.9])
+def test_damping_follows_the_smooth_step_on_the_ramp(x):
     pd = _ramp_depth()
-    pen, vz = 0.25 * pd, -1.0
-    expected = K * pen - C * 0.25 * vz
+    pen, vz = x * pd, -1.0
+    expected = K * pen - C * (3 * x**2 - 2 * x**3) * vz
     assert _bed_force_z(pen, vz) == pytest.approx(expected, rel=1e-9, abs=1e-7)
+
+
+@pytest.mark.parametrize("vz", [-0.5, 0.05])
+def test_force_slope_is_continuous_at_both_ends_of_the_ramp(vz):
+    # one-sided difference quotients over 1e-4 p_d on either side of p = 0 (the force is 0
+    # above the bed) and of p = p_d; the linear ramp had slope jumps of C |vz| / p_d there,
+    # 2.6 MN/m/m at vz = -0.5, against the ones allowed here (the smooth step's curvature
+    # over the difference step: 6 C |vz| / p_d^2 * 1e-4 p_d, i.e. about 1e-3 C |vz| / p_d)
+    pd = _ramp_depth()
+    d = 1e-4 * pd
+    allowed = 1e-3 * C * abs(vz) / pd + 1e-3 * K
+    slope_in = (_bed_force_z(d, vz) - _bed_force_z(1e-12 * pd, vz)) / d
+    assert abs(slope_in - K) < allowed, (slope_in, K)
+    below = (_bed_force_z(pd, vz) - _bed_force_z(pd - d, vz)) / d
+    beyond = (_bed_force_z(pd + d, vz) - _bed_force_z(pd, vz)) / d
+    assert abs(below - beyond) < allowed, (below, beyond)
+    assert beyond == pytest.approx(K, rel=1e-4)
