@@ -245,9 +245,10 @@ class Seabed:
     a positive slope rises towards +x). Where a line point penetrates it by
     :math:`p = (z_b - z)\\cos\\theta > 0` it feels, per unit unstretched length, the normal force
     :math:`\\max(k p - c\\,\\rho(p)\\, v_n, 0)\\,\\mathbf n`, where the damping share
-    :math:`\\rho = \\min(p/p_d, 1)` ramps up over the first :math:`p_d = w/(2k)` of penetration
-    (half the line's resting depth; :func:`tetherdyn.cable.rhs.damping_ramp`) so the force is
-    continuous where a moving point reaches the seabed, and, in dynamics, the regularized Coulomb
+    :math:`\\rho = 3x^2 - 2x^3`, :math:`x = \\min(p/p_d, 1)`, ramps up over the first
+    :math:`p_d = w/k` of penetration (the line's resting depth;
+    :func:`tetherdyn.cable.rhs.damping_ramp`) so the force and its slope are continuous where a
+    moving point reaches the seabed, and, in dynamics, the regularized Coulomb
     friction :math:`-\\mu N \\tanh(|v_s|/v_{ref})\\, v_s/|v_s|` opposing the velocity along the
     seabed :math:`v_s`.
 

@@ -303,8 +303,8 @@ class SeabedSpec(Spec):
                     "integration where the line rests on it.")
     damping: NonNegative[FoundationDamping] = Field(
         0.0, description="Foundation damping per unit length (dynamics only). It ramps in "
-        "over the first half of the line's resting penetration w/k, so the force is continuous "
-        "where a moving point reaches the seabed.")
+        "smoothly over the line's resting penetration w/k, so the force and its slope are "
+        "continuous where a moving point reaches the seabed.")
     friction: bounded(Dimensionless, Range(ge=0.0, le=10.0)) = Field(  # type: ignore[valid-type]
         0.0, description="Coulomb friction coefficient (dynamics only; statics is frictionless).")
     friction_velocity: Positive[Velocity] = Field(

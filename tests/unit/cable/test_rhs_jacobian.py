@@ -60,7 +60,7 @@ def _state(rng, bed: bool, rp):
     x, y = rng.uniform(-100, 100), rng.uniform(-50, 50)
     if bed:
         # 1 mm - 50 cm into the seabed, log-uniform: about a third on the damping ramp
-        # (rhs.damping_ramp, depth 0.5 w/k = 11 mm here)
+        # (rhs.damping_ramp, depth w/k = 22 mm here)
         z = -30.0 + 0.05 * x - 10.0 ** rng.uniform(-3.0, math.log10(0.5))
     else:
         z = rng.uniform(-45.0, -2.0)
