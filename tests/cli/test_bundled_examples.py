@@ -36,9 +36,10 @@ NEW_COUPLED = {
     "three_leg_buoy_jonswap_current": "4 s",
 }
 
-# Known problem (docs/examples.md, CHANGELOG): on the chapter-5 two-leg mooring a few leg
-# solves fail once the ramped wave reaches full height (t > 26 s at 45 degrees); the runs
-# here stop well before (the first 8 s of the 30 s ramp).
+# The full 100 s of the 45- and 90-degree chapter-5 cases, every step converged and no failed
+# line solve, are slow tests in tests/verification/coupling/test_thesis_examples.py. Known
+# problem (docs/examples.md, CHANGELOG): the three-leg case has failed leg solves (quasi-static
+# restarts) from about 20 s; its run here stops at 4 s.
 
 
 def test_every_example_is_shipped_and_listed(capsys) -> None:

@@ -69,20 +69,27 @@ def _wave_slope(height_ft: float, period: float, depth_ft: float) -> float:
     return k * height_ft * FT / 2.0
 
 
-@pytest.mark.slow
-def test_chapter5_oblique_waves_full_thesis_run(tmp_path: Path) -> None:
-    # The shipped 45-degree two-leg case over the thesis's full 100 s (200 steps). Its legs are
-    # heavier than the disc; with the tangent interpolation this run had 46 failed line solves
-    # and the roll reached 0.59 rad, the yaw 1.2 rad (fourth session). With the consistent
-    # profile (default) every step must converge with no failed line solve.
-    out = tmp_path / "two_leg_45.nc"
-    code = main(["run", str(example_path("two_leg_disc_45deg")), "-o", str(out),
-                 "--no-progress", "--no-summary"])
+def _full_thesis_run(name: str, tmp_path: Path):
+    """The shipped chapter-5 case ``name`` over the thesis's full 100 s (200 steps); every
+    step converged and no failed line solve."""
+    out = tmp_path / f"{name}.nc"
+    code = main(["run", str(example_path(name)), "-o", str(out), "--no-progress",
+                 "--no-summary"])
     assert code == 0
     ds = open_result(out)
     assert ds.attrs["status"] == "complete" and float(ds["time"][-1]) == pytest.approx(100.0)
     assert int(ds["not_converged"].sum()) == 0
     assert int((ds["line_status"] != 0).sum()) == 0
+    return ds
+
+
+@pytest.mark.slow
+def test_chapter5_oblique_waves_full_thesis_run(tmp_path: Path) -> None:
+    # The shipped 45-degree two-leg case over 100 s. Its legs are heavier than the disc; with
+    # the tangent interpolation this run had 46 failed line solves and the roll reached
+    # 0.59 rad, the yaw 1.2 rad (fourth session). With the consistent profile (default) every
+    # step must converge with no failed line solve.
+    ds = _full_thesis_run("two_leg_disc_45deg", tmp_path)
     # The disc (8 ft, 1/41 of the 330 ft wave length) pitches and rolls well below resonance
     # (natural period ~1.2 s against the wave's 8 s), so it follows the wave slope k H / 2 =
     # 0.038 rad quasi-statically, with the legs' moments on top: 1.5 k H / 2 bounds that
@@ -92,3 +99,29 @@ def test_chapter5_oblique_waves_full_thesis_run(tmp_path: Path) -> None:
     slope = _wave_slope(4.0, 8.0, 100.0)
     for var in ("roll", "pitch", "yaw"):
         assert float(np.abs(ds[var]).max()) < 1.5 * slope, var
+
+
+@pytest.mark.slow
+def test_chapter5_waves_in_the_legs_plane_full_thesis_run(tmp_path: Path) -> None:
+    # The shipped 90-degree case over 100 s: waves along +y, in the legs' plane, where the
+    # touchdown of the down-wave leg moves most. Before the smooth seabed-damping ramp (sixth
+    # session) leg 2 had 6 failed solves here (5 quasi-static restarts from 26.5 s) and the
+    # fairlead tensions then alternated step to step by ~1000 N.
+    ds = _full_thesis_run("two_leg_disc_90deg", tmp_path)
+    # The disc rotates in the legs' plane (about x: "roll") and follows the wave slope k H / 2
+    # quasi-statically, as at 45 degrees (measured 0.028 rad); bound 1.5 k H / 2.
+    slope = _wave_slope(4.0, 8.0, 100.0)
+    assert float(np.abs(ds["roll"]).max()) < 1.5 * slope
+    # Mirror symmetry x -> -x of hull, legs and wave: no pitch or yaw. The bound is round-off
+    # accumulated over 200 steps (measured ~1e-16 rad), far below any physical response.
+    for var in ("pitch", "yaw"):
+        assert float(np.abs(ds[var]).max()) < 1e-9, var
+    # No step-to-step alternation. A sinusoid at the 8 s wave period, sampled at dt 0.5 s, has
+    # second differences of (omega dt)^2 = 0.15 times its amplitude, 0.08 times its range; the
+    # tension's response has higher harmonics (measured 0.14 and 0.18 of the range), so the
+    # bound is 0.3 of the range. The alternation before the smooth ramp had second differences
+    # of 1.1 and 1.5 times the range.
+    ten = ds["tension"].sel(end="terminal").values[100:]  # t >= 50 s, full wave height
+    d2 = np.abs(np.diff(ten, n=2, axis=0)).max(axis=0)
+    rng = ten.max(axis=0) - ten.min(axis=0)
+    assert np.all(d2 < 0.3 * rng), (d2, rng)
