@@ -30,10 +30,12 @@
 #   from about 6 s (the foundation mode, omega = sqrt(k/m) ~ 12 rad/s, is not resolved by the
 #   step; docs/examples.md); alpha = 0.6 damped it but is first order. Measured with BDF2:
 #   20 s, every step converged, at most 3 coupling and 16 line iterations, no events.
-# KNOWN PROBLEM (Dec 2026, docs/examples.md, fifth session): after 20 s, as the sea builds up,
-#   the fairlead tensions alternate from step to step by up to 1-2 kN and leg_1's solve fails
-#   at times (4 quasi-static restarts in the first 30 s, with the default force profile and
-#   with `force_interpolation: tangent` alike). The run continues; the restarts are events.
+# KNOWN PROBLEM (Dec 2026, docs/examples.md, sixth session): from about 20 s, as the sea
+#   builds up, leg solves fail at times near the touchdown while the fairlead descends fast
+#   (leg_2 at 20.2-21 s, leg_1 at 29.4-30.4 s: 8 quasi-static restarts in the first 32 s),
+#   and the restarts jolt the fairlead tensions. The run continues; the restarts are events.
+#   It is also slow, about 0.5 s per step and leg: the 200 wave components are summed at every
+#   collocation point.
 name: three_leg_buoy_jonswap_current
 description: >
   3 m discus buoy (2500 kg) on three 120 m chain catenary legs 120 deg apart in 50 m of water,
