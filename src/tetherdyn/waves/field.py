@@ -60,7 +60,9 @@ from tetherdyn.waves.linear_kernels import (
     linear_elevation,
     linear_gradient,
     linear_surface,
-    linear_velocity,
+    phases,
+    surface_from_phases,
+    velocity_from_phases,
 )
 
 DEPTH, G, RHO, RAMP, COS_H, SIN_H = 0, 1, 2, 3, 4, 5
@@ -183,7 +185,9 @@ def _linear_point(env, x, y, z, t, full):
     ipar, rpar, comp = env[0], env[1], env[2]
     h = rpar[DEPTH]
     r, dr = ramp(rpar, t)
-    eta0, et0, ex0, ey0 = linear_surface(comp, x, y, t)
+    cs = np.empty((comp.shape[0], 2))
+    phases(comp, x, y, t, cs)  # shared by the surface and the velocity below
+    eta0, et0, ex0, ey0 = surface_from_phases(comp, cs)
     eta = r * eta0
     if z > eta:
         return (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
@@ -191,7 +195,7 @@ def _linear_point(env, x, y, z, t, full):
     mode = ipar[STRETCHING]
     gxx = gxy = gyy = 0.0
     if mode == _EXTRAPOLATION and z > 0.0:
-        ux, uy, uz, tx, ty, tz, zx, zy, zz = linear_velocity(comp, x, y, 0.0, t, h)
+        ux, uy, uz, tx, ty, tz, zx, zy, zz = velocity_from_phases(comp, cs, 0.0, h)
         (gxx, gxy, gyy, ztx, zty, ztz, qxx, qxy, qyy, qzx,
          qzy) = linear_gradient(comp, x, y, 0.0, t, h)
         vx, vy, vz = ux + z * zx, uy + z * zy, uz + z * zz
@@ -210,7 +214,7 @@ def _linear_point(env, x, y, z, t, full):
         zs = z
         dzs_dz = 1.0
         dzs_deta = 0.0
-    ux, uy, uz, tx, ty, tz, zx, zy, zz = linear_velocity(comp, x, y, zs, t, h)
+    ux, uy, uz, tx, ty, tz, zx, zy, zz = velocity_from_phases(comp, cs, zs, h)
     dzs_dt = dzs_deta * (dr * eta0 + r * et0)
     ax = dr * ux + r * (tx + zx * dzs_dt)
     ay = dr * uy + r * (ty + zy * dzs_dt)

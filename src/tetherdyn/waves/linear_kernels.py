@@ -26,6 +26,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from tetherdyn._jit import njit
 
 
@@ -35,11 +37,16 @@ def depth_ratios(k, zs, h):
 
     Returns ``(cosh k(zs+h) / sinh kh, sinh k(zs+h) / sinh kh)`` [-] for ``-h <= zs`` (zs may be
     slightly above 0). Multiplying numerator and denominator by :math:`e^{-kh}`:
-    :math:`(e^{k z_s} \\pm e^{-k(z_s+2h)})/(1 - e^{-2kh})`.
+    :math:`(e^{k z_s} \\pm e^{-k(z_s+2h)})/(1 - e^{-2kh})`, with
+    :math:`e^{-k(z_s+2h)} = e^{-2kh}/e^{k z_s}` (two exponentials instead of three) unless
+    :math:`e^{k z_s}` is below 1e-250, where that quotient could be 0/0.
     """
     e2 = math.exp(-2.0 * k * h)
     ez = math.exp(k * zs)
-    ezz = math.exp(-k * (zs + 2.0 * h))
+    if ez > 1e-250:
+        ezz = e2 / ez
+    else:
+        ezz = math.exp(-k * (zs + 2.0 * h))
     den = 1.0 - e2
     return (ez + ezz) / den, (ez - ezz) / den
 
@@ -55,29 +62,41 @@ def linear_elevation(comp, x, y, t):
 
 
 @njit
-def linear_surface(comp, x, y, t):
-    """Unramped elevation and its derivatives.
+def phases(comp, x, y, t, cs):
+    """Cosine and sine of every component's phase :math:`\\theta_j` into ``cs`` (n, 2).
+
+    The surface and the velocity at one point share them (:func:`surface_from_phases`,
+    :func:`velocity_from_phases`): one evaluation of the two trigonometric functions per
+    component instead of two.
+    """
+    for j in range(comp.shape[0]):
+        th = comp[j, 2] * (x * comp[j, 4] + y * comp[j, 5]) - comp[j, 1] * t + comp[j, 3]
+        cs[j, 0] = math.cos(th)
+        cs[j, 1] = math.sin(th)
+
+
+@njit
+def surface_from_phases(comp, cs):
+    """Unramped elevation and its derivatives from the phases of :func:`phases`.
 
     Returns ``(eta [m], d eta/dt [m/s], d eta/dx [-], d eta/dy [-])``.
     """
     eta = et = ex = ey = 0.0
     for j in range(comp.shape[0]):
         a, w, k = comp[j, 0], comp[j, 1], comp[j, 2]
-        cd, sd = comp[j, 4], comp[j, 5]
-        th = k * (x * cd + y * sd) - w * t + comp[j, 3]
-        c = math.cos(th)
-        s = math.sin(th)
+        c, s = cs[j, 0], cs[j, 1]
         eta += a * c
         et += a * w * s
         aks = a * k * s
-        ex -= aks * cd
-        ey -= aks * sd
+        ex -= aks * comp[j, 4]
+        ey -= aks * comp[j, 5]
     return eta, et, ex, ey
 
 
 @njit
-def linear_velocity(comp, x, y, zs, t, h):
-    """Unramped velocity, its time derivative and its z-derivative at elevation ``zs``.
+def velocity_from_phases(comp, cs, zs, h):
+    """Unramped velocity, its time derivative and its z-derivative at elevation ``zs``, from
+    the phases of :func:`phases`.
 
     Returns
     -------
@@ -89,9 +108,7 @@ def linear_velocity(comp, x, y, zs, t, h):
     for j in range(comp.shape[0]):
         a, w, k = comp[j, 0], comp[j, 1], comp[j, 2]
         cd, sd = comp[j, 4], comp[j, 5]
-        th = k * (x * cd + y * sd) - w * t + comp[j, 3]
-        c = math.cos(th)
-        s = math.sin(th)
+        c, s = cs[j, 0], cs[j, 1]
         ch, sh = depth_ratios(k, zs, h)
         aw = a * w
         uh = aw * ch * c
@@ -107,6 +124,17 @@ def linear_velocity(comp, x, y, zs, t, h):
         zy += uzh * sd
         zz += aw * k * ch * s
     return ux, uy, uz, tx, ty, tz, zx, zy, zz
+
+
+@njit
+def linear_surface(comp, x, y, t):
+    """Unramped elevation and its derivatives.
+
+    Returns ``(eta [m], d eta/dt [m/s], d eta/dx [-], d eta/dy [-])``.
+    """
+    cs = np.empty((comp.shape[0], 2))
+    phases(comp, x, y, t, cs)
+    return surface_from_phases(comp, cs)
 
 
 @njit
