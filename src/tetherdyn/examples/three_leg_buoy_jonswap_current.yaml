@@ -34,8 +34,8 @@
 #   builds up, leg solves fail at times near the touchdown while the fairlead descends fast
 #   (leg_2 at 20.2-21 s, leg_1 at 29.4-30.4 s: 8 quasi-static restarts in the first 32 s),
 #   and the restarts jolt the fairlead tensions. The run continues; the restarts are events.
-#   It is also slow, about 0.5 s per step and leg: the 200 wave components are summed at every
-#   collocation point.
+#   It is also slow: one leg alone takes about 0.11 s per step, as the 200 wave components are
+#   summed at every collocation point.
 name: three_leg_buoy_jonswap_current
 description: >
   3 m discus buoy (2500 kg) on three 120 m chain catenary legs 120 deg apart in 50 m of water,
