@@ -161,3 +161,30 @@ def test_accelerations_match_finite_differences(stretching):
         assert np.allclose(env.total_acceleration(x, y, z, t), total, rtol=0,
                            atol=1e-6 * scale)
         n += 1
+
+
+@pytest.mark.parametrize("k, h, zs", [
+    (0.04, 50.0, -50.0), (0.04, 50.0, -20.0), (0.4, 50.0, 0.3), (1.0, 10.0, -3.0),
+])
+def test_depth_ratios_match_the_hyperbolic_functions(k, h, zs):
+    # Reference: cosh k(zs+h)/sinh kh and sinh k(zs+h)/sinh kh evaluated directly (no overflow
+    # at these kh). 1e-13: a few ulp of the two exponentials and one division.
+    from tetherdyn.waves.linear_kernels import depth_ratios
+
+    ch, sh = depth_ratios(k, zs, h)
+    assert ch == pytest.approx(math.cosh(k * (zs + h)) / math.sinh(k * h), rel=1e-13)
+    assert sh == pytest.approx(math.sinh(k * (zs + h)) / math.sinh(k * h), rel=1e-13,
+                               abs=1e-15)
+
+
+@pytest.mark.parametrize("k, h, zs", [(1.0, 2000.0, -600.0), (0.5, 5000.0, -1400.0)])
+def test_depth_ratios_deep_points_do_not_overflow(k, h, zs):
+    # kh = 2000-2500: cosh and sinh overflow. There both ratios are exp(k zs) (the other
+    # exponential, exp(-k(zs + 2h)), is below 1e-300 of it), and exp(k zs) < 1e-250 takes the
+    # ratios' second branch (the quotient exp(-2kh)/exp(k zs) would be 0/0).
+    from tetherdyn.waves.linear_kernels import depth_ratios
+
+    ch, sh = depth_ratios(k, zs, h)
+    assert math.isfinite(ch) and math.isfinite(sh)
+    assert ch == pytest.approx(math.exp(k * zs), rel=1e-13)
+    assert sh == pytest.approx(math.exp(k * zs), rel=1e-13)
