@@ -55,11 +55,28 @@ import numpy as np
 from tetherdyn._jit import njit
 from tetherdyn.cable.banded import KL, W, band_solve
 from tetherdyn.cable.collocation import gauss_substep, stage_positions
-from tetherdyn.cable.rhs import H_P, H_Q, H_RM, H_VM, I_NSEG, I_NSUB, P_LREF, P_TREF, newmark_va
+from tetherdyn.cable.rhs import (
+    H_P,
+    H_Q,
+    H_RM,
+    H_VM,
+    I_NSEG,
+    I_NSUB,
+    P_LREF,
+    P_TFLOOR,
+    P_TREF,
+    newmark_va,
+)
 
 #: Line-search: Armijo constant and maximum number of halvings.
 ARMIJO = 1e-4
 MAX_HALVINGS = 30
+#: Tension trust region of the retried dynamic step (``trust`` of :func:`solve_bvp`): no segment
+#: node's tension magnitude may fall below this fraction of its value at the current iterate in
+#: one Newton iteration [-].
+TENSION_TRUST = 0.5
+#: ... applied only at nodes whose tension exceeds this many slack floors [-].
+TRUST_FLOORS = 10.0
 
 # status codes of solve_bvp
 CONVERGED, MAX_ITER, LINE_SEARCH, SINGULAR, NON_FINITE = 0, 1, 2, 3, 4
@@ -220,13 +237,15 @@ def _maxabs(v, n):
 
 
 @njit
-def solve_bvp(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, work, tol, max_iter):
+def solve_bvp(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, work, tol, max_iter,
+              trust):
     """Damped Newton on the multiple-shooting system; ``y`` (M+1, 6) in: guess, out: solution.
 
     Returns ``(status, iterations, residual)``: status 0 converged, 1 iteration limit,
     2 line search failed, 3 singular matrix, 4 non-finite at the start guess; ``residual`` is the
     largest scaled residual. On failure ``y`` holds the best (lowest-merit) iterate, which is
-    always finite unless status is 4.
+    always finite unless status is 4. ``trust`` > 0 limits each Newton step to the tension trust
+    region of that fraction (:func:`tension_trust`); 0 takes the plain damped Newton step.
 
     Every trial point of the line search starts its stage equations (collocation slopes) from
     the solution at the current iterate (``work[20]``), not from the last trial: with stiff
@@ -254,7 +273,8 @@ def solve_bvp(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, work, tol
         if not band_solve(a, dz, n, work[21]):
             return SINGULAR, it, res
         change = _maxabs(dz, n)
-        lam = 1.0
+        lam = 1.0 if trust <= 0.0 else tension_trust(y, dz, tref, TRUST_FLOORS * rp[P_TFLOOR],
+                                                     trust)
         accepted = False
         mt = math.inf
         base[:, :] = slopes
@@ -287,6 +307,42 @@ def solve_bvp(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, work, tol
         if not math.isfinite(merit):
             return NON_FINITE, it, res
     return MAX_ITER, max_iter, res
+
+
+@njit
+def tension_trust(y, dz, tref, t_min, beta):
+    """Largest step fraction lam in (0, 1] of the Newton step ``dz`` (scaled) that keeps every
+    segment node's tension magnitude at least ``beta`` times its current value (nodes with
+    |T| > ``t_min`` [N] only).
+
+    Per node the magnitude along the step is |T + lam dT|; its square is a quadratic in lam, and
+    the bound is its first crossing of (beta |T|)^2. Why: on a line resting on the seabed
+    the shooting Newton's full step can take the tension near the touchdown down to a few per cent
+    of its value, where the layout's substeps (sized for the static tension,
+    :func:`tetherdyn.cable.pack.growth_rates`) no longer resolve the foundation's boundary
+    layer, the collocation stage equations lose their solution (a fold) and the line search
+    stalls. The true solutions there change the tension by tens of per cent per step.
+    It is a retry, not the default (:func:`tetherdyn.cable.step.line_step`): applied to every
+    step it slowed the chapter-5 legs and made one of them fail more often.
+    """
+    lam = 1.0
+    for j in range(y.shape[0]):
+        t2 = y[j, 3] ** 2 + y[j, 4] ** 2 + y[j, 5] ** 2
+        if t2 <= t_min * t_min:
+            continue
+        dx, dy, dzz = dz[6 * j + 3] * tref, dz[6 * j + 4] * tref, dz[6 * j + 5] * tref
+        aa = dx * dx + dy * dy + dzz * dzz
+        if aa <= 0.0:
+            continue
+        bb = 2.0 * (y[j, 3] * dx + y[j, 4] * dy + y[j, 5] * dzz)
+        cc = (1.0 - beta * beta) * t2
+        disc = bb * bb - 4.0 * aa * cc
+        if bb >= 0.0 or disc <= 0.0:
+            continue
+        root = (-bb - math.sqrt(disc)) / (2.0 * aa)
+        if root < lam:
+            lam = root
+    return lam
 
 
 @njit

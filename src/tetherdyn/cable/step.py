@@ -25,7 +25,15 @@ Returns the :mod:`tetherdyn.cable.shooting` status (0 converged), the Newton ite
 largest scaled residual. The force the line exerts on its attachments is then
 ``+ynode[0, 3:6]`` at the start and ``-ynode[-1, 3:6]`` at the terminal end.
 
-A step that fails is first retried once with alpha = 1 for that step only (status
+A step whose Newton fails is first retried from the same start inside a **tension trust
+region** (:func:`tetherdyn.cable.shooting.tension_trust`: no node's tension may fall below half
+its current value in one iteration). It is the same equation, so a step that converges there
+is an ordinary converged step (status 0). Why: on a chain resting on the seabed the full Newton
+step can take the tension near the touchdown to a few per cent of its value, where the layout's
+substeps no longer resolve the foundation and the stage equations have no solution; the
+bundled three-leg example failed there (docs/examples.md, seventh session).
+
+If that fails too, the step is retried once with alpha = 1 for that step only (status
 :data:`DAMPED`, event ``damped_step``): backward Euler damps the unresolved high-frequency
 response that makes the trapezoidal rule struggle on stiff nonlinear lines at large dt.
 
@@ -58,7 +66,13 @@ from tetherdyn._jit import njit
 from tetherdyn.cable.banded import band_apply, band_factor
 from tetherdyn.cable.ends import end_condition
 from tetherdyn.cable.rhs import I_SCHEME, P_LREF, P_TREF, P_TSLACK, set_predictors
-from tetherdyn.cable.shooting import NON_FINITE, assemble, record_nodes, solve_bvp
+from tetherdyn.cable.shooting import (
+    NON_FINITE,
+    TENSION_TRUST,
+    assemble,
+    record_nodes,
+    solve_bvp,
+)
 
 EV_NO_CONVERGENCE, EV_SLACK_START, EV_SLACK_END, EV_NON_FINITE, EV_DAMPED = 1, 2, 3, 4, 5
 EV_RESTART = 6
@@ -95,16 +109,12 @@ def step_constants(scheme, dt, alpha):
 
 
 @njit
-def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, tol, max_iter):
-    """Advance one line by one time step (see the module docstring for the arguments)."""
-    hist, ynode, yprev, y = state[0], state[1], state[2], state[3]
+def _start_guess(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, ynode, yprev, y, work):
+    """Start guess of a step into y: the linear extrapolation ``2 y^n - y^(n-1)`` or the previous
+    solution, whichever has the lower merit."""
     seg = props[4]
     m = y.shape[0] - 1
-    scheme = props[1][I_SCHEME]
-    adt, gam = step_constants(scheme, dt, alpha)
-    set_predictors(hist, adt, gam, scheme)
     f, a, yt = work[2], work[0], work[4]
-    # candidate 1: linear extrapolation; candidate 2: previous solution
     for j in range(m + 1):
         k = seg[j]
         for c in range(6):
@@ -120,8 +130,29 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
         for j in range(m + 1):
             for c in range(6):
                 y[j, c] = yt[j, c]
+
+
+@njit
+def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, tol, max_iter):
+    """Advance one line by one time step (see the module docstring for the arguments)."""
+    hist, ynode, yprev, y = state[0], state[1], state[2], state[3]
+    seg = props[4]
+    m = y.shape[0] - 1
+    scheme = props[1][I_SCHEME]
+    adt, gam = step_constants(scheme, dt, alpha)
+    set_predictors(hist, adt, gam, scheme)
+    slopes0 = work[9].copy()
+    _start_guess(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, ynode, yprev, y, work)
     status, its, res = solve_bvp(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1,
-                                 y, work, tol, max_iter)
+                                 y, work, tol, max_iter, 0.0)
+    if status != 0:
+        # retry from the same start (guess and stage slopes) inside the tension trust region
+        work[9][:, :] = slopes0
+        _start_guess(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, ynode, yprev, y,
+                     work)
+        status, its1, res = solve_bvp(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1,
+                                      val1, y, work, tol, max_iter, TENSION_TRUST)
+        its += its1
     if status != 0 and (alpha < 1.0 or scheme == 1):
         # retry this one step with alpha = 1 (backward Euler: strongly damped), from the best
         # iterate; the history is untouched until the commit below
@@ -129,7 +160,7 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
         gam = 0.0
         set_predictors(hist, adt, gam, 0)
         st2, its2, res2 = solve_bvp(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1,
-                                    y, work, tol, max_iter)
+                                    y, work, tol, max_iter, 0.0)
         its += its2
         if st2 == 0:
             status = DAMPED
@@ -145,7 +176,7 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
                 y[j, c] = ynode[k, c]
         _fix_bcs(y, bc0, val0, bc1, val1)
         st3, its3, res3 = solve_bvp(props, env, hist, 0, adt, gam, t_new, bc0, val0, bc1, val1,
-                                    y, work, tol, RESTART_MAX_ITER)
+                                    y, work, tol, RESTART_MAX_ITER, 0.0)
         its += its3
         if st3 == 0:
             record_nodes(props, env, hist, 0, adt, gam, t_new, y, ynode, work, 2)

@@ -1,0 +1,61 @@
+"""A chain resting on the seabed, driven along a hard fairlead path: every dynamic step converges.
+
+The line is leg_1 of the bundled example ``three_leg_buoy_jonswap_current`` (120 m of 22 mm
+chain, 41 points, BDF2, dt 0.2 s, in that example's JONSWAP sea, sheared current and seabed),
+its fairlead driven along the path that the coupled run gave it
+(``data/three_leg_leg1_fairlead.csv``, 0-31 s). From 28.8 s the fairlead descends at about
+0.44 m/s; the least tension, at the touchdown, falls from 1.55 to 0.88 kN and the anchor
+tension from 1.7 to 1.0 kN within 0.8 s.
+
+Before the tension trust region (``tetherdyn.cable.shooting.tension_trust``, the retry in
+``tetherdyn.cable.step.line_step``) the shooting Newton failed there (29.2 s and 29.6-30.4 s):
+its full steps took the resting chain's tension near the touchdown down to 100-200 N, where the
+layout sized for half the static tension (about 2.7 kN) no longer resolves the foundation's boundary
+layer, the collocation stage equations had no solution for part of the search direction, and
+the line search stalled; 6 steps of 29.2-30.4 s failed (5 quasi-static restarts, which jolted
+the fairlead tension from 7.2 to 2.2 kN and back within 0.4 s). This test fails on that code
+(27fab30) with exactly those steps.
+
+Reference: the solver's own convergence criterion (Newton tolerance 1e-3, the thesis's), met
+at every step without a retry at alpha = 1 or a restart. (The fairlead tension itself swings
+by up to 3.2 kN from one step to the next at 30-31 s as the fairlead rises again, so a
+smoothness bound on it cannot tell a restart from the dynamics here.)
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from tetherdyn.cable.ends import TabulatedMotion
+from tetherdyn.cable.simulate import simulate_line
+from tetherdyn.io.case import load_case
+from tetherdyn.model.compile import compile_environment
+from tetherdyn.model.compile_lines import compile_line, compile_seabed
+
+EXAMPLE = (Path(__file__).resolve().parents[3] / "src" / "tetherdyn" / "examples"
+           / "three_leg_buoy_jonswap_current.yaml")
+PATH = Path(__file__).resolve().parent / "data" / "three_leg_leg1_fairlead.csv"
+
+
+@pytest.mark.slow
+def test_chain_on_the_seabed_converges_every_step_while_the_fairlead_descends():
+    case = load_case(EXAMPLE)
+    leg = compile_line(case, 0)
+    data = np.loadtxt(PATH, delimiter=",", comments="#", skiprows=5)
+    drive = TabulatedMotion(data[:, 0], data[:, 1:4])
+    run = simulate_line(leg.line_type, leg.length, compile_environment(case), leg.start, drive,
+                        0.2, float(data[-1, 0]), n_points=leg.n_points, alpha=0.5,
+                        seabed=compile_seabed(case), scheme="bdf2")
+    # every step converged at the requested scheme: no alpha = 1 retry (5), no restart (6)
+    assert np.all(run.step_status == 0), np.nonzero(run.step_status)[0] * 0.2
+    assert not [e for e in run.events if e.kind in ("quasi_static_restart", "damped_step",
+                                                    "no_convergence", "non_finite")]
+    # the hard part happened: the anchor tension falls by over a third within 28.8-30 s
+    t0 = run.tension_start_magnitude
+    window = (run.time >= 28.8) & (run.time <= 30.0)
+    assert t0[window].min() < 0.65 * t0[window].max()
+    assert np.all(np.isfinite(run.tension_end_magnitude))
+    assert np.all(np.isfinite(run.shape_position))
