@@ -30,12 +30,13 @@
 #   from about 6 s (the foundation mode, omega = sqrt(k/m) ~ 12 rad/s, is not resolved by the
 #   step; docs/examples.md); alpha = 0.6 damped it but is first order. Measured with BDF2:
 #   20 s, every step converged, at most 3 coupling and 16 line iterations, no events.
-# KNOWN PROBLEM (Dec 2026, docs/examples.md, sixth session): from about 20 s, as the sea
-#   builds up, leg solves fail at times near the touchdown while the fairlead descends fast
-#   (leg_2 at 20.2-21 s, leg_1 at 29.4-30.4 s: 8 quasi-static restarts in the first 32 s),
-#   and the restarts jolt the fairlead tensions. The run continues; the restarts are events.
-#   It is also slow: one leg alone takes about 0.11 s per step, as the 200 wave components are
-#   summed at every collocation point.
+# KNOWN PROBLEM (Dec 2026, docs/examples.md, seventh session): with the tension trust region
+#   every leg solve converges over the first 38.4 s, but from 38.6 s, as the fairlead descends
+#   fast and the touchdown tension falls to an eighth of its static value, leg_1 and leg_2
+#   solves fail again (30 quasi-static restarts in 38.6-48.2 s), and the restarts jolt the
+#   fairlead tensions. The run continues; the restarts are events. It is also slow: one leg
+#   alone takes about 0.11-0.14 s per step, as the 200 wave components are summed at every
+#   collocation point.
 name: three_leg_buoy_jonswap_current
 description: >
   3 m discus buoy (2500 kg) on three 120 m chain catenary legs 120 deg apart in 50 m of water,
