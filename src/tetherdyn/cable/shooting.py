@@ -317,8 +317,8 @@ def tension_trust(y, dz, tref, t_min, beta):
 
     Per node the magnitude along the step is |T + lam dT|; its square is a quadratic in lam, and
     the bound is its first crossing of (beta |T|)^2. Why: on a line resting on the seabed
-    the shooting Newton's full step can take the tension near the touchdown down to a few per cent
-    of its value, where the layout's substeps (sized for the static tension,
+    the shooting Newton's full step can take the tension near the touchdown to under a tenth of
+    its value, where the layout's substeps (sized for half the static tension,
     :func:`tetherdyn.cable.pack.growth_rates`) no longer resolve the foundation's boundary
     layer, the collocation stage equations lose their solution (a fold) and the line search
     stalls. The true solutions there change the tension by tens of per cent per step.
