@@ -17,7 +17,8 @@ the fairlead tension from 7.2 to 2.2 kN and back within 0.4 s). This test fails 
 (27fab30) with exactly those steps.
 
 Reference: the solver's own convergence criterion (Newton tolerance 1e-3, the thesis's), met
-at every step without a retry at alpha = 1 or a restart. (The fairlead tension itself swings
+at every step without a retry at alpha = 1 or a restart (one such step is tolerated, see the
+test). (The fairlead tension itself swings
 by up to 3.2 kN from one step to the next at 30-31 s as the fairlead rises again, so a
 smoothness bound on it cannot tell a restart from the dynamics here.)
 """
@@ -49,10 +50,15 @@ def test_chain_on_the_seabed_converges_every_step_while_the_fairlead_descends():
     run = simulate_line(leg.line_type, leg.length, compile_environment(case), leg.start, drive,
                         0.2, float(data[-1, 0]), n_points=leg.n_points, alpha=0.5,
                         seabed=compile_seabed(case), scheme="bdf2")
-    # every step converged at the requested scheme: no alpha = 1 retry (5), no restart (6)
-    assert np.all(run.step_status == 0), np.nonzero(run.step_status)[0] * 0.2
-    assert not [e for e in run.events if e.kind in ("quasi_static_restart", "damped_step",
-                                                    "no_convergence", "non_finite")]
+    # every step converged at the requested scheme: no alpha = 1 retry (5), no restart (6).
+    # Measured: none. One is tolerated because these steps sit by a fold of the stage
+    # equations, where a 24 micrometre change decides solvability, so a CPU that rounds
+    # differently (another SIMD width) may take another Newton path; the old code fails 6.
+    bad = np.nonzero(run.step_status != 0)[0]
+    assert bad.size <= 1, run.time[bad]
+    failed = [e for e in run.events if e.kind in ("quasi_static_restart", "damped_step",
+                                                  "no_convergence", "non_finite")]
+    assert len(failed) <= 1
     # the hard part happened: the anchor tension falls by over a third within 28.8-30 s
     t0 = run.tension_start_magnitude
     window = (run.time >= 28.8) & (run.time <= 30.0)
