@@ -29,9 +29,10 @@ A step whose Newton fails is first retried from the same start inside a **tensio
 region** (:func:`tetherdyn.cable.shooting.tension_trust`: no node's tension may fall below half
 its current value in one iteration). It is the same equation, so a step that converges there
 is an ordinary converged step (status 0). Why: on a chain resting on the seabed the full Newton
-step can take the tension near the touchdown to a few per cent of its value, where the layout's
+step can take the tension near the touchdown to under a tenth of its value, where the layout's
 substeps no longer resolve the foundation and the stage equations have no solution; the
-bundled three-leg example failed there (docs/examples.md, seventh session).
+bundled three-leg example failed there (docs/examples.md, seventh session). The alpha = 1
+retry below then starts from the trust-region attempt's best iterate.
 
 If that fails too, the step is retried once with alpha = 1 for that step only (status
 :data:`DAMPED`, event ``damped_step``): backward Euler damps the unresolved high-frequency
