@@ -86,7 +86,9 @@ def make_work(props: tuple) -> tuple:
     """Scratch arrays of the Newton solver for a packed line (allocated once per line).
 
     ``(A, F, Ft, dz, Yt, LU, B, J, stages, slopes, ya, yb, dphi, gacc, gtmp, pivots,
-    stage_rhs, LU_valid, stage_old, stage_step, slopes_base, band_pivots)``.
+    stage_rhs, LU_valid, stage_old, stage_step, slopes_base, band_pivots, step_guess,
+    step_slopes)``; the last two keep a time step's start (unknowns and stage slopes) for its
+    retry (:func:`tetherdyn.cable.step.line_step`).
     """
     m = int(props[1][I_NSEG])
     ns = int(props[1][I_NSUB])
@@ -96,7 +98,7 @@ def make_work(props: tuple) -> tuple:
             np.zeros((ns, 12)), np.zeros(6), np.zeros(6), np.zeros((6, 6)), np.zeros((6, 6)),
             np.zeros((6, 6)), np.zeros((ns, 12), dtype=np.int64), np.zeros((2, 6)),
             np.zeros(ns, dtype=np.int64), np.zeros(12), np.zeros(12), np.zeros((ns, 12)),
-            np.zeros(n, dtype=np.int64))
+            np.zeros(n, dtype=np.int64), np.zeros((m + 1, 6)), np.zeros((ns, 12)))
 
 
 @njit

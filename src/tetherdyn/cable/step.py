@@ -142,15 +142,16 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
     scheme = props[1][I_SCHEME]
     adt, gam = step_constants(scheme, dt, alpha)
     set_predictors(hist, adt, gam, scheme)
-    slopes0 = work[9].copy()
+    slopes, y_start, slopes_start = work[9], work[22], work[23]
     _start_guess(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, ynode, yprev, y, work)
+    y_start[:, :] = y
+    slopes_start[:, :] = slopes
     status, its, res = solve_bvp(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1,
                                  y, work, tol, max_iter, 0.0)
     if status != 0:
         # retry from the same start (guess and stage slopes) inside the tension trust region
-        work[9][:, :] = slopes0
-        _start_guess(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, ynode, yprev, y,
-                     work)
+        y[:, :] = y_start
+        slopes[:, :] = slopes_start
         status, its1, res = solve_bvp(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1,
                                       val1, y, work, tol, max_iter, TENSION_TRUST)
         its += its1

@@ -32,18 +32,16 @@ import pytest
 
 from tetherdyn.cable.ends import TabulatedMotion
 from tetherdyn.cable.simulate import simulate_line
-from tetherdyn.io.case import load_case
+from tetherdyn.io.case import example_path, load_case
 from tetherdyn.model.compile import compile_environment
 from tetherdyn.model.compile_lines import compile_line, compile_seabed
 
-EXAMPLE = (Path(__file__).resolve().parents[3] / "src" / "tetherdyn" / "examples"
-           / "three_leg_buoy_jonswap_current.yaml")
 PATH = Path(__file__).resolve().parent / "data" / "three_leg_leg1_fairlead.csv"
 
 
 @pytest.mark.slow
 def test_chain_on_the_seabed_converges_every_step_while_the_fairlead_descends():
-    case = load_case(EXAMPLE)
+    case = load_case(example_path("three_leg_buoy_jonswap_current"))
     leg = compile_line(case, 0)
     data = np.loadtxt(PATH, delimiter=",", comments="#", skiprows=5)
     drive = TabulatedMotion(data[:, 0], data[:, 1:4])
