@@ -68,6 +68,7 @@ class LineEvent:
         Arc length where it happened [m] (nan if not localized).
     kind : str
         ``"no_convergence"``, ``"damped_step"`` (converged only when retried with alpha = 1),
+        ``"lumped_step"`` (taken by the lumped-mass fallback), ``"quasi_static_restart"``,
         ``"slack_start"``, ``"slack_end"`` or ``"non_finite"``.
     message : str
         Human-readable description with the value (residual or tension).

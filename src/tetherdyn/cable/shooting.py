@@ -87,8 +87,9 @@ def make_work(props: tuple) -> tuple:
 
     ``(A, F, Ft, dz, Yt, LU, B, J, stages, slopes, ya, yb, dphi, gacc, gtmp, pivots,
     stage_rhs, LU_valid, stage_old, stage_step, slopes_base, band_pivots, step_guess,
-    step_slopes)``; the last two keep a time step's start (unknowns and stage slopes) for its
-    retry (:func:`tetherdyn.cable.step.line_step`).
+    step_slopes, lumped)``; ``step_guess`` and ``step_slopes`` keep a time step's start (unknowns
+    and stage slopes) for its retry (:func:`tetherdyn.cable.step.line_step`), ``lumped`` is the
+    scratch of the lumped-mass fallback step (:func:`lumped_work`).
     """
     m = int(props[1][I_NSEG])
     ns = int(props[1][I_NSUB])
@@ -98,7 +99,21 @@ def make_work(props: tuple) -> tuple:
             np.zeros((ns, 12)), np.zeros(6), np.zeros(6), np.zeros((6, 6)), np.zeros((6, 6)),
             np.zeros((6, 6)), np.zeros((ns, 12), dtype=np.int64), np.zeros((2, 6)),
             np.zeros(ns, dtype=np.int64), np.zeros(12), np.zeros(12), np.zeros((ns, 12)),
-            np.zeros(n, dtype=np.int64), np.zeros((m + 1, 6)), np.zeros((ns, 12)))
+            np.zeros(n, dtype=np.int64), np.zeros((m + 1, 6)), np.zeros((ns, 12)),
+            lumped_work(ns + 1))
+
+
+def lumped_work(n_nodes: int) -> tuple:
+    """Scratch of :func:`tetherdyn.cable.lumped.lumped_step` for ``n_nodes`` substep nodes:
+    ``(link forces, link stiffnesses, node loads, load Jacobians, node tension, Jacobian block,
+    positions, trial positions, residual, trial residual, correction, banded matrix, pivots)``.
+    """
+    ns = n_nodes - 1
+    n = 3 * n_nodes
+    return (np.zeros((ns, 3)), np.zeros((ns, 3, 3)), np.zeros((n_nodes, 3)),
+            np.zeros((n_nodes, 3, 3)), np.zeros(3), np.zeros((6, 6)), np.zeros((n_nodes, 3)),
+            np.zeros((n_nodes, 3)), np.zeros(n), np.zeros(n), np.zeros(n), np.zeros((n, W)),
+            np.zeros(n, dtype=np.int64))
 
 
 @njit
@@ -127,8 +142,8 @@ def shoot_segment(props, env, hist, j, dyn, adt, gam, t, y0, work, jac, rec, yno
             return False
         if commit != 0:
             p1x, p1y, p1z, p2x, p2y, p2z = stage_positions(props, k, ya, cw[4][k])
-            _commit_row(hist, 2 * k, p1x, p1y, p1z, adt, gam, commit)
-            _commit_row(hist, 2 * k + 1, p2x, p2y, p2z, adt, gam, commit)
+            commit_row(hist, 2 * k, p1x, p1y, p1z, adt, gam, commit)
+            commit_row(hist, 2 * k + 1, p2x, p2y, p2z, adt, gam, commit)
         if jac:
             for r in range(6):
                 for c in range(6):
@@ -145,7 +160,7 @@ def shoot_segment(props, env, hist, j, dyn, adt, gam, t, y0, work, jac, rec, yno
 
 
 @njit
-def _commit_row(hist, e, x, y, z, adt, gam, mode):
+def commit_row(hist, e, x, y, z, adt, gam, mode):
     """Advance the history of point e to position (x, y, z): mode 1 a time step (the level
     before is kept for BDF2), mode 2 at rest there."""
     if mode == 1:
@@ -365,5 +380,5 @@ def record_nodes(props, env, hist, dyn, adt, gam, t, y, ynode, work, commit):
     if commit != 0:
         ns = ynode.shape[0] - 1
         for k in range(ns + 1):
-            _commit_row(hist, 2 * ns + k, ynode[k, 0], ynode[k, 1], ynode[k, 2], adt, gam,
+            commit_row(hist, 2 * ns + k, ynode[k, 0], ynode[k, 1], ynode[k, 2], adt, gam,
                         commit)

@@ -36,11 +36,13 @@ from tetherdyn.cable.statics import (
 from tetherdyn.cable.step import (
     DAMPED,
     EV_DAMPED,
+    EV_LUMPED,
     EV_NO_CONVERGENCE,
     EV_NON_FINITE,
     EV_RESTART,
     EV_SLACK_END,
     EV_SLACK_START,
+    LUMPED,
     RESTARTED,
     run_line,
 )
@@ -66,7 +68,8 @@ def scheme_code(scheme: str) -> int:
 
 _EVENT_NAMES = {EV_NO_CONVERGENCE: "no_convergence", EV_SLACK_START: "slack_start",
                 EV_SLACK_END: "slack_end", EV_NON_FINITE: "non_finite",
-                EV_DAMPED: "damped_step", EV_RESTART: "quasi_static_restart"}
+                EV_DAMPED: "damped_step", EV_RESTART: "quasi_static_restart",
+                EV_LUMPED: "lumped_step"}
 
 
 class PreparedLine:
@@ -299,7 +302,8 @@ def simulate_line(
                                 f"{kind} at t = {ev_t[i]:.6g} s{where} "
                                 f"({what} {ev_v[i]:.3g}{unit})"))
     n_damped = int(np.count_nonzero(stat == DAMPED))
-    n_fail = int(np.count_nonzero(stat)) - n_damped
+    n_lumped = int(np.count_nonzero(stat == LUMPED))
+    n_fail = int(np.count_nonzero(stat)) - n_damped - n_lumped
     msg = "all steps converged" if n_fail == 0 else f"{n_fail} of {n_steps} steps did not converge"
     if n_damped:
         msg += f"; {n_damped} converged only with alpha = 1 for that step"
@@ -307,6 +311,8 @@ def simulate_line(
     if n_restart:
         msg += (f" ({n_restart} of them restarted the line from its quasi-static equilibrium "
                 f"at that time)")
+    if n_lumped:
+        msg += f"; {n_lumped} steps taken by the lumped-mass fallback (slack)"
     if n_ev > MAX_EVENTS:
         msg += f"; {n_ev} events, the first {MAX_EVENTS} kept"
     return LineRun(

@@ -66,6 +66,7 @@ import numpy as np
 from tetherdyn._jit import njit
 from tetherdyn.cable.banded import band_apply, band_factor
 from tetherdyn.cable.ends import end_condition
+from tetherdyn.cable.lumped import lumped_step
 from tetherdyn.cable.rhs import I_SCHEME, P_LREF, P_TREF, P_TSLACK, set_predictors
 from tetherdyn.cable.shooting import (
     NON_FINITE,
@@ -77,11 +78,15 @@ from tetherdyn.cable.shooting import (
 
 EV_NO_CONVERGENCE, EV_SLACK_START, EV_SLACK_END, EV_NON_FINITE, EV_DAMPED = 1, 2, 3, 4, 5
 EV_RESTART = 6
+EV_LUMPED = 7
 #: step status: converged only after retrying the step with alpha = 1
 DAMPED = 5
 #: step status: the dynamic step failed; the line was restarted at rest from its quasi-static
 #: equilibrium at the new end positions
 RESTARTED = 6
+#: step status: the dynamic step failed and was taken by the lumped-mass fallback
+#: (:mod:`tetherdyn.cable.lumped`) at the requested scheme
+LUMPED = 7
 #: Newton iteration limit of the quasi-static restart.
 RESTART_MAX_ITER = 100
 
@@ -169,6 +174,15 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
             res = res2
         elif st2 != NON_FINITE:
             res = res2
+    if status != 0 and status != DAMPED:
+        # the same step as a lumped-mass chain of tension-only links, at the requested scheme
+        adt, gam = step_constants(scheme, dt, alpha)
+        set_predictors(hist, adt, gam, scheme)
+        ok, its4, res4 = lumped_step(props, env, state, work, t_new, adt, gam, bc0, val0, bc1,
+                                     val1, tol)
+        its += its4
+        if ok:
+            return LUMPED, its, res4
     if status != 0 and status != DAMPED:
         # quasi-static restart: the equilibrium at the new end positions (fluid velocity at
         # t_new for the drag), from the last accepted shape; the line is then at rest there
@@ -341,6 +355,9 @@ def run_line(props, env, state, work, dt, alpha, n_steps, code0, par0, tab0, cod
                 where = math.nan
             elif st == RESTARTED:
                 kind = EV_RESTART
+                where = math.nan
+            elif st == LUMPED:
+                kind = EV_LUMPED
                 where = math.nan
             else:
                 kind = EV_NO_CONVERGENCE

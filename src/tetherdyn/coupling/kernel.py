@@ -52,7 +52,7 @@ from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W, N_STATE
 from tetherdyn.buoy.time_loop import HYDRO, buoy_rhs, buoy_step, make_workspace
 from tetherdyn.cable.rhs import P_TSLACK
 from tetherdyn.cable.shooting import NON_FINITE
-from tetherdyn.cable.step import DAMPED, RESTARTED, end_stiffness, line_step
+from tetherdyn.cable.step import DAMPED, LUMPED, RESTARTED, end_stiffness, line_step
 from tetherdyn.integrate.steps import push_history, relative_change
 from tetherdyn.kinematics.euler_parameters import norm
 from tetherdyn.kinematics.points import point_position
@@ -90,6 +90,8 @@ EV_COUPLING, EV_LINE_NO_CONV, EV_SLACK_START, EV_SLACK_END, EV_LINE_NONFINITE = 
 EV_LINE_DAMPED = 9
 #: A failed line step handled by a quasi-static restart (cable status RESTARTED).
 EV_LINE_RESTART = 10
+#: A failed line step taken by the lumped-mass fallback (cable status LUMPED).
+EV_LINE_LUMPED = 11
 EV_BUOY_CORRECTOR, EV_BUOY_NONFINITE, EV_BUOY_SINGULAR = 6, 7, 8
 
 
@@ -508,7 +510,8 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
             break
         line_failed = False
         for i in range(n_legs):
-            if lst[i] != 0 and lst[i] != DAMPED:
+            # a damped (alpha = 1) or lumped-mass fallback step converged: not a failure
+            if lst[i] != 0 and lst[i] != DAMPED and lst[i] != LUMPED:
                 line_failed = True
         if not (err < ctol) or line_failed:
             # a step whose buoy-line iteration or any line solve failed is not converged
@@ -534,6 +537,8 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
                     kind = EV_LINE_DAMPED
                 elif lst[i] == RESTARTED:
                     kind = EV_LINE_RESTART
+                elif lst[i] == LUMPED:
+                    kind = EV_LINE_LUMPED
                 _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, i, kind, lres[i])
             tmin = _min_tension(state[1])
             tsl = legs[i][0][0][P_TSLACK]

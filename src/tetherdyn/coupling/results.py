@@ -14,7 +14,8 @@ __all__ = ["CHUNK_KEYS", "EVENT_NAMES", "CoupledEvent", "CoupledRun", "add_shape
 EVENT_NAMES = {1: "coupling_not_converged", 2: "line_no_convergence", 3: "slack_start",
                4: "slack_end", 5: "line_non_finite", 6: "buoy_corrector_not_converged",
                7: "buoy_non_finite", 8: "buoy_singular_mass_matrix",
-               9: "line_damped_step", 10: "line_quasi_static_restart"}
+               9: "line_damped_step", 10: "line_quasi_static_restart",
+               11: "line_lumped_step"}
 
 #: Keys of the per-step arrays of a chunk (and of :class:`CoupledRun`), with shape and unit.
 CHUNK_KEYS = {
@@ -176,6 +177,13 @@ def run_message(status: int, done: int, dt: float, n_bad: int, events: list, ite
     n_line = sum(e.kind in ("line_no_convergence", "line_non_finite") for e in events)
     if n_line:
         msg += f"; {n_line} line solves failed (see events)"
+    n_lumped = sum(e.kind == "line_lumped_step" for e in events)
+    if n_lumped:
+        msg += (f"; {n_lumped} line steps taken by the lumped-mass fallback (slack; see "
+                "events)")
+    n_restart = sum(e.kind == "line_quasi_static_restart" for e in events)
+    if n_restart:
+        msg += f"; {n_restart} line quasi-static restarts"
     return msg
 
 

@@ -64,7 +64,7 @@ from tetherdyn._jit import njit
 from tetherdyn.buoy.rigid_body import solve6_inplace
 from tetherdyn.cable.rhs import P_TSLACK
 from tetherdyn.cable.shooting import NON_FINITE
-from tetherdyn.cable.step import DAMPED
+from tetherdyn.cable.step import DAMPED, LUMPED
 from tetherdyn.coupling.kernel import _min_tension, _store_shapes
 from tetherdyn.coupling.small_angle_equations import (
     FD_MAXIT,
@@ -99,6 +99,7 @@ ST_OK, ST_NONFINITE, ST_SINGULAR = 0, 1, 2
 # codes start at 20 so that the large-angle loop can add codes without a clash)
 EV_COUPLING, EV_LINE_NO_CONV, EV_SLACK_START, EV_SLACK_END, EV_LINE_NONFINITE = 1, 2, 3, 4, 5
 EV_BUOY_NONFINITE, EV_BUOY_SINGULAR, EV_LINE_DAMPED = 7, 8, 9
+EV_LINE_LUMPED = 11
 EV_RETRIED = 20
 #: Step halvings of the Newton line search.
 MAX_HALVINGS = 4
@@ -327,6 +328,8 @@ def run_block_small_angle(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f,
                     kind = EV_LINE_NONFINITE
                 elif lst[i] == DAMPED:
                     kind = EV_LINE_DAMPED
+                elif lst[i] == LUMPED:
+                    kind = EV_LINE_LUMPED
                 _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, i, kind, lres[i])
             tmin = _min_tension(state[1])
             tsl = legs[i][0][0][P_TSLACK]

@@ -1,0 +1,297 @@
+"""Fallback time step of a line as an implicit lumped-mass chain of tension-only links (kernel).
+
+The direct integration method integrates the cable ODE in arc length with the tangent
+:math:`\\mathbf T/T`; where the tension falls to zero the tangent is undefined and the shooting
+Newton fails (MODEL.md section 1: slack "must be detected and handled"). A chain whose touchdown
+goes slack as the fairlead drops fast (the three-leg example at 38.4-40 s) is the case.
+When a dynamic step fails (:func:`tetherdyn.cable.step.line_step`), the same time step is
+taken instead on the same substep nodes, with the same time scheme, loads and history, by a
+finite-difference (lumped-mass) discretization in s that needs no tangent:
+
+.. math::
+
+   \\mathbf F_{k+1/2} - \\mathbf F_{k-1/2} = \\bar h_k \\, \\mathbf g(\\mathbf r_k),
+   \\qquad \\mathbf F_{k+1/2} = T(\\varepsilon_{k+1/2})\\, \\mathbf e_{k+1/2},
+   \\quad \\varepsilon_{k+1/2} = \\frac{|\\mathbf r_{k+1} - \\mathbf r_k|}{h_{k+1/2}} - 1,
+
+for every interior node k (:math:`\\bar h_k` the mean of the two adjacent substep lengths),
+with :math:`T(\\varepsilon)` the inverse of the line's strain law for :math:`\\varepsilon > 0`
+and **zero for** :math:`\\varepsilon \\le 0` (a link carries no compression), and
+:math:`\\mathbf g = d\\mathbf T/ds` of :func:`tetherdyn.cable.rhs.line_rhs` at the node: inertia
+through the step's velocity and acceleration relations (thesis 2.15 or BDF2, from the node's own
+history row), weight, Morison drag and added mass, seabed foundation and friction. It is the
+discrete form of the same equation (2.10) with (2.9) replaced by the links' constitutive law,
+second order in the substep length. Ends: a position condition fixes the end node; a force
+condition balances the end half-link. The unknowns are the 3 (S + 1) node positions; Newton's
+matrix is block tridiagonal (solved by :mod:`tetherdyn.cable.banded`), the link stiffness
+:math:`dT/d\\varepsilon / h\\, \\mathbf e \\mathbf e^T + T/l\\,(\\mathbf I - \\mathbf e
+\\mathbf e^T)` exact and the loads' position derivative from
+:func:`tetherdyn.cable.rhs_jacobian.line_rhs_jacobian` (their dependence on the tangent, through
+the drag decomposition, is left out of the matrix, not out of the residual).
+
+On convergence the step is committed like a shooting step: node positions and tensions
+(interior nodes: the mean of the two links; ends: the link's force less the end half-link's
+load), the stage points' positions interpolated linearly between their substep's nodes, and the
+history advanced by the scheme's relations. This is how peer codes treat slack lines (MoorDyn's
+tension-only segments, peer-tools.md), applied here only to the steps the direct method cannot
+take.
+"""
+
+from __future__ import annotations
+
+import math
+
+from tetherdyn._jit import njit
+from tetherdyn.cable.banded import KL, W, band_solve
+from tetherdyn.cable.collocation import SQ3_6
+from tetherdyn.cable.rhs import I_LAW, P_EA, P_LREF, P_TFLOOR, P_TREF, line_rhs
+from tetherdyn.cable.rhs_jacobian import line_rhs_jacobian, strain_slope
+from tetherdyn.cable.shooting import ARMIJO, MAX_HALVINGS, commit_row
+
+#: Newton iteration limit of the lumped step.
+LUMPED_MAX_ITER = 200
+C1, C2 = 0.5 - SQ3_6, 0.5 + SQ3_6
+
+
+@njit
+def tension_of_strain(rp, ip, table, eps):
+    """Tension T >= 0 [N] of a link at strain ``eps`` [-] and dT/d eps [N]: the inverse of the
+    line's strain law, zero for eps <= 0 (no compression)."""
+    if not (eps > 0.0):
+        return 0.0, 0.0
+    if ip[I_LAW] == 0:
+        return rp[P_EA] * eps, rp[P_EA]
+    e0, d0 = strain_slope(rp, ip, table, 0.0)
+    t = eps / d0
+    for _ in range(60):
+        e, d = strain_slope(rp, ip, table, t)
+        step = (eps - e) / d
+        t = max(t + step, 0.5 * t)
+        if abs(step) <= 1e-13 * max(t, 1.0):
+            break
+    e, d = strain_slope(rp, ip, table, t)
+    return t, 1.0 / d
+
+
+@njit
+def _links(props, r, fseg, kseg):
+    """Link force vectors fseg (S, 3) [N] and link stiffness matrices kseg (S, 3, 3) [N/m]."""
+    rp, ip, table, sub_s = props[0], props[1], props[2], props[3]
+    for k in range(r.shape[0] - 1):
+        h = sub_s[k + 1] - sub_s[k]
+        dx, dy, dz = r[k + 1, 0] - r[k, 0], r[k + 1, 1] - r[k, 1], r[k + 1, 2] - r[k, 2]
+        ln = math.sqrt(dx * dx + dy * dy + dz * dz)
+        ex, ey, ez = (dx / ln, dy / ln, dz / ln) if ln > 0.0 else (0.0, 0.0, 0.0)
+        t, dt = tension_of_strain(rp, ip, table, ln / h - 1.0)
+        fseg[k, 0], fseg[k, 1], fseg[k, 2] = t * ex, t * ey, t * ez
+        kt = dt / h
+        kg = t / ln if ln > 0.0 else 0.0
+        e = (ex, ey, ez)
+        for i in range(3):
+            for j in range(3):
+                kseg[k, i, j] = (kt - kg) * e[i] * e[j] + (kg if i == j else 0.0)
+
+
+@njit
+def _node_tension(fseg, r, k, floor, out):
+    """Tension vector used for a node's loads: the mean of its links, or the floor along the
+    chord where that is slack (the load decomposition needs a direction)."""
+    ns = fseg.shape[0]
+    lo, hi = max(k - 1, 0), min(k, ns - 1)
+    for c in range(3):
+        out[c] = 0.5 * (fseg[lo, c] + fseg[hi, c])
+    if out[0] ** 2 + out[1] ** 2 + out[2] ** 2 < floor * floor:
+        a, b = max(k - 1, 0), min(k + 1, ns)
+        cx, cy, cz = r[b, 0] - r[a, 0], r[b, 1] - r[a, 1], r[b, 2] - r[a, 2]
+        cl = math.sqrt(cx * cx + cy * cy + cz * cz)
+        if cl > 0.0:
+            out[0], out[1], out[2] = floor * cx / cl, floor * cy / cl, floor * cz / cl
+
+
+@njit
+def _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, f, a, jac, lw):
+    """Scaled residual f (3 (S+1)) and with ``jac`` the banded matrix a of the lumped step at
+    node positions r (S+1, 3); returns the merit 0.5 |f|^2 (inf if not finite). ``lw`` is the
+    lumped work tuple (links, stiffness, loads, load Jacobian, tension, Jacobian scratch)."""
+    rp, ip, table, sub_s = props[0], props[1], props[2], props[3]
+    fseg, kseg, g, gj, tv, jout = lw[0], lw[1], lw[2], lw[3], lw[4], lw[5]
+    ns = r.shape[0] - 1
+    n = 3 * (ns + 1)
+    lref, tref = rp[P_LREF], rp[P_TREF]
+    floor = rp[P_TFLOOR]
+    if jac:
+        for i in range(n):
+            for c in range(W):
+                a[i, c] = 0.0
+    _links(props, r, fseg, kseg)
+    e0 = 2 * ns
+    for k in range(ns + 1):
+        _node_tension(fseg, r, k, floor, tv)
+        if jac:
+            out = line_rhs_jacobian(rp, ip, table, env, hist, e0 + k, 1, adt, gam, t, r[k, 0],
+                                    r[k, 1], r[k, 2], tv[0], tv[1], tv[2], jout, 0, False)
+            for i in range(3):
+                for j in range(3):
+                    gj[k, i, j] = jout[3 + i, j]
+        else:
+            out = line_rhs(rp, ip, table, env, hist, e0 + k, 1, adt, gam, t, r[k, 0], r[k, 1],
+                           r[k, 2], tv[0], tv[1], tv[2])
+        g[k, 0], g[k, 1], g[k, 2] = out[3], out[4], out[5]
+    for k in range(ns + 1):
+        hl = sub_s[k] - sub_s[k - 1] if k > 0 else 0.0
+        hr = sub_s[k + 1] - sub_s[k] if k < ns else 0.0
+        hb = 0.5 * (hl + hr)
+        fixed = (k == 0 and bc0 == 0) or (k == ns and bc1 == 0)
+        for i in range(3):
+            row = 3 * k + i
+            if fixed:
+                val = v0[i] if k == 0 else v1[i]
+                f[row] = (r[k, i] - val) / lref
+                if jac:
+                    a[row, row - row + KL] = 1.0
+                continue
+            acc = -hb * g[k, i]
+            if k < ns:
+                acc += fseg[k, i]
+            else:
+                acc += v1[i]  # F_{S-1/2} + (h/2) g = T(L) = v1
+            if k > 0:
+                acc -= fseg[k - 1, i]
+            else:
+                acc += v0[i]  # F_{1/2} - (h/2) g = T(0) = -v0
+            f[row] = acc / tref
+            if jac:
+                for j in range(3):
+                    col = 3 * k + j
+                    d = -hb * gj[k, i, j]
+                    if k < ns:
+                        d -= kseg[k, i, j]
+                        a[row, col + 3 - row + KL] += kseg[k, i, j] * lref / tref
+                    if k > 0:
+                        d -= kseg[k - 1, i, j]
+                        a[row, col - 3 - row + KL] += kseg[k - 1, i, j] * lref / tref
+                    a[row, col - row + KL] += d * lref / tref
+    acc = 0.0
+    for i in range(n):
+        acc += f[i] * f[i]
+    if not math.isfinite(acc):
+        return math.inf
+    return 0.5 * acc
+
+
+@njit
+def lumped_step(props, env, state, work, t, adt, gam, bc0, v0, bc1, v1, tol):
+    """Take the step to t [s] as the lumped-mass chain (module docstring), from the extrapolated
+    node positions; on convergence commit it to ``state`` like a shooting step.
+
+    The predictors of the step must already be in the history (``set_predictors``). Returns
+    ``(converged, iterations, largest scaled residual)``; on failure the state is untouched.
+    """
+    hist, ynode, yprev, yseg = state[0], state[1], state[2], state[3]
+    lw = work[24]
+    r, rt, f, ft, dz, a = lw[6], lw[7], lw[8], lw[9], lw[10], lw[11]
+    piv = lw[12]
+    rp = props[0]
+    lref = rp[P_LREF]
+    ns = ynode.shape[0] - 1
+    n = 3 * (ns + 1)
+    for k in range(ns + 1):
+        for c in range(3):
+            r[k, c] = 2.0 * ynode[k, c] - yprev[k, c]
+    for c in range(3):
+        if bc0 == 0:
+            r[0, c] = v0[c]
+        if bc1 == 0:
+            r[ns, c] = v1[c]
+    merit = _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, f, a, True, lw)
+    if not math.isfinite(merit):
+        return False, 0, math.inf
+    res = 0.0
+    for i in range(n):
+        res = max(res, abs(f[i]))
+    done = False
+    its = 0
+    for it in range(1, LUMPED_MAX_ITER + 1):
+        its = it
+        for i in range(n):
+            dz[i] = -f[i]
+        if not band_solve(a, dz, n, piv):
+            return False, it, math.inf
+        change = 0.0
+        for i in range(n):
+            change = max(change, abs(dz[i]))
+        lam = 1.0
+        accepted = False
+        mt = math.inf
+        for _ in range(MAX_HALVINGS):
+            for k in range(ns + 1):
+                for c in range(3):
+                    rt[k, c] = r[k, c] + lam * dz[3 * k + c] * lref
+            mt = _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, rt, ft, a, False,
+                           lw)
+            if mt <= (1.0 - 2.0 * ARMIJO * lam) * merit:
+                accepted = True
+                break
+            lam *= 0.5
+        if not accepted:
+            # no decrease: converged if already at round-off level, else failed
+            done = res <= tol
+            break
+        for k in range(ns + 1):
+            for c in range(3):
+                r[k, c] = rt[k, c]
+        res = 0.0
+        for i in range(n):
+            res = max(res, abs(ft[i]))
+        if lam * change <= tol and res <= tol:
+            done = True
+            break
+        merit = _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, f, a, True, lw)
+        if not math.isfinite(merit):
+            return False, it, math.inf
+    if not done:
+        return False, its, res
+    _commit(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, ynode, yprev, yseg, work, lw)
+    return True, its, res
+
+
+@njit
+def _commit(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, ynode, yprev, yseg, work, lw):
+    """Advance the state to the converged lumped step: nodes, stage points, history, guesses."""
+    sub_s, seg = props[3], props[4]
+    fseg, g = lw[0], lw[2]
+    ns = ynode.shape[0] - 1
+    _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, lw[8], lw[11], False, lw)
+    for k in range(ns + 1):
+        for c in range(6):
+            yprev[k, c] = ynode[k, c]
+    for k in range(ns + 1):
+        for c in range(3):
+            ynode[k, c] = r[k, c]
+            if k == 0:
+                tk = fseg[0, c] - 0.5 * (sub_s[1] - sub_s[0]) * g[0, c]
+            elif k == ns:
+                tk = fseg[ns - 1, c] + 0.5 * (sub_s[ns] - sub_s[ns - 1]) * g[ns, c]
+            else:
+                tk = 0.5 * (fseg[k - 1, c] + fseg[k, c])
+            ynode[k, 3 + c] = tk
+    slopes = work[9]
+    for k in range(ns):
+        h = sub_s[k + 1] - sub_s[k]
+        p = (r[k, 0] + C1 * (r[k + 1, 0] - r[k, 0]), r[k, 1] + C1 * (r[k + 1, 1] - r[k, 1]),
+             r[k, 2] + C1 * (r[k + 1, 2] - r[k, 2]))
+        q = (r[k, 0] + C2 * (r[k + 1, 0] - r[k, 0]), r[k, 1] + C2 * (r[k + 1, 1] - r[k, 1]),
+             r[k, 2] + C2 * (r[k + 1, 2] - r[k, 2]))
+        commit_row(hist, 2 * k, p[0], p[1], p[2], adt, gam, 1)
+        commit_row(hist, 2 * k + 1, q[0], q[1], q[2], adt, gam, 1)
+        for c in range(6):
+            sl = (ynode[k + 1, c] - ynode[k, c]) / h
+            slopes[k, c] = sl
+            slopes[k, 6 + c] = sl
+    for k in range(ns + 1):
+        commit_row(hist, 2 * ns + k, r[k, 0], r[k, 1], r[k, 2], adt, gam, 1)
+    for j in range(yseg.shape[0]):
+        for c in range(6):
+            yseg[j, c] = ynode[seg[j], c]
+
+

@@ -1,0 +1,133 @@
+"""The lumped-mass fallback step (``tetherdyn.cable.lumped``) against closed forms.
+
+The fallback takes a time step that the shooting Newton cannot (a slack line: the tangent
+T / |T| of the direct method is undefined at T = 0) as a chain of tension-only links on the same
+substep nodes, with the same loads, time scheme and history. References: the inverse of each
+strain law in closed form; a hanging chain with a clump weight (tension linear in s, top tension
+= clump + w L) staying at rest; a slack line in vacuum falling freely (z = z0 - g t^2 / 2, T = 0).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from tetherdyn.cable.ends import FixedEnd, ForceEnd
+from tetherdyn.cable.lumped import lumped_step, tension_of_strain
+from tetherdyn.cable.properties import ElasticLaw, LineType, PolynomialLaw, TableLaw
+from tetherdyn.cable.results import LineStatics
+from tetherdyn.cable.rhs import set_predictors
+from tetherdyn.cable.shooting import commit_row
+from tetherdyn.cable.simulate import prepare_line
+from tetherdyn.cable.step import step_constants
+from tetherdyn.waves.field import empty_env
+
+G = 9.81
+
+
+def _props(law):
+    lt = LineType(0.02, 1.0, 0.0, 0.0, 0.0, law=law)
+    env = empty_env(100.0, 0.0, G)
+    prep = prepare_line(lt, 10.0, env, FixedEnd([0.0, 0.0, -20.0]), FixedEnd([0.0, 0.0, -9.99]),
+                        0.1, 11)
+    return prep.props
+
+
+@pytest.mark.parametrize("eps", [1e-6, 1e-3, 0.02, 0.08])
+def test_link_tension_inverts_each_strain_law(eps):
+    # closed forms of the laws themselves: T = EA eps; c1 e + c2 e^2 + c3 e^3; the table's
+    # linear interpolation. Tolerance 1e-10: the inverse is a Newton solve to 1e-13.
+    cases = [(ElasticLaw(2.0e6), 2.0e6 * eps),
+             (PolynomialLaw((1.0e6, 5.0e6, 2.0e7), 0.1),
+              1.0e6 * eps + 5.0e6 * eps**2 + 2.0e7 * eps**3),
+             (TableLaw(np.array([0.0, 0.01, 0.05, 0.1]), np.array([0.0, 1.0e4, 8.0e4, 2.0e5])),
+              float(np.interp(eps, [0.0, 0.01, 0.05, 0.1], [0.0, 1.0e4, 8.0e4, 2.0e5])))]
+    for law, expected in cases:
+        rp, ip, table = _props(law)[:3]
+        t, dt = tension_of_strain(rp, ip, table, eps)
+        assert t == pytest.approx(expected, rel=1e-10)
+        assert dt > 0.0
+
+
+@pytest.mark.parametrize("eps", [0.0, -1e-9, -0.3])
+def test_a_link_carries_no_compression(eps):
+    rp, ip, table = _props(ElasticLaw(2.0e6))[:3]
+    assert tension_of_strain(rp, ip, table, eps) == (0.0, 0.0)
+
+
+def test_hanging_chain_with_a_clump_weight_stays_at_rest():
+    # in vacuum a vertical chain (1 kg/m, 10 m) holding a 100 N clump: T(s) = 100 + w s, so the
+    # top tension is 100 + w L = 198.1 N; from that static state the lumped step must keep the
+    # line at rest (its links are exact for a linear tension profile).
+    lt = LineType(0.02, 1.0, 0.0, 0.0, 0.0, law=ElasticLaw(1.0e6))
+    env = empty_env(100.0, 0.0, G)
+    clump = ForceEnd([0.0, 0.0, -100.0])
+    prep = prepare_line(lt, 10.0, env, clump, FixedEnd([0.0, 0.0, -1.0]), 0.1, 21, 0.5,
+                        None, None, None, None, "bdf2")
+    hist, ynode = prep.state[0], prep.state[1]
+    z_static = ynode[:, 2].copy()
+    adt, gam = step_constants(1, 0.1, 0.5)
+    set_predictors(hist, adt, gam, 1)
+    ok, its, res = lumped_step(prep.props, env, prep.state, prep.work, 0.1, adt, gam, 1,
+                               np.array([0.0, 0.0, -100.0]), 0, np.array([0.0, 0.0, -1.0]),
+                               1e-10)
+    assert ok
+    w = 1.0 * G
+    # tensions: top = clump + w L, bottom = clump (tolerance 1e-6 relative: the solve's 1e-10
+    # scaled residual and round-off)
+    assert np.linalg.norm(ynode[-1, 3:6]) == pytest.approx(100.0 + w * 10.0, rel=1e-6)
+    assert np.linalg.norm(ynode[0, 3:6]) == pytest.approx(100.0, rel=1e-6)
+    # at rest: no node moved by more than 1e-9 m (the static stretch is 1e-4 m)
+    assert np.max(np.abs(ynode[:, 2] - z_static)) < 1e-9
+
+
+def test_slack_line_in_vacuum_falls_freely():
+    # a straight horizontal line at its natural length (T = 0) with both ends free, in vacuum:
+    # it must fall rigidly, unstretched and without tension, every node with acceleration -g, and
+    # follow z0 - g t^2 / 2. The lumped step is driven directly here: through simulate_line the
+    # direct method's shooting "converges" on such a slack line with spurious tensions of up to
+    # 300 N (it has no tangent at T = 0), which is why a slack line needs the fallback.
+    lt = LineType(0.02, 1.0, 0.0, 0.0, 0.0, law=ElasticLaw(1.0e6))
+    env = empty_env(100.0, 0.0, G)
+    s = np.linspace(0.0, 10.0, 11)
+    init = LineStatics(s=s, position=np.column_stack((s, 0 * s, -5.0 + 0 * s)),
+                       tension_vector=np.zeros((11, 3)), tension=np.zeros(11),
+                       touchdown_s=float("nan"), end_force_start=np.zeros(3),
+                       end_force_end=np.zeros(3), iterations=0, residual=0.0, converged=True)
+    dt = 0.05
+    free = np.zeros(3)
+    prep = prepare_line(lt, 10.0, env, FixedEnd([0.0, 0.0, -5.0]), FixedEnd([10.0, 0.0, -5.0]),
+                        dt, 11, 0.5, None, init, None, None, "bdf2")
+    hist, ynode = prep.state[0], prep.state[1]
+    ns = ynode.shape[0] - 1
+    # the state at rest, straight (the direct method's own initialization crumples a T = 0 line
+    # within each segment, as its tangent has no direction there)
+    sub_s = prep.props[3]
+    for k in range(ns + 1):
+        ynode[k] = (sub_s[k], 0.0, -5.0, 0.0, 0.0, 0.0)
+        commit_row(hist, 2 * ns + k, sub_s[k], 0.0, -5.0, 1.0, 0.0, 2)
+    for k in range(ns):
+        for i, c in enumerate((0.5 - np.sqrt(3.0) / 6.0, 0.5 + np.sqrt(3.0) / 6.0)):
+            x = sub_s[k] + c * (sub_s[k + 1] - sub_s[k])
+            commit_row(hist, 2 * k + i, x, 0.0, -5.0, 1.0, 0.0, 2)
+    prep.state[2][:, :] = ynode
+    x0 = ynode[:, 0].copy()
+    adt, gam = step_constants(1, dt, 0.5)
+    for n in range(1, 21):
+        t = n * dt
+        set_predictors(hist, adt, gam, 1)
+        ok, its, res = lumped_step(prep.props, env, prep.state, prep.work, t, adt, gam, 1, free,
+                                   1, free, 1e-8)
+        assert ok, t
+        # the weight is the only load: every node's acceleration is -g (to the solve's 1e-8
+        # scaled residual), the line falls rigidly (1e-9 m) without tension (1e-6 N)
+        np.testing.assert_allclose(hist[2 * ns:, 8], -G, rtol=0.0, atol=1e-6)
+        assert np.ptp(ynode[:, 2]) < 1e-9
+        assert np.max(np.abs(ynode[:, 0] - x0)) < 1e-9
+        assert np.max(np.abs(ynode[:, 3:6])) < 1e-6
+    # the fall against the closed form g t^2 / 2: BDF2 started from a history at rest switches
+    # the acceleration on at t = 0 and lags the continuous fall (measured 4.678 m against
+    # 4.905 m at t = 1 s, dt = 0.05 s), by less than one step: between g (t - dt)^2 / 2 and
+    # g t^2 / 2
+    fall = -5.0 - ynode[0, 2]
+    assert 0.5 * G * (1.0 - dt) ** 2 < fall < 0.5 * G * 1.0**2, fall
