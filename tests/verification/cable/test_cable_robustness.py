@@ -45,9 +45,10 @@ def _run(dt, alpha, duration, amp=AMP):
 
 
 def _failed(run):
-    # a quasi-static restart is a failed dynamic step, handled (test_cable_time_schemes.py)
+    # a quasi-static restart or a lumped-mass fallback step is a failed step of the direct
+    # method, handled (test_cable_time_schemes.py, test_cable_lumped_step.py)
     return [e for e in run.events
-            if e.kind in ("no_convergence", "non_finite", "quasi_static_restart")]
+            if e.kind in ("no_convergence", "non_finite", "quasi_static_restart", "lumped_step")]
 
 
 def test_snap_load_matches_axial_impedance():
@@ -100,6 +101,6 @@ def test_two_leg_disc_in_waves_has_no_failed_line_solve():
     run = simulate_coupled(s, 0.2, 10.0, substeps=20, initial=eq, shape_interval=1.0,
                            alpha=0.5)
     bad = [e for e in run.events if e.kind in ("line_non_finite", "line_no_convergence",
-                                               "line_quasi_static_restart")]
+                                               "line_quasi_static_restart", "line_lumped_step")]
     assert not bad
     assert np.all(np.isfinite(run.tension))

@@ -35,7 +35,7 @@ def _env():
 
 def _failed(run):
     return [e for e in run.events
-            if e.kind in ("no_convergence", "non_finite", "quasi_static_restart")]
+            if e.kind in ("no_convergence", "non_finite", "quasi_static_restart", "lumped_step")]
 
 
 def _order(values):

@@ -55,7 +55,8 @@ def test_chain_on_the_seabed_converges_every_step_while_the_fairlead_descends():
     bad = np.nonzero(run.step_status != 0)[0]
     assert bad.size <= 1, run.time[bad]
     failed = [e for e in run.events if e.kind in ("quasi_static_restart", "damped_step",
-                                                  "no_convergence", "non_finite")]
+                                                  "no_convergence", "non_finite",
+                                                  "lumped_step")]
     assert len(failed) <= 1
     # the hard part happened: the anchor tension falls by over a third within 28.8-30 s
     t0 = run.tension_start_magnitude
