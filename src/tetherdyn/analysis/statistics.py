@@ -54,7 +54,10 @@ class SolverHealth:
     max_coupling_error : float
         Largest final relative change of the coupling iteration (nan if not recorded) [-].
     n_line_failures : int
-        (step, leg) pairs whose last line solve did not converge (``line_status != 0``).
+        (step, leg) pairs whose line step was not a converged step of the direct method at the
+        requested scheme (``line_status != 0``: a damped alpha = 1 retry or a lumped-mass
+        fallback step, both converged, or a quasi-static restart or failure; the events say
+        which).
     n_events : int
         Number of numerical events; ``events_by_kind`` counts them by kind.
     status : str

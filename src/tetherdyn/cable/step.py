@@ -42,7 +42,13 @@ Start guess: the linear extrapolation ``2 y^n - y^(n-1)`` or the previous soluti
 has the lower merit (at large dt the previous solution is sometimes the better guess).
 
 **Failed steps** (no convergence within ``max_iter``, stalled line search, even with the
-alpha = 1 retry) are first handled by a **quasi-static restart** (status :data:`RESTARTED`,
+alpha = 1 retry) are next taken by the **lumped-mass fallback** (status :data:`LUMPED`, event
+``lumped_step``, :mod:`tetherdyn.cable.lumped`): the same step, scheme, loads and history on
+the same substep nodes, discretized as a chain of tension-only links, which needs no tangent and
+so goes through slack. Why: the three-leg example's chains go slack at the touchdown as the
+fairlead drops fast; there the shooting fails on any layout, and the quasi-static restarts that
+handled it jolted the fairlead tension (docs/examples.md, eighth session). If that fails too,
+the step is handled by a **quasi-static restart** (status :data:`RESTARTED`,
 event ``quasi_static_restart``): the line's static equilibrium at the new end positions (drag
 of the fluid velocity at t_new on the line at rest), solved from the last accepted shape,
 becomes the state, at rest (giving it the velocity of its displacement over the step was

@@ -116,7 +116,7 @@ def print_summary(ds: Any, *, start: float | None = None) -> None:
     tab.add_column("", justify="right")
     for k, v in (("status", h.status), ("steps", h.n_steps),
                  ("steps without coupling convergence", h.n_not_converged),
-                 ("line solves not converged", h.n_line_failures),
+                 ("line steps retried or failed (events)", h.n_line_failures),
                  ("max coupling iterations", h.max_coupling_iterations),
                  ("max line iterations", h.max_line_iterations),
                  ("max coupling error", f"{h.max_coupling_error:.3g}"),

@@ -80,7 +80,9 @@ def test_damped_run_at_large_step_has_no_failed_step():
 
 
 @pytest.mark.xfail(strict=True, reason="open: the alpha = 1/2 unramped snap at dt > axial period "
-                   "has failed steps (recovered by quasi-static restarts); bdf2 runs it clean")
+                   "has failed steps of the direct method (eighth session: 29 taken by the "
+                   "lumped-mass fallback through slack, 1 quasi-static restart); bdf2 runs it "
+                   "clean")
 def test_unramped_snap_at_trapezoidal_has_no_failed_step():
     run = _run(0.2, 0.5, 12.0)
     assert not _failed(run)
