@@ -44,86 +44,92 @@ import math
 from tetherdyn._jit import njit
 from tetherdyn.cable.banded import KL, W, band_solve
 from tetherdyn.cable.collocation import SQ3_6
-from tetherdyn.cable.rhs import I_LAW, P_EA, P_LREF, P_TFLOOR, P_TREF, line_rhs
+from tetherdyn.cable.rhs import P_LREF, P_TFLOOR, P_TREF, line_rhs
 from tetherdyn.cable.rhs_jacobian import line_rhs_jacobian, strain_slope
 from tetherdyn.cable.shooting import ARMIJO, MAX_HALVINGS, commit_row
 
 #: Newton iteration limit of the lumped step.
 LUMPED_MAX_ITER = 200
+#: smoothing of the Fischer-Burmeister function [-] (keeps its derivative defined at a = b = 0):
+#: at the solution a b = MU_FB^2, so a link exactly at its unstretched length carries at most
+#: MU_FB T_ref
+MU_FB = 1e-10
 C1, C2 = 0.5 - SQ3_6, 0.5 + SQ3_6
 
 
 @njit
-def tension_of_strain(rp, ip, table, eps):
-    """Tension T >= 0 [N] of a link at strain ``eps`` [-] and dT/d eps [N]: the inverse of the
-    line's strain law, zero for eps <= 0 (no compression)."""
-    if not (eps > 0.0):
-        return 0.0, 0.0
-    if ip[I_LAW] == 0:
-        return rp[P_EA] * eps, rp[P_EA]
-    e0, d0 = strain_slope(rp, ip, table, 0.0)
-    t = eps / d0
-    for _ in range(60):
-        e, d = strain_slope(rp, ip, table, t)
-        step = (eps - e) / d
-        t = max(t + step, 0.5 * t)
-        if abs(step) <= 1e-13 * max(t, 1.0):
-            break
-    e, d = strain_slope(rp, ip, table, t)
-    return t, 1.0 / d
-
-
-@njit
-def _links(props, r, fseg, kseg):
-    """Link force vectors fseg (S, 3) [N] and link stiffness matrices kseg (S, 3, 3) [N/m]."""
-    rp, ip, table, sub_s = props[0], props[1], props[2], props[3]
+def _links(r, tl, fseg, kseg):
+    """Link force vectors fseg (S, 3) = T_k e_k [N] from the link tensions tl (S,) [N] and
+    the links' geometric stiffness kseg (S, 3, 3) = T_k / l_k (I - e_k e_k^T) [N/m]."""
     for k in range(r.shape[0] - 1):
-        h = sub_s[k + 1] - sub_s[k]
         dx, dy, dz = r[k + 1, 0] - r[k, 0], r[k + 1, 1] - r[k, 1], r[k + 1, 2] - r[k, 2]
         ln = math.sqrt(dx * dx + dy * dy + dz * dz)
         ex, ey, ez = (dx / ln, dy / ln, dz / ln) if ln > 0.0 else (0.0, 0.0, 0.0)
-        t, dt = tension_of_strain(rp, ip, table, ln / h - 1.0)
+        t = tl[k]
         fseg[k, 0], fseg[k, 1], fseg[k, 2] = t * ex, t * ey, t * ez
-        kt = dt / h
         kg = t / ln if ln > 0.0 else 0.0
         e = (ex, ey, ez)
         for i in range(3):
             for j in range(3):
-                kseg[k, i, j] = (kt - kg) * e[i] * e[j] + (kg if i == j else 0.0)
+                kseg[k, i, j] = kg * ((1.0 if i == j else 0.0) - e[i] * e[j])
 
 
 @njit
 def _node_tension(fseg, r, k, floor, out):
-    """Tension vector used for a node's loads: the mean of its links, or the floor along the
-    chord where that is slack (the load decomposition needs a direction)."""
+    """Tension vector used for a node's loads: the magnitude of the mean of its links (at
+    least the floor), along the chord of its neighbours. The chord, not the links' mean
+    force, gives the direction so that the loads' tangential/normal decomposition stays
+    continuous in the positions when links go slack (MoorDyn's node tangent likewise)."""
     ns = fseg.shape[0]
     lo, hi = max(k - 1, 0), min(k, ns - 1)
-    for c in range(3):
-        out[c] = 0.5 * (fseg[lo, c] + fseg[hi, c])
-    if out[0] ** 2 + out[1] ** 2 + out[2] ** 2 < floor * floor:
-        a, b = max(k - 1, 0), min(k + 1, ns)
-        cx, cy, cz = r[b, 0] - r[a, 0], r[b, 1] - r[a, 1], r[b, 2] - r[a, 2]
-        cl = math.sqrt(cx * cx + cy * cy + cz * cz)
-        if cl > 0.0:
-            out[0], out[1], out[2] = floor * cx / cl, floor * cy / cl, floor * cz / cl
+    mx = 0.5 * (fseg[lo, 0] + fseg[hi, 0])
+    my = 0.5 * (fseg[lo, 1] + fseg[hi, 1])
+    mz = 0.5 * (fseg[lo, 2] + fseg[hi, 2])
+    tm = max(math.sqrt(mx * mx + my * my + mz * mz), floor)
+    a, b = max(k - 1, 0), min(k + 1, ns)
+    cx, cy, cz = r[b, 0] - r[a, 0], r[b, 1] - r[a, 1], r[b, 2] - r[a, 2]
+    cl = math.sqrt(cx * cx + cy * cy + cz * cz)
+    if cl > 0.0:
+        out[0], out[1], out[2] = tm * cx / cl, tm * cy / cl, tm * cz / cl
+    else:
+        out[0], out[1], out[2] = mx, my, mz
 
 
 @njit
-def _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, f, a, jac, lw):
-    """Scaled residual f (3 (S+1)) and with ``jac`` the banded matrix a of the lumped step at
-    node positions r (S+1, 3); returns the merit 0.5 |f|^2 (inf if not finite). ``lw`` is the
-    lumped work tuple (links, stiffness, loads, load Jacobian, tension, Jacobian scratch)."""
+def _link_row(rp, ip, table, r, tl, k, h, ks, tref):
+    """Fischer-Burmeister residual of link k and its derivatives: (phi, dphi/dT * T_ref,
+    dphi/dr_{k+1} / l_ref-free factor c, e_k) with dphi/dr_{k+1} = -c e_k, dphi/dr_k = c e_k."""
+    dx, dy, dz = r[k + 1, 0] - r[k, 0], r[k + 1, 1] - r[k, 1], r[k + 1, 2] - r[k, 2]
+    ln = math.sqrt(dx * dx + dy * dy + dz * dz)
+    e = (dx / ln, dy / ln, dz / ln) if ln > 0.0 else (0.0, 0.0, 0.0)
+    eps, deps = strain_slope(rp, ip, table, max(tl[k], 0.0))
+    if tl[k] < 0.0:
+        eps = tl[k] * deps  # continued linearly: a negative iterate is pushed back
+    a = tl[k] / tref
+    b = (1.0 + eps - ln / h) * ks
+    rho = math.sqrt(a * a + b * b + 2.0 * MU_FB * MU_FB)
+    pa, pb = 1.0 - a / rho, 1.0 - b / rho
+    return a + b - rho, pa + pb * deps * ks * tref, pb * ks / h, e
+
+
+@njit
+def _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, f, a, jac, lw):
+    """Scaled residual f (4 S + 3) and with ``jac`` the banded matrix a of the lumped step at
+    node positions r (S+1, 3) and link tensions tl (S,); returns the merit 0.5 |f|^2 (inf if
+    not finite). Unknown (and row) order: r_0, T_0, r_1, T_1, ..., r_S; node rows are the
+    force balance / T_ref, link rows the Fischer-Burmeister function; columns are scaled by
+    l_ref (positions) and T_ref (tensions). ``lw`` is the lumped work tuple."""
     rp, ip, table, sub_s = props[0], props[1], props[2], props[3]
     fseg, kseg, g, gj, tv, jout = lw[0], lw[1], lw[2], lw[3], lw[4], lw[5]
     ns = r.shape[0] - 1
-    n = 3 * (ns + 1)
+    n = 4 * ns + 3
     lref, tref = rp[P_LREF], rp[P_TREF]
     floor = rp[P_TFLOOR]
     if jac:
         for i in range(n):
             for c in range(W):
                 a[i, c] = 0.0
-    _links(props, r, fseg, kseg)
+    _links(r, tl, fseg, kseg)
     e0 = 2 * ns
     for k in range(ns + 1):
         _node_tension(fseg, r, k, floor, tv)
@@ -143,12 +149,12 @@ def _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, f, a, jac, lw)
         hb = 0.5 * (hl + hr)
         fixed = (k == 0 and bc0 == 0) or (k == ns and bc1 == 0)
         for i in range(3):
-            row = 3 * k + i
+            row = 4 * k + i
             if fixed:
                 val = v0[i] if k == 0 else v1[i]
                 f[row] = (r[k, i] - val) / lref
                 if jac:
-                    a[row, row - row + KL] = 1.0
+                    a[row, KL] = 1.0
                 continue
             acc = -hb * g[k, i]
             if k < ns:
@@ -161,16 +167,17 @@ def _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, f, a, jac, lw)
                 acc += v0[i]  # F_{1/2} - (h/2) g = T(0) = -v0
             f[row] = acc / tref
             if jac:
-                for j in range(3):
-                    col = 3 * k + j
-                    d = -hb * gj[k, i, j]
-                    if k < ns:
-                        d -= kseg[k, i, j]
-                        a[row, col + 3 - row + KL] += kseg[k, i, j] * lref / tref
-                    if k > 0:
-                        d -= kseg[k - 1, i, j]
-                        a[row, col - 3 - row + KL] += kseg[k - 1, i, j] * lref / tref
-                    a[row, col - row + KL] += d * lref / tref
+                _node_jacobian(a, row, k, i, ns, hb, fseg, kseg, gj, r, tl, lref, tref)
+    ks = 1.0 / (strain_slope(rp, ip, table, 0.0)[1] * tref)
+    for k in range(ns):
+        row = 4 * k + 3
+        phi, dt, cr, e = _link_row(rp, ip, table, r, tl, k, sub_s[k + 1] - sub_s[k], ks, tref)
+        f[row] = phi
+        if jac:
+            a[row, KL] = dt
+            for j in range(3):
+                a[row, 4 * k + j - row + KL] = cr * e[j] * lref
+                a[row, 4 * (k + 1) + j - row + KL] = -cr * e[j] * lref
     acc = 0.0
     for i in range(n):
         acc += f[i] * f[i]
@@ -180,9 +187,41 @@ def _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, f, a, jac, lw)
 
 
 @njit
+def _node_jacobian(a, row, k, i, ns, hb, fseg, kseg, gj, r, tl, lref, tref):
+    """Row ``row`` (node k, component i) of the lumped step's banded matrix."""
+    for j in range(3):
+        d = -hb * gj[k, i, j]
+        if k < ns:
+            d -= kseg[k, i, j]
+            a[row, 4 * (k + 1) + j - row + KL] += kseg[k, i, j] * lref / tref
+        if k > 0:
+            d -= kseg[k - 1, i, j]
+            a[row, 4 * (k - 1) + j - row + KL] += kseg[k - 1, i, j] * lref / tref
+        a[row, 4 * k + j - row + KL] += d * lref / tref
+    # d(T_k e_k)/dT_k = e_k, scaled by T_ref / T_ref
+    if k < ns and tl[k] != 0.0:
+        a[row, 4 * k + 3 - row + KL] = fseg[k, i] / tl[k]
+    elif k < ns:
+        a[row, 4 * k + 3 - row + KL] = _unit(r, k, i)
+    if k > 0 and tl[k - 1] != 0.0:
+        a[row, 4 * k - 1 - row + KL] = -fseg[k - 1, i] / tl[k - 1]
+    elif k > 0:
+        a[row, 4 * k - 1 - row + KL] = -_unit(r, k - 1, i)
+
+
+@njit
+def _unit(r, k, i):
+    """Component i of the unit vector of link k."""
+    dx, dy, dz = r[k + 1, 0] - r[k, 0], r[k + 1, 1] - r[k, 1], r[k + 1, 2] - r[k, 2]
+    ln = math.sqrt(dx * dx + dy * dy + dz * dz)
+    return (dx, dy, dz)[i] / ln if ln > 0.0 else 0.0
+
+
+@njit
 def lumped_step(props, env, state, work, t, adt, gam, bc0, v0, bc1, v1, tol):
     """Take the step to t [s] as the lumped-mass chain (module docstring), from the extrapolated
-    node positions; on convergence commit it to ``state`` like a shooting step.
+    node positions and the last link tensions; on convergence commit it to ``state`` like a
+    shooting step.
 
     The predictors of the step must already be in the history (``set_predictors``). Returns
     ``(converged, iterations, largest scaled residual)``; on failure the state is untouched.
@@ -190,20 +229,24 @@ def lumped_step(props, env, state, work, t, adt, gam, bc0, v0, bc1, v1, tol):
     hist, ynode, yprev, yseg = state[0], state[1], state[2], state[3]
     lw = work[24]
     r, rt, f, ft, dz, a = lw[6], lw[7], lw[8], lw[9], lw[10], lw[11]
-    piv = lw[12]
+    piv, tl, tlt = lw[12], lw[13], lw[14]
     rp = props[0]
-    lref = rp[P_LREF]
+    lref, tref = rp[P_LREF], rp[P_TREF]
     ns = ynode.shape[0] - 1
-    n = 3 * (ns + 1)
+    n = 4 * ns + 3
     for k in range(ns + 1):
         for c in range(3):
             r[k, c] = 2.0 * ynode[k, c] - yprev[k, c]
+    for k in range(ns):
+        tl[k] = 0.5 * (math.sqrt(ynode[k, 3] ** 2 + ynode[k, 4] ** 2 + ynode[k, 5] ** 2)
+                       + math.sqrt(ynode[k + 1, 3] ** 2 + ynode[k + 1, 4] ** 2
+                                   + ynode[k + 1, 5] ** 2))
     for c in range(3):
         if bc0 == 0:
             r[0, c] = v0[c]
         if bc1 == 0:
             r[ns, c] = v1[c]
-    merit = _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, f, a, True, lw)
+    merit = _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, f, a, True, lw)
     if not math.isfinite(merit):
         return False, 0, math.inf
     res = 0.0
@@ -226,9 +269,12 @@ def lumped_step(props, env, state, work, t, adt, gam, bc0, v0, bc1, v1, tol):
         for _ in range(MAX_HALVINGS):
             for k in range(ns + 1):
                 for c in range(3):
-                    rt[k, c] = r[k, c] + lam * dz[3 * k + c] * lref
-            mt = _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, rt, ft, a, False,
-                           lw)
+                    rt[k, c] = r[k, c] + lam * dz[4 * k + c] * lref
+                if k < ns:
+                    # projected onto T >= 0: a link cannot push (projected semismooth Newton)
+                    tlt[k] = max(tl[k] + lam * dz[4 * k + 3] * tref, 0.0)
+            mt = _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, rt, tlt, ft, a,
+                           False, lw)
             if mt <= (1.0 - 2.0 * ARMIJO * lam) * merit:
                 accepted = True
                 break
@@ -240,28 +286,35 @@ def lumped_step(props, env, state, work, t, adt, gam, bc0, v0, bc1, v1, tol):
         for k in range(ns + 1):
             for c in range(3):
                 r[k, c] = rt[k, c]
+            if k < ns:
+                tl[k] = tlt[k]
         res = 0.0
         for i in range(n):
             res = max(res, abs(ft[i]))
         if lam * change <= tol and res <= tol:
             done = True
             break
-        merit = _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, f, a, True, lw)
+        merit = _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, f, a, True,
+                          lw)
         if not math.isfinite(merit):
             return False, it, math.inf
     if not done:
         return False, its, res
-    _commit(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, ynode, yprev, yseg, work, lw)
+    for k in range(ns):
+        tl[k] = max(tl[k], 0.0)
+    _commit(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, ynode, yprev, yseg, work,
+            lw)
     return True, its, res
 
 
 @njit
-def _commit(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, ynode, yprev, yseg, work, lw):
+def _commit(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, ynode, yprev, yseg, work,
+            lw):
     """Advance the state to the converged lumped step: nodes, stage points, history, guesses."""
     sub_s, seg = props[3], props[4]
     fseg, g = lw[0], lw[2]
     ns = ynode.shape[0] - 1
-    _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, lw[8], lw[11], False, lw)
+    _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, lw[8], lw[11], False, lw)
     for k in range(ns + 1):
         for c in range(6):
             yprev[k, c] = ynode[k, c]

@@ -45,9 +45,14 @@ has the lower merit (at large dt the previous solution is sometimes the better g
 alpha = 1 retry) are next taken by the **lumped-mass fallback** (status :data:`LUMPED`, event
 ``lumped_step``, :mod:`tetherdyn.cable.lumped`): the same step, scheme, loads and history on
 the same substep nodes, discretized as a chain of tension-only links, which needs no tangent and
-so goes through slack. Why: the three-leg example's chains go slack at the touchdown as the
-fairlead drops fast; there the shooting fails on any layout, and the quasi-static restarts that
-handled it jolted the fairlead tension (docs/examples.md, eighth session). If that fails too,
+so goes through slack. A step that starts **slack** (least node tension below the slack
+threshold ``P_TSLACK``, 1 % of the line's weight) goes to the lumped step first, and to the
+shooting only if that fails: on a slack line the shooting's tangent T/|T| is undefined, and its
+Newton can "converge" there to spurious tensions (300 N on a freely falling line,
+tests/verification/cable/test_cable_lumped_step.py). Why: the three-leg example's chains go
+slack at the touchdown as the fairlead drops fast; there the shooting fails on any layout, and
+the quasi-static restarts that handled it jolted the fairlead tension (docs/examples.md, eighth
+session). If that fails too,
 the step is handled by a **quasi-static restart** (status :data:`RESTARTED`,
 event ``quasi_static_restart``): the line's static equilibrium at the new end positions (drag
 of the fluid velocity at t_new on the line at rest), solved from the last accepted shape,
@@ -90,8 +95,8 @@ DAMPED = 5
 #: step status: the dynamic step failed; the line was restarted at rest from its quasi-static
 #: equilibrium at the new end positions
 RESTARTED = 6
-#: step status: the dynamic step failed and was taken by the lumped-mass fallback
-#: (:mod:`tetherdyn.cable.lumped`) at the requested scheme
+#: step status: the dynamic step failed, or the line was slack at its start, and the step was
+#: taken by the lumped-mass fallback (:mod:`tetherdyn.cable.lumped`) at the requested scheme
 LUMPED = 7
 #: Newton iteration limit of the quasi-static restart.
 RESTART_MAX_ITER = 100
@@ -153,12 +158,22 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
     scheme = props[1][I_SCHEME]
     adt, gam = step_constants(scheme, dt, alpha)
     set_predictors(hist, adt, gam, scheme)
+    its = 0
+    slack = _min_tension(ynode, props[3])[0] < props[0][P_TSLACK]
+    if slack:
+        # slack at the start of the step: the direct method has no tangent where T = 0 (its
+        # shooting can even converge there to spurious tensions), the lumped chain takes it
+        ok, its, res = lumped_step(props, env, state, work, t_new, adt, gam, bc0, val0, bc1,
+                                   val1, tol)
+        if ok:
+            return LUMPED, its, res
     slopes, y_start, slopes_start = work[9], work[22], work[23]
     _start_guess(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, ynode, yprev, y, work)
     y_start[:, :] = y
     slopes_start[:, :] = slopes
-    status, its, res = solve_bvp(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1,
-                                 y, work, tol, max_iter, 0.0)
+    status, its0, res = solve_bvp(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1,
+                                  y, work, tol, max_iter, 0.0)
+    its += its0
     if status != 0:
         # retry from the same start (guess and stage slopes) inside the tension trust region
         y[:, :] = y_start
@@ -180,7 +195,7 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
             res = res2
         elif st2 != NON_FINITE:
             res = res2
-    if status != 0 and status != DAMPED:
+    if status != 0 and status != DAMPED and not slack:
         # the same step as a lumped-mass chain of tension-only links, at the requested scheme
         adt, gam = step_constants(scheme, dt, alpha)
         set_predictors(hist, adt, gam, scheme)

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from tetherdyn.cable.ends import FixedEnd, ForceEnd
-from tetherdyn.cable.lumped import lumped_step, tension_of_strain
+from tetherdyn.cable.lumped import lumped_step
 from tetherdyn.cable.properties import ElasticLaw, LineType, PolynomialLaw, TableLaw
 from tetherdyn.cable.results import LineStatics
 from tetherdyn.cable.rhs import set_predictors
@@ -25,34 +25,43 @@ from tetherdyn.waves.field import empty_env
 G = 9.81
 
 
-def _props(law):
+_TABLE = (np.array([0.0, 0.01, 0.05, 0.1]), np.array([0.0, 1.0e4, 8.0e4, 2.0e5]))
+LAWS = {
+    "elastic": (ElasticLaw(2.0e6), lambda e: 2.0e6 * e),
+    "cubic": (PolynomialLaw((1.0e6, 5.0e6, 2.0e7), 0.1),
+              lambda e: 1.0e6 * e + 5.0e6 * e**2 + 2.0e7 * e**3),
+    "table": (TableLaw(*_TABLE), lambda e: np.interp(e, *_TABLE)),
+}
+
+
+@pytest.mark.parametrize("name", sorted(LAWS))
+def test_every_link_is_slack_or_obeys_the_strain_law(name):
+    # a vertical 10 m line in vacuum holding a 100 N clump, its top pushed down 0.3 m in one
+    # 0.1 s step: the clump falls less than that (under g, from rest), so the upper links
+    # must go slack while the lower ones still carry the clump. Each link of the converged step
+    # must be either slack (T = 0, length <= h) or at the length its tension gives by the law's
+    # own closed form (T = EA e; c1 e + c2 e^2 + c3 e^3; the table's interpolation).
+    law, tension_of = LAWS[name]
     lt = LineType(0.02, 1.0, 0.0, 0.0, 0.0, law=law)
     env = empty_env(100.0, 0.0, G)
-    prep = prepare_line(lt, 10.0, env, FixedEnd([0.0, 0.0, -20.0]), FixedEnd([0.0, 0.0, -9.99]),
-                        0.1, 11)
-    return prep.props
-
-
-@pytest.mark.parametrize("eps", [1e-6, 1e-3, 0.02, 0.08])
-def test_link_tension_inverts_each_strain_law(eps):
-    # closed forms of the laws themselves: T = EA eps; c1 e + c2 e^2 + c3 e^3; the table's
-    # linear interpolation. Tolerance 1e-10: the inverse is a Newton solve to 1e-13.
-    cases = [(ElasticLaw(2.0e6), 2.0e6 * eps),
-             (PolynomialLaw((1.0e6, 5.0e6, 2.0e7), 0.1),
-              1.0e6 * eps + 5.0e6 * eps**2 + 2.0e7 * eps**3),
-             (TableLaw(np.array([0.0, 0.01, 0.05, 0.1]), np.array([0.0, 1.0e4, 8.0e4, 2.0e5])),
-              float(np.interp(eps, [0.0, 0.01, 0.05, 0.1], [0.0, 1.0e4, 8.0e4, 2.0e5])))]
-    for law, expected in cases:
-        rp, ip, table = _props(law)[:3]
-        t, dt = tension_of_strain(rp, ip, table, eps)
-        assert t == pytest.approx(expected, rel=1e-10)
-        assert dt > 0.0
-
-
-@pytest.mark.parametrize("eps", [0.0, -1e-9, -0.3])
-def test_a_link_carries_no_compression(eps):
-    rp, ip, table = _props(ElasticLaw(2.0e6))[:3]
-    assert tension_of_strain(rp, ip, table, eps) == (0.0, 0.0)
+    clump = np.array([0.0, 0.0, -100.0])
+    prep = prepare_line(lt, 10.0, env, ForceEnd(clump), FixedEnd([0.0, 0.0, -1.0]), 0.1, 21,
+                        0.5, None, None, None, None, "bdf2")
+    adt, gam = step_constants(1, 0.1, 0.5)
+    set_predictors(prep.state[0], adt, gam, 1)
+    ok, its, res = lumped_step(prep.props, env, prep.state, prep.work, 0.1, adt, gam, 1, clump,
+                               0, np.array([0.0, 0.0, -1.3]), 1e-10)
+    assert ok
+    r, tl = prep.work[24][6], prep.work[24][13]
+    h = np.diff(prep.props[3])
+    strain = np.linalg.norm(np.diff(r, axis=0), axis=1) / h - 1.0
+    slack = tl <= 1e-8 * 198.1
+    assert slack.any() and (~slack).any(), (strain, tl)
+    # slack links: shorter than h (to 1e-12 of the strain: round-off)
+    assert np.all(strain[slack] <= 1e-12)
+    # taut links: the law's tension at their strain, to 1e-6 N (the solve's 1e-10 scaled
+    # residual is 2e-8 N of tension; the table's kinks are not crossed at these strains)
+    np.testing.assert_allclose(tension_of(strain[~slack]), tl[~slack], rtol=0.0, atol=1e-6)
 
 
 def test_hanging_chain_with_a_clump_weight_stays_at_rest():
@@ -120,10 +129,13 @@ def test_slack_line_in_vacuum_falls_freely():
                                    1, free, 1e-8)
         assert ok, t
         # the weight is the only load: every node's acceleration is -g (to the solve's 1e-8
-        # scaled residual), the line falls rigidly (1e-9 m) without tension (1e-6 N)
+        # scaled residual), the line falls rigidly (1e-9 m vertically) without tension (1e-6 N);
+        # along the line 1e-7 m: a slack link's length is held by no force (T = 0 for any
+        # shorter length), only by inertia, so the Newton's round-off shortens the line
+        # (measured 1.6e-8 m after 20 steps)
         np.testing.assert_allclose(hist[2 * ns:, 8], -G, rtol=0.0, atol=1e-6)
         assert np.ptp(ynode[:, 2]) < 1e-9
-        assert np.max(np.abs(ynode[:, 0] - x0)) < 1e-9
+        assert np.max(np.abs(ynode[:, 0] - x0)) < 1e-7
         assert np.max(np.abs(ynode[:, 3:6])) < 1e-6
     # the fall against the closed form g t^2 / 2: BDF2 started from a history at rest switches
     # the acceleration on at t = 0 and lags the continuous fall (measured 4.678 m against
