@@ -3,31 +3,44 @@
 The direct integration method integrates the cable ODE in arc length with the tangent
 :math:`\\mathbf T/T`; where the tension falls to zero the tangent is undefined and the shooting
 Newton fails (MODEL.md section 1: slack "must be detected and handled"). A chain whose touchdown
-goes slack as the fairlead drops fast (the three-leg example at 38.4-40 s) is the case.
-When a dynamic step fails (:func:`tetherdyn.cable.step.line_step`), the same time step is
-taken instead on the same substep nodes, with the same time scheme, loads and history, by a
-finite-difference (lumped-mass) discretization in s that needs no tangent:
+goes slack as the fairlead drops fast (the three-leg example at 38.6-40 s) is the case.
+When a dynamic step fails, or starts slack (:func:`tetherdyn.cable.step.line_step`), the same
+time step is taken instead on the same substep nodes, with the same time scheme, loads and
+history, by a finite-difference (lumped-mass) discretization in s that needs no tangent:
 
 .. math::
 
-   \\mathbf F_{k+1/2} - \\mathbf F_{k-1/2} = \\bar h_k \\, \\mathbf g(\\mathbf r_k),
-   \\qquad \\mathbf F_{k+1/2} = T(\\varepsilon_{k+1/2})\\, \\mathbf e_{k+1/2},
-   \\quad \\varepsilon_{k+1/2} = \\frac{|\\mathbf r_{k+1} - \\mathbf r_k|}{h_{k+1/2}} - 1,
+   T_{k+1/2}\\,\\mathbf e_{k+1/2} - T_{k-1/2}\\,\\mathbf e_{k-1/2} = \\bar h_k\\,
+   \\mathbf g(\\mathbf r_k), \\qquad
+   \\mathbf e_{k+1/2} = \\frac{\\mathbf r_{k+1} - \\mathbf r_k}{l_{k+1/2}},
+   \\quad l_{k+1/2} = |\\mathbf r_{k+1} - \\mathbf r_k|,
 
-for every interior node k (:math:`\\bar h_k` the mean of the two adjacent substep lengths),
-with :math:`T(\\varepsilon)` the inverse of the line's strain law for :math:`\\varepsilon > 0`
-and **zero for** :math:`\\varepsilon \\le 0` (a link carries no compression), and
+for every node k (:math:`\\bar h_k` the mean of the two adjacent substep lengths), with
 :math:`\\mathbf g = d\\mathbf T/ds` of :func:`tetherdyn.cable.rhs.line_rhs` at the node: inertia
 through the step's velocity and acceleration relations (thesis 2.15 or BDF2, from the node's own
-history row), weight, Morison drag and added mass, seabed foundation and friction. It is the
-discrete form of the same equation (2.10) with (2.9) replaced by the links' constitutive law,
-second order in the substep length. Ends: a position condition fixes the end node; a force
-condition balances the end half-link. The unknowns are the 3 (S + 1) node positions; Newton's
-matrix is block tridiagonal (solved by :mod:`tetherdyn.cable.banded`), the link stiffness
-:math:`dT/d\\varepsilon / h\\, \\mathbf e \\mathbf e^T + T/l\\,(\\mathbf I - \\mathbf e
-\\mathbf e^T)` exact and the loads' position derivative from
-:func:`tetherdyn.cable.rhs_jacobian.line_rhs_jacobian` (their dependence on the tangent, through
-the drag decomposition, is left out of the matrix, not out of the residual).
+history row), weight, Morison drag and added mass, seabed foundation and friction; their
+tangential/normal split uses the chord of the node's neighbours. It is the discrete form of the
+same equation (2.10) with (2.9) replaced by the links' constitutive law, second order in the
+substep length. Each link is **slack or stretched by the law**, a complementarity
+
+.. math::
+
+   T \\ge 0, \\quad b = \\Big(1 + \\varepsilon(T) - \\frac{l}{h}\\Big)\\frac{EA_0}{T_{ref}} \\ge 0,
+   \\quad T\\,b = 0,
+
+written as :math:`\\phi(a, b) = a + b - \\sqrt{a^2 + b^2 + 2\\mu^2} = 0` with
+:math:`a = T/T_{ref}` (the Fischer-Burmeister function, smoothed by :data:`MU_FB`;
+:math:`\\varepsilon(T)` the line's strain law, :math:`EA_0` its slope at zero). Ends: a position
+condition fixes the end node; a force condition balances the end half-link. The unknowns are the
+node positions and the link tensions, ordered r_0, T_0, r_1, ..., r_S (half band width 6, solved
+by :mod:`tetherdyn.cable.banded`); Newton's matrix is exact except for the loads' dependence on
+the chord (left out of the matrix, not out of the residual), and each trial's tensions are
+projected onto :math:`T \\ge 0` (a projected semismooth Newton; Fischer 1992,
+*Optimization* 24, 269-284, https://doi.org/10.1080/02331939208843795; Facchinei & Pang 2003,
+*Finite-Dimensional Variational Inequalities and Complementarity Problems*, Springer, ch. 9).
+Why tensions as unknowns: solved for positions only, with the tension zero below zero strain,
+the Newton stalled at the kink where stiff links (EA/h = 7e7 N/m on the example's chain) sit
+at strains of 1e-6 (docs/theory/cable.md section 9).
 
 On convergence the step is committed like a shooting step: node positions and tensions
 (interior nodes: the mean of the two links; ends: the link's force less the end half-link's
