@@ -109,9 +109,9 @@ def _node_tension(fseg, r, k, floor, out):
 
 
 @njit
-def _link_row(rp, ip, table, r, tl, k, h, ks, tref):
-    """Fischer-Burmeister residual of link k and its derivatives: (phi, dphi/dT * T_ref,
-    dphi/dr_{k+1} / l_ref-free factor c, e_k) with dphi/dr_{k+1} = -c e_k, dphi/dr_k = c e_k."""
+def _link_row(rp, ip, table, r, tl, k, h, ks, tref, smooth):
+    """Complementarity residual of link k (``smooth``: Fischer-Burmeister, else min(a, b)) and
+    its derivatives: (phi, dphi/dT T_ref, c, e_k) with dphi/dr_{k+1} = -c e_k = -dphi/dr_k."""
     dx, dy, dz = r[k + 1, 0] - r[k, 0], r[k + 1, 1] - r[k, 1], r[k + 1, 2] - r[k, 2]
     ln = math.sqrt(dx * dx + dy * dy + dz * dz)
     e = (dx / ln, dy / ln, dz / ln) if ln > 0.0 else (0.0, 0.0, 0.0)
@@ -120,16 +120,23 @@ def _link_row(rp, ip, table, r, tl, k, h, ks, tref):
         eps = tl[k] * deps  # continued linearly: a negative iterate is pushed back
     a = tl[k] / tref
     b = (1.0 + eps - ln / h) * ks
+    if not smooth:
+        # min(a, b): piecewise linear, exact on the current slack/taut pattern
+        if a <= b:
+            return a, 1.0, 0.0, e
+        return b, deps * ks * tref, ks / h, e
     rho = math.sqrt(a * a + b * b + 2.0 * MU_FB * MU_FB)
     pa, pb = 1.0 - a / rho, 1.0 - b / rho
     return a + b - rho, pa + pb * deps * ks * tref, pb * ks / h, e
 
 
 @njit
-def _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, f, a, jac, lw):
+def _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, f, a, jac, lw,
+              smooth):
     """Scaled residual f (4 S + 3) and with ``jac`` the banded matrix a of the lumped step at
     node positions r (S+1, 3) and link tensions tl (S,); returns the merit 0.5 |f|^2 (inf if
-    not finite). Unknown (and row) order: r_0, T_0, r_1, T_1, ..., r_S; node rows are the
+    not finite; ``smooth``: the links' complementarity function, see :func:`_link_row`).
+    Unknown (and row) order: r_0, T_0, r_1, T_1, ..., r_S; node rows are the
     force balance / T_ref, link rows the Fischer-Burmeister function; columns are scaled by
     l_ref (positions) and T_ref (tensions). ``lw`` is the lumped work tuple."""
     rp, ip, table, sub_s = props[0], props[1], props[2], props[3]
@@ -184,7 +191,8 @@ def _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, f, a, jac,
     ks = 1.0 / (strain_slope(rp, ip, table, 0.0)[1] * tref)
     for k in range(ns):
         row = 4 * k + 3
-        phi, dt, cr, e = _link_row(rp, ip, table, r, tl, k, sub_s[k + 1] - sub_s[k], ks, tref)
+        phi, dt, cr, e = _link_row(rp, ip, table, r, tl, k, sub_s[k + 1] - sub_s[k], ks, tref,
+                                   smooth)
         f[row] = phi
         if jac:
             a[row, KL] = dt
@@ -236,9 +244,26 @@ def lumped_step(props, env, state, work, t, adt, gam, bc0, v0, bc1, v1, tol):
     node positions and the last link tensions; on convergence commit it to ``state`` like a
     shooting step.
 
+    The Newton is tried with the Fischer-Burmeister complementarity and, if it fails, again
+    from the same start with min(a, b): the same equations, two globalizations. Neither wins
+    on every step (docs/theory/cable.md section 9: on the three-leg example's slack steps
+    min(a, b) took 20-41 iterations where Fischer-Burmeister took 31-63, but failed a step
+    that Fischer-Burmeister took).
+
     The predictors of the step must already be in the history (``set_predictors``). Returns
     ``(converged, iterations, largest scaled residual)``; on failure the state is untouched.
     """
+    ok, its, res = _newton(props, env, state, work, t, adt, gam, bc0, v0, bc1, v1, tol, True)
+    if ok:
+        return ok, its, res
+    ok, its2, res = _newton(props, env, state, work, t, adt, gam, bc0, v0, bc1, v1, tol, False)
+    return ok, its + its2, res
+
+
+@njit
+def _newton(props, env, state, work, t, adt, gam, bc0, v0, bc1, v1, tol, smooth):
+    """The lumped step's projected Newton with the complementarity ``smooth``
+    (:func:`_link_row`); commits on convergence."""
     hist, ynode, yprev, yseg = state[0], state[1], state[2], state[3]
     lw = work[24]
     r, rt, f, ft, dz, a = lw[6], lw[7], lw[8], lw[9], lw[10], lw[11]
@@ -259,7 +284,8 @@ def lumped_step(props, env, state, work, t, adt, gam, bc0, v0, bc1, v1, tol):
             r[0, c] = v0[c]
         if bc1 == 0:
             r[ns, c] = v1[c]
-    merit = _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, f, a, True, lw)
+    merit = _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, f, a, True, lw,
+                      smooth)
     if not math.isfinite(merit):
         return False, 0, math.inf
     res = 0.0
@@ -287,7 +313,7 @@ def lumped_step(props, env, state, work, t, adt, gam, bc0, v0, bc1, v1, tol):
                     # projected onto T >= 0: a link cannot push (projected semismooth Newton)
                     tlt[k] = max(tl[k] + lam * dz[4 * k + 3] * tref, 0.0)
             mt = _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, rt, tlt, ft, a,
-                           False, lw)
+                           False, lw, smooth)
             if mt <= (1.0 - 2.0 * ARMIJO * lam) * merit:
                 accepted = True
                 break
@@ -308,7 +334,7 @@ def lumped_step(props, env, state, work, t, adt, gam, bc0, v0, bc1, v1, tol):
             done = True
             break
         merit = _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, f, a, True,
-                          lw)
+                          lw, smooth)
         if not math.isfinite(merit):
             return False, it, math.inf
     if not done:
@@ -327,7 +353,8 @@ def _commit(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, ynode, yprev
     sub_s, seg = props[3], props[4]
     fseg, g = lw[0], lw[2]
     ns = ynode.shape[0] - 1
-    _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, lw[8], lw[11], False, lw)
+    _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, lw[8], lw[11], False, lw,
+              True)
     for k in range(ns + 1):
         for c in range(6):
             yprev[k, c] = ynode[k, c]
