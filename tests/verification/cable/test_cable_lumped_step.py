@@ -2,9 +2,11 @@
 
 The fallback takes a time step that the shooting Newton cannot (a slack line: the tangent
 T / |T| of the direct method is undefined at T = 0) as a chain of tension-only links on the same
-substep nodes, with the same loads, time scheme and history. References: the inverse of each
-strain law in closed form; a hanging chain with a clump weight (tension linear in s, top tension
-= clump + w L) staying at rest; a slack line in vacuum falling freely (z = z0 - g t^2 / 2, T = 0).
+substep nodes, with the same loads, time scheme and history. References: each strain law's own
+closed form (every link slack or at the length its tension gives); a hanging chain with a clump
+weight (tension linear in s, top tension = clump + w L) staying at rest; a slack line in vacuum
+falling freely (z = z0 - g t^2 / 2, T = 0). And a robustness case: a chain driven slack at its
+touchdown takes every step.
 """
 
 from __future__ import annotations
@@ -143,3 +145,28 @@ def test_slack_line_in_vacuum_falls_freely():
     # g t^2 / 2
     fall = -5.0 - ynode[0, 2]
     assert 0.5 * G * (1.0 - dt) ** 2 < fall < 0.5 * G * 1.0**2, fall
+
+
+def test_chain_driven_slack_at_its_touchdown_takes_every_step():
+    # the bundled three-leg example's chain (120 m, 9.63 kg/m, EA 41.3 MN, 50 m deep, on an
+    # elastic seabed with damping and friction), its fairlead heaving 2 m at 4 s (3.1 m/s at
+    # most, faster than the chain sinks): the touchdown goes slack in the troughs. Slack must be
+    # reported, and every step taken: by the shooting, or by the lumped step through slack --
+    # no quasi-static restart, no failed or non-finite step -- with finite output. (A faster
+    # drop, 2.5 m at 4 s, slams the chain onto the seabed at 3-4 m/s and still fails a step or
+    # two: docs/theory/cable.md section 9.)
+    from tetherdyn.cable import Seabed, SinusoidalMotion, simulate_line
+
+    chain = LineType(0.0396, 9.63, 1.33, 0.64, 1.0, 0.5, law=ElasticLaw(4.13e7))
+    bed = Seabed(stiffness=1.0e4, damping=1.0e3, friction=0.5, friction_velocity=0.01)
+    drive = SinusoidalMotion(center=(1.2, 0.0, -0.6), amplitude=(0.0, 0.0, 2.0), period=4.0)
+    run = simulate_line(chain, 120.0, empty_env(50.0, 0.0, G), FixedEnd([100.0, 0.0, -50.0]),
+                        drive, dt=0.2, duration=20.0, n_points=41, alpha=0.5, seabed=bed,
+                        scheme="bdf2")
+    kinds = [e.kind for e in run.events]
+    assert "slack_start" in kinds and "lumped_step" in kinds
+    failed = [(e.kind, e.time) for e in run.events
+              if e.kind in ("no_convergence", "non_finite", "quasi_static_restart")]
+    assert not failed
+    t = run.tension_end_magnitude
+    assert np.all(np.isfinite(t)) and np.all(np.isfinite(run.shape_position))
