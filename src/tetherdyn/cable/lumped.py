@@ -386,5 +386,6 @@ def _commit(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, ynode, yprev
     for j in range(yseg.shape[0]):
         for c in range(6):
             yseg[j, c] = ynode[seg[j], c]
+    lw[15][0] = 1.0
 
 

@@ -107,15 +107,16 @@ def lumped_work(n_nodes: int) -> tuple:
     """Scratch of :func:`tetherdyn.cable.lumped.lumped_step` for ``n_nodes`` substep nodes:
     ``(link forces, link geometric stiffnesses, node loads, load Jacobians, node tension,
     Jacobian block, positions, trial positions, residual, trial residual, correction, banded
-    matrix, pivots, link tensions, trial link tensions)``; the unknowns are the node positions
-    and the link tensions, 4 (S + 1) - 1 of them.
+    matrix, pivots, link tensions, trial link tensions, flag)``; the unknowns are the node
+    positions and the link tensions, 4 (S + 1) - 1 of them; ``flag[0]`` is 1 after a step that
+    the lumped step took (:func:`tetherdyn.cable.step.line_step`).
     """
     ns = n_nodes - 1
     n = 4 * ns + 3
     return (np.zeros((ns, 3)), np.zeros((ns, 3, 3)), np.zeros((n_nodes, 3)),
             np.zeros((n_nodes, 3, 3)), np.zeros(3), np.zeros((6, 6)), np.zeros((n_nodes, 3)),
             np.zeros((n_nodes, 3)), np.zeros(n), np.zeros(n), np.zeros(n), np.zeros((n, W)),
-            np.zeros(n, dtype=np.int64), np.zeros(ns), np.zeros(ns))
+            np.zeros(n, dtype=np.int64), np.zeros(ns), np.zeros(ns), np.zeros(1))
 
 
 @njit

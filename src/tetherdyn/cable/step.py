@@ -41,31 +41,31 @@ response that makes the trapezoidal rule struggle on stiff nonlinear lines at la
 Start guess: the linear extrapolation ``2 y^n - y^(n-1)`` or the previous solution, whichever
 has the lower merit (at large dt the previous solution is sometimes the better guess).
 
-**Failed steps** (no convergence within ``max_iter``, stalled line search, even with the
-alpha = 1 retry) are next taken by the **lumped-mass fallback** (status :data:`LUMPED`, event
-``lumped_step``, :mod:`tetherdyn.cable.lumped`): the same step, scheme, loads and history on
-the same substep nodes, discretized as a chain of tension-only links, which needs no tangent and
-so goes through slack. A step that starts **slack** (least node tension below the slack
-threshold ``P_TSLACK``, 1 % of the line's weight) goes to the lumped step first, and to the
-shooting only if that fails: on a slack line the shooting's tangent T/|T| is undefined, and its
-Newton can "converge" there to spurious tensions (300 N on a freely falling line,
-tests/verification/cable/test_cable_lumped_step.py). Why: the three-leg example's chains go
-slack at the touchdown as the fairlead drops fast; there the shooting fails on any layout, and
-the quasi-static restarts that handled it jolted the fairlead tension (docs/examples.md, eighth
-session). If that fails too,
-the step is handled by a **quasi-static restart** (status :data:`RESTARTED`,
-event ``quasi_static_restart``): the line's static equilibrium at the new end positions (drag
-of the fluid velocity at t_new on the line at rest), solved from the last accepted shape,
-becomes the state, at rest (giving it the velocity of its displacement over the step was
-tried and failed more often: the jump from the failed dynamic shape is not a motion). The
-line's own dynamics are lost at that step, but its shape and tensions stay physical and finite
-and the next step starts cleanly; the alternative, accepting a non-converged iterate, left
-kinked shapes that no later step could integrate. If even that fails, the best (lowest-merit,
-always finite) iterate is accepted and the history advanced from it;
-the caller records an event. Halving the step is not attempted: a smaller
+**Failed steps** (no convergence within ``max_iter``, stalled line search, even with the alpha = 1
+retry) are next taken by the **lumped-mass fallback** (status :data:`LUMPED`, event ``lumped_step``,
+:mod:`tetherdyn.cable.lumped`): the same step, scheme, loads and history on the same substep nodes,
+discretized as a chain of tension-only links, which needs no tangent and so goes through slack. Why:
+the three-leg example's chains go slack at the touchdown as the fairlead drops fast; there the
+shooting fails on any layout, and the quasi-static restarts that handled it jolted the fairlead
+tension (docs/examples.md, eighth session). After a lumped step, a step that starts **slack** (least
+node tension below the slack threshold ``P_TSLACK``, 1 % of the line's weight) goes to the lumped
+step first, and to the shooting only if that fails: on a slack line the shooting's tangent T/|T| is
+undefined, and its Newton can "converge" there to spurious tensions (300 N on a freely falling line,
+tests/verification/cable/test_cable_lumped_step.py). Only after a lumped step: a line with a free
+end under a small force (the hanging-chain test's tip force of 0.1 % of its weight) is "slack" by
+that threshold on every step, and the shooting takes it well. Unless the lumped step takes it, the
+step is handled by a **quasi-static restart** (status :data:`RESTARTED`, event
+``quasi_static_restart``): the line's static equilibrium at the new end positions (drag of the fluid
+velocity at t_new on the line at rest), solved from the last accepted shape, becomes the state, at
+rest (giving it the velocity of its displacement over the step was tried and failed more often: the
+jump from the failed dynamic shape is not a motion). The line's own dynamics are lost at that step,
+but its shape and tensions stay physical and finite and the next step starts cleanly; the
+alternative, accepting a non-converged iterate, left kinked shapes that no later step could
+integrate. If even that fails, the best (lowest-merit, always finite) iterate is accepted and the
+history advanced from it; the caller records an event. Halving the step is not attempted: a smaller
 step makes the spatial problem stiffer (lambda ~ 1/(alpha dt)), which the fixed layout cannot
-follow. If even the start guess cannot be evaluated (non-finite), the line keeps its previous
-shape and its velocities and accelerations are set to zero (event NON_FINITE).
+follow. If even the start guess cannot be evaluated (non-finite), the line keeps its previous shape
+and its velocities and accelerations are set to zero (event NON_FINITE).
 """
 
 from __future__ import annotations
@@ -95,8 +95,9 @@ DAMPED = 5
 #: step status: the dynamic step failed; the line was restarted at rest from its quasi-static
 #: equilibrium at the new end positions
 RESTARTED = 6
-#: step status: the dynamic step failed, or the line was slack at its start, and the step was
-#: taken by the lumped-mass fallback (:mod:`tetherdyn.cable.lumped`) at the requested scheme
+#: step status: the dynamic step failed, or the line was still slack after a lumped step, and
+#: the step was taken by the lumped-mass fallback (:mod:`tetherdyn.cable.lumped`) at the
+#: requested scheme
 LUMPED = 7
 #: Newton iteration limit of the quasi-static restart.
 RESTART_MAX_ITER = 100
@@ -159,9 +160,11 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
     adt, gam = step_constants(scheme, dt, alpha)
     set_predictors(hist, adt, gam, scheme)
     its = 0
-    slack = _min_tension(ynode, props[3])[0] < props[0][P_TSLACK]
+    flag = work[24][15]
+    slack = flag[0] > 0.0 and _min_tension(ynode, props[3])[0] < props[0][P_TSLACK]
+    flag[0] = 0.0
     if slack:
-        # slack at the start of the step: the direct method has no tangent where T = 0 (its
+        # still slack after a lumped step: the direct method has no tangent where T = 0 (its
         # shooting can even converge there to spurious tensions), the lumped chain takes it
         ok, its, res = lumped_step(props, env, state, work, t_new, adt, gam, bc0, val0, bc1,
                                    val1, tol)
