@@ -115,9 +115,7 @@ def _link_row(rp, ip, table, r, tl, k, h, ks, tref, smooth):
     dx, dy, dz = r[k + 1, 0] - r[k, 0], r[k + 1, 1] - r[k, 1], r[k + 1, 2] - r[k, 2]
     ln = math.sqrt(dx * dx + dy * dy + dz * dz)
     e = (dx / ln, dy / ln, dz / ln) if ln > 0.0 else (0.0, 0.0, 0.0)
-    eps, deps = strain_slope(rp, ip, table, max(tl[k], 0.0))
-    if tl[k] < 0.0:
-        eps = tl[k] * deps  # continued linearly: a negative iterate is pushed back
+    eps, deps = strain_slope(rp, ip, table, tl[k])  # tl >= 0: the Newton projects it
     a = tl[k] / tref
     b = (1.0 + eps - ln / h) * ks
     if not smooth:

@@ -80,8 +80,8 @@ def test_damped_run_at_large_step_has_no_failed_step():
 
 
 @pytest.mark.xfail(strict=True, reason="open: the alpha = 1/2 unramped snap at dt > axial period "
-                   "has failed steps of the direct method (eighth session: 29 taken by the "
-                   "lumped-mass fallback through slack, 1 quasi-static restart); bdf2 runs it "
+                   "has failed steps of the direct method (ninth session: 41 taken by the "
+                   "lumped-mass step through slack, 1 quasi-static restart); bdf2 runs it "
                    "clean")
 def test_unramped_snap_at_trapezoidal_has_no_failed_step():
     run = _run(0.2, 0.5, 12.0)
