@@ -4,9 +4,10 @@ The direct integration method integrates the cable ODE in arc length with the ta
 :math:`\\mathbf T/T`; where the tension falls to zero the tangent is undefined and the shooting
 Newton fails (MODEL.md section 1: slack "must be detected and handled"). A chain whose touchdown
 goes slack as the fairlead drops fast (the three-leg example at 38.6-40 s) is the case.
-When a dynamic step fails, or starts slack (:func:`tetherdyn.cable.step.line_step`), the same
-time step is taken instead on the same substep nodes, with the same time scheme, loads and
-history, by a finite-difference (lumped-mass) discretization in s that needs no tangent:
+When a dynamic step fails, or a line stays slack after such a step
+(:func:`tetherdyn.cable.step.line_step`), the same time step is taken instead on the same
+substep nodes, with the same time scheme, loads and history, by a finite-difference
+(lumped-mass) discretization in s that needs no tangent:
 
 .. math::
 
@@ -185,7 +186,7 @@ def _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, f, a, jac,
                 acc += v0[i]  # F_{1/2} - (h/2) g = T(0) = -v0
             f[row] = acc / tref
             if jac:
-                _node_jacobian(a, row, k, i, ns, hb, fseg, kseg, gj, r, tl, lref, tref)
+                _node_jacobian(a, row, k, i, ns, hb, kseg, gj, r, lref, tref)
     ks = 1.0 / (strain_slope(rp, ip, table, 0.0)[1] * tref)
     for k in range(ns):
         row = 4 * k + 3
@@ -206,7 +207,7 @@ def _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, f, a, jac,
 
 
 @njit
-def _node_jacobian(a, row, k, i, ns, hb, fseg, kseg, gj, r, tl, lref, tref):
+def _node_jacobian(a, row, k, i, ns, hb, kseg, gj, r, lref, tref):
     """Row ``row`` (node k, component i) of the lumped step's banded matrix."""
     for j in range(3):
         d = -hb * gj[k, i, j]
@@ -218,13 +219,9 @@ def _node_jacobian(a, row, k, i, ns, hb, fseg, kseg, gj, r, tl, lref, tref):
             a[row, 4 * (k - 1) + j - row + KL] += kseg[k - 1, i, j] * lref / tref
         a[row, 4 * k + j - row + KL] += d * lref / tref
     # d(T_k e_k)/dT_k = e_k, scaled by T_ref / T_ref
-    if k < ns and tl[k] != 0.0:
-        a[row, 4 * k + 3 - row + KL] = fseg[k, i] / tl[k]
-    elif k < ns:
+    if k < ns:
         a[row, 4 * k + 3 - row + KL] = _unit(r, k, i)
-    if k > 0 and tl[k - 1] != 0.0:
-        a[row, 4 * k - 1 - row + KL] = -fseg[k - 1, i] / tl[k - 1]
-    elif k > 0:
+    if k > 0:
         a[row, 4 * k - 1 - row + KL] = -_unit(r, k - 1, i)
 
 
