@@ -42,6 +42,10 @@ line weight, ``rp[P_TFLOOR]``), so where :math:`T < T_f` the stretched length el
 :math:`|d\\mathbf r/ds| = (1+\\varepsilon) T/T_f < 1`: a slack line may crumple but never carries
 compression, and nothing divides by zero.
 
+Fluid kinematics: :func:`point_fluid` -- a many-component sea through the per-point local
+expansion of :mod:`tetherdyn.waves.local_expansion` (memo in the history row, columns from
+``H_FLUID``), else :func:`~tetherdyn.waves.field.fluid_kinematics` exactly.
+
 Packed line properties ``rp`` (float64) and ``ip`` (int64) use the index constants below;
 :mod:`tetherdyn.cable.pack` fills them.
 """
@@ -50,8 +54,12 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+from numpy.typing import NDArray
+
 from tetherdyn._jit import njit
 from tetherdyn.waves.field import DEPTH, fluid_kinematics
+from tetherdyn.waves.local_expansion import M_T, MEMO_WIDTH, expanded_kinematics
 
 # ---- float properties rp[...] -------------------------------------------------------------
 P_L, P_M, P_W, P_D = 0, 1, 2, 3
@@ -66,9 +74,43 @@ I_SCHEME = 5
 N_IP = 6
 # ---- Newmark history columns hist[e, ...] ----------------------------------------------------
 #: r^n, v^n, a^n at columns 0, 3, 6; the step's predictors P, Q (:func:`set_predictors`); the
-#: level before, r^(n-1), v^(n-1) (for BDF2).
+#: level before, r^(n-1), v^(n-1) (for BDF2); from H_FLUID the point's memo of the local
+#: expansion of the sea (:mod:`tetherdyn.waves.local_expansion`).
 H_P, H_Q, H_RM, H_VM = 9, 12, 15, 18
-N_HIST = 21
+H_FLUID = 21
+N_HIST = H_FLUID + MEMO_WIDTH
+_Z9 = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+
+
+def new_history(n_eval: int) -> NDArray[np.float64]:
+    """Newmark history of ``n_eval`` evaluation points, at rest, with empty fluid memos."""
+    hist = np.zeros((n_eval, N_HIST))
+    hist[:, H_FLUID + M_T] = np.nan
+    return hist
+
+
+@njit
+def point_fluid(env, hist, e, rx, ry, rz, t):
+    """Fluid velocity and local acceleration at evaluation point ``e``, and wave gradients.
+
+    Through the memo of ``hist[e]`` when the history has one (``N_HIST`` columns) and the sea
+    is expanded there (:func:`~tetherdyn.waves.local_expansion.expanded_kinematics`), else
+    exactly (:func:`~tetherdyn.waves.field.fluid_kinematics`, z clipped to the seabed).
+
+    Returns
+    -------
+    (tuple, tuple, tuple, bool)
+        ``(ux, uy, uz, dux/dt, duy/dt, duz/dt)`` [m/s, m/s^2]; the wave parts of
+        :math:`\\partial\\mathbf u/\\partial\\mathbf r` [1/s] and of the local
+        acceleration's gradient [1/s^2] (row-major); and whether those gradients are given
+        (False: exact evaluation, gradients not computed).
+    """
+    if hist.shape[1] >= N_HIST:
+        ok, u, g, ga = expanded_kinematics(env, hist, e, H_FLUID, rx, ry, rz, t)
+        if ok:
+            return u, g, ga, True
+    depth = env[1][DEPTH]
+    return fluid_kinematics(env, rx, ry, max(rz, -depth), t), _Z9, _Z9, False
 
 
 @njit
@@ -246,8 +288,7 @@ def line_rhs(rp, ip, table, env, hist, e, dynamic, adt, gam, t, rx, ry, rz, tx, 
         ex, ey, ez = tx / tm, ty / tm, tz / tm
     else:
         ex = ey = ez = 0.0
-    depth = env[1][DEPTH]
-    ux, uy, uz, dux, duy, duz = fluid_kinematics(env, rx, ry, max(rz, -depth), t)
+    ux, uy, uz, dux, duy, duz = point_fluid(env, hist, e, rx, ry, rz, t)[0]
     qx, qy, qz = ux - vx, uy - vy, uz - vz
     qt = qx * ex + qy * ey + qz * ez
     qnx, qny, qnz = qx - qt * ex, qy - qt * ey, qz - qt * ez

@@ -112,6 +112,7 @@ from tetherdyn.cable.rhs import (
     P_W,
     damping_ramp,
     newmark_va,
+    point_fluid,
     strain,
     table_segment,
 )
@@ -303,8 +304,7 @@ def line_rhs_jacobian(rp, ip, table, env, hist, e, dynamic, adt, gam, t, rx, ry,
         ex, ey, ez = tx / tm, ty / tm, tz / tm
     else:
         ex = ey = ez = 0.0
-    depth = env[1][DEPTH]
-    u0 = fluid_kinematics(env, rx, ry, max(rz, -depth), t)
+    u0, gw, gaw, expanded = point_fluid(env, hist, e, rx, ry, rz, t)
     ux, uy, uz, dux, duy, duz = u0
     qx, qy, qz = ux - vx, uy - vy, uz - vz
     qt = qx * ex + qy * ey + qz * ez
@@ -350,7 +350,13 @@ def line_rhs_jacobian(rp, ip, table, env, hist, e, dynamic, adt, gam, t, rx, ry,
     m1 = _add(nn, _scale(ee, 2.0 * a2))  # a1c N + 2 a2c |qt| E
     m3 = _add(_scale(pp, a4n), _scale(ee, a4t))
     dfr = _add(_scale(m1, qd), _scale(m3, -ad))
-    g, ga, has_grad = fluid_gradients(env, rx, ry, rz, t, u0, wave_grad)
+    if expanded:  # the wave gradients come with the expansion: exact J at no cost
+        g, ga, has_grad = fluid_gradients(env, rx, ry, rz, t, u0, False)
+        g = _add(g, gw)
+        ga = _add(ga, gaw)
+        has_grad = True
+    else:
+        g, ga, has_grad = fluid_gradients(env, rx, ry, rz, t, u0, wave_grad)
     if has_grad:
         m2 = _add(_scale(pp, a3n), _scale(ee, a3t))
         dfr = _add(dfr, _add(_mm(m1, g), _mm(m2, ga)))

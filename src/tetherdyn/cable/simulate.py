@@ -23,7 +23,7 @@ from tetherdyn.cable.ends import End, ExternalEnd, encode_end
 from tetherdyn.cable.pack import growth_rates, interval_stats, make_layout, pack, set_tension_scale
 from tetherdyn.cable.properties import LineType, Seabed
 from tetherdyn.cable.results import LineEvent, LineRun, LineStatics
-from tetherdyn.cable.rhs import I_SCHEME, N_HIST
+from tetherdyn.cable.rhs import I_SCHEME, new_history
 from tetherdyn.cable.shooting import CONVERGED, make_work, record_nodes
 from tetherdyn.cable.statics import (
     end_value,
@@ -183,7 +183,7 @@ def prepare_line(
     set_tension_scale(props[0], max(float(np.max(np.linalg.norm(yi[:, 3:6], axis=1))),
                                     abs(rp[2]) * length))
     n_nodes = sub_s.size
-    hist = np.zeros((3 * (n_nodes - 1) + 1, N_HIST))
+    hist = new_history(3 * (n_nodes - 1) + 1)
     ynode = np.ascontiguousarray(yi)
     work = make_work(props)
     y_seg = np.ascontiguousarray(ynode[seg])

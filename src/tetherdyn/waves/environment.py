@@ -27,6 +27,7 @@ from tetherdyn.waves.batch import (
 from tetherdyn.waves.dispersion import wave_number
 from tetherdyn.waves.field import empty_env
 from tetherdyn.waves.irregular import analyse_record, realize_spectrum
+from tetherdyn.waves.local_expansion import expansion_parameters
 from tetherdyn.waves.nonlinear import FourierWave, stokes5, stream_function
 from tetherdyn.waves.specs import (
     AiryWave,
@@ -229,6 +230,7 @@ def make_environment(*, depth: float, rho: float, g: float, waves: WaveSpec | No
     elif waves is not None:
         ipar[F.WAVE_KIND] = int(WaveKind.LINEAR_SUM)
         extra["hm0"] = 4.0 * math.sqrt(0.5 * float(np.sum(comp[:, 0] ** 2)))
+        rpar[F.X_RADIUS], rpar[F.X_SLOPE] = expansion_parameters(comp, float(depth))
 
     kind, speed, cc, sc, expo, table = pack_current(current, depth)
     ipar[F.CURRENT_KIND] = kind

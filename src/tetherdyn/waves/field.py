@@ -13,7 +13,8 @@ Every physics kernel that needs the sea (cable, buoy, coupled loop) receives an 
   ``COS_H, SIN_H`` heading of a Fourier wave, ``F_K`` [1/m], ``F_OMEGA`` [rad/s],
   ``F_PHASE`` [rad], ``F_C`` celerity [m/s] of a Fourier wave, ``C_COS, C_SIN`` current
   heading, ``C_SPEED`` surface current speed [m/s], ``C_EXP`` power-law exponent [-]
-  (indices 14-15 spare, zero).
+  ``X_RADIUS`` radius [m] of the local expansion of :mod:`tetherdyn.waves.local_expansion`
+  (0: off) and ``X_SLOPE`` a bound of the free-surface slope [-] (its wet margin).
 * ``comp`` float64[n, 6]: linear components ``amp [m], omega [rad/s], k [1/m], phase [rad],
   cos(dir), sin(dir)`` (dir = direction of travel, from +x counter-clockwise);
   :math:`\\eta = \\sum a\\cos(k(x\\cos\\beta+y\\sin\\beta) - \\omega t + \\varphi)`.
@@ -68,6 +69,7 @@ from tetherdyn.waves.linear_kernels import (
 DEPTH, G, RHO, RAMP, COS_H, SIN_H = 0, 1, 2, 3, 4, 5
 F_K, F_OMEGA, F_PHASE, F_C = 6, 7, 8, 9
 C_COS, C_SIN, C_SPEED, C_EXP = 10, 11, 12, 13
+X_RADIUS, X_SLOPE = 14, 15
 N_RPAR = 16
 WAVE_KIND, STRETCHING, CURRENT_KIND, N_FOURIER = 0, 1, 2, 3
 N_IPAR = 4
@@ -181,7 +183,8 @@ def _check_depth(h, z):
 
 @njit
 def _linear_point(env, x, y, z, t, full):
-    """Ramped, stretched linear field: (wet, v(3), a_local(3), grad(9) row-major du_i/dx_j)."""
+    """Ramped, stretched linear field: (wet, v(3), a_local(3), grad(9) row-major du_i/dx_j,
+    eta)."""
     ipar, rpar, comp = env[0], env[1], env[2]
     h = rpar[DEPTH]
     r, dr = ramp(rpar, t)
@@ -191,7 +194,7 @@ def _linear_point(env, x, y, z, t, full):
     eta = r * eta0
     if z > eta:
         return (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, eta)
     mode = ipar[STRETCHING]
     gxx = gxy = gyy = 0.0
     if mode == _EXTRAPOLATION and z > 0.0:
@@ -205,7 +208,7 @@ def _linear_point(env, x, y, z, t, full):
         return (1.0, r * vx, r * vy, r * vz, ax, ay, az,
                 r * (gxx + z * qxx), r * (gxy + z * qxy), r * zx,
                 r * (gxy + z * qxy), r * (gyy + z * qyy), r * zy,
-                r * (zx + z * qzx), r * (zy + z * qzy), r * zz)
+                r * (zx + z * qzx), r * (zy + z * qzy), r * zz, eta)
     if mode == _WHEELER:
         zs = (z - eta) * h / (h + eta)
         dzs_dz = h / (h + eta)
@@ -226,12 +229,12 @@ def _linear_point(env, x, y, z, t, full):
     return (1.0, r * ux, r * uy, r * uz, ax, ay, az,
             r * (gxx + zx * sx), r * (gxy + zx * sy), r * zx * dzs_dz,
             r * (gxy + zy * sx), r * (gyy + zy * sy), r * zy * dzs_dz,
-            r * (zx + zz * sx), r * (zy + zz * sy), r * zz * dzs_dz)
+            r * (zx + zz * sx), r * (zy + zz * sy), r * zz * dzs_dz, eta)
 
 
 @njit
 def _fourier_point(env, x, y, z, t, full):
-    """Ramped Fourier wave field: (wet, v(3), a_local(3), grad(9) row-major du_i/dx_j)."""
+    """Ramped Fourier wave field: (wet, v(3), a_local(3), grad(9) row-major du_i/dx_j, eta)."""
     ipar, rpar, four = env[0], env[1], env[3]
     h = rpar[DEPTH]
     nf = ipar[N_FOURIER]
@@ -240,7 +243,7 @@ def _fourier_point(env, x, y, z, t, full):
     eta, _ = fourier_elevation(four, nf, th)
     if z > r * eta:
         return (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, r * eta)
     cb, sb = rpar[COS_H], rpar[SIN_H]
     uh, w, uht, wt, uhs, uhz = fourier_velocity(four, nf, rpar[F_K], rpar[F_OMEGA], th, z, h,
                                                 full)
@@ -249,7 +252,7 @@ def _fourier_point(env, x, y, z, t, full):
     return (1.0, r * uh * cb, r * uh * sb, r * w, ah * cb, ah * sb, dr * w + r * wt,
             gs * cb * cb, gs * cb * sb, gz * cb,
             gs * cb * sb, gs * sb * sb, gz * sb,
-            gz * cb, gz * sb, -gs)
+            gz * cb, gz * sb, -gs, r * eta)
 
 
 @njit
@@ -265,8 +268,25 @@ def _point(env, x, y, z, t, full):
     else:
         wet = 1.0 if z <= 0.0 else 0.0
         res = (wet, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-               0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+               0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
     return res, z
+
+
+@njit
+def wave_point(env, x, y, z, t):
+    """Wave part of the fluid kinematics at a point, and the elevation above it (no current).
+
+    Parameters and conventions as :func:`fluid_kinematics` (z clipped to the seabed within its
+    tolerance, ramp and stretching applied).
+
+    Returns
+    -------
+    tuple of 7 floats
+        Elevation :math:`\\eta(x, y, t)` [m], wave velocity ``(ux, uy, uz)`` [m/s] and local
+        acceleration ``(ax, ay, az)`` [m/s^2]; the kinematics are zero above the free surface.
+    """
+    res, _ = _point(env, x, y, z, t, False)
+    return res[16], res[1], res[2], res[3], res[4], res[5], res[6]
 
 
 @njit

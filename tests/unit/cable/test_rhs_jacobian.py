@@ -22,7 +22,7 @@ from tetherdyn.cable.properties import (
     Seabed,
     TableLaw,
 )
-from tetherdyn.cable.rhs import H_P, H_Q, N_HIST, P_LREF, P_TFLOOR, P_TREF, line_rhs
+from tetherdyn.cable.rhs import H_P, H_Q, P_LREF, P_TFLOOR, P_TREF, line_rhs, new_history
 from tetherdyn.cable.rhs_jacobian import line_rhs_jacobian
 from tetherdyn.current.profile import CurrentProfile
 from tetherdyn.enums import CurrentKind
@@ -96,7 +96,7 @@ def test_jacobian_matches_central_differences(law, sea, bed, dynamic):
     lref, tref = rp[P_LREF], rp[P_TREF]
     scale = np.array([lref] * 3 + [tref] * 3)
     fscale = np.array([1.0] * 3 + [tref / lref] * 3)
-    hist = np.zeros((4, N_HIST))
+    hist = new_history(4)
     jout = np.zeros((12, 6))
     worst = worst_inexact = 0.0
     for trial in range(12):
@@ -139,7 +139,7 @@ def test_fd_stage_jacobian_agrees():
     env = _env("waves")
     rng = np.random.default_rng(7)
     adt, gam, t = 0.05, 1.0, 1.3
-    hist = np.zeros((2, N_HIST))
+    hist = new_history(2)
     st = np.zeros((2, 6))
     for i in range(2):
         y, v, a = _state(rng, i == 1, rp)

@@ -17,7 +17,7 @@ import pytest
 
 from tetherdyn.cable.pack import DAMPING_RAMP_FRACTION, line_arrays
 from tetherdyn.cable.properties import ElasticLaw, LineType, Seabed
-from tetherdyn.cable.rhs import H_P, H_Q, N_HIST, line_rhs
+from tetherdyn.cable.rhs import H_P, H_Q, line_rhs, new_history
 from tetherdyn.waves.environment import make_environment
 
 RHO, G, DEPTH = 1025.0, 9.81, 50.0
@@ -31,7 +31,7 @@ def _bed_force_z(pen: float, vz: float) -> float:
                   law=ElasticLaw(1e8))
     env = make_environment(depth=DEPTH, rho=RHO, g=G).kernel
     adt = 0.1
-    hist = np.zeros((1, N_HIST))
+    hist = new_history(1)
     r = np.array([0.0, 0.0, -DEPTH - pen])
     v = np.array([0.0, 0.0, vz])
     hist[0, H_P:H_P + 3] = r - v * adt
