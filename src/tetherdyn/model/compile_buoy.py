@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from tetherdyn.errors import InputError
+from tetherdyn.model.units import vector3
 
 if TYPE_CHECKING:  # pragma: no cover
     from tetherdyn.buoy import BuoySpec
@@ -52,7 +53,8 @@ def orientation_quaternion(section: BuoySection) -> tuple[float, float, float, f
 
 
 def _body(p: Any, cg: float) -> tuple[float, float, float]:
-    return (float(p[0]), float(p[1]), float(p[2]) - cg)
+    x, y, z = vector3(p)
+    return (x, y, z - cg)
 
 
 def _translate(exc: InputError, section: BuoySection) -> InputError:
@@ -126,18 +128,18 @@ def build_buoy_spec(section: BuoySection, base_dir: str | Path | None = None,
         loads = []
         for ld in section.concentrated_loads:
             if isinstance(ld, ConstantLoad):
-                loads.append(ConcentratedLoad(point=_body(ld.point, cg), force=tuple(ld.force),
+                loads.append(ConcentratedLoad(point=_body(ld.point, cg), force=vector3(ld.force),
                                               frame=ld.frame, time="constant"))
             elif isinstance(ld, SinusoidalLoad):
                 loads.append(ConcentratedLoad(
-                    point=_body(ld.point, cg), force=tuple(ld.force), frame=ld.frame,
-                    time="sinusoidal", amplitude=tuple(ld.amplitude),
+                    point=_body(ld.point, cg), force=vector3(ld.force), frame=ld.frame,
+                    time="sinusoidal", amplitude=vector3(ld.amplitude),
                     omega=2.0 * math.pi / ld.period, phase=ld.phase))
             else:
                 loads.append(ConcentratedLoad(point=_body(ld.point, cg), frame=ld.frame,
                                               time="table",
                                               table=np.array(ld.table, dtype=float)))
-        winds = [WindLoad(point=_body(w.point, cg), velocity=tuple(w.velocity), area=w.area,
+        winds = [WindLoad(point=_body(w.point, cg), velocity=vector3(w.velocity), area=w.area,
                           drag_coefficient=w.drag_coefficient, air_density=w.air_density)
                  for w in section.wind_loads]
         inertia = section.inertia
@@ -152,7 +154,7 @@ def build_buoy_spec(section: BuoySection, base_dir: str | Path | None = None,
             inertia_integration=section.inertia_integration, n_strips=section.n_strips,
             hydrostatics=section.hydrostatics, n_slices=section.n_slices, added_mass=added,
             concentrated_loads=loads, wind_loads=winds,
-            initial_position=tuple(section.initial_position),
+            initial_position=vector3(section.initial_position),
             initial_orientation=orientation_quaternion(section),
             hull_tolerance=section.hull_tolerance)
         if resolve_added_mass and am.source != "capytaine":

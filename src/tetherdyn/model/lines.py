@@ -38,6 +38,7 @@ from tetherdyn.model.units import (
     Time,
     TurnAngle,
     bounded,
+    vector3,
 )
 
 # -- tension-strain laws -----------------------------------------------------------------
@@ -286,7 +287,7 @@ def points_to_check(end: Any) -> list[tuple[str, tuple[float, float, float]]]:
     a table.
     """
     if isinstance(end, AnchorEnd | FixedEnd):
-        return [("position", tuple(end.position))]
+        return [("position", vector3(end.position))]
     if isinstance(end, SinusoidalEnd):
         c = np.array(end.center, dtype=float)
         a = np.array(end.amplitude, dtype=float)

@@ -346,6 +346,11 @@ TurnAngle = bounded(Angle, Range(ge=-2.0 * math.pi, le=2.0 * math.pi,
                                  text="must be between -360 deg and 360 deg"))
 
 
+def vector3(v: Any) -> tuple[float, float, float]:
+    """A validated 3-vector of SI floats (a case field's list of three quantities) as a tuple."""
+    return (float(v[0]), float(v[1]), float(v[2]))
+
+
 def dimension_of(metadata: list[Any]) -> Dimension | None:
     """The :class:`Dimension` in a field's metadata, if it is a quantity."""
     for m in metadata:
