@@ -6,7 +6,11 @@ Cases (SI, assumptions in tests/verification/coupling/coupling_cases.py):
 3. cost versus the number of legs, 1..8 legs evenly spread around the disc, 10 steps (tangent
    interpolation throughout, so that the sweep measures the legs and not the ``auto`` rule);
 4. the shipped chapter-5 two-leg case at 45 degrees (BDF2 legs heavier than the disc, dt 0.5 s,
-   50 sub-steps), 40 steps.
+   50 sub-steps), 40 steps;
+5. the shipped three-leg example in its 200-component JONSWAP sea with current (dt 0.2 s),
+   its first 10 s (quick) or 30 s: the sea evaluated exactly at every evaluation, and through
+   the local expansion of :mod:`tetherdyn.waves.local_expansion` (the default), in the same
+   process; the same legs in still water for scale.
 Cases 1, 2 and 4 run with the consistent, tangent and linear force interpolations in the same
 process: tangent against linear is the cost of the step stiffness (one Jacobian assembly and
 three banded solves per leg and step) net of the iterations it saves; consistent against
@@ -70,6 +74,7 @@ def main(quick: bool) -> None:
         w, run = timed(sk, 0.2, 10, 20, eqk)
         print(f"{k} legs: {1e3 * w / 10:.1f} ms/step ({run.message})")
     chapter5(10 if quick else 40)
+    three_leg_sea(50 if quick else 150)
 
 
 def chapter5(n: int) -> None:
@@ -84,6 +89,29 @@ def chapter5(n: int) -> None:
         print(f"chapter-5 45 deg ({interp}), {n} steps x {sub} sub-steps: {w:.2f} s "
               f"({1e3 * w / n:.1f} ms/step), {run.message}, mean coupling iterations "
               f"{run.coupling_iterations[1:].mean():.2f}")
+
+
+def three_leg_sea(n: int) -> None:
+    """The shipped three-leg example, n steps: exact sea, expanded sea, still water."""
+    from tetherdyn.waves.field import X_RADIUS, empty_env
+
+    prep = prepare_run(load_case(example_path("three_leg_buoy_jonswap_current")))
+    kw = dict(prep.coupling)
+    interp = kw.pop("force_interpolation", "auto")
+    sub = kw.pop("substeps")
+    dt = prep.settings.time_step
+    k = prep.system.kernel_env()
+    exact = k[:1] + (k[1].copy(),) + k[2:]
+    exact[1][X_RADIUS] = 0.0
+    calm = empty_env(k[1][0], k[1][2], k[1][1])
+    walls = {}
+    for name, env in (("expanded", k), ("exact", exact), ("still water", calm)):
+        w, run = timed(replace(prep.system, env=env), dt, n, sub, prep.initial, interp, **kw)
+        walls[name] = w
+        print(f"three-leg example, sea {name}, {n} steps x {sub} sub-steps: {w:.2f} s "
+              f"({1e3 * w / n:.1f} ms/step), {run.message}, mean coupling iterations "
+              f"{run.coupling_iterations[1:].mean():.2f}")
+    print(f"three-leg example: exact / expanded sea = {walls['exact'] / walls['expanded']:.2f}")
 
 
 if __name__ == "__main__":
