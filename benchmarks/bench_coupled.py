@@ -100,7 +100,7 @@ def three_leg_sea(n: int) -> None:
     interp = kw.pop("force_interpolation", "auto")
     sub = kw.pop("substeps")
     dt = prep.settings.time_step
-    k = prep.system.kernel_env()
+    k = prep.system.kernel_env
     exact = k[:1] + (k[1].copy(),) + k[2:]
     exact[1][X_RADIUS] = 0.0
     calm = empty_env(k[1][0], k[1][2], k[1][1])
