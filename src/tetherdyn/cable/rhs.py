@@ -59,7 +59,7 @@ from numpy.typing import NDArray
 
 from tetherdyn._jit import njit
 from tetherdyn.waves.field import DEPTH, fluid_kinematics
-from tetherdyn.waves.local_expansion import M_T, MEMO_WIDTH, expanded_kinematics
+from tetherdyn.waves.local_expansion import MEMO_WIDTH, clear_memo, expanded_kinematics
 
 # ---- float properties rp[...] -------------------------------------------------------------
 P_L, P_M, P_W, P_D = 0, 1, 2, 3
@@ -85,8 +85,21 @@ _Z9 = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 def new_history(n_eval: int) -> NDArray[np.float64]:
     """Newmark history of ``n_eval`` evaluation points, at rest, with empty fluid memos."""
     hist = np.zeros((n_eval, N_HIST))
-    hist[:, H_FLUID + M_T] = np.nan
+    clear_memo(hist, H_FLUID)
     return hist
+
+
+@njit
+def copy_history(dst, src):
+    """Copy the Newmark levels of a history (columns before ``H_FLUID``), not its fluid memo.
+
+    A coupling iteration re-solves the same step from the saved history; the memo stays, since
+    it is checked by time level and position (:mod:`tetherdyn.waves.local_expansion`), and the
+    iterations come back to the same points.
+    """
+    for e in range(dst.shape[0]):
+        for c in range(min(H_FLUID, dst.shape[1])):
+            dst[e, c] = src[e, c]
 
 
 @njit

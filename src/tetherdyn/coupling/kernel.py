@@ -50,7 +50,7 @@ import numpy as np
 from tetherdyn._jit import njit
 from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W, N_STATE
 from tetherdyn.buoy.time_loop import HYDRO, buoy_rhs, buoy_step, make_workspace
-from tetherdyn.cable.rhs import P_TSLACK
+from tetherdyn.cable.rhs import P_TSLACK, copy_history
 from tetherdyn.cable.shooting import NON_FINITE
 from tetherdyn.cable.step import DAMPED, LUMPED, RESTARTED, end_stiffness, line_step
 from tetherdyn.integrate.steps import push_history, relative_change
@@ -119,7 +119,7 @@ def solve_legs(legs, n_legs, leg_att, anchors, env, attach, rx, p, t_new, dt, al
         props, state, work, bk = legs[i]
         hist, ynode, yprev = state[0], state[1], state[2]
         hb, yb, ypb, ylast = bk[0], bk[1], bk[2], bk[3]
-        hist[:, :] = hb
+        copy_history(hist, hb)
         if first:
             ynode[:, :] = yb
             yprev[:, :] = ypb
@@ -431,7 +431,7 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
         taken0 = counters[K_TAKEN]
         for i in range(n_legs):
             state, bk = legs[i][1], legs[i][3]
-            bk[0][:, :] = state[0]
+            copy_history(bk[0], state[0])
             bk[1][:, :] = state[1]
             bk[2][:, :] = state[2]
             lit[i] = 0

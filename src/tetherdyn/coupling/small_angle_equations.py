@@ -47,6 +47,7 @@ from tetherdyn.buoy.added_mass import added_mass_body, rotate_6x6
 from tetherdyn.buoy.geometry import radius_at, wet_properties
 from tetherdyn.buoy.hydrostatics import hydrostatic_load
 from tetherdyn.buoy.loads import total_loads_into
+from tetherdyn.cable.rhs import copy_history
 from tetherdyn.cable.step import line_step
 from tetherdyn.kinematics.euler_parameters import rotation_matrix_into
 from tetherdyn.kinematics.orientation import from_rotation_vector
@@ -96,7 +97,7 @@ def solve_leg(leg, env, anchor, px, py, pz, t1, dt, alpha, tol, max_iter, first,
     """
     props, state, work, bk = leg[0], leg[1], leg[2], leg[3]
     hist, ynode, yprev = state[0], state[1], state[2]
-    hist[:, :] = bk[0]
+    copy_history(hist, bk[0])
     if first:
         ynode[:, :] = bk[1]
         yprev[:, :] = bk[2]

@@ -62,7 +62,7 @@ import numpy as np
 
 from tetherdyn._jit import njit
 from tetherdyn.buoy.rigid_body import solve6_inplace
-from tetherdyn.cable.rhs import P_TSLACK
+from tetherdyn.cable.rhs import P_TSLACK, copy_history
 from tetherdyn.cable.shooting import NON_FINITE
 from tetherdyn.cable.step import DAMPED, LUMPED
 from tetherdyn.coupling.kernel import _min_tension, _store_shapes
@@ -209,7 +209,7 @@ def run_block_small_angle(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f,
         t1 = (step + 1) * dt
         for i in range(n_legs):
             state, bk = legs[i][1], legs[i][3]
-            bk[0][:, :] = state[0]
+            copy_history(bk[0], state[0])
             bk[1][:, :] = state[1]
             bk[2][:, :] = state[2]
             lit[i] = 0

@@ -85,11 +85,15 @@ MIN_COMPONENTS = 16
 #: the gradient, i.e. ~1e-9 of the velocity over the radius; round-off ~1e-10).
 FD_STEP = 1e-6
 
-#: Memo row layout, from its first column: time level (NaN: empty), anchor (3), wave velocity
-#: and local acceleration (6), G (9, row-major d u_i / d x_j), G_a (9), mode (1: expanded,
-#: 0: exact).
+#: Memo row layout: column 0 the slot anchored last, then N_SLOTS slots of SLOT_WIDTH columns,
+#: each (from its first column): time level (NaN: empty), anchor (3), wave velocity and local
+#: acceleration (6), G (9, row-major d u_i / d x_j), G_a (9), mode (1: expanded, 0: exact).
+#: Two slots, because a step's iterations alternate between two places: a coupling iteration's
+#: start guess (the extrapolated state) and the converged line of the iteration before.
 M_T, M_R, M_U, M_G, M_GA, M_MODE = 0, 1, 4, 10, 19, 28
-MEMO_WIDTH = 29
+SLOT_WIDTH = 29
+N_SLOTS = 2
+MEMO_WIDTH = 1 + N_SLOTS * SLOT_WIDTH
 
 _LINEAR_SUM = 1
 _Z9 = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
@@ -121,6 +125,13 @@ def expansion_parameters(comp: NDArray[np.float64], depth: float) -> tuple[float
         return 0.0, 0.0
     r = min(math.sqrt(2.0 * EXPANSION_TOL * v / cv), math.sqrt(2.0 * EXPANSION_TOL * acc / ca))
     return r, float(np.sum(a * k))
+
+
+def clear_memo(memo: NDArray[np.float64], c0: int) -> None:
+    """Empty every slot of every row of the memo that starts at column ``c0``."""
+    memo[:, c0] = 0.0
+    for k in range(N_SLOTS):
+        memo[:, c0 + 1 + k * SLOT_WIDTH + M_T] = np.nan
 
 
 @njit
@@ -162,7 +173,7 @@ def expanded_kinematics(env, memo, row, c0, x, y, z, t):
         Packed environment (:mod:`tetherdyn.waves.field`).
     memo : ndarray
         float64 ``(n_rows, >= c0 + MEMO_WIDTH)``; row ``row``, columns from ``c0``, hold this
-        point's expansion (time column NaN when empty).
+        point's expansions (:data:`MEMO_WIDTH` layout; emptied by :func:`clear_memo`).
     row, c0 : int
         Memo row and its first column.
     x, y, z : float
@@ -188,12 +199,26 @@ def expanded_kinematics(env, memo, row, c0, x, y, z, t):
     h = rpar[DEPTH]
     clipped = z < -h
     zc = -h if clipped else z
-    dx = x - memo[row, c0 + M_R]
-    dy = y - memo[row, c0 + M_R + 1]
-    dz = zc - memo[row, c0 + M_R + 2]
-    if not (memo[row, c0 + M_T] == t and dx * dx + dy * dy + dz * dz <= rad * rad):
-        _anchor(env, memo, row, c0, x, y, zc, t)
+    r2 = rad * rad
+    base = -1
+    dx = dy = dz = 0.0
+    for k in range(N_SLOTS):
+        b = c0 + 1 + k * SLOT_WIDTH
+        if memo[row, b + M_T] == t:
+            ddx = x - memo[row, b + M_R]
+            ddy = y - memo[row, b + M_R + 1]
+            ddz = zc - memo[row, b + M_R + 2]
+            if ddx * ddx + ddy * ddy + ddz * ddz <= r2:
+                base = b
+                dx, dy, dz = ddx, ddy, ddz
+                break
+    if base < 0:  # anchor here, in the slot not anchored last
+        k = (int(memo[row, c0]) + 1) % N_SLOTS
+        memo[row, c0] = k
+        base = c0 + 1 + k * SLOT_WIDTH
+        _anchor(env, memo, row, base, x, y, zc, t)
         dx = dy = dz = 0.0
+    c0 = base
     if memo[row, c0 + M_MODE] == 0.0:
         return False, (0.0, 0.0, 0.0, 0.0, 0.0, 0.0), _Z9, _Z9
     q = c0 + M_G

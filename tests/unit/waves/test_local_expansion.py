@@ -16,8 +16,11 @@ from tetherdyn.waves import AiryWave, SpectralSea, StreamFunctionWave, make_envi
 from tetherdyn.waves.field import X_RADIUS, fluid_kinematics
 from tetherdyn.waves.local_expansion import (
     EXPANSION_TOL,
+    M_R,
     M_T,
     MEMO_WIDTH,
+    SLOT_WIDTH,
+    clear_memo,
     expanded_kinematics,
 )
 
@@ -43,8 +46,14 @@ def bounds(env):
 
 def memo():
     m = np.zeros((1, MEMO_WIDTH))
-    m[0, M_T] = np.nan
+    clear_memo(m, 0)
     return m
+
+
+def anchor_of(m):
+    """(time level, anchor) of the slot anchored last."""
+    b = 1 + int(m[0, 0]) * SLOT_WIDTH
+    return m[0, b + M_T], m[0, b + M_R:b + M_R + 3].tolist()
 
 
 def exact(env, p, t=T):
@@ -80,7 +89,7 @@ def test_within_its_radius_the_expansion_meets_taylors_bound(z0, stretching):
             d = rng.normal(size=3)
             p = r0 + frac * rad * d / np.linalg.norm(d)
             ok, u, _, _ = expanded(env, m, p)
-            assert ok and m[0, 1:4].tolist() == r0.tolist()  # no re-anchoring within R
+            assert ok and anchor_of(m)[1] == r0.tolist()  # no re-anchoring within R
             e = np.abs(u - exact(env, p))
             worst = np.maximum(worst, [e[:3].max(), e[3:].max()])
         errs[frac] = worst
@@ -127,10 +136,10 @@ def test_beyond_the_radius_or_at_another_time_it_re_anchors():
     expanded(env, m, r0)
     p = r0 + np.array([1.5 * rad, 0.0, 0.0])
     ok, u, _, _ = expanded(env, m, p)
-    assert ok and m[0, 1] == p[0]
+    assert ok and anchor_of(m)[1] == p.tolist()
     assert np.allclose(u, exact(env, p), rtol=0, atol=1e-13)
     ok, u, _, _ = expanded(env, m, p, t=T + 0.2)
-    assert ok and m[0, M_T] == T + 0.2
+    assert ok and anchor_of(m)[0] == T + 0.2
     assert np.allclose(u, exact(env, p, T + 0.2), rtol=0, atol=1e-13)
 
 
@@ -169,3 +178,20 @@ def test_regular_and_fourier_waves_are_never_expanded():
         ok, _, _, _ = expanded(env, memo(), (0.0, 0.0, -20.0))
         assert not ok
     assert math.isfinite(sea().kernel[1][X_RADIUS])
+
+
+def test_two_places_in_turn_keep_both_expansions():
+    # A step's iterations alternate between two places (a start guess and the line of the
+    # iteration before): both stay anchored, so coming back to the first re-uses its expansion.
+    env = sea()
+    rad = env.kernel[1][X_RADIUS]
+    m = memo()
+    a = np.array([2.0, 1.0, -30.0])
+    b = a + np.array([0.0, 5.0 * rad, 0.0])
+    expanded(env, m, a)
+    expanded(env, m, b)
+    before = m.copy()
+    ok, u, _, _ = expanded(env, m, a + 0.5 * rad)
+    assert ok and np.array_equal(m, before, equal_nan=True)  # no new anchor
+    v_max, _ = bounds(env)
+    assert np.max(np.abs(u - exact(env, a + 0.5 * rad))[:3]) <= EXPANSION_TOL * v_max
