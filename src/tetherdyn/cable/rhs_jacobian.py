@@ -24,11 +24,13 @@ extra right-hand sides, each with a wave-field evaluation). Notation as in :mod:
 The fluid velocity gradient :math:`\\mathsf G = \\partial\\mathbf u/\\partial\\mathbf r`
 [1/s] and the gradient of the local acceleration :math:`\\mathsf G_a` [1/s^2]: a steady
 current alone gives :math:`\\mathsf G` analytically (:math:`dU/dz`, from
-:func:`~tetherdyn.current.profile.profile_speed`), with waves both are taken by forward
-differences of :func:`~tetherdyn.waves.field.fluid_kinematics` in the three positions (step
-:data:`FLUID_FD_STEP`; three more wave evaluations) when ``wave_grad`` is set, else the wave
-part is neglected: J is then inexact by :math:`O(k|\\mathbf u_w|\\tau)` relative to the
-drag-velocity term :math:`a_1|\\mathbf q_n|/\\tau` (and, for the added-mass term,
+:func:`~tetherdyn.current.profile.profile_speed`). Where the sea is locally expanded
+(:func:`~tetherdyn.cable.rhs.point_fluid`, :mod:`tetherdyn.waves.local_expansion`) the wave
+parts come with the expansion, at no cost, and are always included. Elsewhere, with waves, both
+are taken by forward differences of :func:`~tetherdyn.waves.field.fluid_kinematics` in the
+three positions (step :data:`FLUID_FD_STEP`; three more wave evaluations) when ``wave_grad`` is
+set, else the wave part is neglected: J is then inexact by :math:`O(k|\\mathbf u_w|\\tau)`
+relative to the drag-velocity term :math:`a_1|\\mathbf q_n|/\\tau` (and, for the added-mass term,
 :math:`O(k\\tau^2|\\dot{\\mathbf u}_w| a_{3n}/m_{eff})` relative to the inertia term
 :math:`m_{eff}/\\tau^2`), well below 1 % for ocean waves at the steps used.
 
@@ -279,7 +281,8 @@ def line_rhs_jacobian(rp, ip, table, env, hist, e, dynamic, adt, gam, t, rx, ry,
         First row of this point's block.
     wave_grad : bool
         Include the wave part of the fluid gradients (exact J; three extra wave-field
-        evaluations) or neglect it (see the module docstring).
+        evaluations) or neglect it (see the module docstring); where the sea is expanded it is
+        always included.
 
     Returns
     -------
