@@ -58,7 +58,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from tetherdyn._jit import njit
-from tetherdyn.waves.field import DEPTH, fluid_kinematics
+from tetherdyn.waves.field import DEPTH, X_RADIUS, fluid_kinematics
 from tetherdyn.waves.local_expansion import MEMO_WIDTH, clear_memo, expanded_kinematics
 
 # ---- float properties rp[...] -------------------------------------------------------------
@@ -82,10 +82,17 @@ N_HIST = H_FLUID + MEMO_WIDTH
 _Z9 = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 
 
-def new_history(n_eval: int) -> NDArray[np.float64]:
-    """Newmark history of ``n_eval`` evaluation points, at rest, with empty fluid memos."""
-    hist = np.zeros((n_eval, N_HIST))
-    clear_memo(hist, H_FLUID)
+def new_history(n_eval: int, memo: bool = True) -> NDArray[np.float64]:
+    """Newmark history of ``n_eval`` evaluation points, at rest.
+
+    With ``memo`` (a sea that is expanded: ``env[1][X_RADIUS] > 0``) it has the empty fluid
+    memos, ``N_HIST`` columns; without, only the Newmark levels (``H_FLUID`` columns: in still
+    water or a regular wave the wider rows would only cost memory traffic, about 20 % of a
+    still-water line's run time).
+    """
+    hist = np.zeros((n_eval, N_HIST if memo else H_FLUID))
+    if memo:
+        clear_memo(hist, H_FLUID)
     return hist
 
 
@@ -118,7 +125,7 @@ def point_fluid(env, hist, e, rx, ry, rz, t):
         acceleration's gradient [1/s^2] (row-major); and whether those gradients are given
         (False: exact evaluation, gradients not computed).
     """
-    if hist.shape[1] >= N_HIST:
+    if env[1][X_RADIUS] > 0.0 and hist.shape[1] >= N_HIST:  # cheap test first: still water
         ok, u, g, ga = expanded_kinematics(env, hist, e, H_FLUID, rx, ry, rz, t)
         if ok:
             return u, g, ga, True
@@ -301,7 +308,10 @@ def line_rhs(rp, ip, table, env, hist, e, dynamic, adt, gam, t, rx, ry, rz, tx, 
         ex, ey, ez = tx / tm, ty / tm, tz / tm
     else:
         ex = ey = ez = 0.0
-    ux, uy, uz, dux, duy, duz = point_fluid(env, hist, e, rx, ry, rz, t)[0]
+    if env[1][X_RADIUS] > 0.0:
+        ux, uy, uz, dux, duy, duz = point_fluid(env, hist, e, rx, ry, rz, t)[0]
+    else:  # no expansion: the direct call (measurably cheaper in this inner loop)
+        ux, uy, uz, dux, duy, duz = fluid_kinematics(env, rx, ry, max(rz, -env[1][DEPTH]), t)
     qx, qy, qz = ux - vx, uy - vy, uz - vz
     qt = qx * ex + qy * ey + qz * ez
     qnx, qny, qnz = qx - qt * ex, qy - qt * ey, qz - qt * ez

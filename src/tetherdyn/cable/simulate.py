@@ -47,6 +47,7 @@ from tetherdyn.cable.step import (
     run_line,
 )
 from tetherdyn.errors import ConvergenceError, InputError
+from tetherdyn.waves.field import X_RADIUS
 
 __all__ = ["PreparedLine", "prepare_line", "simulate_line"]
 
@@ -183,7 +184,7 @@ def prepare_line(
     set_tension_scale(props[0], max(float(np.max(np.linalg.norm(yi[:, 3:6], axis=1))),
                                     abs(rp[2]) * length))
     n_nodes = sub_s.size
-    hist = new_history(3 * (n_nodes - 1) + 1)
+    hist = new_history(3 * (n_nodes - 1) + 1, memo=bool(envk[1][X_RADIUS] > 0.0))
     ynode = np.ascontiguousarray(yi)
     work = make_work(props)
     y_seg = np.ascontiguousarray(ynode[seg])
