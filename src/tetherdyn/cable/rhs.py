@@ -308,10 +308,7 @@ def line_rhs(rp, ip, table, env, hist, e, dynamic, adt, gam, t, rx, ry, rz, tx, 
         ex, ey, ez = tx / tm, ty / tm, tz / tm
     else:
         ex = ey = ez = 0.0
-    if env[1][X_RADIUS] > 0.0:
-        ux, uy, uz, dux, duy, duz = point_fluid(env, hist, e, rx, ry, rz, t)[0]
-    else:  # no expansion: the direct call (measurably cheaper in this inner loop)
-        ux, uy, uz, dux, duy, duz = fluid_kinematics(env, rx, ry, max(rz, -env[1][DEPTH]), t)
+    ux, uy, uz, dux, duy, duz = point_fluid(env, hist, e, rx, ry, rz, t)[0]
     qx, qy, qz = ux - vx, uy - vy, uz - vz
     qt = qx * ex + qy * ey + qz * ez
     qnx, qny, qnz = qx - qt * ex, qy - qt * ey, qz - qt * ez

@@ -127,7 +127,6 @@ from tetherdyn.waves.field import (
     CURRENT_KIND,
     DEPTH,
     WAVE_KIND,
-    X_RADIUS,
     fluid_kinematics,
 )
 
@@ -308,12 +307,7 @@ def line_rhs_jacobian(rp, ip, table, env, hist, e, dynamic, adt, gam, t, rx, ry,
         ex, ey, ez = tx / tm, ty / tm, tz / tm
     else:
         ex = ey = ez = 0.0
-    if env[1][X_RADIUS] > 0.0:
-        u0, gw, gaw, expanded = point_fluid(env, hist, e, rx, ry, rz, t)
-    else:  # no expansion: the direct call (measurably cheaper in this inner loop)
-        u0 = fluid_kinematics(env, rx, ry, max(rz, -env[1][DEPTH]), t)
-        gw = gaw = _Z9
-        expanded = False
+    u0, gw, gaw, expanded = point_fluid(env, hist, e, rx, ry, rz, t)
     ux, uy, uz, dux, duy, duz = u0
     qx, qy, qz = ux - vx, uy - vy, uz - vz
     qt = qx * ex + qy * ey + qz * ez
