@@ -47,25 +47,29 @@ retry) are next taken by the **lumped-mass fallback** (status :data:`LUMPED`, ev
 discretized as a chain of tension-only links, which needs no tangent and so goes through slack. Why:
 the three-leg example's chains go slack at the touchdown as the fairlead drops fast; there the
 shooting fails on any layout, and the quasi-static restarts that handled it jolted the fairlead
-tension (docs/examples.md, eighth session). After a lumped step, a step that starts **slack** (least
-node tension below the slack threshold ``P_TSLACK``, 1 % of the line's weight) goes to the lumped
-step first, and to the shooting only if that fails: on a slack line the shooting's tangent T/|T| is
-undefined, and its Newton can "converge" there to spurious tensions (300 N on a freely falling line,
-tests/verification/cable/test_cable_lumped_step.py). Only after a lumped step: a line with a free
-end under a small force (the hanging-chain test's tip force of 0.1 % of its weight) is "slack" by
-that threshold on every step, and the shooting takes it well. Unless the lumped step takes it, the
-step is handled by a **quasi-static restart** (status :data:`RESTARTED`, event
-``quasi_static_restart``): the line's static equilibrium at the new end positions (drag of the fluid
-velocity at t_new on the line at rest), solved from the last accepted shape, becomes the state, at
-rest (giving it the velocity of its displacement over the step was tried and failed more often: the
-jump from the failed dynamic shape is not a motion). The line's own dynamics are lost at that step,
-but its shape and tensions stay physical and finite and the next step starts cleanly; the
-alternative, accepting a non-converged iterate, left kinked shapes that no later step could
-integrate. If even that fails, the best (lowest-merit, always finite) iterate is accepted and the
-history advanced from it; the caller records an event. Halving the step is not attempted: a smaller
-step makes the spatial problem stiffer (lambda ~ 1/(alpha dt)), which the fixed layout cannot
-follow. If even the start guess cannot be evaluated (non-finite), the line keeps its previous shape
-and its velocities and accelerations are set to zero (event NON_FINITE).
+tension (docs/examples.md, eighth session). A lumped step that fails at the requested scheme is
+retried once with alpha = 1 for that step, as the shooting is (still status :data:`LUMPED`): on a
+chain lying slack on the seabed its projected Newton can stall at BDF2 (line search cut to nothing,
+residual 0.4 at the fairlead link) where backward Euler converges in 116 iterations (the three-leg
+example's leg_1 at 447.0 s, docs/examples.md, eleventh session). After a lumped step, a step that
+starts **slack** (least node tension below the slack threshold ``P_TSLACK``, 1 % of the line's
+weight) goes to the lumped step first, and to the shooting only if that fails: on a slack line the
+shooting's tangent T/|T| is undefined, and its Newton can "converge" there to spurious tensions
+(300 N on a freely falling line, tests/verification/cable/test_cable_lumped_step.py). Only after a
+lumped step: a line with a free end under a small force (the hanging-chain test's tip force of 0.1 %
+of its weight) is "slack" by that threshold on every step, and the shooting takes it well. Unless
+the lumped step takes it, the step is handled by a **quasi-static restart** (status
+:data:`RESTARTED`, event ``quasi_static_restart``): the line's static equilibrium at the new end
+positions (drag of the fluid velocity at t_new on the line at rest), solved from the last accepted
+shape, becomes the state, at rest (giving it the velocity of its displacement over the step was
+tried and failed more often: the jump from the failed dynamic shape is not a motion). The line's own
+dynamics are lost at that step, but its shape and tensions stay physical and finite and the next
+step starts cleanly; the alternative, accepting a non-converged iterate, left kinked shapes that no
+later step could integrate. If even that fails, the best (lowest-merit, always finite) iterate is
+accepted and the history advanced from it; the caller records an event. Halving the step is not
+attempted: a smaller step makes the spatial problem stiffer (lambda ~ 1/(alpha dt)), which the fixed
+layout cannot follow. If even the start guess cannot be evaluated (non-finite), the line keeps its
+previous shape and its velocities and accelerations are set to zero (event NON_FINITE).
 """
 
 from __future__ import annotations
@@ -207,6 +211,18 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
         its += its4
         if ok:
             return LUMPED, its, res4
+    if status != 0 and status != DAMPED and (alpha < 1.0 or scheme == 1):
+        # the lumped step once more with alpha = 1 for this step, as the shooting was
+        adt = dt
+        gam = 0.0
+        set_predictors(hist, adt, gam, 0)
+        ok, its5, res5 = lumped_step(props, env, state, work, t_new, adt, gam, bc0, val0, bc1,
+                                     val1, tol)
+        its += its5
+        if ok:
+            return LUMPED, its, res5
+        adt, gam = step_constants(scheme, dt, alpha)
+        set_predictors(hist, adt, gam, scheme)
     if status != 0 and status != DAMPED:
         # quasi-static restart: the equilibrium at the new end positions (fluid velocity at
         # t_new for the drag), from the last accepted shape; the line is then at rest there
