@@ -154,7 +154,7 @@ def test_chain_driven_slack_at_its_touchdown_takes_every_step():
     # reported, and every step taken: by the shooting, or by the lumped step through slack --
     # no quasi-static restart, no failed or non-finite step -- with finite output. (A faster
     # drop, 2.5 m at 4 s, slams the chain onto the seabed at 3-4 m/s and still fails a step or
-    # two: docs/theory/cable.md section 9.)
+    # two: docs/theory/cable.md section 9; one since the lumped step's alpha = 1 retry.)
     from tetherdyn.cable import Seabed, SinusoidalMotion, simulate_line
 
     chain = LineType(0.0396, 9.63, 1.33, 0.64, 1.0, 0.5, law=ElasticLaw(4.13e7))

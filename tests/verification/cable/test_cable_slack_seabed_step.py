@@ -1,0 +1,59 @@
+"""A chain lying slack on the seabed: the step that failed every treatment is now taken.
+
+The state is leg_1 of the bundled example ``three_leg_buoy_jonswap_current`` (120 m of 22 mm
+chain, 41 points, 140 substeps, BDF2, dt 0.2 s, its JONSWAP sea, current and seabed), saved
+from a coupled run at 446.8 s (tetherdyn 9398487 plus a checkpointing script, eleventh session;
+``data/three_leg_leg1_447s.npz``: the packed line, the Newmark history without the sea memo,
+the shape and the end positions of the step to 447.0 s that the coupled loop asked for). About
+30 links lie on the seabed at zero tension and exactly their unstretched length; the fairlead
+moves 7.6 cm over the step.
+
+On that code every treatment of this step failed: the shooting (its start cannot be evaluated:
+the collocation stage equations have no solution by the slack links), the tension trust region,
+the alpha = 1 retry, the lumped-mass step at BDF2 (its projected Newton stalls, the line search
+cut to nothing at merit 0.13, the largest residual 0.4 at the fairlead link) and the
+quasi-static restart. The coupled run recorded ``line_non_finite`` and reset the leg's
+velocities, and the fairlead tension jumped from 3.5 kN to 5.9 kN and then to 0.4 kN. The lumped
+step retried with alpha = 1 (``tetherdyn.cable.step.line_step``) converges in 116 iterations.
+
+Reference: the lumped step's own convergence criterion (scaled residual below the thesis's 1e-3)
+and the tension-only law (no link pushes). With the fix, the coupled run's fairlead tension
+goes 2.9, 3.5, 4.2, 5.1, 6.5 kN over 446.6-447.4 s.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from tetherdyn.cable.rhs import H_FLUID, new_history
+from tetherdyn.cable.shooting import make_work
+from tetherdyn.cable.step import LUMPED, line_step
+from tetherdyn.io.case import build_environment, example_path, load_case
+
+DATA = Path(__file__).resolve().parent / "data" / "three_leg_leg1_447s.npz"
+
+
+def test_slack_chain_on_the_seabed_step_is_taken_by_the_lumped_fallback():
+    d = np.load(DATA)
+    props = tuple(d[k] for k in ("rp", "ip", "table", "sub_s", "seg", "outn"))
+    env = build_environment(load_case(example_path("three_leg_buoy_jonswap_current"))).kernel
+    hist = new_history(d["hist"].shape[0], memo=True)
+    hist[:, :H_FLUID] = d["hist"]
+    ynode = d["ynode"].copy()
+    state = (hist, ynode, d["yprev"].copy(), np.zeros((props[4].size, 6)))
+    t_before = float(np.linalg.norm(ynode[-1, 3:6]))
+    status, _, res = line_step(props, env, state, make_work(props), float(d["t_new"]),
+                               float(d["dt"]), float(d["alpha"]), 0, d["val0"], 0, d["val1"],
+                               float(d["tol"]), int(d["max_iter"]))
+    assert status == LUMPED
+    assert res <= float(d["tol"])
+    assert np.all(np.isfinite(ynode)) and np.all(np.isfinite(hist[:, :9]))
+    # the end positions are the ones asked for (position conditions at both ends)
+    np.testing.assert_allclose(ynode[0, :3], d["val0"], atol=1e-9)
+    np.testing.assert_allclose(ynode[-1, :3], d["val1"], atol=1e-9)
+    # the fairlead tension stays of the order of the step before (3.5 kN; the failed handling
+    # left 5.9 kN and then 0.4 kN): a factor of 2 either way, the fairlead moves 7.6 cm in 0.2 s
+    t_after = float(np.linalg.norm(ynode[-1, 3:6]))
+    assert 0.5 * t_before < t_after < 2.0 * t_before, (t_before, t_after)
