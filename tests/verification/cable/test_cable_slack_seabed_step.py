@@ -15,6 +15,7 @@ cut to nothing at merit 0.13, the largest residual 0.4 at the fairlead link) and
 quasi-static restart. The coupled run recorded ``line_non_finite`` and reset the leg's
 velocities, and the fairlead tension jumped from 3.5 kN to 5.9 kN and then to 0.4 kN. The lumped
 step retried with alpha = 1 (``tetherdyn.cable.step.line_step``) converges in 116 iterations.
+This test fails on 9398487, the code before that retry (status 4, non-finite).
 
 Reference: the lumped step's own convergence criterion (scaled residual below the thesis's 1e-3)
 and the tension-only law (no link pushes). With the fix, the coupled run's fairlead tension
