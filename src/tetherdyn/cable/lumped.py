@@ -62,11 +62,8 @@ from tetherdyn.cable.rhs import P_LREF, P_TFLOOR, P_TREF, line_rhs
 from tetherdyn.cable.rhs_jacobian import line_rhs_jacobian, strain_slope
 from tetherdyn.cable.shooting import ARMIJO, MAX_HALVINGS, commit_row
 
-#: Newton iteration limit of the lumped step. Near a chain slammed onto the seabed its merit
-#: creeps: the still-water slam of docs/theory/cable.md section 9 (2.5 m heave at 4 s, 1.4 s)
-#: converged at BDF2 in 372 iterations, and failed every treatment with a limit of 200. The
-#: limit is only reached on a step that fails (eleventh session).
-LUMPED_MAX_ITER = 600
+#: Newton iteration limit of the lumped step.
+LUMPED_MAX_ITER = 200
 #: smoothing of the Fischer-Burmeister function [-] (keeps its derivative defined at a = b = 0):
 #: at the solution a b = MU_FB^2, so a link exactly at its unstretched length carries at most
 #: MU_FB T_ref
