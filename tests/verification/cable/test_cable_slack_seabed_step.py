@@ -17,9 +17,10 @@ velocities, and the fairlead tension jumped from 3.5 kN to 5.9 kN and then to 0.
 step retried with alpha = 1 (``tetherdyn.cable.step.line_step``) converges in 116 iterations.
 This test fails on 9398487, the code before that retry (status 4, non-finite).
 
-Reference: the lumped step's own convergence criterion (scaled residual below the thesis's 1e-3)
-and the tension-only law (no link pushes). With the fix, the coupled run's fairlead tension
-goes 2.9, 3.5, 4.2, 5.1, 6.5 kN over 446.6-447.4 s.
+This is a robustness regression, not a physics comparison: its reference is the lumped step's
+own convergence criterion (scaled residual below the thesis's 1e-3), the prescribed end
+positions, and a factor-2 bound on the fairlead tension's change over one step. With the fix,
+the coupled run's fairlead tension goes 2.9, 3.5, 4.2, 5.1, 6.5 kN over 446.6-447.4 s.
 """
 
 from __future__ import annotations
