@@ -53,7 +53,7 @@ import math
 import numpy as np
 
 from tetherdyn._jit import njit
-from tetherdyn.cable.banded import KL, W, band_solve
+from tetherdyn.cable.banded import KL, W, band_apply, band_solve
 from tetherdyn.cable.collocation import gauss_substep, stage_positions
 from tetherdyn.cable.rhs import (
     H_P,
@@ -77,6 +77,13 @@ MAX_HALVINGS = 30
 TENSION_TRUST = 0.5
 #: ... applied only at nodes whose tension exceeds this many slack floors [-].
 TRUST_FLOORS = 10.0
+#: Chord steps of :func:`solve_bvp`: a correction from reused Jacobian factors is taken only if
+#: it is at most this fraction of the step before it [-].
+CHORD_RATE = 0.1
+#: Reference acceleration of the dynamic convergence test [m/s^2]: a Newton change of the
+#: positions is converged when the acceleration it implies, dr / tau^2, is below ``tol`` times
+#: this (or dr below ``tol`` L_ref, if that is finer).
+ACCEL_REF = 9.81
 
 # status codes of solve_bvp
 CONVERGED, MAX_ITER, LINE_SEARCH, SINGULAR, NON_FINITE = 0, 1, 2, 3, 4
@@ -257,6 +264,32 @@ def _maxabs(v, n):
 
 
 @njit
+def _converge_change(dz, n, pos_factor):
+    """Largest scaled Newton change for the convergence test: position entries (scaled by
+    L_ref) times ``pos_factor`` = L_ref / sigma_r, tension entries as they are."""
+    m = 0.0
+    for i in range(n):
+        x = abs(dz[i])
+        if (i % 6) < 3:
+            x *= pos_factor
+        if x > m:
+            m = x
+    return m
+
+
+@njit
+def _newton_direction(a, f, dz, n, piv, fresh):
+    """Newton correction dz = -A^-1 f: factorize A first (``fresh``) or reuse its factors (a
+    chord step). Returns False if the matrix is singular."""
+    for i in range(n):
+        dz[i] = -f[i]
+    if fresh:
+        return band_solve(a, dz, n, piv)
+    band_apply(a, piv, dz, n)
+    return True
+
+
+@njit
 def solve_bvp(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, work, tol, max_iter,
               trust):
     """Damped Newton on the multiple-shooting system; ``y`` (M+1, 6) in: guess, out: solution.
@@ -266,6 +299,23 @@ def solve_bvp(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, work, tol
     largest scaled residual. On failure ``y`` holds the best (lowest-merit) iterate, which is
     always finite unless status is 4. ``trust`` > 0 limits each Newton step to the tension trust
     region of that fraction (:func:`tension_trust`); 0 takes the plain damped Newton step.
+
+    **Chord steps.** After a full (undamped) step the next correction reuses the factorized
+    Jacobian of the last iterate (a chord or Shamanskii step: Kelley, *Solving Nonlinear
+    Equations with Newton's Method*, SIAM 2003, sec. 2.3 and 5.4), which costs one banded
+    back-substitution instead of a Jacobian assembly (the substep sensitivities, four times
+    the cost of a residual). It is kept only while it contracts: a chord correction larger than
+    :data:`CHORD_RATE` times the step before, or one the line search cannot take, is discarded
+    and the Jacobian is assembled at the iterate.
+
+    **Convergence**: the scaled residual and the scaled step just taken are both below ``tol``
+    (the thesis's relative change), with the step's position entries judged in dynamics on the
+    acceleration they imply, dr / tau^2 against :data:`ACCEL_REF`, where that is finer than
+    the line length (:func:`_converge_change`). Judged against the line length alone, a step
+    of ``tol`` L was accepted; at small time steps the alpha = 1/2 rule, which damps nothing,
+    accumulated those errors (the 250 m seabed chain of the benchmark at dt = 0.025 s drifted
+    0.8 % of its tension range above the converged solution in 30 s, 2.6 % at dt = 0.0125 s;
+    docs/theory/cable.md section 10).
 
     Every trial point of the line search starts its stage equations (collocation slopes) from
     the solution at the current iterate (``work[20]``), not from the last trial: with stiff
@@ -277,22 +327,37 @@ def solve_bvp(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, work, tol
     direction is continuous at lam -> 0 and the Armijo condition can always be met.
     """
     a, f, ft, dz, yt = work[0], work[1], work[2], work[3], work[4]
-    slopes, base = work[9], work[20]
+    slopes, base, piv = work[9], work[20], work[21]
     rp = props[0]
     m = y.shape[0] - 1
     n = 6 * (m + 1)
     lref = rp[P_LREF]
     tref = rp[P_TREF]
+    pos_factor = 1.0
+    if dyn != 0:
+        pos_factor = max(1.0, lref / (ACCEL_REF * adt * adt))
     merit = assemble(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, f, a, True, work)
     if not math.isfinite(merit):
         return NON_FINITE, 0, math.inf
     res = _maxabs(f, n)
-    for it in range(1, max_iter + 1):
-        for i in range(n):
-            dz[i] = -f[i]
-        if not band_solve(a, dz, n, work[21]):
+    fresh = True  # a holds the Jacobian at y (else the factors of an earlier iterate's)
+    last_step = math.inf
+    it = 0
+    while it < max_iter:
+        it += 1
+        if not _newton_direction(a, f, dz, n, piv, fresh):
             return SINGULAR, it, res
         change = _maxabs(dz, n)
+        if not fresh and not (change <= CHORD_RATE * last_step):
+            # the chord correction contracts too slowly: a Newton step from a fresh Jacobian
+            merit = assemble(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, f, a,
+                             True, work)
+            if not math.isfinite(merit):
+                return NON_FINITE, it, res
+            fresh = True
+            if not _newton_direction(a, f, dz, n, piv, fresh):
+                return SINGULAR, it, res
+            change = _maxabs(dz, n)
         lam = 1.0 if trust <= 0.0 else tension_trust(y, dz, tref, TRUST_FLOORS * rp[P_TFLOOR],
                                                      trust)
         accepted = False
@@ -309,8 +374,20 @@ def solve_bvp(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, work, tol
             if mt <= (1.0 - 2.0 * ARMIJO * lam) * merit:
                 accepted = True
                 break
+            if not fresh:
+                break  # a chord step is taken whole or not at all
             lam *= 0.5
         if not accepted:
+            slopes[:, :] = base
+            if not fresh:
+                # this iteration again, with the Jacobian at y
+                merit = assemble(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, f, a,
+                                 True, work)
+                if not math.isfinite(merit):
+                    return NON_FINITE, it, res
+                fresh = True
+                last_step = math.inf
+                continue
             # no decrease: converged if already at round-off level, else failed
             if res <= tol:
                 return CONVERGED, it, res
@@ -320,12 +397,20 @@ def solve_bvp(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, work, tol
                 y[j, c] = yt[j, c]
         merit = mt
         res = _maxabs(ft, n)
-        if lam * change <= tol and res <= tol:
+        if res <= tol and lam * _converge_change(dz, n, pos_factor) <= tol:
             return CONVERGED, it, res
+        if lam == 1.0 and trust <= 0.0:
+            # next: a chord step with these factors, from the residual just evaluated
+            for i in range(n):
+                f[i] = ft[i]
+            fresh = False
+            last_step = change
+            continue
         merit = assemble(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, f, a, True,
                          work)
         if not math.isfinite(merit):
             return NON_FINITE, it, res
+        fresh = True
     return MAX_ITER, max_iter, res
 
 
