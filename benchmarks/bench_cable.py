@@ -7,11 +7,13 @@ stiff synthetic line, and a three-leg chain mooring whose fairleads surge togeth
 For each case and code:
 
 1. **Accuracy search.** Runs over a grid of resolutions (MoorDyn: segments N with an RK4 step at
-   a fixed fraction of the shortest node period; tetherdyn: output/integration points and time
-   step). The error of a run is the largest fairlead-tension difference from that code's own
-   finest (converged) run, over every line and the whole run, as a fraction of the reference's
-   tension range; both series are smoothed with the same 0.5 s running mean (MoorDyn's
-   touchdown jolts). The cheapest run within 1 % and within 2 % is reported with its wall time per
+   a fixed fraction of the shortest node period; tetherdyn: output/integration points, time
+   step and time scheme, the thesis's Newmark-like rule at alpha = 1/2 or BDF2). The error of a
+   run is the largest fairlead-tension difference from that code's own finest (converged) run
+   (for the seabed chains BDF2 at dt = 0.0125 s), over every line and the whole run, as a
+   fraction of the reference's tension range; both series are smoothed with the same 0.5 s
+   running mean (MoorDyn's touchdown jolts). The cheapest run within 1 %, 2 % and 0.5 % is
+   reported with its wall time per
    simulated second. The two references are also compared with each other.
 2. **Cost growth with nodes** (20 to 320) on a short run: MoorDyn at a fixed step (per-step
    cost) and at its stable step (which shrinks with N), tetherdyn at a fixed step.
@@ -59,9 +61,9 @@ def _md(case, n, fraction, duration, tmax_ic=300.0, dt=None):
     return run, run.wall_time - run.wall_time_init, run.wall_time_init
 
 
-def _td(case, n_points, dt, duration):
+def _td(case, n_points, dt, duration, scheme="newmark"):
     run = run_tetherdyn(case, n_points, dt, duration,
-                        output_interval=DT_OUT if dt <= DT_OUT else None)
+                        output_interval=DT_OUT if dt <= DT_OUT else None, scheme=scheme)
     ok = all(r["status"] == 0 for r in run.info["runs"])
     return run, run.wall_time, ok
 
@@ -84,12 +86,12 @@ def accuracy(case, duration, md_grid, md_ref, td_grid, td_ref, log):
     log(f"  MoorDyn reference N={md_ref[0]} done (init {t_ic:.1f} s)")
     failed_refs = []
     for cand in td_ref:  # the finest candidate whose every step converged
-        ref_td, _, ok = _td(case, cand[0], cand[1], duration)
-        log(f"  tetherdyn reference n={cand[0]} dt={cand[1]} done (ok={ok})")
+        ref_td, _, ok = _td(case, *cand, duration=duration)
+        log(f"  tetherdyn reference n={cand[0]} dt={cand[1]} {cand[2]} done (ok={ok})")
         if ok:
             td_ref = cand
             break
-        failed_refs.append({"nodes": cand[0], "dt": cand[1],
+        failed_refs.append({"nodes": cand[0], "dt": cand[1], "scheme": cand[2],
                             "message": ref_td.info["runs"][0]["message"]})
     else:
         raise RuntimeError(f"no tetherdyn reference converged: {failed_refs}")
@@ -101,16 +103,18 @@ def accuracy(case, duration, md_grid, md_ref, td_grid, td_ref, log):
                      "fraction": frac, "wall_per_sim_s": wall / duration,
                      "init_s": t_ic, "error": _error(_series(run, times), s_md), "ok": True})
         log(f"  MoorDyn N={n} f={frac}: {rows[-1]['error']:.4f}, {wall / duration:.4f} s/s")
-    for n, dt in td_grid:
-        run, wall, ok = _td(case, n, dt, duration)
+    for n, dt, scheme in td_grid:
+        run, wall, ok = _td(case, n, dt, duration, scheme)
         rows.append({"code": "tetherdyn", "nodes": n, "segments": n - 1, "dt": dt,
+                     "scheme": scheme,
                      "substep_nodes": run.info["runs"][0]["n_nodes"],
                      "wall_per_sim_s": wall / duration, "init_s": float("nan"),
                      "error": _error(_series(run, times), s_td), "ok": ok})
-        log(f"  tetherdyn n={n} dt={dt}: {rows[-1]['error']:.4f}, {wall / duration:.4f} s/s")
+        log(f"  tetherdyn n={n} dt={dt} {scheme}: {rows[-1]['error']:.4f}, "
+            f"{wall / duration:.4f} s/s")
     return {"rows": rows, "reference_cross_error": cross,
             "reference_md": {"segments": md_ref[0], "fraction": md_ref[1]},
-            "reference_td": {"nodes": td_ref[0], "dt": td_ref[1]},
+            "reference_td": {"nodes": td_ref[0], "dt": td_ref[1], "scheme": td_ref[2]},
             "reference_td_failed": failed_refs}
 
 
@@ -139,7 +143,9 @@ def _fmt(r):
     if r is None:
         return "not reached"
     dt = f"{r['dt']:.2e}" if r["dt"] < 1e-2 else f"{r['dt']:g}"
-    return f"{r['wall_per_sim_s']:.4f} s/s (N={r['segments']}, dt={dt}, err {r['error']:.2%})"
+    scheme = f", {r['scheme']}" if "scheme" in r else ""
+    return (f"{r['wall_per_sim_s']:.4f} s/s (N={r['segments']}, dt={dt}{scheme}, "
+            f"err {r['error']:.2%})")
 
 
 def markdown(results):
@@ -152,7 +158,8 @@ def markdown(results):
         acc = res["accuracy"]
         lines += [f"## {name}", "",
                   f"References: MoorDyn N={acc['reference_md']['segments']}, tetherdyn "
-                  f"n={acc['reference_td']['nodes']} dt={acc['reference_td']['dt']} s; they "
+                  f"n={acc['reference_td']['nodes']} dt={acc['reference_td']['dt']} s "
+                  f"{acc['reference_td'].get('scheme', 'newmark')}; they "
                   f"differ by {acc['reference_cross_error']:.2%} of the range."
                   + "".join(f" tetherdyn n={f['nodes']} dt={f['dt']} s failed: {f['message']}."
                             for f in acc.get("reference_td_failed", [])), "",
@@ -163,10 +170,12 @@ def markdown(results):
             ratio = (f"{md['wall_per_sim_s'] / td['wall_per_sim_s']:.2f}x" if md and td
                      else "n/a")
             lines.append(f"| {target:.1%} | {_fmt(md)} | {_fmt(td)} | {ratio} |")
-        lines += ["", "| code | segments | dt [s] | error | wall/sim s | init [s] |",
-                  "|---|---|---|---|---|---|"]
+        lines += ["", "| code | segments | dt [s] | scheme | error | wall/sim s | init [s] |",
+                  "|---|---|---|---|---|---|---|"]
         for r in acc["rows"]:
-            lines.append(f"| {r['code']} | {r['segments']} | {r['dt']:.3g} | {r['error']:.2%}"
+            scheme = r.get("scheme", "RK4")
+            lines.append(f"| {r['code']} | {r['segments']} | {r['dt']:.3g} | {scheme} | "
+                         f"{r['error']:.2%}"
                          f"{'' if r['ok'] else ' (failed steps)'} | {r['wall_per_sim_s']:.4f} | "
                          f"{r['init_s']:.2f} |")
         if res.get("scaling"):
@@ -196,19 +205,26 @@ def main(argv: list[str] | None = None) -> int:
     # compile tetherdyn's kernels before timing anything
     run_tetherdyn(taut_case(), 11, 0.1, 0.2)
     chain_md = [(20, 0.4), (40, 0.4), (40, 0.2), (80, 0.4), (80, 0.2)]
-    chain_td = [(21, 0.4), (21, 0.2), (41, 0.2), (41, 0.1), (81, 0.1)]
+    nm, bd = "newmark", "bdf2"
+    chain_td = [(21, 0.4, nm), (21, 0.2, nm), (41, 0.2, nm), (41, 0.1, nm), (81, 0.1, nm),
+                (21, 0.4, bd), (21, 0.2, bd), (41, 0.2, bd), (21, 0.1, bd), (41, 0.1, bd)]
     if not quick:
         chain_md += [(160, 0.4)]
-        chain_td += [(41, 0.05)]
+        chain_td += [(41, 0.05, nm), (41, 0.05, bd)]
+    # the seabed chains' reference is BDF2 at a fine step: it converges in dt (0.0125 s and
+    # 0.00625 s differ by 0.04 % of the tension range after the start), where the alpha = 1/2
+    # rule damps nothing and carries the start's ringing (docs/theory/cable.md section 10)
+    chain_ref = [(41, 0.0125, bd), (41, 0.025, bd), (81, 0.05, nm)]
     plan = {
         "chain": (chain_case(), chain_md, (320 if not quick else 160, 0.2), chain_td,
-                  [(81, 0.025), (81, 0.05), (41, 0.1)] if not quick
-                  else [(81, 0.05), (41, 0.1)]),
+                  chain_ref),
         "taut": (taut_case(), [(5, 0.4), (10, 0.4), (20, 0.4), (20, 0.2), (40, 0.2)],
-                 (160, 0.2), [(6, 0.4), (11, 0.4), (11, 0.2), (11, 0.1), (21, 0.05)],
-                 [(41, 0.025), (41, 0.05)]),
-        "three_leg": (three_leg_case(), chain_md[:5], (160, 0.2), chain_td[:5],
-                      [(81, 0.05), (41, 0.1)]),
+                 (160, 0.2), [(6, 0.4, nm), (11, 0.4, nm), (11, 0.2, nm), (11, 0.1, nm),
+                              (21, 0.05, nm), (6, 0.4, bd), (11, 0.4, bd), (11, 0.2, bd)],
+                 [(41, 0.025, nm), (41, 0.05, nm)]),
+        "three_leg": (three_leg_case(), chain_md[:5], (160, 0.2),
+                      chain_td[:5] + [(21, 0.2, bd), (41, 0.2, bd), (41, 0.1, bd)],
+                      chain_ref),
     }
     results = {"mode": "quick" if quick else "full", "duration": duration,
                "date": datetime.now(UTC).strftime("%Y-%m-%d %H:%M UTC"),
