@@ -86,7 +86,7 @@ def accuracy(case, duration, md_grid, md_ref, td_grid, td_ref, log):
     log(f"  MoorDyn reference N={md_ref[0]} done (init {t_ic:.1f} s)")
     failed_refs = []
     for cand in td_ref:  # the finest candidate whose every step converged
-        ref_td, _, ok = _td(case, *cand, duration=duration)
+        ref_td, _, ok = _td(case, cand[0], cand[1], duration, cand[2])
         log(f"  tetherdyn reference n={cand[0]} dt={cand[1]} {cand[2]} done (ok={ok})")
         if ok:
             td_ref = cand
