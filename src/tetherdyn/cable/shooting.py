@@ -38,7 +38,8 @@ expected). Newton steps are damped by a backtracking (Armijo) line search on the
 :math:`\\phi = \\tfrac12 \\sum_i (F_i/\\sigma_i)^2` with the residuals scaled per kind; unscaled,
 the tension rows dominate and the search stalls (MODEL.md). Convergence: the scaled Newton
 change :math:`\\max_i |\\Delta Y_i|/\\sigma_i` and the scaled residual are both below ``tol``
-(the thesis's "relative change", default 0.001 in dynamics).
+(the thesis's "relative change", default 0.001 in dynamics); in dynamics a position change is
+judged on the acceleration it implies, :math:`\\Delta r/\\tau^2` (:func:`solve_bvp`).
 
 Storage: ``props = (rp, ip, table, sub_s, seg, outn)`` (:mod:`tetherdyn.cable.pack`);
 ``work`` from :func:`make_work`. Evaluation point e = 2 k + i (stage i of substep k) carries the
