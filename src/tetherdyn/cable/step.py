@@ -155,6 +155,14 @@ def _start_guess(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, ynode,
 
 
 @njit
+def _lumped_with(props, env, state, work, t_new, adt, gam, scheme, bc0, val0, bc1, val1, tol):
+    """:func:`~tetherdyn.cable.lumped.lumped_step` with the predictors of the time constants
+    ``(adt, gam)`` and ``scheme`` set first; returns its ``(ok, iterations, residual)``."""
+    set_predictors(state[0], adt, gam, scheme)
+    return lumped_step(props, env, state, work, t_new, adt, gam, bc0, val0, bc1, val1, tol)
+
+
+@njit
 def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, tol, max_iter):
     """Advance one line by one time step (see the module docstring for the arguments)."""
     hist, ynode, yprev, y = state[0], state[1], state[2], state[3]
@@ -205,19 +213,15 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
     if status != 0 and status != DAMPED and not slack:
         # the same step as a lumped-mass chain of tension-only links, at the requested scheme
         adt, gam = step_constants(scheme, dt, alpha)
-        set_predictors(hist, adt, gam, scheme)
-        ok, its4, res4 = lumped_step(props, env, state, work, t_new, adt, gam, bc0, val0, bc1,
-                                     val1, tol)
+        ok, its4, res4 = _lumped_with(props, env, state, work, t_new, adt, gam, scheme, bc0,
+                                      val0, bc1, val1, tol)
         its += its4
         if ok:
             return LUMPED, its, res4
     if status != 0 and status != DAMPED and (alpha < 1.0 or scheme == 1):
         # the lumped step once more with alpha = 1 for this step, as the shooting was
-        adt = dt
-        gam = 0.0
-        set_predictors(hist, adt, gam, 0)
-        ok, its5, res5 = lumped_step(props, env, state, work, t_new, adt, gam, bc0, val0, bc1,
-                                     val1, tol)
+        ok, its5, res5 = _lumped_with(props, env, state, work, t_new, dt, 0.0, 0, bc0, val0,
+                                      bc1, val1, tol)
         its += its5
         if ok:
             return LUMPED, its, res5
