@@ -1,8 +1,17 @@
 """Cable solver benchmark: tetherdyn's direct integration side by side with MoorDyn v2.
 
-Run ``python benchmarks/bench_cable.py [--quick]``. Three cases (see
+Run ``python benchmarks/bench_cable.py [--quick] [--jump-start]``. Three cases (see
 ``tests/validation/cable/cable_peers.py``): a chain with most of its length on the seabed, a taut
 stiff synthetic line, and a three-leg chain mooring whose fairleads surge together.
+
+**Start.** The fairleads start from rest at their mean position with a half-cosine ramp over the
+first period (``cable_peers.smooth_start``: position, velocity and acceleration continuous).
+``--jump-start`` runs the cases as the side-by-side tests do, from the end of the stroke with
+``x_F = c - A cos(2 pi t / T)``: the fairlead acceleration, and with it the fairlead tension,
+jumps at t = 0 (an axial wave front; on the chain 1.2 kN of the 16 kN range within 0.05 s). A
+run that samples its tension every dt = 0.2 s cannot follow that jump, and its largest error was
+at t = 0 (2.5 % of the range for BDF2, 0.6 % for alpha = 1/2), wherever the solver converged
+(docs/theory/cable.md section 11).
 
 For each case and code:
 
@@ -44,6 +53,7 @@ from cable_peers import (  # noqa: E402
     run_moordyn,
     run_tetherdyn,
     smooth,
+    smooth_start,
     taut_case,
     three_leg_case,
 )
@@ -150,7 +160,8 @@ def _fmt(r):
 
 def markdown(results):
     lines = [f"# bench_cable ({results['mode']}, {results['date']})", "",
-             f"Machine: {results['machine']}. Duration {results['duration']} s per run. Wall time "
+             f"Machine: {results['machine']}. Duration {results['duration']} s per run, "
+             f"{results.get('start', 'jump')} start. Wall time "
              "per simulated second; MoorDyn excludes its initial-condition solve; error = max "
              "|T_F - T_F,ref| / range(T_F,ref) over all lines, 0.5 s running mean, against the "
              "code's own finest run.", ""]
@@ -195,9 +206,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--quick", action="store_true", help="30 s runs, smaller grids")
     parser.add_argument("--cases", default="chain,taut,three_leg")
     parser.add_argument("--no-write", action="store_true", help="do not write results/")
+    parser.add_argument("--jump-start", action="store_true",
+                        help="start at the end of the stroke with a jump of acceleration")
     args = parser.parse_args(argv)
     quick = args.quick
     duration = 30.0 if quick else 100.0
+    start = (lambda c: c) if args.jump_start else smooth_start
 
     def log(msg):
         print(msg, file=sys.stderr, flush=True)
@@ -207,7 +221,8 @@ def main(argv: list[str] | None = None) -> int:
     chain_md = [(20, 0.4), (40, 0.4), (40, 0.2), (80, 0.4), (80, 0.2)]
     nm, bd = "newmark", "bdf2"
     chain_td = [(21, 0.4, nm), (21, 0.2, nm), (41, 0.2, nm), (41, 0.1, nm), (81, 0.1, nm),
-                (21, 0.4, bd), (21, 0.2, bd), (41, 0.2, bd), (21, 0.1, bd), (41, 0.1, bd)]
+                (21, 0.4, bd), (21, 0.2, bd), (41, 0.2, bd), (21, 0.1, bd), (41, 0.1, bd),
+                (11, 0.4, nm), (11, 0.4, bd)]
     if not quick:
         chain_md += [(160, 0.4)]
         chain_td += [(41, 0.05, nm), (41, 0.05, bd)]
@@ -216,17 +231,20 @@ def main(argv: list[str] | None = None) -> int:
     # rule damps nothing and carries the start's ringing (docs/theory/cable.md section 10)
     chain_ref = [(41, 0.0125, bd), (41, 0.025, bd), (81, 0.05, nm)]
     plan = {
-        "chain": (chain_case(), chain_md, (320 if not quick else 160, 0.2), chain_td,
+        "chain": (start(chain_case()), chain_md, (320 if not quick else 160, 0.2), chain_td,
                   chain_ref),
-        "taut": (taut_case(), [(5, 0.4), (10, 0.4), (20, 0.4), (20, 0.2), (40, 0.2)],
+        "taut": (start(taut_case()), [(5, 0.4), (10, 0.4), (20, 0.4), (20, 0.2), (40, 0.2)],
                  (160, 0.2), [(6, 0.4, nm), (11, 0.4, nm), (11, 0.2, nm), (11, 0.1, nm),
-                              (21, 0.05, nm), (6, 0.4, bd), (11, 0.4, bd), (11, 0.2, bd)],
+                              (21, 0.05, nm), (6, 0.4, bd), (11, 0.4, bd), (11, 0.2, bd),
+                              (6, 0.8, nm), (11, 0.8, nm), (6, 0.8, bd), (11, 0.8, bd)],
                  [(41, 0.025, nm), (41, 0.05, nm)]),
-        "three_leg": (three_leg_case(), chain_md[:5], (160, 0.2),
-                      chain_td[:5] + [(21, 0.2, bd), (41, 0.2, bd), (41, 0.1, bd)],
+        "three_leg": (start(three_leg_case()), chain_md[:5], (160, 0.2),
+                      chain_td[:5] + [(21, 0.4, bd), (21, 0.2, bd), (41, 0.2, bd),
+                                      (41, 0.1, bd)],
                       chain_ref),
     }
     results = {"mode": "quick" if quick else "full", "duration": duration,
+               "start": "jump" if args.jump_start else "smooth",
                "date": datetime.now(UTC).strftime("%Y-%m-%d %H:%M UTC"),
                "machine": f"{platform.processor() or platform.machine()}, "
                           f"python {platform.python_version()}", "cases": {}}
@@ -247,7 +265,7 @@ def main(argv: list[str] | None = None) -> int:
     if not args.no_write:
         out = HERE / "results"
         out.mkdir(exist_ok=True)
-        stem = f"bench_cable_{results['mode']}"
+        stem = f"bench_cable_{results['mode']}" + ("_jump" if args.jump_start else "")
         (out / f"{stem}.json").write_text(json.dumps(results, indent=1, default=float))
         (out / f"{stem}.md").write_text(text + "\n")
     return 0

@@ -32,7 +32,7 @@ import os
 import sys
 import tempfile
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -65,7 +65,9 @@ class LineSpec:
 class Case:
     """A mooring: identical lines from fixed anchors to fairleads that move together.
 
-    Fairlead i moves as ``centers[i] + amplitude * sin(2 pi t / period + phase)``.
+    Fairlead i moves as ``centers[i] + R(t) amplitude * sin(2 pi t / period + phase)``, with the
+    half-cosine start ramp ``R = (1 - cos(pi t / ramp)) / 2`` for t < ``ramp`` (R = 1 without a
+    ramp; :func:`smooth_start`).
     """
 
     line: LineSpec
@@ -80,16 +82,29 @@ class Case:
     kbot: float = 3.0e6  # MoorDyn seabed stiffness [Pa/m]; tetherdyn: kbot * d [N/m/m]
     cbot: float = 3.0e5  # MoorDyn seabed damping [Pa s/m]; tetherdyn: cbot * d [N s/m/m]
     name: str = "case"
+    ramp: float = 0.0  # start ramp duration [s]; 0: none
+
+    def _ramp(self, t: float) -> tuple[float, float, float]:
+        """R, dR/dt, d2R/dt2 of the start ramp at time t."""
+        if self.ramp <= 0.0 or t >= self.ramp:
+            return 1.0, 0.0, 0.0
+        k = math.pi / self.ramp
+        t = max(t, 0.0)
+        c, sn = math.cos(k * t), math.sin(k * t)
+        return 0.5 * (1.0 - c), 0.5 * k * sn, 0.5 * k * k * c
 
     def fairlead(self, t: float) -> NDArray[np.float64]:
         """Fairlead positions at time t, (n_lines, 3) [m]."""
-        return self.centers + self.amplitude * math.sin(2 * math.pi * t / self.period
-                                                        + self.phase)
+        r = self._ramp(t)[0]
+        return self.centers + r * self.amplitude * math.sin(2 * math.pi * t / self.period
+                                                            + self.phase)
 
     def fairlead_acceleration(self, t: float) -> NDArray[np.float64]:
         """Fairlead acceleration at time t, (3,) [m/s^2]."""
         om = 2 * math.pi / self.period
-        return -self.amplitude * om * om * math.sin(om * t + self.phase)
+        r, dr, ddr = self._ramp(t)
+        sn, cs = math.sin(om * t + self.phase), math.cos(om * t + self.phase)
+        return self.amplitude * (ddr * sn + 2.0 * dr * om * cs - r * om * om * sn)
 
 
 @dataclass
@@ -337,7 +352,7 @@ def run_tetherdyn(case: Case, n_points: int, dt: float, duration: float,
     for i in range(n):
         run = simulate_line(lt, case.line.length, env, FixedEnd(case.anchors[i]),
                             SinusoidalMotion(case.centers[i], case.amplitude, case.period,
-                                             case.phase),
+                                             case.phase, case.ramp),
                             dt=dt, duration=duration, n_points=n_points, seabed=bed,
                             output_interval=duration if duration > 0 else None, **kwargs)
         f_fair.append(run.end_force_end[::every])
@@ -382,6 +397,19 @@ def relative_error(test: NDArray[np.float64], ref: NDArray[np.float64]) -> float
 CHAIN = LineSpec(250.0, 0.09, 77.7, 3.84e8, cdn=1.2, cdt=0.4, can=1.0, cat=0.0)
 #: Taut stiff synthetic rope (polyester-like: d 0.12 m, 20 kg/m, EA 100 MN), slightly heavy.
 TAUT = LineSpec(133.0, 0.12, 20.0, 1.0e8, cdn=1.2, cdt=0.01, can=1.0, cat=0.0)
+
+
+def smooth_start(case: Case) -> Case:
+    """``case`` started smoothly: phase 0 and a start ramp of one period, so that the fairleads
+    start from rest at their mean positions with zero velocity *and acceleration*.
+
+    The cases below start at rest at the end of their stroke, ``x_F = c - A cos(2 pi t / T)``:
+    the fairlead acceleration jumps from 0 to A (2 pi / T)^2 at t = 0, and with it the
+    fairlead tension (an axial wave front: 1.2 kN of the chain's 16 kN range within 0.05 s).
+    A time series sampled every dt cannot follow that jump when dt is coarse, so the first
+    samples of such a comparison measure the sampling, not the solver.
+    """
+    return replace(case, phase=0.0, ramp=case.period)
 
 
 def chain_case(period: float = 15.0, amplitude: float = 2.0) -> Case:
