@@ -95,9 +95,13 @@ def make_work(props: tuple) -> tuple:
 
     ``(A, F, Ft, dz, Yt, LU, B, J, stages, slopes, ya, yb, dphi, gacc, gtmp, pivots,
     stage_rhs, LU_valid, stage_old, stage_step, slopes_base, band_pivots, step_guess,
-    step_slopes, lumped)``; ``step_guess`` and ``step_slopes`` keep a time step's start (unknowns
-    and stage slopes) for its retry (:func:`tetherdyn.cable.step.line_step`), ``lumped`` is the
-    scratch of the lumped-mass fallback step (:func:`lumped_work`).
+    step_slopes, lumped, slope_sens, node_in, node_base, predict)``; ``step_guess`` and
+    ``step_slopes`` keep a time step's start (unknowns and stage slopes) for its retry
+    (:func:`tetherdyn.cable.step.line_step`), ``lumped`` is the scratch of the lumped-mass
+    fallback step (:func:`lumped_work`); ``slope_sens`` (S, 12, 6) holds dK/dy of every substep
+    from the last Jacobian, ``node_in`` / ``node_base`` (S, 6) the substep start states of the
+    last evaluation / of the current Newton iterate, and ``predict[0]`` = 1 switches on the
+    predicted stage slopes of a line-search trial (:func:`shoot_segment`).
     """
     m = int(props[1][I_NSEG])
     ns = int(props[1][I_NSUB])
@@ -108,7 +112,8 @@ def make_work(props: tuple) -> tuple:
             np.zeros((6, 6)), np.zeros((ns, 12), dtype=np.int64), np.zeros((2, 6)),
             np.zeros(ns, dtype=np.int64), np.zeros(12), np.zeros(12), np.zeros((ns, 12)),
             np.zeros(n, dtype=np.int64), np.zeros((m + 1, 6)), np.zeros((ns, 12)),
-            lumped_work(ns + 1))
+            lumped_work(ns + 1), np.zeros((ns, 12, 6)), np.zeros((ns, 6)), np.zeros((ns, 6)),
+            np.zeros(1, dtype=np.int64))
 
 
 def lumped_work(n_nodes: int) -> tuple:
@@ -134,11 +139,22 @@ def shoot_segment(props, env, hist, j, dyn, adt, gam, t, y0, work, jac, rec, yno
     ``rec``: write the substep nodes into ynode. ``commit`` 1: advance the Newmark history of the
     stage points (thesis 2.15) from the solution; 2: set it to rest (v = a = 0) at the solution.
     Returns False if a substep failed.
+
+    **Predicted stage slopes.** With ``work[28][0]`` = 1 (a line-search trial of
+    :func:`solve_bvp`) each substep's stage equations start from the slopes of the current
+    iterate plus their first-order change, :math:`\\mathbf K + (\\partial\\mathbf K/\\partial
+    \\mathbf y_k)\\,(\\mathbf y_k - \\mathbf y_k^{it})`, with the sensitivity of the last Jacobian
+    (kept in ``work[25]`` by every Jacobian evaluation). The start is then off by the square of
+    the change instead of the change, which saves chord iterations of the stage Newton. It is a
+    function of the trial point alone, so the residual along a search direction stays continuous.
     """
     seg = props[4]
     cw = (work[5], work[6], work[7], work[8], work[9], work[15], work[16], work[17], work[18],
           work[19])
     ya, yb, dphi, gacc, gtmp = work[10], work[11], work[12], work[13], work[14]
+    sens, node_in, node_base = work[25], work[26], work[27]
+    predict = (not jac) and work[28][0] == 1
+    slopes = work[9]
     for c in range(6):
         ya[c] = y0[c]
     if jac:
@@ -149,8 +165,21 @@ def shoot_segment(props, env, hist, j, dyn, adt, gam, t, y0, work, jac, rec, yno
         if rec:
             for c in range(6):
                 ynode[k, c] = ya[c]
+        if predict:
+            for r in range(12):
+                acc = 0.0
+                for c in range(6):
+                    acc += sens[k, r, c] * (ya[c] - node_base[k, c])
+                slopes[k, r] += acc
+        for c in range(6):
+            node_in[k, c] = ya[c]
         if not gauss_substep(props, env, hist, k, dyn, adt, gam, t, ya, yb, cw, jac, dphi):
             return False
+        if jac:
+            bb = cw[1]
+            for r in range(12):
+                for c in range(6):
+                    sens[k, r, c] = bb[r, 1 + c]
         if commit != 0:
             p1x, p1y, p1z, p2x, p2y, p2z = stage_positions(props, k, ya, cw[4][k])
             commit_row(hist, 2 * k, p1x, p1y, p1z, adt, gam, commit)
@@ -329,6 +358,7 @@ def solve_bvp(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, work, tol
     """
     a, f, ft, dz, yt = work[0], work[1], work[2], work[3], work[4]
     slopes, base, piv = work[9], work[20], work[21]
+    node_in, node_base, predict = work[26], work[27], work[28]
     rp = props[0]
     m = y.shape[0] - 1
     n = 6 * (m + 1)
@@ -364,14 +394,17 @@ def solve_bvp(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, work, tol
         accepted = False
         mt = math.inf
         base[:, :] = slopes
+        node_base[:, :] = node_in
         for _ in range(MAX_HALVINGS):
             slopes[:, :] = base
             for j in range(m + 1):
                 for c in range(6):
                     sc = lref if c < 3 else tref
                     yt[j, c] = y[j, c] + lam * dz[6 * j + c] * sc
+            predict[0] = 1
             mt = assemble(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, yt, ft, a,
                           False, work)
+            predict[0] = 0
             if mt <= (1.0 - 2.0 * ARMIJO * lam) * merit:
                 accepted = True
                 break

@@ -133,10 +133,15 @@ def step_constants(scheme, dt, alpha):
 @njit
 def _start_guess(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, ynode, yprev, y, work):
     """Start guess of a step into y: the linear extrapolation ``2 y^n - y^(n-1)`` or the previous
-    solution, whichever has the lower merit."""
+    solution, whichever has the lower merit.
+
+    The previous solution is evaluated first and its stage slopes kept (in ``work[23]``, the
+    step's start slopes, which :func:`line_step` sets after this): the stage slopes left behind
+    are those of the guess chosen, so the Newton's first Jacobian starts its stage equations
+    solved (the extrapolation, evaluated last, is the usual choice)."""
     seg = props[4]
     m = y.shape[0] - 1
-    f, a, yt = work[2], work[0], work[4]
+    f, a, yt, slopes, kept = work[2], work[0], work[4], work[9], work[23]
     for j in range(m + 1):
         k = seg[j]
         for c in range(6):
@@ -144,11 +149,13 @@ def _start_guess(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, ynode,
             yt[j, c] = ynode[k, c]
     _fix_bcs(y, bc0, val0, bc1, val1)
     _fix_bcs(yt, bc0, val0, bc1, val1)
-    m1 = assemble(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, y, f, a, False,
-                  work)
     m2 = assemble(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, yt, f, a, False,
                   work)
+    kept[:, :] = slopes
+    m1 = assemble(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, y, f, a, False,
+                  work)
     if not (m1 <= m2):
+        slopes[:, :] = kept
         for j in range(m + 1):
             for c in range(6):
                 y[j, c] = yt[j, c]

@@ -82,13 +82,17 @@ def test_bdf2_unramped_snap_at_large_step_has_no_failed_step(dt):
 
 
 def test_trapezoidal_snap_failure_is_recovered_and_reported():
-    # alpha = 1/2 at dt = 0.2 s: some steps fail even with the alpha = 1 retry (the undamped
-    # unresolved axial modes); each is reported with its time and the line restarts from its
-    # quasi-static equilibrium instead of freezing (before: non_finite on every later step)
+    # alpha = 1/2 at dt = 0.2 s: the shooting cannot take some steps (the undamped unresolved
+    # axial modes, the line going slack); each is reported with its time and taken by a fallback
+    # -- the alpha = 1 retry, the lumped-mass step or a quasi-static restart -- instead of
+    # freezing (before: non_finite on every later step). Which fallback varies with the solver:
+    # since the thirteenth session's predicted stage slopes no step needs a restart (12 lumped
+    # steps, 2 alpha = 1 retries; before: 47 lumped, 1 restart).
     run = simulate_line(ROPE, 80.0, _env(), start=ANCHOR, end=SNAP, dt=0.2, duration=24.0,
                         n_points=21, alpha=0.5)
-    restarts = [e for e in run.events if e.kind == "quasi_static_restart"]
-    assert restarts and all(0.0 < e.time <= 24.0 for e in restarts)
+    taken = [e for e in run.events
+             if e.kind in ("quasi_static_restart", "lumped_step", "damped_step")]
+    assert taken and all(0.0 < e.time <= 24.0 for e in taken)
     assert not [e for e in run.events if e.kind == "non_finite"]
     t = run.tension_end_magnitude
     assert np.all(np.isfinite(t)) and np.all(np.isfinite(run.shape_position))
@@ -96,7 +100,7 @@ def test_trapezoidal_snap_failure_is_recovered_and_reported():
     # static one to the 2 % of the test above, plus 3 % for the restarts' lost dynamics
     last = t[-60:]
     assert abs(last.mean() - t[0]) < 0.05 * t[0]
-    assert "quasi-static" in run.message
+    assert "lumped-mass fallback" in run.message or "quasi-static" in run.message
 
 
 def test_unknown_scheme_is_an_input_error():
