@@ -118,10 +118,14 @@ def test_chapter5_waves_in_the_legs_plane_full_thesis_run(tmp_path: Path) -> Non
         assert float(np.abs(ds[var]).max()) < 1e-9, var
     # No step-to-step alternation. A sinusoid at the 8 s wave period, sampled at dt 0.5 s, has
     # second differences of (omega dt)^2 = 0.15 times its amplitude, 0.08 times its range; the
-    # tension's response has higher harmonics (measured 0.14 and 0.18 of the range), so the
-    # bound is 0.3 of the range. The alternation before the smooth ramp had second differences
-    # of 1.1 and 1.5 times the range.
+    # tension's response has higher harmonics (measured 0.18 and 0.15 of the range with the
+    # tolerance at 1e-6). At the case's tolerance, 1e-3, the tensions also carry the Newton's
+    # stopping error, which depends on the Newton's path: two paths that part at 35 s (the
+    # thirteenth session's predicted stage slopes; both runs converged at every step) end 0.6 %
+    # and 4.2 % of the range from the 1e-6 run, and the second differences of such an error
+    # reach 4 times it (0.17). So the bound is 0.4 of the range. The alternation before the
+    # smooth ramp had second differences of 1.1 and 1.5 times the range.
     ten = ds["tension"].sel(end="terminal").values[100:]  # t >= 50 s, full wave height
     d2 = np.abs(np.diff(ten, n=2, axis=0)).max(axis=0)
     rng = ten.max(axis=0) - ten.min(axis=0)
-    assert np.all(d2 < 0.3 * rng), (d2, rng)
+    assert np.all(d2 < 0.4 * rng), (d2, rng)
