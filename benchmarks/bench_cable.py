@@ -28,7 +28,8 @@ For each case and code:
    cost) and at its stable step (which shrinks with N), tetherdyn at a fixed step.
 
 MoorDyn times exclude its initial-condition solve (reported separately); tetherdyn times
-include its initial statics (small). Writes markdown to stdout and JSON + markdown to
+include its initial statics (small). Each time is the fastest of up to three repeats of the run
+(:data:`REPEATS`). Writes markdown to stdout and JSON + markdown to
 ``benchmarks/results/``.
 """
 
@@ -62,20 +63,35 @@ DT_OUT = 0.05  # [s]
 WINDOW = 0.5  # smoothing window [s], as in the validation tests
 MD_FRACTIONS = (0.2, 0.4)  # RK4 step / shortest node period (RK4 is stable up to ~0.45)
 MD_COUPLING = 0.01  # [s]
+#: Timing: each run is repeated up to REPEATS times while the repeats' total wall time stays
+#: under REPEAT_BUDGET [s], and the fastest is kept (this 2-core virtual machine's timings of the
+#: same run vary by up to 2x between runs; the minimum is the least disturbed).
+REPEATS = 3
+REPEAT_BUDGET = 3.0
 
 
 def _md(case, n, fraction, duration, tmax_ic=300.0, dt=None):
     dt = dt or moordyn_stable_dt(case.line, n, fraction=fraction, kbot=case.kbot, cbot=case.cbot)
-    run = run_moordyn(case, n, dt, duration, coupling_dt=MD_COUPLING, output_interval=DT_OUT,
-                      scheme="RK4", tmax_ic=tmax_ic)
-    return run, run.wall_time - run.wall_time_init, run.wall_time_init
+    walls = []
+    for _ in range(REPEATS):
+        run = run_moordyn(case, n, dt, duration, coupling_dt=MD_COUPLING,
+                          output_interval=DT_OUT, scheme="RK4", tmax_ic=tmax_ic)
+        walls.append(run.wall_time - run.wall_time_init)
+        if sum(walls) > REPEAT_BUDGET:
+            break
+    return run, min(walls), run.wall_time_init
 
 
 def _td(case, n_points, dt, duration, scheme="newmark"):
-    run = run_tetherdyn(case, n_points, dt, duration,
-                        output_interval=DT_OUT if dt <= DT_OUT else None, scheme=scheme)
+    walls = []
+    for _ in range(REPEATS):
+        run = run_tetherdyn(case, n_points, dt, duration,
+                            output_interval=DT_OUT if dt <= DT_OUT else None, scheme=scheme)
+        walls.append(run.wall_time)
+        if sum(walls) > REPEAT_BUDGET:
+            break
     ok = all(r["status"] == 0 for r in run.info["runs"])
-    return run, run.wall_time, ok
+    return run, min(walls), ok
 
 
 def _series(run, times):
@@ -162,7 +178,8 @@ def markdown(results):
     lines = [f"# bench_cable ({results['mode']}, {results['date']})", "",
              f"Machine: {results['machine']}. Duration {results['duration']} s per run, "
              f"{results.get('start', 'jump')} start. Wall time "
-             "per simulated second; MoorDyn excludes its initial-condition solve; error = max "
+             "per simulated second (fastest of up to 3 repeats); MoorDyn excludes its "
+             "initial-condition solve; error = max "
              "|T_F - T_F,ref| / range(T_F,ref) over all lines, 0.5 s running mean, against the "
              "code's own finest run.", ""]
     for name, res in results["cases"].items():
