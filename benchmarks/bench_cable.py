@@ -8,7 +8,7 @@ stiff synthetic line, and a three-leg chain mooring whose fairleads surge togeth
 first period (``cable_peers.smooth_start``: position, velocity and acceleration continuous).
 ``--jump-start`` runs the cases as the side-by-side tests do, from the end of the stroke with
 ``x_F = c - A cos(2 pi t / T)``: the fairlead acceleration, and with it the fairlead tension,
-jumps at t = 0 (an axial wave front; on the chain 1.2 kN of the 16 kN range within 0.05 s). A
+jumps at t = 0 (an axial wave front; on the chain 1.2 kN of the 16 kN range within 0.1 s). A
 run that samples its tension every dt = 0.2 s cannot follow that jump, and its largest error was
 at t = 0 (2.5 % of the range for BDF2, 0.6 % for alpha = 1/2), wherever the solver converged
 (docs/theory/cable.md section 11).

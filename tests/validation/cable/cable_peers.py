@@ -405,7 +405,7 @@ def smooth_start(case: Case) -> Case:
 
     The cases below start at rest at the end of their stroke, ``x_F = c - A cos(2 pi t / T)``:
     the fairlead acceleration jumps from 0 to A (2 pi / T)^2 at t = 0, and with it the
-    fairlead tension (an axial wave front: 1.2 kN of the chain's 16 kN range within 0.05 s).
+    fairlead tension (an axial wave front: 1.2 kN of the chain's 16 kN range within 0.1 s).
     A time series sampled every dt cannot follow that jump when dt is coarse, so the first
     samples of such a comparison measure the sampling, not the solver.
     """
