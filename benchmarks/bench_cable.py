@@ -70,28 +70,40 @@ REPEATS = 3
 REPEAT_BUDGET = 3.0
 
 
-def _md(case, n, fraction, duration, tmax_ic=300.0, dt=None):
-    dt = dt or moordyn_stable_dt(case.line, n, fraction=fraction, kbot=case.kbot, cbot=case.cbot)
+def _fastest(run_once):
+    """``(last run, fastest timed wall time)`` of up to :data:`REPEATS` calls of ``run_once``,
+    stopping once the timed total exceeds :data:`REPEAT_BUDGET`; ``run_once()`` returns
+    ``(run, timed wall time)``."""
     walls = []
     for _ in range(REPEATS):
-        run = run_moordyn(case, n, dt, duration, coupling_dt=MD_COUPLING,
-                          output_interval=DT_OUT, scheme="RK4", tmax_ic=tmax_ic)
-        walls.append(run.wall_time - run.wall_time_init)
+        run, wall = run_once()
+        walls.append(wall)
         if sum(walls) > REPEAT_BUDGET:
             break
-    return run, min(walls), run.wall_time_init
+    return run, min(walls)
+
+
+def _md(case, n, fraction, duration, tmax_ic=300.0, dt=None):
+    dt = dt or moordyn_stable_dt(case.line, n, fraction=fraction, kbot=case.kbot, cbot=case.cbot)
+
+    def once():
+        run = run_moordyn(case, n, dt, duration, coupling_dt=MD_COUPLING,
+                          output_interval=DT_OUT, scheme="RK4", tmax_ic=tmax_ic)
+        return run, run.wall_time - run.wall_time_init
+
+    run, wall = _fastest(once)
+    return run, wall, run.wall_time_init
 
 
 def _td(case, n_points, dt, duration, scheme="newmark"):
-    walls = []
-    for _ in range(REPEATS):
+    def once():
         run = run_tetherdyn(case, n_points, dt, duration,
                             output_interval=DT_OUT if dt <= DT_OUT else None, scheme=scheme)
-        walls.append(run.wall_time)
-        if sum(walls) > REPEAT_BUDGET:
-            break
+        return run, run.wall_time
+
+    run, wall = _fastest(once)
     ok = all(r["status"] == 0 for r in run.info["runs"])
-    return run, min(walls), ok
+    return run, wall, ok
 
 
 def _series(run, times):
