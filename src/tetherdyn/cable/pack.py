@@ -276,7 +276,13 @@ def interval_stats(
     """Smallest tension and seabed-contact flag per interval of a solved layout.
 
     An interval is "in contact" if one of its substep nodes is less than ``margin`` [m] above the
-    seabed; the neighbours of contact intervals are flagged too (the touchdown point moves).
+    seabed *and* rests on it or may come to rest on it: the tension's component normal to the
+    seabed, |T . n|, is below the submerged weight of the whole line, w L (plus the slack
+    floor). On a catenary |T . n| / w is the arc length to the touchdown point, at most the
+    suspended length, so every node of a resting or touching-down line qualifies; a taut line
+    whose anchor sits on the seabed is pulled off it by many times its weight (the taut
+    benchmark line: 0.7 MN against 11 kN), and the foundation's substeps there would only cost.
+    The neighbours of contact intervals are flagged too (the touchdown point moves).
     """
     rp, outn = props[0], props[5]
     tm = np.linalg.norm(ynode[:, 3:6], axis=1)
@@ -286,7 +292,10 @@ def interval_stats(
     if seabed is not None:
         zb = -rp[P_BEDDEPTH] + rp[P_TANSLOPE] * ynode[:, 0]
         clear = ynode[:, 2] - zb
-        c = np.array([clear[outn[i]:outn[i + 1] + 1].min() < margin for i in range(n_int)])
+        normal = np.array([-rp[P_TANSLOPE], 0.0, 1.0]) / math.hypot(rp[P_TANSLOPE], 1.0)
+        held_off = np.abs(ynode[:, 3:6] @ normal) >= abs(rp[P_W]) * rp[P_L] + rp[P_TFLOOR]
+        near = (clear < margin) & ~held_off
+        c = np.array([near[outn[i]:outn[i + 1] + 1].any() for i in range(n_int)])
         contact = c.copy()
         contact[1:] |= c[:-1]
         contact[:-1] |= c[1:]
