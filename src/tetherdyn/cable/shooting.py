@@ -95,13 +95,16 @@ def make_work(props: tuple) -> tuple:
 
     ``(A, F, Ft, dz, Yt, LU, B, J, stages, slopes, ya, yb, dphi, gacc, gtmp, pivots,
     stage_rhs, LU_valid, stage_old, stage_step, slopes_base, band_pivots, step_guess,
-    step_slopes, lumped, slope_sens, node_in, node_base, predict)``; ``step_guess`` and
+    step_slopes, lumped, slope_sens, node_in, node_base, predict, jac_key)``; ``step_guess`` and
     ``step_slopes`` keep a time step's start (unknowns and stage slopes) for its retry
     (:func:`tetherdyn.cable.step.line_step`), ``lumped`` is the scratch of the lumped-mass
     fallback step (:func:`lumped_work`); ``slope_sens`` (S, 12, 6) holds dK/dy of every substep
     from the last Jacobian, ``node_in`` / ``node_base`` (S, 6) the substep start states of the
     last evaluation / of the current Newton iterate, and ``predict[0]`` = 1 switches on the
-    predicted stage slopes of a line-search trial (:func:`shoot_segment`).
+    predicted stage slopes of a line-search trial (:func:`shoot_segment`); ``jac_key`` = (1, tau,
+    gamma, dyn) says that ``A`` holds the factors of a Jacobian of those time constants (its first
+    entry is 0 otherwise), which the next call of :func:`solve_bvp` with ``reuse`` may take as
+    its first chord.
     """
     m = int(props[1][I_NSEG])
     ns = int(props[1][I_NSUB])
@@ -113,7 +116,7 @@ def make_work(props: tuple) -> tuple:
             np.zeros(ns, dtype=np.int64), np.zeros(12), np.zeros(12), np.zeros((ns, 12)),
             np.zeros(n, dtype=np.int64), np.zeros((m + 1, 6)), np.zeros((ns, 12)),
             lumped_work(ns + 1), np.zeros((ns, 12, 6)), np.zeros((ns, 6)), np.zeros((ns, 6)),
-            np.zeros(1, dtype=np.int64))
+            np.zeros(1, dtype=np.int64), np.zeros(4))
 
 
 def lumped_work(n_nodes: int) -> tuple:
@@ -294,6 +297,15 @@ def _maxabs(v, n):
 
 
 @njit
+def _dot(v, n):
+    """Sum of squares of v[:n] (inf if not finite)."""
+    acc = 0.0
+    for i in range(n):
+        acc += v[i] * v[i]
+    return acc if math.isfinite(acc) else math.inf
+
+
+@njit
 def _converge_change(dz, n, pos_factor):
     """Largest scaled Newton change for the convergence test: position entries (scaled by
     L_ref) times ``pos_factor`` = L_ref / sigma_r, tension entries as they are."""
@@ -320,8 +332,20 @@ def _newton_direction(a, f, dz, n, piv, fresh):
 
 
 @njit
+def _direction(a, f, dz, n, piv, fresh, key, adt, gam, dyn):
+    """:func:`_newton_direction`; after a fresh factorization ``key`` records its time
+    constants (the factors in ``a`` may then serve the next call's first chord)."""
+    if not _newton_direction(a, f, dz, n, piv, fresh):
+        key[0] = 0.0
+        return False
+    if fresh:
+        key[0], key[1], key[2], key[3] = 1.0, adt, gam, dyn
+    return True
+
+
+@njit
 def solve_bvp(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, work, tol, max_iter,
-              trust):
+              trust, reuse):
     """Damped Newton on the multiple-shooting system; ``y`` (M+1, 6) in: guess, out: solution.
 
     Returns ``(status, iterations, residual)``: status 0 converged, 1 iteration limit,
@@ -337,6 +361,16 @@ def solve_bvp(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, work, tol
     the cost of a residual). It is kept only while it contracts: a chord correction larger than
     :data:`CHORD_RATE` times the step before, or one the line search cannot take, is discarded
     and the Jacobian is assembled at the iterate.
+
+    **Chord across calls** (``reuse`` 1, or 2 when ``work[1]`` already holds the residual at
+    ``y`` from the caller's last evaluation, with its stage slopes and substep states in
+    ``work``: :func:`tetherdyn.cable.step.line_step`'s start guess). If ``work[29]`` says that ``A`` still holds the factors
+    of a Jacobian with the same time constants (tau, gamma, dyn) -- the last time step's, or the
+    last coupling iteration's -- the first correction is a chord step with them, so that a time
+    step assembles no Jacobian while the chord contracts. The equations are the same; only the
+    way to their root changes. A first chord the line search cannot take whole costs one
+    residual, then the Jacobian is assembled at the start guess as before. Measured on the
+    benchmark chain (n 21, dt 0.4 s, BDF2; docs/theory/cable.md section 12).
 
     **Convergence**: the scaled residual and the scaled step just taken are both below ``tol``
     (the thesis's relative change), with the step's position entries judged in dynamics on the
@@ -364,29 +398,38 @@ def solve_bvp(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, work, tol
     n = 6 * (m + 1)
     lref = rp[P_LREF]
     tref = rp[P_TREF]
+    key = work[29]
     pos_factor = 1.0
     if dyn != 0:
         pos_factor = max(1.0, lref / (ACCEL_REF * adt * adt))
-    merit = assemble(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, f, a, True, work)
+    # fresh: a holds the Jacobian at y (else the factors of an earlier iterate's)
+    fresh = not (reuse > 0 and key[0] == 1.0 and key[1] == adt and key[2] == gam
+                 and key[3] == dyn)
+    key[0] = 0.0 if fresh else 1.0
+    if not fresh and reuse == 2:
+        merit = 0.5 * _dot(f, n)  # the caller's evaluation at y (its slopes are in work)
+    else:
+        merit = assemble(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, f, a, fresh,
+                         work)
     if not math.isfinite(merit):
         return NON_FINITE, 0, math.inf
     res = _maxabs(f, n)
-    fresh = True  # a holds the Jacobian at y (else the factors of an earlier iterate's)
     last_step = math.inf
     it = 0
     while it < max_iter:
         it += 1
-        if not _newton_direction(a, f, dz, n, piv, fresh):
+        if not _direction(a, f, dz, n, piv, fresh, key, adt, gam, dyn):
             return SINGULAR, it, res
         change = _maxabs(dz, n)
         if not fresh and not (change <= CHORD_RATE * last_step):
             # the chord correction contracts too slowly: a Newton step from a fresh Jacobian
+            key[0] = 0.0
             merit = assemble(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, f, a,
                              True, work)
             if not math.isfinite(merit):
                 return NON_FINITE, it, res
             fresh = True
-            if not _newton_direction(a, f, dz, n, piv, fresh):
+            if not _direction(a, f, dz, n, piv, fresh, key, adt, gam, dyn):
                 return SINGULAR, it, res
             change = _maxabs(dz, n)
         lam = 1.0 if trust <= 0.0 else tension_trust(y, dz, tref, TRUST_FLOORS * rp[P_TFLOOR],
@@ -415,6 +458,7 @@ def solve_bvp(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, work, tol
             slopes[:, :] = base
             if not fresh:
                 # this iteration again, with the Jacobian at y
+                key[0] = 0.0
                 merit = assemble(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, f, a,
                                  True, work)
                 if not math.isfinite(merit):
@@ -440,6 +484,7 @@ def solve_bvp(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, work, tol
             fresh = False
             last_step = change
             continue
+        key[0] = 0.0
         merit = assemble(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, f, a, True,
                          work)
         if not math.isfinite(merit):

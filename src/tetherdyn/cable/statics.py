@@ -284,7 +284,7 @@ def solve_on_layout(
     work = make_work(props)
     hist = np.zeros((3 * (props[3].size - 1) + 1, 9))
     st, its, res = solve_bvp(props, env_s, hist, 0, 1.0, 1.0, 0.0, int(code0), v0, int(code1),
-                             v1, y, work, tol, max_iter, 0.0)
+                             v1, y, work, tol, max_iter, 0.0, 0)
     out = np.zeros_like(ynode)
     record_nodes(props, env_s, hist, 0, 1.0, 1.0, 0.0, y, out, work, 0)
     return out, int(st), int(its), float(res)

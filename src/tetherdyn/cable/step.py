@@ -135,13 +135,18 @@ def _start_guess(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, ynode,
     """Start guess of a step into y: the linear extrapolation ``2 y^n - y^(n-1)`` or the previous
     solution, whichever has the lower merit.
 
-    The previous solution is evaluated first and its stage slopes kept (in ``work[23]``, the
-    step's start slopes, which :func:`line_step` sets after this): the stage slopes left behind
-    are those of the guess chosen, so the Newton's first Jacobian starts its stage equations
-    solved (the extrapolation, evaluated last, is the usual choice)."""
+    The previous solution is evaluated first and its stage slopes and substep states kept (in
+    ``work[23]``, the step's start slopes, which :func:`line_step` sets after this, and in
+    ``work[27]``, which :func:`~tetherdyn.cable.shooting.solve_bvp` sets before use). What is
+    left behind is the evaluation of the guess chosen: its residual in ``work[1]``, its stage
+    slopes and substep states, so that the Newton starts from it (``reuse`` 2) and its first
+    Jacobian starts its stage equations solved. The extrapolation, evaluated last, is the usual
+    choice."""
     seg = props[4]
     m = y.shape[0] - 1
-    f, a, yt, slopes, kept = work[2], work[0], work[4], work[9], work[23]
+    n = 6 * (m + 1)
+    f, ft, a, yt, slopes, kept = work[1], work[2], work[0], work[4], work[9], work[23]
+    node_in, node_kept = work[26], work[27]
     for j in range(m + 1):
         k = seg[j]
         for c in range(6):
@@ -149,13 +154,17 @@ def _start_guess(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, ynode,
             yt[j, c] = ynode[k, c]
     _fix_bcs(y, bc0, val0, bc1, val1)
     _fix_bcs(yt, bc0, val0, bc1, val1)
-    m2 = assemble(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, yt, f, a, False,
+    m2 = assemble(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, yt, ft, a, False,
                   work)
     kept[:, :] = slopes
+    node_kept[:, :] = node_in
     m1 = assemble(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, y, f, a, False,
                   work)
     if not (m1 <= m2):
         slopes[:, :] = kept
+        node_in[:, :] = node_kept
+        for i in range(n):
+            f[i] = ft[i]
         for j in range(m + 1):
             for c in range(6):
                 y[j, c] = yt[j, c]
@@ -194,14 +203,14 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
     y_start[:, :] = y
     slopes_start[:, :] = slopes
     status, its0, res = solve_bvp(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1,
-                                  y, work, tol, max_iter, 0.0)
+                                  y, work, tol, max_iter, 0.0, 2)
     its += its0
     if status != 0:
         # retry from the same start (guess and stage slopes) inside the tension trust region
         y[:, :] = y_start
         slopes[:, :] = slopes_start
         status, its1, res = solve_bvp(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1,
-                                      val1, y, work, tol, max_iter, TENSION_TRUST)
+                                      val1, y, work, tol, max_iter, TENSION_TRUST, 0)
         its += its1
     if status != 0 and (alpha < 1.0 or scheme == 1):
         # retry this one step with alpha = 1 (backward Euler: strongly damped), from the best
@@ -210,7 +219,7 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
         gam = 0.0
         set_predictors(hist, adt, gam, 0)
         st2, its2, res2 = solve_bvp(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1,
-                                    y, work, tol, max_iter, 0.0)
+                                    y, work, tol, max_iter, 0.0, 0)
         its += its2
         if st2 == 0:
             status = DAMPED
@@ -243,7 +252,7 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
                 y[j, c] = ynode[k, c]
         _fix_bcs(y, bc0, val0, bc1, val1)
         st3, its3, res3 = solve_bvp(props, env, hist, 0, adt, gam, t_new, bc0, val0, bc1, val1,
-                                    y, work, tol, RESTART_MAX_ITER, 0.0)
+                                    y, work, tol, RESTART_MAX_ITER, 0.0, 0)
         its += its3
         if st3 == 0:
             record_nodes(props, env, hist, 0, adt, gam, t_new, y, ynode, work, 2)
@@ -289,7 +298,8 @@ def end_stiffness(props, env, state, work, t_new, dt, alpha, status, bc0, val0, 
         adt, gam = dt, 0.0  # the retry's predictors (alpha = 1) are in hist
     else:
         adt, gam = step_constants(props[1][I_SCHEME], dt, alpha)
-    a, f = work[0], work[1]
+    a, f, key = work[0], work[1], work[29]
+    key[0] = 0.0
     merit = assemble(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, y, f, a, True,
                      work)
     if not math.isfinite(merit):
@@ -301,6 +311,8 @@ def end_stiffness(props, env, state, work, t_new, dt, alpha, status, bc0, val0, 
     rhs = work[3]  # the Newton correction's scratch, free once the step is done
     if not band_factor(a, work[21], n):
         return False
+    # the factors at the converged step: the next step's first chord (solve_bvp's reuse)
+    key[0], key[1], key[2], key[3] = 1.0, adt, gam, 1.0
     for j in range(3):
         rhs[:n] = 0.0
         rhs[n - 3 + j] = 1.0 / lref  # -dF/dx_j of the row (Y_M - x)/lref, scaled units

@@ -149,8 +149,11 @@ def test_slack_line_in_vacuum_falls_freely():
 
 def test_chain_driven_slack_at_its_touchdown_takes_every_step():
     # the bundled three-leg example's chain (120 m, 9.63 kg/m, EA 41.3 MN, 50 m deep, on an
-    # elastic seabed with damping and friction), its fairlead heaving 2 m at 4 s (3.1 m/s at
-    # most, faster than the chain sinks): the touchdown goes slack in the troughs. Slack must be
+    # elastic seabed with damping and friction), its fairlead heaving 2.2 m at 4 s (3.5 m/s at
+    # most, faster than the chain sinks): the touchdown goes slack in the troughs. (At 2 m the
+    # least tension was marginal, 89 N against the 98 N slack threshold, and 197 N after the
+    # fourteenth session's chord change: the path through the lumped steps decides it. At
+    # 2.2 m both codes go slack twice.) Slack must be
     # reported, and every step taken: by the shooting, or by the lumped step through slack --
     # no quasi-static restart, no failed or non-finite step -- with finite output. (A faster
     # drop, 2.5 m at 4 s, slams the chain onto the seabed at 3-4 m/s and still fails a step or
@@ -159,7 +162,7 @@ def test_chain_driven_slack_at_its_touchdown_takes_every_step():
 
     chain = LineType(0.0396, 9.63, 1.33, 0.64, 1.0, 0.5, law=ElasticLaw(4.13e7))
     bed = Seabed(stiffness=1.0e4, damping=1.0e3, friction=0.5, friction_velocity=0.01)
-    drive = SinusoidalMotion(center=(1.2, 0.0, -0.6), amplitude=(0.0, 0.0, 2.0), period=4.0)
+    drive = SinusoidalMotion(center=(1.2, 0.0, -0.6), amplitude=(0.0, 0.0, 2.2), period=4.0)
     run = simulate_line(chain, 120.0, empty_env(50.0, 0.0, G), FixedEnd([100.0, 0.0, -50.0]),
                         drive, dt=0.2, duration=20.0, n_points=41, alpha=0.5, seabed=bed,
                         scheme="bdf2")
