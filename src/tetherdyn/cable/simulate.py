@@ -52,7 +52,8 @@ from tetherdyn.waves.field import X_RADIUS
 __all__ = ["PreparedLine", "prepare_line", "simulate_line"]
 
 #: Contact margin of the dynamic layout, as a fraction of the line length [-]: intervals whose
-#: lowest node is closer than this to the seabed get the foundation's substeps.
+#: lowest node is closer than this to the seabed, and rests or may come to rest on it
+#: (:func:`tetherdyn.cable.pack.interval_stats`), get the foundation's substeps.
 CONTACT_MARGIN = 0.1
 #: Safety factor on the static tension in the growth-rate estimate of the dynamic layout [-].
 TENSION_SAFETY = 0.5

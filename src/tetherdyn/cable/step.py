@@ -38,8 +38,9 @@ If that fails too, the step is retried once with alpha = 1 for that step only (s
 :data:`DAMPED`, event ``damped_step``): backward Euler damps the unresolved high-frequency
 response that makes the trapezoidal rule struggle on stiff nonlinear lines at large dt.
 
-Start guess: the linear extrapolation ``2 y^n - y^(n-1)`` or the previous solution, whichever
-has the lower merit (at large dt the previous solution is sometimes the better guess).
+Start guess: the linear extrapolation ``2 y^n - y^(n-1)``; unless its scaled residual is
+within :data:`GUESS_ACCEPT` times the tolerance, also the previous solution, and whichever has
+the lower merit (at large dt the previous solution is sometimes the better guess).
 
 **Failed steps** (no convergence within ``max_iter``, stalled line search, even with the alpha = 1
 retry) are next taken by the **lumped-mass fallback** (status :data:`LUMPED`, event ``lumped_step``,
@@ -86,10 +87,17 @@ from tetherdyn.cable.rhs import I_SCHEME, P_LREF, P_TREF, P_TSLACK, set_predicto
 from tetherdyn.cable.shooting import (
     NON_FINITE,
     TENSION_TRUST,
+    _maxabs as max_abs,
     assemble,
     record_nodes,
     solve_bvp,
 )
+
+#: The start guess takes the extrapolation without evaluating the previous solution when the
+#: extrapolation's largest scaled residual is at most this many times the Newton tolerance [-]:
+#: it is then in the Newton's quadratic basin, where the other guess could save one iteration at
+#: most, and its evaluation costs about one (fourteenth session, docs/theory/cable.md sec. 12).
+GUESS_ACCEPT = 10.0
 
 EV_NO_CONVERGENCE, EV_SLACK_START, EV_SLACK_END, EV_NON_FINITE, EV_DAMPED = 1, 2, 3, 4, 5
 EV_RESTART = 6
@@ -131,17 +139,18 @@ def step_constants(scheme, dt, alpha):
 
 
 @njit
-def _start_guess(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, ynode, yprev, y, work):
-    """Start guess of a step into y: the linear extrapolation ``2 y^n - y^(n-1)`` or the previous
-    solution, whichever has the lower merit.
+def _start_guess(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, ynode, yprev, y, work,
+                 tol):
+    """Start guess of a step into y: the linear extrapolation ``2 y^n - y^(n-1)``, or the
+    previous solution if the extrapolation's largest scaled residual exceeds
+    :data:`GUESS_ACCEPT` ``tol`` and the previous solution's merit is lower.
 
-    The previous solution is evaluated first and its stage slopes and substep states kept (in
-    ``work[23]``, the step's start slopes, which :func:`line_step` sets after this, and in
-    ``work[27]``, which :func:`~tetherdyn.cable.shooting.solve_bvp` sets before use). What is
-    left behind is the evaluation of the guess chosen: its residual in ``work[1]``, its stage
-    slopes and substep states, so that the Newton starts from it (``reuse`` 2) and its first
-    Jacobian starts its stage equations solved. The extrapolation, evaluated last, is the usual
-    choice."""
+    What is left behind is the evaluation of the guess chosen: its residual in ``work[1]``, its
+    stage slopes and substep states in ``work``, so that the Newton starts from it (``reuse`` 2
+    of :func:`~tetherdyn.cable.shooting.solve_bvp`) and its first Jacobian starts its stage
+    equations solved. The extrapolation's slopes and states wait in ``work[23]`` (the step's
+    start slopes, which :func:`line_step` sets after this) and ``work[27]`` (which
+    ``solve_bvp`` sets before use) while the previous solution is evaluated."""
     seg = props[4]
     m = y.shape[0] - 1
     n = 6 * (m + 1)
@@ -154,20 +163,23 @@ def _start_guess(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, ynode,
             yt[j, c] = ynode[k, c]
     _fix_bcs(y, bc0, val0, bc1, val1)
     _fix_bcs(yt, bc0, val0, bc1, val1)
-    m2 = assemble(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, yt, ft, a, False,
-                  work)
-    kept[:, :] = slopes
-    node_kept[:, :] = node_in
     m1 = assemble(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, y, f, a, False,
                   work)
-    if not (m1 <= m2):
+    if math.isfinite(m1) and max_abs(f, n) <= GUESS_ACCEPT * tol:
+        return
+    kept[:, :] = slopes
+    node_kept[:, :] = node_in
+    m2 = assemble(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, yt, ft, a, False,
+                  work)
+    if m1 <= m2:
         slopes[:, :] = kept
         node_in[:, :] = node_kept
-        for i in range(n):
-            f[i] = ft[i]
-        for j in range(m + 1):
-            for c in range(6):
-                y[j, c] = yt[j, c]
+        return
+    for i in range(n):
+        f[i] = ft[i]
+    for j in range(m + 1):
+        for c in range(6):
+            y[j, c] = yt[j, c]
 
 
 @njit
@@ -199,7 +211,8 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
         if ok:
             return LUMPED, its, res
     slopes, y_start, slopes_start = work[9], work[22], work[23]
-    _start_guess(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, ynode, yprev, y, work)
+    _start_guess(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, ynode, yprev, y, work,
+                 tol)
     y_start[:, :] = y
     slopes_start[:, :] = slopes
     status, its0, res = solve_bvp(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1,
