@@ -251,7 +251,7 @@ def main(argv: list[str] | None = None) -> int:
     nm, bd = "newmark", "bdf2"
     chain_td = [(21, 0.4, nm), (21, 0.2, nm), (41, 0.2, nm), (41, 0.1, nm), (81, 0.1, nm),
                 (21, 0.4, bd), (21, 0.2, bd), (41, 0.2, bd), (21, 0.1, bd), (41, 0.1, bd),
-                (11, 0.4, nm), (11, 0.4, bd)]
+                (11, 0.4, nm), (11, 0.4, bd), (21, 0.5, bd), (21, 0.6, bd)]
     if not quick:
         chain_md += [(160, 0.4)]
         chain_td += [(41, 0.05, nm), (41, 0.05, bd)]
@@ -265,11 +265,12 @@ def main(argv: list[str] | None = None) -> int:
         "taut": (start(taut_case()), [(5, 0.4), (10, 0.4), (20, 0.4), (20, 0.2), (40, 0.2)],
                  (160, 0.2), [(6, 0.4, nm), (11, 0.4, nm), (11, 0.2, nm), (11, 0.1, nm),
                               (21, 0.05, nm), (6, 0.4, bd), (11, 0.4, bd), (11, 0.2, bd),
-                              (6, 0.8, nm), (11, 0.8, nm), (6, 0.8, bd), (11, 0.8, bd)],
+                              (6, 0.8, nm), (11, 0.8, nm), (6, 0.8, bd), (11, 0.8, bd),
+                              (6, 0.5, bd), (6, 0.6, bd), (6, 0.6, nm)],
                  [(41, 0.025, nm), (41, 0.05, nm)]),
         "three_leg": (start(three_leg_case()), chain_md[:5], (160, 0.2),
                       chain_td[:5] + [(21, 0.4, bd), (21, 0.2, bd), (41, 0.2, bd),
-                                      (41, 0.1, bd)],
+                                      (41, 0.1, bd), (21, 0.5, bd), (21, 0.6, bd)],
                       chain_ref),
     }
     results = {"mode": "quick" if quick else "full", "duration": duration,
