@@ -297,7 +297,7 @@ def _maxabs(v, n):
 
 
 @njit
-def _dot(v, n):
+def _sum_squares(v, n):
     """Sum of squares of v[:n] (inf if not finite)."""
     acc = 0.0
     for i in range(n):
@@ -364,13 +364,13 @@ def solve_bvp(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, work, tol
 
     **Chord across calls** (``reuse`` 1, or 2 when ``work[1]`` already holds the residual at
     ``y`` from the caller's last evaluation, with its stage slopes and substep states in
-    ``work``: :func:`tetherdyn.cable.step.line_step`'s start guess). If ``work[29]`` says that ``A`` still holds the factors
-    of a Jacobian with the same time constants (tau, gamma, dyn) -- the last time step's, or the
-    last coupling iteration's -- the first correction is a chord step with them, so that a time
-    step assembles no Jacobian while the chord contracts. The equations are the same; only the
-    way to their root changes. A first chord the line search cannot take whole costs one
-    residual, then the Jacobian is assembled at the start guess as before. Measured on the
-    benchmark chain (n 21, dt 0.4 s, BDF2; docs/theory/cable.md section 12).
+    ``work``: :func:`tetherdyn.cable.step.line_step`'s start guess). If ``work[29]`` says that
+    ``A`` still holds the factors of a Jacobian with the same time constants (tau, gamma, dyn)
+    -- the last time step's, or the last coupling iteration's -- the first correction is a chord
+    step with them, so that a time step assembles no Jacobian while the chord contracts. The
+    equations are the same; only the way to their root changes. A first chord the line search
+    cannot take whole costs one residual, then the Jacobian is assembled at the start guess as
+    before. Measured on the benchmark chain and taut line: docs/theory/cable.md section 12.
 
     **Convergence**: the scaled residual and the scaled step just taken are both below ``tol``
     (the thesis's relative change), with the step's position entries judged in dynamics on the
@@ -407,7 +407,7 @@ def solve_bvp(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, work, tol
                  and key[3] == dyn)
     key[0] = 0.0 if fresh else 1.0
     if not fresh and reuse == 2:
-        merit = 0.5 * _dot(f, n)  # the caller's evaluation at y (its slopes are in work)
+        merit = 0.5 * _sum_squares(f, n)  # the caller's evaluation at y (its slopes are in work)
     else:
         merit = assemble(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, f, a, fresh,
                          work)

@@ -87,11 +87,11 @@ from tetherdyn.cable.rhs import I_SCHEME, P_LREF, P_TREF, P_TSLACK, set_predicto
 from tetherdyn.cable.shooting import (
     NON_FINITE,
     TENSION_TRUST,
-    _maxabs as max_abs,
     assemble,
     record_nodes,
     solve_bvp,
 )
+from tetherdyn.cable.shooting import _maxabs as max_abs
 
 #: The start guess takes the extrapolation without evaluating the previous solution when the
 #: extrapolation's largest scaled residual is at most this many times the Newton tolerance [-]:
