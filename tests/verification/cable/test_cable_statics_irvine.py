@@ -142,3 +142,25 @@ def test_touchdown_case_b(reverse):
     # the laid part carries H (no friction in statics)
     t_anchor = st.tension[-1] if reverse else st.tension[0]
     assert t_anchor == pytest.approx(16955.5207, rel=2e-4)
+
+
+def test_taut_line_anchored_on_the_seabed_is_irvine_without_contact():
+    # A taut line whose anchor sits on the seabed but pulls off it (vertical anchor tension
+    # 30.7 kN against the line's submerged weight w L = 11.2 kN): the seabed carries nothing, so
+    # the statics is Irvine's suspended elastic catenary (cable.catenary, itself pinned to the
+    # published cases above in test_catenary_closed_form.py), to 1e-6 as the suspended cases;
+    # and the layout gives it no foundation substeps (pack.interval_stats: one substep per
+    # interval, 41 nodes; before the fourteenth session the anchor's intervals got them).
+    from tetherdyn.cable.catenary import solve_catenary
+
+    w, ea, length, x_f, z_f = 84.0, 1e8, 133.0, 94.0, 94.0
+    ref = solve_catenary(length, w, ea, x_f, z_f, seabed=False)
+    assert ref.vertical_tension_anchor > w * length
+    st = solve_line_statics(_line(w, ea), length, empty_env(100.0, 1025.0, 9.81),
+                            FixedEnd([0.0, 0.0, -100.0]), FixedEnd([x_f, 0.0, -100.0 + z_f]),
+                            seabed=Seabed(stiffness=3.6e5, damping=0.0))
+    assert st.converged
+    h, v = _fairlead_forces(st)
+    assert h == pytest.approx(ref.horizontal_tension, rel=1e-6)
+    assert v == pytest.approx(ref.vertical_tension_fairlead, rel=1e-6)
+    assert st.node_s.size == st.s.size == 41
