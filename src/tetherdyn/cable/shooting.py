@@ -273,10 +273,8 @@ def assemble(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, f, a, jac,
                 for kcol in range(6):
                     sc_k = lref if kcol < 3 else tref
                     a[r, 6 * j + kcol - r + KL] = gacc[i, kcol] * sc_k / sc_i
-    acc = 0.0
-    for i in range(n):
-        acc += f[i] * f[i]
-    if not math.isfinite(acc):
+    acc = _sum_squares(f, n)
+    if acc == math.inf:
         return math.inf
     if jac:
         for i in range(n):
