@@ -49,6 +49,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent / "tests" / "validation" / "cable"))
 
 from cable_peers import (  # noqa: E402
+    catenary_case,
     chain_case,
     moordyn_stable_dt,
     run_moordyn,
@@ -137,17 +138,21 @@ def accuracy(case, duration, md_grid, md_ref, td_grid, td_ref, log):
     cross = _error(s_td, s_md)
     for n, frac in md_grid:
         run, wall, t_ic = _md(case, n, frac, duration)
+        s_run = _series(run, times)
         rows.append({"code": "MoorDyn", "nodes": n + 1, "segments": n, "dt": run.dt,
                      "fraction": frac, "wall_per_sim_s": wall / duration,
-                     "init_s": t_ic, "error": _error(_series(run, times), s_md), "ok": True})
+                     "init_s": t_ic, "error": _error(s_run, s_md),
+                     "error_md": _error(s_run, s_md), "ok": True})
         log(f"  MoorDyn N={n} f={frac}: {rows[-1]['error']:.4f}, {wall / duration:.4f} s/s")
     for n, dt, scheme in td_grid:
         run, wall, ok = _td(case, n, dt, duration, scheme)
+        s_run = _series(run, times)
         rows.append({"code": "tetherdyn", "nodes": n, "segments": n - 1, "dt": dt,
                      "scheme": scheme,
                      "substep_nodes": run.info["runs"][0]["n_nodes"],
                      "wall_per_sim_s": wall / duration, "init_s": float("nan"),
-                     "error": _error(_series(run, times), s_td), "ok": ok})
+                     "error": _error(s_run, s_td), "error_md": _error(s_run, s_md),
+                     "ok": ok})
         log(f"  tetherdyn n={n} dt={dt} {scheme}: {rows[-1]['error']:.4f}, "
             f"{wall / duration:.4f} s/s")
     return {"rows": rows, "reference_cross_error": cross,
@@ -156,8 +161,10 @@ def accuracy(case, duration, md_grid, md_ref, td_grid, td_ref, log):
             "reference_td_failed": failed_refs}
 
 
-def cheapest(rows, code, target):
-    ok = [r for r in rows if r["code"] == code and r["ok"] and r["error"] <= target]
+def cheapest(rows, code, target, key="error"):
+    """The cheapest converged run of ``code`` whose ``key`` error is within ``target``:
+    ``"error"`` against the code's own finest run, ``"error_md"`` against MoorDyn's."""
+    ok = [r for r in rows if r["code"] == code and r["ok"] and r.get(key, 1.0) <= target]
     return min(ok, key=lambda r: r["wall_per_sim_s"]) if ok else None
 
 
@@ -177,13 +184,13 @@ def scaling(case, nodes, duration, td_dt, log):
     return out
 
 
-def _fmt(r):
+def _fmt(r, key="error"):
     if r is None:
         return "not reached"
     dt = f"{r['dt']:.2e}" if r["dt"] < 1e-2 else f"{r['dt']:g}"
     scheme = f", {r['scheme']}" if "scheme" in r else ""
     return (f"{r['wall_per_sim_s']:.4f} s/s (N={r['segments']}, dt={dt}{scheme}, "
-            f"err {r['error']:.2%})")
+            f"err {r[key]:.2%})")
 
 
 def markdown(results):
@@ -204,19 +211,22 @@ def markdown(results):
                   + "".join(f" tetherdyn n={f['nodes']} dt={f['dt']} s failed: {f['message']}."
                             for f in acc.get("reference_td_failed", [])), "",
                   "| target | MoorDyn | tetherdyn | speed-up (MD/TD) |", "|---|---|---|---|"]
-        for target in (0.01, 0.02, 0.005):
-            md, td = cheapest(acc["rows"], "MoorDyn", target), cheapest(acc["rows"], "tetherdyn",
-                                                                        target)
-            ratio = (f"{md['wall_per_sim_s'] / td['wall_per_sim_s']:.2f}x" if md and td
-                     else "n/a")
-            lines.append(f"| {target:.1%} | {_fmt(md)} | {_fmt(td)} | {ratio} |")
-        lines += ["", "| code | segments | dt [s] | scheme | error | wall/sim s | init [s] |",
-                  "|---|---|---|---|---|---|---|"]
+        for key, what in (("error", "own finest run"), ("error_md", "MoorDyn's finest run")):
+            for target in (0.01, 0.02, 0.005):
+                md = cheapest(acc["rows"], "MoorDyn", target, key)
+                td = cheapest(acc["rows"], "tetherdyn", target, key)
+                ratio = (f"{md['wall_per_sim_s'] / td['wall_per_sim_s']:.2f}x" if md and td
+                         else "n/a")
+                lines.append(f"| {target:.1%} of {what} | {_fmt(md, key)} | {_fmt(td, key)} | "
+                             f"{ratio} |")
+        lines += ["", "| code | segments | dt [s] | scheme | error (own) | error (MoorDyn ref) | "
+                  "wall/sim s | init [s] |", "|---|---|---|---|---|---|---|---|"]
         for r in acc["rows"]:
             scheme = r.get("scheme", "RK4")
             lines.append(f"| {r['code']} | {r['segments']} | {r['dt']:.3g} | {scheme} | "
                          f"{r['error']:.2%}"
-                         f"{'' if r['ok'] else ' (failed steps)'} | {r['wall_per_sim_s']:.4f} | "
+                         f"{'' if r['ok'] else ' (failed steps)'} | "
+                         f"{r.get('error_md', float('nan')):.2%} | {r['wall_per_sim_s']:.4f} | "
                          f"{r['init_s']:.2f} |")
         if res.get("scaling"):
             lines += ["", "Cost growth with nodes (wall time per simulated second):", "",
@@ -233,7 +243,7 @@ def markdown(results):
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="30 s runs, smaller grids")
-    parser.add_argument("--cases", default="chain,taut,three_leg")
+    parser.add_argument("--cases", default="catenary,catenary_soft,chain,taut,three_leg")
     parser.add_argument("--no-write", action="store_true", help="do not write results/")
     parser.add_argument("--jump-start", action="store_true",
                         help="start at the end of the stroke with a jump of acceleration")
@@ -259,7 +269,15 @@ def main(argv: list[str] | None = None) -> int:
     # 0.00625 s differ by 0.04 % of the tension range after the start), where the alpha = 1/2
     # rule damps nothing and carries the start's ringing (docs/theory/cable.md section 10)
     chain_ref = [(41, 0.0125, bd), (41, 0.025, bd), (81, 0.05, nm)]
+    cat_md = [(40, 0.4), (80, 0.4), (80, 0.2)] + ([(160, 0.4)] if not quick else [])
+    cat_td = [(21, 0.5, bd), (21, 0.2, bd), (41, 0.2, bd), (41, 0.1, bd), (81, 0.1, bd),
+              (41, 0.05, bd), (81, 0.05, bd)]
+    cat_ref = [(161, 0.025, bd), (81, 0.025, bd)]
     plan = {
+        "catenary": (catenary_case(), cat_md, (320 if not quick else 160, 0.2), cat_td,
+                     cat_ref),
+        "catenary_soft": (catenary_case(3e4, 3e3), cat_md, (320 if not quick else 160, 0.2),
+                          cat_td, cat_ref),
         "chain": (start(chain_case()), chain_md, (320 if not quick else 160, 0.2), chain_td,
                   chain_ref),
         "taut": (start(taut_case()), [(5, 0.4), (10, 0.4), (20, 0.4), (20, 0.2), (40, 0.2)],
@@ -283,7 +301,7 @@ def main(argv: list[str] | None = None) -> int:
         log(f"{name}: accuracy search")
         t0 = time.perf_counter()
         res = {"accuracy": accuracy(case, duration, md_grid, md_ref, td_grid, td_ref, log)}
-        if name != "three_leg":
+        if name in ("chain", "taut"):
             log(f"{name}: cost growth with nodes")
             nodes = (20, 40, 80, 160) if quick else (20, 40, 80, 160, 320)
             res["scaling"] = scaling(case, nodes, 5.0 if quick else 10.0,

@@ -58,8 +58,18 @@ import math
 from tetherdyn._jit import njit
 from tetherdyn.cable.banded import KL, W, band_solve
 from tetherdyn.cable.collocation import SQ3_6
-from tetherdyn.cable.rhs import P_LREF, P_TFLOOR, P_TREF, line_rhs
-from tetherdyn.cable.rhs_jacobian import line_rhs_jacobian, strain_slope
+from tetherdyn.cable.rhs import (
+    BED_NODAL,
+    I_BED,
+    P_LREF,
+    P_TFLOOR,
+    P_TREF,
+    last_damping_share,
+    line_rhs,
+    newmark_va,
+    seabed_force,
+)
+from tetherdyn.cable.rhs_jacobian import line_rhs_jacobian, seabed_force_jacobian, strain_slope
 from tetherdyn.cable.shooting import ARMIJO, MAX_HALVINGS, commit_row
 
 #: Newton iteration limit of the lumped step.
@@ -150,6 +160,7 @@ def _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, f, a, jac,
                 a[i, c] = 0.0
     _links(r, tl, fseg, kseg)
     e0 = 2 * ns
+    nodal = ip[I_BED] == BED_NODAL
     for k in range(ns + 1):
         _node_tension(fseg, r, k, floor, tv)
         if jac:
@@ -162,6 +173,8 @@ def _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, f, a, jac,
             out = line_rhs(rp, ip, table, env, hist, e0 + k, 1, adt, gam, t, r[k, 0], r[k, 1],
                            r[k, 2], tv[0], tv[1], tv[2])
         g[k, 0], g[k, 1], g[k, 2] = out[3], out[4], out[5]
+        if nodal:
+            _nodal_bed(rp, hist, e0 + k, adt, gam, r, k, g, gj, jac)
     for k in range(ns + 1):
         hl = sub_s[k] - sub_s[k - 1] if k > 0 else 0.0
         hr = sub_s[k + 1] - sub_s[k] if k < ns else 0.0
@@ -204,6 +217,26 @@ def _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, f, a, jac,
     if not math.isfinite(acc):
         return math.inf
     return 0.5 * acc
+
+
+@njit
+def _nodal_bed(rp, hist, e, adt, gam, r, k, g, gj, jac):
+    """Add the seabed reaction of the nodal contact model to node k's load g[k] (and its
+    derivative to gj[k]): the shooting step lumps it at the nodes
+    (:func:`tetherdyn.cable.shooting.nodal_contact`), and here every load is lumped anyway."""
+    vx, vy, vz = newmark_va(hist, e, r[k, 0], r[k, 1], r[k, 2], adt, gam)[:3]
+    share = last_damping_share(rp, hist, e)
+    if jac:
+        bx, by, bz, dfb = seabed_force_jacobian(rp, True, adt, r[k, 0], r[k, 2], vx, vy, vz,
+                                                share)
+        for i in range(3):
+            for j in range(3):
+                gj[k, i, j] -= dfb[3 * i + j]
+    else:
+        bx, by, bz = seabed_force(rp, r[k, 0], r[k, 2], vx, vy, vz, share)
+    g[k, 0] -= bx
+    g[k, 1] -= by
+    g[k, 2] -= bz
 
 
 @njit

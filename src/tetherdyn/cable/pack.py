@@ -42,6 +42,8 @@ from numpy.typing import NDArray
 
 from tetherdyn.cable.properties import ElasticLaw, LineType, PolynomialLaw, Seabed
 from tetherdyn.cable.rhs import (
+    BED_DISTRIBUTED,
+    BED_NODAL,
     I_BED,
     I_LAW,
     I_NINT,
@@ -148,7 +150,7 @@ def line_arrays(
         table = np.ascontiguousarray(np.column_stack((law.strain, law.tension)))
         rp[P_EA] = law.tangent_stiffness()
     if seabed is not None:
-        ip[I_BED] = 1
+        ip[I_BED] = BED_NODAL if seabed.contact == "nodal" else BED_DISTRIBUTED
         rp[P_KBED], rp[P_CBED] = seabed.stiffness, seabed.damping
         rp[P_MU], rp[P_VREF] = seabed.friction, seabed.friction_velocity
         rp[P_TANSLOPE] = math.tan(seabed.slope)
@@ -174,6 +176,7 @@ def growth_rates(
     contact: NDArray[np.bool_],
     dt: float | None,
     alpha: float,
+    foundation: bool = True,
 ) -> NDArray[np.float64]:
     """Growth-rate estimate lambda_i [1/m] of the linearized spatial problem per interval.
 
@@ -189,13 +192,19 @@ def growth_rates(
         Time step [s]; ``None`` for statics.
     alpha : float
         Integration control [-].
+    foundation : bool, optional
+        Include the seabed foundation's terms in contact intervals. The nodal contact model
+        lumps the foundation at the substep nodes, so its substeps need not resolve it (pass
+        False for the substep rule), while a shooting segment still spans its growth (pass
+        True for the segment rule).
     """
     t = np.maximum(t_interval, rp[P_TFLOOR])
-    lam2 = np.where(contact, rp[P_KBED], 0.0)
+    bed = contact & foundation
+    lam2 = np.where(bed, rp[P_KBED], 0.0)
     if dt is not None:
         adt = alpha * dt
         meff = rp[P_M] + rp[P_A4N]
-        lam2 = lam2 + meff / adt**2 + np.where(contact, rp[P_CBED] / adt, 0.0)
+        lam2 = lam2 + meff / adt**2 + np.where(bed, rp[P_CBED] / adt, 0.0)
         lam_ax2 = (rp[P_M] + rp[P_A4T]) / (rp[P_EA] * adt**2)
         return np.sqrt(np.maximum(lam2 / t, lam_ax2))
     return np.sqrt(lam2 / t)
@@ -208,11 +217,15 @@ def make_layout(
     n_segments: int | None = None,
     substeps: int | None = None,
     min_substeps: NDArray[np.int64] | None = None,
+    lam_seg: NDArray[np.float64] | None = None,
 ) -> tuple[NDArray[np.float64], NDArray[np.int64], NDArray[np.int64], NDArray[np.int64]]:
     """Substep nodes, segment boundaries and output nodes (rule in the module docstring).
 
-    Returns ``(sub_s, seg, outn, n_sub)`` with ``n_sub`` the substeps per interval.
+    ``lam`` sizes the substeps, ``lam_seg`` (default ``lam``) the shooting segments. Returns
+    ``(sub_s, seg, outn, n_sub)`` with ``n_sub`` the substeps per interval.
     """
+    if lam_seg is None:
+        lam_seg = lam
     n_int = n_points - 1
     h = length / n_int
     if substeps is not None:
@@ -240,7 +253,7 @@ def make_layout(
             sub_s.append(s0 + h * q / ni if q < ni else (i + 1) * h)
         outn.append(len(sub_s) - 1)
         if every is None:
-            ns = int(min(ni, max(1, math.ceil(lam[i] * h / C_SEG - 1e-12))))
+            ns = int(min(ni, max(1, math.ceil(lam_seg[i] * h / C_SEG - 1e-12))))
             for q in range(1, ns):
                 seg.append(k0 + int(round(q * ni / ns)))
             seg.append(len(sub_s) - 1)

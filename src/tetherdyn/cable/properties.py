@@ -266,6 +266,14 @@ class Seabed:
         Slope angle about y [rad], |slope| < pi/2.
     depth : float or None, optional
         Water depth at x = 0 [m], > 0; ``None`` takes the environment's depth.
+    contact : {"distributed", "nodal"}, optional
+        Where the line feels the seabed. ``"distributed"`` (default): along the line, in the
+        cable equations; its boundary layers of width :math:`\\sqrt{T/k}` are resolved by
+        substeps, which on a stiff seabed costs hundreds of them. ``"nodal"``: the reaction of
+        each substep node's tributary length acts at the node (as in lumped-mass codes), so
+        the substeps need not resolve the foundation; between nodes the line sags by
+        :math:`w h^2/(8T)`, which is small only where the grounded tension is high
+        (docs/theory/cable.md, section 13).
     """
 
     stiffness: float
@@ -274,9 +282,12 @@ class Seabed:
     friction_velocity: float = 0.01
     slope: float = 0.0
     depth: float | None = None
+    contact: str = "distributed"
 
     def __post_init__(self) -> None:
         _pos("seabed.stiffness", self.stiffness)
+        if self.contact not in ("nodal", "distributed"):
+            raise InputError("seabed.contact", self.contact, "'nodal' or 'distributed'")
         _pos("seabed.damping", self.damping, allow_zero=True)
         _pos("seabed.friction", self.friction, allow_zero=True)
         _pos("seabed.friction_velocity", self.friction_velocity)

@@ -72,6 +72,10 @@ N_RP = 26
 I_LAW, I_NINT, I_NSUB, I_NSEG, I_BED = 0, 1, 2, 3, 4
 I_SCHEME = 5
 N_IP = 6
+# ---- seabed contact models ip[I_BED] ------------------------------------------------------
+#: No seabed; the foundation force distributed along the line (in dT/ds); the foundation
+#: force lumped at the substep nodes (a jump of T there, :mod:`tetherdyn.cable.shooting`).
+BED_NONE, BED_DISTRIBUTED, BED_NODAL = 0, 1, 2
 # ---- Newmark history columns hist[e, ...] ----------------------------------------------------
 #: r^n, v^n, a^n at columns 0, 3, 6; the step's predictors P, Q (:func:`set_predictors`); the
 #: level before, r^(n-1), v^(n-1) (for BDF2); from H_FLUID the point's memo of the local
@@ -218,6 +222,55 @@ def damping_ramp(rp, pen):
 
 
 @njit
+def seabed_force(rp, rx, rz, vx, vy, vz, share):
+    """Seabed reaction per unit unstretched length [N/m] on a point at (rx, ., rz) [m] moving at
+    (vx, vy, vz) [m/s] (:class:`~tetherdyn.cable.properties.Seabed`).
+
+    Normal force :math:`f_n = k p - c\\,\\rho(p)\\,v_n` along the outward normal
+    :math:`\\mathbf n` where the point penetrates by :math:`p > 0` and :math:`f_n > 0` (the
+    seabed never pulls), minus the regularized Coulomb friction
+    :math:`\\mu f_n \\tanh(|\\mathbf v_s|/v_{ref})\\,\\mathbf v_s/|\\mathbf v_s|` against
+    the velocity along the seabed :math:`\\mathbf v_s`. Zero vector out of contact. Pass v = 0
+    in statics (no damping, no friction). ``share`` < 0: the damping share
+    :math:`\\rho(p)` of :func:`damping_ramp` at this penetration; else that share, fixed (the
+    nodal contact passes the share at the node's last time level, see
+    :func:`tetherdyn.cable.shooting.nodal_contact`).
+    """
+    tsl = rp[P_TANSLOPE]
+    zb = -rp[P_BEDDEPTH] + tsl * rx
+    if rz >= zb:
+        return 0.0, 0.0, 0.0
+    c = 1.0 / math.sqrt(1.0 + tsl * tsl)
+    nx, nz = -tsl * c, c  # outward seabed normal
+    pen = (zb - rz) * c
+    vn = vx * nx + vz * nz
+    rho = damping_ramp(rp, pen)[0] if share < 0.0 else share
+    fn = rp[P_KBED] * pen - rp[P_CBED] * rho * vn
+    if fn <= 0.0:
+        return 0.0, 0.0, 0.0
+    bx, by, bz = fn * nx, 0.0, fn * nz
+    mu = rp[P_MU]
+    if mu > 0.0:
+        sx, sy, sz = vx - vn * nx, vy, vz - vn * nz
+        sv = math.sqrt(sx * sx + sy * sy + sz * sz)
+        if sv > 0.0:
+            ff = mu * fn * math.tanh(sv / rp[P_VREF]) / sv
+            bx -= ff * sx
+            by -= ff * sy
+            bz -= ff * sz
+    return bx, by, bz
+
+
+@njit
+def last_damping_share(rp, hist, e):
+    """Damping share rho(p^n) [-] of :func:`damping_ramp` at evaluation point e's position at
+    the last time level (0 above the seabed)."""
+    tsl = rp[P_TANSLOPE]
+    pen = (-rp[P_BEDDEPTH] + tsl * hist[e, 0] - hist[e, 2]) / math.sqrt(1.0 + tsl * tsl)
+    return damping_ramp(rp, pen)[0] if pen > 0.0 else 0.0
+
+
+@njit
 def newmark_va(hist, e, rx, ry, rz, adt, gam):
     """Velocity and acceleration at evaluation point ``e`` from its position (thesis 2.15).
 
@@ -325,27 +378,9 @@ def line_rhs(rp, ip, table, env, hist, e, dynamic, adt, gam, t, rx, ry, rz, tx, 
     dtx = m * ax - s1 * fx
     dty = m * ay - s1 * fy
     dtz = m * az + rp[P_W] - s1 * fz
-    if ip[I_BED] != 0:
-        tsl = rp[P_TANSLOPE]
-        zb = -rp[P_BEDDEPTH] + tsl * rx
-        if rz < zb:
-            c = 1.0 / math.sqrt(1.0 + tsl * tsl)
-            nx, nz = -tsl * c, c  # outward seabed normal
-            pen = (zb - rz) * c
-            vn = vx * nx + vz * nz
-            fn = rp[P_KBED] * pen - rp[P_CBED] * damping_ramp(rp, pen)[0] * vn
-            if fn > 0.0:
-                bx, by, bz = fn * nx, 0.0, fn * nz
-                mu = rp[P_MU]
-                if mu > 0.0:
-                    sx, sy, sz = vx - vn * nx, vy, vz - vn * nz
-                    sv = math.sqrt(sx * sx + sy * sy + sz * sz)
-                    if sv > 0.0:
-                        ff = mu * fn * math.tanh(sv / rp[P_VREF]) / sv
-                        bx -= ff * sx
-                        by -= ff * sy
-                        bz -= ff * sz
-                dtx -= bx
-                dty -= by
-                dtz -= bz
+    if ip[I_BED] == BED_DISTRIBUTED:
+        bx, by, bz = seabed_force(rp, rx, rz, vx, vy, vz, -1.0)
+        dtx -= bx
+        dty -= by
+        dtz -= bz
     return f1 * tx, f1 * ty, f1 * tz, dtx, dty, dtz

@@ -90,6 +90,7 @@ import math
 
 from tetherdyn._jit import njit
 from tetherdyn.cable.rhs import (
+    BED_DISTRIBUTED,
     I_BED,
     I_LAW,
     P_A1,
@@ -267,6 +268,59 @@ def fluid_gradients(env, rx, ry, rz, t, u0, wave_grad):
 
 
 @njit
+def seabed_force_jacobian(rp, dyn, adt, rx, rz, vx, vy, vz, share):
+    """:func:`~tetherdyn.cable.rhs.seabed_force` [N/m] and its total derivative with respect to
+    the position, :math:`d\\mathbf b/d\\mathbf r` [N/m^2] (row-major 9-tuple), including the
+    dependence through the Newmark velocity :math:`\\partial\\mathbf v/\\partial\\mathbf r =
+    \\mathsf I/\\tau` in dynamics (``dyn``; ``adt`` = tau [s]); ``share`` as there (a fixed
+    share has no derivative)."""
+    tsl = rp[P_TANSLOPE]
+    zb = -rp[P_BEDDEPTH] + tsl * rx
+    if rz >= zb:
+        return 0.0, 0.0, 0.0, _Z9
+    cth = 1.0 / math.sqrt(1.0 + tsl * tsl)
+    nx, nz = -tsl * cth, cth
+    pen = (zb - rz) * cth
+    vn = vx * nx + vz * nz
+    if share < 0.0:
+        rho, drho = damping_ramp(rp, pen)
+    else:
+        rho, drho = share, 0.0
+    fn = rp[P_KBED] * pen - rp[P_CBED] * rho * vn
+    if fn <= 0.0:
+        return 0.0, 0.0, 0.0, _Z9
+    kf = rp[P_KBED] - rp[P_CBED] * vn * drho + (rp[P_CBED] * rho / adt if dyn else 0.0)
+    gfx, gfz = -kf * nx, -kf * nz  # grad f_n (y-component 0)
+    bx, by, bz = fn * nx, 0.0, fn * nz
+    dfb = _outer(1.0, nx, 0.0, nz, gfx, 0.0, gfz)
+    mu = rp[P_MU]
+    if mu > 0.0:
+        sx, sy, sz = vx - vn * nx, vy, vz - vn * nz
+        sv = math.sqrt(sx * sx + sy * sy + sz * sz)
+        if sv > 0.0:
+            vr = rp[P_VREF]
+            th = math.tanh(sv / vr)
+            gg = th / sv
+            ff = mu * fn * gg
+            bx -= ff * sx
+            by -= ff * sy
+            bz -= ff * sz
+            if dyn:
+                dg = ((1.0 - th * th) / vr - gg) / sv  # g'(sv)
+                w2 = mu * fn * dg / (sv * adt)
+                # grad phi = mu g grad fn + mu fn g' s/(sv adt)  (s is in-plane)
+                gpx = mu * gg * gfx + w2 * sx
+                gpy = w2 * sy
+                gpz = mu * gg * gfz + w2 * sz
+                fr = _outer(-1.0, sx, sy, sz, gpx, gpy, gpz)
+                fr = _add(fr, _diag(_outer(ff / adt, nx, 0.0, nz, nx, 0.0, nz), -ff / adt))
+            else:
+                fr = _outer(-mu * gg, sx, sy, sz, gfx, 0.0, gfz)
+            dfb = _add(dfb, fr)
+    return bx, by, bz, dfb
+
+
+@njit
 def line_rhs_jacobian(rp, ip, table, env, hist, e, dynamic, adt, gam, t, rx, ry, rz, tx, ty,
                       tz, jout, row0, wave_grad):
     """dy/ds of the cable ODE and its Jacobian at one evaluation point (module docstring).
@@ -379,51 +433,12 @@ def line_rhs_jacobian(rp, ip, table, env, hist, e, dynamic, adt, gam, t, rx, ry,
     else:
         jtt = _Z9
     # ---- seabed foundation and friction
-    if ip[I_BED] != 0:
-        tsl = rp[P_TANSLOPE]
-        zb = -rp[P_BEDDEPTH] + tsl * rx
-        if rz < zb:
-            cth = 1.0 / math.sqrt(1.0 + tsl * tsl)
-            nx, nz = -tsl * cth, cth
-            pen = (zb - rz) * cth
-            vn = vx * nx + vz * nz
-            rho, drho = damping_ramp(rp, pen)
-            fn = rp[P_KBED] * pen - rp[P_CBED] * rho * vn
-            if fn > 0.0:
-                kf = rp[P_KBED] - rp[P_CBED] * vn * drho + (rp[P_CBED] * rho / adt if dyn
-                                                              else 0.0)
-                gfx, gfz = -kf * nx, -kf * nz  # grad f_n (y-component 0)
-                bx, by, bz = fn * nx, 0.0, fn * nz
-                dfb = _outer(1.0, nx, 0.0, nz, gfx, 0.0, gfz)
-                mu = rp[P_MU]
-                if mu > 0.0:
-                    sx, sy, sz = vx - vn * nx, vy, vz - vn * nz
-                    sv = math.sqrt(sx * sx + sy * sy + sz * sz)
-                    if sv > 0.0:
-                        vr = rp[P_VREF]
-                        th = math.tanh(sv / vr)
-                        gg = th / sv
-                        ff = mu * fn * gg
-                        bx -= ff * sx
-                        by -= ff * sy
-                        bz -= ff * sz
-                        if dyn:
-                            dg = ((1.0 - th * th) / vr - gg) / sv  # g'(sv)
-                            w2 = mu * fn * dg / (sv * adt)
-                            # grad phi = mu g grad fn + mu fn g' s/(sv adt)  (s is in-plane)
-                            gpx = mu * gg * gfx + w2 * sx
-                            gpy = w2 * sy
-                            gpz = mu * gg * gfz + w2 * sz
-                            fr = _outer(-1.0, sx, sy, sz, gpx, gpy, gpz)
-                            fr = _add(fr, _diag(_outer(ff / adt, nx, 0.0, nz, nx, 0.0, nz),
-                                                -ff / adt))
-                        else:
-                            fr = _outer(-mu * gg, sx, sy, sz, gfx, 0.0, gfz)
-                        dfb = _add(dfb, fr)
-                dtx -= bx
-                dty -= by
-                dtz -= bz
-                jtr = _add(jtr, _scale(dfb, -1.0))
+    if ip[I_BED] == BED_DISTRIBUTED:
+        bx, by, bz, dfb = seabed_force_jacobian(rp, dyn, adt, rx, rz, vx, vy, vz, -1.0)
+        dtx -= bx
+        dty -= by
+        dtz -= bz
+        jtr = _add(jtr, _scale(dfb, -1.0))
     for r in range(3):
         for c in range(3):
             jout[row0 + 3 + r, c] = jtr[3 * r + c]

@@ -57,17 +57,27 @@ from tetherdyn._jit import njit
 from tetherdyn.cable.banded import KL, W, band_apply, band_solve
 from tetherdyn.cable.collocation import gauss_substep, stage_positions
 from tetherdyn.cable.rhs import (
+    BED_NODAL,
     H_P,
     H_Q,
     H_RM,
     H_VM,
+    I_BED,
     I_NSEG,
     I_NSUB,
+    P_BEDDEPTH,
+    P_CBED,
+    P_DAMPDEPTH,
+    P_KBED,
     P_LREF,
+    P_TANSLOPE,
     P_TFLOOR,
     P_TREF,
+    last_damping_share,
     newmark_va,
+    seabed_force,
 )
+from tetherdyn.cable.rhs_jacobian import seabed_force_jacobian
 
 #: Line-search: Armijo constant and maximum number of halvings.
 ARMIJO = 1e-4
@@ -81,6 +91,10 @@ TRUST_FLOORS = 10.0
 #: Chord steps of :func:`solve_bvp`: a correction from reused Jacobian factors is taken only if
 #: it is at most this fraction of the step before it [-].
 CHORD_RATE = 0.1
+#: Newton steps of the nodal seabed contact: a segment node may enter the seabed at most this
+#: many resting penetrations w/k below the deeper of its depth and the seabed plane
+#: (:func:`project_contact`) [-].
+CONTACT_DEPTHS = 1.0
 #: Reference acceleration of the dynamic convergence test [m/s^2]: a Newton change of the
 #: positions is converged when the acceleration it implies, dr / tau^2, is below ``tol`` times
 #: this (or dr below ``tol`` L_ref, if that is finer).
@@ -95,7 +109,9 @@ def make_work(props: tuple) -> tuple:
 
     ``(A, F, Ft, dz, Yt, LU, B, J, stages, slopes, ya, yb, dphi, gacc, gtmp, pivots,
     stage_rhs, LU_valid, stage_old, stage_step, slopes_base, band_pivots, step_guess,
-    step_slopes, lumped, slope_sens, node_in, node_base, predict, jac_key)``; ``step_guess`` and
+    step_slopes, lumped, slope_sens, node_in, node_base, predict, jac_key, contact_mode,
+    node_scratch)``;
+    ``step_guess`` and
     ``step_slopes`` keep a time step's start (unknowns and stage slopes) for its retry
     (:func:`tetherdyn.cable.step.line_step`), ``lumped`` is the scratch of the lumped-mass
     fallback step (:func:`lumped_work`); ``slope_sens`` (S, 12, 6) holds dK/dy of every substep
@@ -104,7 +120,9 @@ def make_work(props: tuple) -> tuple:
     predicted stage slopes of a line-search trial (:func:`shoot_segment`); ``jac_key`` = (1, tau,
     gamma, dyn) says that ``A`` holds the factors of a Jacobian of those time constants (its first
     entry is 0 otherwise), which the next call of :func:`solve_bvp` with ``reuse`` may take as
-    its first chord.
+    its first chord. ``contact_mode`` (S + 1,) holds the nodal contact's state of each substep
+    node during a dynamic step (:func:`set_contact_modes`; 0: the unilateral law itself),
+    ``node_scratch`` (S + 1, 6) node states for its update (:func:`flip_contact_modes`).
     """
     m = int(props[1][I_NSEG])
     ns = int(props[1][I_NSUB])
@@ -116,7 +134,8 @@ def make_work(props: tuple) -> tuple:
             np.zeros(ns, dtype=np.int64), np.zeros(12), np.zeros(12), np.zeros((ns, 12)),
             np.zeros(n, dtype=np.int64), np.zeros((m + 1, 6)), np.zeros((ns, 12)),
             lumped_work(ns + 1), np.zeros((ns, 12, 6)), np.zeros((ns, 6)), np.zeros((ns, 6)),
-            np.zeros(1, dtype=np.int64), np.zeros(4))
+            np.zeros(1, dtype=np.int64), np.zeros(4), np.zeros(ns + 1, dtype=np.int64),
+            np.zeros((ns + 1, 6)))
 
 
 def lumped_work(n_nodes: int) -> tuple:
@@ -157,6 +176,7 @@ def shoot_segment(props, env, hist, j, dyn, adt, gam, t, y0, work, jac, rec, yno
     ya, yb, dphi, gacc, gtmp = work[10], work[11], work[12], work[13], work[14]
     sens, node_in, node_base = work[25], work[26], work[27]
     predict = (not jac) and work[28][0] == 1
+    nodal = props[1][I_BED] == BED_NODAL
     slopes = work[9]
     for c in range(6):
         ya[c] = y0[c]
@@ -168,6 +188,8 @@ def shoot_segment(props, env, hist, j, dyn, adt, gam, t, y0, work, jac, rec, yno
         if rec:
             for c in range(6):
                 ynode[k, c] = ya[c]
+        if nodal and k > 0:
+            nodal_contact(props, hist, k, dyn, adt, gam, ya, jac, gacc, work[30][k])
         if predict:
             for r in range(12):
                 acc = 0.0
@@ -200,6 +222,67 @@ def shoot_segment(props, env, hist, j, dyn, adt, gam, t, y0, work, jac, rec, yno
         for c in range(6):
             ya[c] = yb[c]
     return True
+
+
+@njit
+def nodal_contact(props, hist, k, dyn, adt, gam, y, jac, g, mode):
+    """Seabed reaction lumped at interior substep node k: the tension jumps there,
+    :math:`\\mathbf T_k^+ = \\mathbf T_k^- - w_k\\,\\mathbf b(\\mathbf r_k, \\mathbf v_k)`
+    (:func:`~tetherdyn.cable.rhs.seabed_force`), with the tributary length
+    :math:`w_k = (s_{k+1} - s_{k-1})/2` [m] and the node's Newmark velocity; ``y`` (6,) is
+    updated in place. With ``jac`` the accumulated segment Jacobian ``g`` (6, 6) is multiplied
+    by the jump's, :math:`\\partial\\mathbf T^+/\\partial\\mathbf r = -w_k\\,
+    d\\mathbf b/d\\mathbf r`.
+
+    Why lumped: the foundation force along the line, :math:`k_b p(s)`, makes the spatial problem
+    stiff, with boundary layers of width :math:`\\sqrt{T/k_b}` (0.6 m on a chain on MoorDyn's
+    default seabed) that the collocation stages must resolve: hundreds of substeps, and stage
+    equations that fold near a touchdown. At the nodes the reaction depends only on the node's
+    own (known) position during a sweep, so the substeps between nodes stay smooth and the
+    stiffness sits in the banded Newton matrix, where it costs nothing. It is the quadrature of
+    the foundation force that lumped-mass codes use (MoorDyn's node forces), so it converges to
+    the distributed foundation as the substeps shrink (docs/theory/cable.md, section 13).
+
+    The damping share of the ramp, :math:`\\rho(p)`, is taken at the node's last time level,
+    not at the iterate: its slope made the normal force *fall* with penetration for a node
+    rising through the ramp, :math:`\\partial f_n/\\partial p = k - c v_n \\rho' + c\\rho/
+    \\tau < 0` (a node lifting off at 5 cm/s on MoorDyn's default seabed), and the Newton
+    direction pointed away from the solution. With the share fixed over the step the force is
+    monotone in the penetration; the ramp's onset lags by one step.
+
+    ``mode`` is the node's assumed contact state for a Newton direction
+    (:func:`predict_contact`): 0 the model above; 1 in contact, the linear spring-damper
+    continued to any penetration (no clamp at zero force, no friction); -1 free (no force).
+    """
+    rp, sub_s = props[0], props[3]
+    ns = sub_s.size - 1
+    wk = 0.5 * (sub_s[k + 1] - sub_s[k - 1])
+    e = 2 * ns + k
+    if dyn != 0:
+        vx, vy, vz = newmark_va(hist, e, y[0], y[1], y[2], adt, gam)[:3]
+        share = last_damping_share(rp, hist, e)
+    else:
+        vx = vy = vz = share = 0.0
+    if mode == -1:
+        return
+    if mode == 1:
+        bx, by, bz, dfb = _spring_continued(rp, dyn != 0, adt, y[0], y[2], vx, vz, share)
+    elif jac:
+        bx, by, bz, dfb = seabed_force_jacobian(rp, dyn != 0, adt, y[0], y[2], vx, vy, vz,
+                                                share)
+    else:
+        bx, by, bz = seabed_force(rp, y[0], y[2], vx, vy, vz, share)
+    if jac:
+        for c in range(6):
+            d0 = dfb[0] * g[0, c] + dfb[1] * g[1, c] + dfb[2] * g[2, c]
+            d1 = dfb[3] * g[0, c] + dfb[4] * g[1, c] + dfb[5] * g[2, c]
+            d2 = dfb[6] * g[0, c] + dfb[7] * g[1, c] + dfb[8] * g[2, c]
+            g[3, c] -= wk * d0
+            g[4, c] -= wk * d1
+            g[5, c] -= wk * d2
+    y[3] -= wk * bx
+    y[4] -= wk * by
+    y[5] -= wk * bz
 
 
 @njit
@@ -525,6 +608,110 @@ def tension_trust(y, dz, tref, t_min, beta):
         if root < lam:
             lam = root
     return lam
+
+
+@njit
+def _spring_continued(rp, dyn, adt, rx, rz, vx, vz, share):
+    """Normal spring-damper force of the seabed continued to any penetration p (negative
+    above the seabed), :math:`(k p - c \\rho v_n)\\,\\mathbf n` [N/m], and its derivative
+    with respect to the position (9-tuple) [N/m^2]; ``share`` = rho fixed."""
+    tsl = rp[P_TANSLOPE]
+    c = 1.0 / math.sqrt(1.0 + tsl * tsl)
+    nx, nz = -tsl * c, c
+    pen = (-rp[P_BEDDEPTH] + tsl * rx - rz) * c
+    fn = rp[P_KBED] * pen - rp[P_CBED] * share * (vx * nx + vz * nz)
+    kf = rp[P_KBED] + (rp[P_CBED] * share / adt if dyn else 0.0)
+    jac = (-kf * nx * nx, 0.0, -kf * nx * nz, 0.0, 0.0, 0.0, -kf * nz * nx, 0.0, -kf * nz * nz)
+    return fn * nx, 0.0, fn * nz, jac
+
+
+@njit
+def set_contact_modes(props, ynode, yprev, mode):
+    """Contact state of every interior substep node for a step, from the extrapolated node
+    states ``2 ynode - yprev`` (S+1, 6): ``mode`` 1 (in contact: the linear spring-damper,
+    :func:`_spring_continued`) where the node will penetrate the seabed, else -1 (free).
+    Returns the number of nodes in contact."""
+    rp = props[0]
+    ns = ynode.shape[0] - 1
+    tsl = rp[P_TANSLOPE]
+    c = 1.0 / math.sqrt(1.0 + tsl * tsl)
+    count = 0
+    for k in range(1, ns):
+        x = 2.0 * ynode[k, 0] - yprev[k, 0]
+        z = 2.0 * ynode[k, 2] - yprev[k, 2]
+        pen = (-rp[P_BEDDEPTH] + tsl * x - z) * c
+        mode[k] = 1 if pen > 0.0 else -1
+        if pen > 0.0:
+            count += 1
+    return count
+
+
+@njit
+def flip_contact_modes(props, env, hist, dyn, adt, gam, t, y, work):
+    """One primal-dual active-set update of the nodes' contact states (``work[30]``) after a
+    step solved with them (segment unknowns ``y``); returns the number of nodes whose state
+    changed (0: the solution is a solution of the unilateral contact problem).
+
+    A node in contact whose spring-damper force :math:`k_b p - c\\rho v_n` pulls it (is
+    negative) is set free; a free node below the seabed is set in contact (Hintermueller, Ito
+    & Kunisch, *SIAM J. Optim.* 13, 2002, for the method on contact problems). Each state is
+    a smooth problem (the spring is linear), so the step's Newton converges as on a line
+    without contact, and the update settles in one or two passes when nodes land or lift off.
+    """
+    rp = props[0]
+    mode, ynode = work[30], work[31]
+    record_nodes(props, env, hist, dyn, adt, gam, t, y, ynode, work, 0)
+    ns = ynode.shape[0] - 1
+    tsl = rp[P_TANSLOPE]
+    c = 1.0 / math.sqrt(1.0 + tsl * tsl)
+    nx, nz = -tsl * c, c
+    changed = 0
+    for k in range(1, ns):
+        pen = (-rp[P_BEDDEPTH] + tsl * ynode[k, 0] - ynode[k, 2]) * c
+        if mode[k] == 1:
+            e = 2 * ns + k
+            vx, vy, vz = newmark_va(hist, e, ynode[k, 0], ynode[k, 1], ynode[k, 2], adt, gam)[:3]
+            share = last_damping_share(rp, hist, e)
+            fn = rp[P_KBED] * pen - rp[P_CBED] * share * (vx * nx + vz * nz)
+            if fn < 0.0:
+                mode[k] = -1
+                changed += 1
+        elif pen > 0.0:
+            mode[k] = 1
+            changed += 1
+    return changed
+
+
+@njit
+def project_contact(rp, y, yt):
+    """Project the trial unknowns ``yt`` (M+1, 6) so that no segment node that is out of
+    contact in ``y`` enters the seabed deeper than :data:`CONTACT_DEPTHS` resting penetrations
+    :math:`p_0 = w/k_b` (``rp[P_DAMPDEPTH]``); a node beyond is moved back along the seabed
+    normal (a projected Newton step, Bertsekas, *SIAM J. Control Optim.* 20, 1982). The line
+    search then judges the projected trial. A node already in contact is left alone: its
+    linearization holds the foundation (exact for the linear spring), and a node landing at
+    speed must go deeper than p_0 (1.1 m/s onto 6.25 m of chain on MoorDyn's default seabed:
+    about 2 cm).
+
+    Why: with the nodal contact model a node in contact is a spring of stiffness
+    :math:`k_b w_k` (1.7 MN/m for 6.25 m of chain on MoorDyn's default seabed). The Newton
+    step from an iterate with a node just above the seabed knows nothing of the seabed there
+    and sends it centimetres into it, where it meets a force many times its weight. Scaling the
+    whole step back (a trust region) moved every node a little per iteration and took 6-12
+    iterations to land one node; the projection lands it in one, and the next Jacobian holds
+    its contact.
+    """
+    cap = CONTACT_DEPTHS * rp[P_DAMPDEPTH]
+    tsl = rp[P_TANSLOPE]
+    c = 1.0 / math.sqrt(1.0 + tsl * tsl)
+    depth = rp[P_BEDDEPTH]
+    for j in range(y.shape[0]):
+        pen = (-depth + tsl * y[j, 0] - y[j, 2]) * c
+        pen_t = (-depth + tsl * yt[j, 0] - yt[j, 2]) * c
+        over = pen_t - cap
+        if pen <= 0.0 and over > 0.0:
+            yt[j, 0] -= over * tsl * c
+            yt[j, 2] += over * c
 
 
 @njit

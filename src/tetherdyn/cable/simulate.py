@@ -62,8 +62,18 @@ MAX_EVENTS = 1000
 SCHEMES = {"newmark": 0, "bdf2": 1}
 
 
-def scheme_code(scheme: str) -> int:
-    """Kernel code of a time scheme name; InputError naming the field otherwise."""
+def scheme_code(scheme: str | None, seabed: Seabed | None = None) -> int:
+    """Kernel code of a time scheme name; InputError naming the field otherwise.
+
+    ``None`` (the default of :func:`simulate_line`) is BDF2 for a line with seabed contact and
+    the thesis's Newmark-like rule otherwise. Why: a node in contact is a stiff spring whose
+    period (0.1 s for 6.25 m of chain on MoorDyn's default seabed) no practical time step
+    resolves; the trapezoidal rule (alpha = 1/2) keeps such a mode undamped, BDF2 damps it.
+    On ``cable_peers.catenary_case`` at n 41, dt 0.2 s the alpha = 1/2 rule needs retried and
+    lumped steps where BDF2 converges on every step (docs/theory/cable.md section 13).
+    """
+    if scheme is None:
+        scheme = "bdf2" if seabed is not None else "newmark"
     if scheme not in SCHEMES:
         raise InputError("scheme", scheme, f"one of {sorted(SCHEMES)}")
     return SCHEMES[scheme]
@@ -123,7 +133,7 @@ def prepare_line(
     initial: LineStatics | None = None,
     n_segments: int | None = None,
     substeps: int | None = None,
-    scheme: str = "newmark",
+    scheme: str | None = None,
 ) -> PreparedLine:
     """Compile a line for time step ``dt``, at rest in static equilibrium (or ``initial``).
 
@@ -146,7 +156,7 @@ def prepare_line(
         raise InputError("n_segments", n_segments, f"an integer in [1, {n_points - 1}] or None")
     if substeps is not None and not (isinstance(substeps, int | np.integer) and substeps >= 1):
         raise InputError("substeps", substeps, "an integer >= 1 or None")
-    code = scheme_code(scheme)
+    code = scheme_code(scheme, seabed)
     length = float(length)
     code0, v0 = end_value(start, 0.0)
     code1, v1 = end_value(end, 0.0)
@@ -166,12 +176,14 @@ def prepare_line(
         ynode_s = np.column_stack([np.interp(props_s[3], src_s, src_y[:, c]) for c in range(6)])
     rp = props_s[0]
     tmin, contact = interval_stats(props_s, ynode_s, seabed, CONTACT_MARGIN * length)
-    lam = growth_rates(rp, TENSION_SAFETY * tmin, contact, float(dt),
-                       2.0 / 3.0 if code == 1 else float(alpha))
+    a_eff = 2.0 / 3.0 if code == 1 else float(alpha)
+    nodal = seabed is not None and seabed.contact == "nodal"
+    lam = growth_rates(rp, TENSION_SAFETY * tmin, contact, float(dt), a_eff, not nodal)
+    lam_seg = growth_rates(rp, TENSION_SAFETY * tmin, contact, float(dt), a_eff)
     # the foundation substeps of the statics are kept as a minimum
     n_sub_s = np.diff(props_s[5]).astype(np.int64)
     sub_s, seg, outn, _ = make_layout(length, n_points, lam, n_segments, substeps,
-                                      None if substeps is not None else n_sub_s)
+                                      None if substeps is not None else n_sub_s, lam_seg)
     props = pack(rp, props_s[1], props_s[2], sub_s, seg, outn)
     props[1][I_SCHEME] = code
     yi = np.column_stack([np.interp(sub_s, props_s[3], ynode_s[:, c]) for c in range(6)])
@@ -215,7 +227,7 @@ def simulate_line(
     tol: float = 1e-3,
     max_iter: int = 50,
     substeps: int | None = None,
-    scheme: str = "newmark",
+    scheme: str | None = None,
 ) -> LineRun:
     """Simulate one line in the time domain with prescribed end conditions.
 
@@ -252,10 +264,11 @@ def simulate_line(
         Newton iteration limit per step (thesis: 50).
     substeps : int or None, optional
         Fixed number of collocation substeps per interval (default automatic).
-    scheme : {"newmark", "bdf2"}, optional
-        Time discretization: the thesis's Newmark-like relations with ``alpha`` (default), or
-        BDF2 (second order, L-stable: damps what the step does not resolve; ``alpha`` is then
-        used only for the alpha = 1 retry of a failed step, which both schemes make).
+    scheme : {"newmark", "bdf2"} or None, optional
+        Time discretization: the thesis's Newmark-like relations with ``alpha``, or BDF2
+        (second order, L-stable: damps what the step does not resolve; ``alpha`` is then used
+        only for the alpha = 1 retry of a failed step, which both schemes make). Default: BDF2
+        with a seabed, Newmark-like without (:func:`scheme_code`).
 
     Returns
     -------

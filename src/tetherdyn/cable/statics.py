@@ -316,9 +316,11 @@ def _layout_passes(props, ip, table, env_s, ynode, n_sub, length, n_points, seab
         set_tension_scale(props[0], max(float(np.max(np.linalg.norm(ynode[:, 3:6], axis=1))),
                                         abs(rp[P_W]) * length))
         tmin, contact = interval_stats(props, ynode, seabed, 1e-3 * length)
-        lam = growth_rates(props[0], tmin, contact, None, 0.5)
+        nodal = seabed is not None and seabed.contact == "nodal"
+        lam = growth_rates(props[0], tmin, contact, None, 0.5, not nodal)
+        lam_seg = growth_rates(props[0], tmin, contact, None, 0.5)
         new_s, new_seg, new_outn, new_sub = make_layout(length, n_points, lam, n_segments,
-                                                        min_substeps=n_sub)
+                                                        min_substeps=n_sub, lam_seg=lam_seg)
         if status == CONVERGED and np.array_equal(new_sub, n_sub):
             break
         if not np.array_equal(new_sub, n_sub) or status == -1:

@@ -83,12 +83,15 @@ from tetherdyn._jit import njit
 from tetherdyn.cable.banded import band_apply, band_factor
 from tetherdyn.cable.ends import end_condition
 from tetherdyn.cable.lumped import lumped_step
-from tetherdyn.cable.rhs import I_SCHEME, P_LREF, P_TREF, P_TSLACK, set_predictors
+from tetherdyn.cable.rhs import BED_NODAL, I_BED, I_SCHEME, P_LREF, P_TREF, P_TSLACK, set_predictors
 from tetherdyn.cable.shooting import (
     NON_FINITE,
     TENSION_TRUST,
     assemble,
+    flip_contact_modes,
+    project_contact,
     record_nodes,
+    set_contact_modes,
     solve_bvp,
 )
 from tetherdyn.cable.shooting import _maxabs as max_abs
@@ -113,6 +116,9 @@ RESTARTED = 6
 LUMPED = 7
 #: Newton iteration limit of the quasi-static restart.
 RESTART_MAX_ITER = 100
+#: Nodal seabed contact: contact-state updates of a step before it is solved with the
+#: unilateral law itself (:func:`_settle_contact`).
+MAX_CONTACT_PASSES = 6
 
 
 @njit
@@ -163,6 +169,8 @@ def _start_guess(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, ynode,
             yt[j, c] = ynode[k, c]
     _fix_bcs(y, bc0, val0, bc1, val1)
     _fix_bcs(yt, bc0, val0, bc1, val1)
+    if props[1][I_BED] == BED_NODAL:
+        project_contact(props[0], yt, y)  # no node extrapolated deep into the seabed
     m1 = assemble(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, y, f, a, False,
                   work)
     if math.isfinite(m1) and max_abs(f, n) <= GUESS_ACCEPT * tol:
@@ -191,6 +199,29 @@ def _lumped_with(props, env, state, work, t_new, adt, gam, scheme, bc0, val0, bc
 
 
 @njit
+def _settle_contact(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, y, work, tol,
+                    max_iter, res):
+    """Update the nodal contact states after a converged step until they are consistent
+    (:func:`~tetherdyn.cable.shooting.flip_contact_modes`), re-solving the step from its
+    solution after each change; after :data:`MAX_CONTACT_PASSES` changes the step is solved
+    once more with the unilateral law itself (contact modes 0) from where it stands. Returns
+    ``(status, iterations, residual)``."""
+    its = 0
+    for _ in range(MAX_CONTACT_PASSES):
+        if flip_contact_modes(props, env, hist, 1, adt, gam, t_new, y, work) == 0:
+            return 0, its, res
+        st, it1, res = solve_bvp(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, y,
+                                 work, tol, max_iter, 0.0, 1)
+        its += it1
+        if st != 0:
+            return st, its, res
+    work[30][:] = 0
+    st, it1, res = solve_bvp(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, y,
+                             work, tol, max_iter, 0.0, 0)
+    return st, its + it1, res
+
+
+@njit
 def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, tol, max_iter):
     """Advance one line by one time step (see the module docstring for the arguments)."""
     hist, ynode, yprev, y = state[0], state[1], state[2], state[3]
@@ -211,6 +242,9 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
         if ok:
             return LUMPED, its, res
     slopes, y_start, slopes_start = work[9], work[22], work[23]
+    nodal = props[1][I_BED] == BED_NODAL
+    if nodal:
+        set_contact_modes(props, ynode, yprev, work[30])
     _start_guess(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, ynode, yprev, y, work,
                  tol)
     y_start[:, :] = y
@@ -218,6 +252,10 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
     status, its0, res = solve_bvp(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1,
                                   y, work, tol, max_iter, 0.0, 2)
     its += its0
+    if nodal and status == 0:
+        status, its_c, res = _settle_contact(props, env, hist, adt, gam, t_new, bc0, val0, bc1,
+                                             val1, y, work, tol, max_iter, res)
+        its += its_c
     if status != 0:
         # retry from the same start (guess and stage slopes) inside the tension trust region
         y[:, :] = y_start
@@ -259,6 +297,7 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
     if status != 0 and status != DAMPED:
         # quasi-static restart: the equilibrium at the new end positions (fluid velocity at
         # t_new for the drag), from the last accepted shape; the line is then at rest there
+        work[30][:] = 0
         for j in range(m + 1):
             k = seg[j]
             for c in range(6):

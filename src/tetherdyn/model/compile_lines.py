@@ -108,7 +108,7 @@ def compile_seabed(case: Case) -> Seabed | None:
     if sb is None:
         return None
     return Seabed(stiffness=sb.stiffness, damping=sb.damping, friction=sb.friction,
-                  friction_velocity=sb.friction_velocity, slope=sb.slope)
+                  friction_velocity=sb.friction_velocity, slope=sb.slope, contact=sb.contact)
 
 
 def seabed_z(case: Case, x: float) -> float:

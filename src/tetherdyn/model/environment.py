@@ -299,8 +299,8 @@ class SeabedSpec(Spec):
 
     stiffness: Positive[FoundationStiffness] = Field(
         description="Foundation stiffness per unit unstretched length of line (N/m per m of "
-                    "penetration). A stiffer bed is closer to rigid but needs finer "
-                    "integration where the line rests on it.")
+                    "penetration); MoorDyn's kBot times the line diameter (its default, "
+                    "3e6 Pa/m, is 2.7e5 N/m/m for a 0.09 m chain).")
     damping: NonNegative[FoundationDamping] = Field(
         0.0, description="Foundation damping per unit length (dynamics only). It ramps in "
         "smoothly over the line's resting penetration w/k, so the force and its slope are "
@@ -313,6 +313,13 @@ class SeabedSpec(Spec):
                                 text="must be between -90 deg and 90 deg (exclusive)")) = Field(
         0.0, description="Slope of the seabed about y (bare number: degrees); positive rises "
                          "towards +x.")
+    contact: Literal["distributed", "nodal"] = Field(
+        "distributed", description="Where the lines feel the seabed: 'distributed' puts the "
+        "foundation in the cable equations, whose boundary layers of width sqrt(T/k) are then "
+        "resolved by substeps; 'nodal' lumps each substep node's share of it at the node, so "
+        "the cost does not depend on the stiffness, but the line sags between nodes by "
+        "w h^2/(8 T), small only where the grounded tension is high (docs/theory/cable.md "
+        "section 13).")
 
     def z_at(self, x: float, depth: float) -> float:
         """Seabed height at horizontal position ``x`` [m] for water depth ``depth`` [m]."""

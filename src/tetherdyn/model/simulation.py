@@ -9,7 +9,7 @@ pose the case gives. ``coupling`` and ``statics`` are sibling layers, so this br
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 from tetherdyn.coupling.system import CoupledSystem
@@ -81,6 +81,10 @@ def prepare_run(case: Case, env: Any = None) -> PreparedRun:
     """
     settings = compile_solver(case)
     coupled_runner(settings)  # rejects an unknown formulation early
+    if settings.line_scheme == "auto":
+        large = settings.formulation == CableFormulation.LARGE_ANGLE
+        on_bed = large and case.environment.seabed is not None
+        settings = replace(settings, line_scheme="bdf2" if on_bed else "newmark")
     if settings.line_scheme != "newmark" and settings.formulation != CableFormulation.LARGE_ANGLE:
         raise InputError("solver.line_scheme", settings.line_scheme,
                          "newmark with solver.formulation: small_angle (the thesis's "

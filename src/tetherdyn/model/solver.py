@@ -43,12 +43,14 @@ class SolverSpec(Spec):
         0.5, description="Integration control of the cable (thesis 2.15): 0.5 trapezoidal "
                          "(second order, no numerical damping), up to 1 (damped, first "
                          "order); below 0.5 is unstable.")
-    line_scheme: Literal["newmark", "bdf2"] = Field(
-        "newmark", description="Time scheme of the lines: the thesis's Newmark-like relations "
-                               "with `alpha` (2.15), or `bdf2`, the second-order backward "
-                               "difference, which damps the line modes the time step does not "
-                               "resolve (stiff light lines at large time steps, snap loads). "
-                               "Large-angle formulation only.")
+    line_scheme: Literal["auto", "newmark", "bdf2"] = Field(
+        "auto", description="Time scheme of the lines: the thesis's Newmark-like relations "
+                            "with `alpha` (2.15), or `bdf2`, the second-order backward "
+                            "difference, which damps the line modes the time step does not "
+                            "resolve (seabed contact, stiff light lines at large time steps, "
+                            "snap loads; large-angle formulation only). `auto`: `bdf2` where "
+                            "the lines rest on a seabed in the large-angle formulation, else "
+                            "`newmark`.")
     tolerance: bounded(Dimensionless, Range(gt=0.0, le=0.1)) = Field(  # type: ignore[valid-type]
         1e-3, description="Newton tolerance of each cable time step (thesis: 0.001).")
     max_iterations: Annotated[PositiveInt, Field(le=10_000)] = Field(

@@ -50,8 +50,9 @@ def _props(law_name: str, bed: bool):
     lt = LineType(diameter=0.12, mass_per_length=80.0, cdn=1.2, cdt=0.4, can=1.0, cat=0.3,
                   law=LAWS[law_name])
     # sloped seabed shallower than the water depth, so contact points are in the wave field
+    # the distributed foundation: its force is part of the right-hand side
     seabed = Seabed(3e4, 3e3, friction=0.6, friction_velocity=0.3, slope=0.05,
-                    depth=30.0) if bed else None
+                    depth=30.0, contact="distributed") if bed else None
     return line_arrays(lt, 250.0, RHO, G, DEPTH, seabed, 1e6)
 
 

@@ -37,7 +37,7 @@ def _bed_force_z(pen: float, vz: float) -> float:
     hist[0, H_P:H_P + 3] = r - v * adt
     hist[0, H_Q:H_Q + 3] = v  # zero acceleration
     out = []
-    for bed in (Seabed(K, C), None):
+    for bed in (Seabed(K, C, contact="distributed"), None):
         rp, ip, table = line_arrays(lt, 100.0, RHO, G, DEPTH, bed, 1e5)
         out.append(line_rhs(rp, ip, table, env, hist, 0, 1, adt, 1.0, 0.0, *r, 1e5, 0.0,
                             0.0)[5])
@@ -90,3 +90,35 @@ def test_force_slope_is_continuous_at_both_ends_of_the_ramp(vz):
     beyond = (_bed_force_z(pd + d, vz) - _bed_force_z(pd, vz)) / d
     assert abs(below - beyond) < allowed, (below, beyond)
     assert beyond == pytest.approx(K, rel=1e-4)
+
+
+@pytest.mark.parametrize("share", [-1.0, 0.0, 0.7])
+def test_nodal_force_jacobian_is_the_derivative_of_the_force(share):
+    # The nodal contact's jump uses seabed_force and its total position derivative (through
+    # the Newmark velocity v = (r - P) / tau); reference: central differences of the force.
+    from tetherdyn.cable.rhs import seabed_force
+    from tetherdyn.cable.rhs_jacobian import seabed_force_jacobian
+
+    lt = LineType(diameter=0.1, mass_per_length=60.0, cdn=0.0, cdt=0.0, can=0.0,
+                  law=ElasticLaw(1e8))
+    rp = line_arrays(lt, 100.0, RHO, G, DEPTH, Seabed(K, C, friction=0.6,
+                                                       friction_velocity=0.3, slope=0.05), 0.0)[0]
+    tau = 0.1
+    bed_z = -DEPTH + np.tan(0.05) * 3.0  # the sloped seabed near x = 3 m
+    for r in (np.array([3.1, 1.05, bed_z - 0.01]), np.array([2.9, 0.98, bed_z - 0.21])):
+        p_pred = r - np.array([0.03, -0.02, 0.002])  # sliding, rising at 0.02 m/s
+        v = (r - p_pred) / tau
+        jac = np.array(seabed_force_jacobian(rp, True, tau, r[0], r[2], *v, share)[3])
+        jac = jac.reshape(3, 3)
+        fd = np.zeros((3, 3))
+        h = 1e-7
+        for c in range(3):
+            rr = [r.copy(), r.copy()]
+            rr[0][c] += h
+            rr[1][c] -= h
+            fp, fm = (np.array(seabed_force(rp, q[0], q[2], *((q - p_pred) / tau), share))
+                      for q in rr)
+            fd[:, c] = (fp - fm) / (2 * h)
+        assert np.array(seabed_force(rp, r[0], r[2], *v, share))[2] > 0.0  # in contact
+        # central differences of a smooth force: truncation ~h^2, round-off ~1e-16 F / h
+        np.testing.assert_allclose(jac, fd, rtol=1e-5, atol=1e-4 * np.abs(fd).max())

@@ -139,9 +139,21 @@ def test_line_scheme_and_force_interpolation_reach_the_settings():
     data["solver"] = {"line_scheme": "bdf2", "force_interpolation": "parabolic"}
     s = compile_solver(_case(data))
     assert (s.line_scheme, s.force_interpolation) == ("bdf2", "parabolic")
-    # defaults: the thesis's Newmark lines, the automatic force interpolation
+    # defaults: the automatic line scheme and force interpolation
     s = compile_solver(_case(copy.deepcopy(BASE)))
-    assert (s.line_scheme, s.force_interpolation) == ("newmark", "auto")
+    assert (s.line_scheme, s.force_interpolation) == ("auto", "auto")
+
+
+def test_automatic_line_scheme_is_bdf2_on_a_seabed_and_newmark_without():
+    from tetherdyn.model.simulation import prepare_run
+
+    data = copy.deepcopy(BASE)
+    data["solver"] = {"initial_state": "as_given"}
+    data["environment"].pop("seabed", None)
+    assert prepare_run(_case(data)).settings.line_scheme == "newmark"
+    data["environment"]["seabed"] = {"stiffness": "3e4 N/m^2"}
+    run = prepare_run(_case(data))
+    assert run.settings.line_scheme == "bdf2" and run.coupling["line_scheme"] == "bdf2"
 
 
 def test_n_segments_reaches_the_coupled_run():

@@ -83,6 +83,7 @@ class Case:
     cbot: float = 3.0e5  # MoorDyn seabed damping [Pa s/m]; tetherdyn: cbot * d [N s/m/m]
     name: str = "case"
     ramp: float = 0.0  # start ramp duration [s]; 0: none
+    contact: str = "distributed"  # tetherdyn's seabed contact model (Seabed.contact)
 
     def _ramp(self, t: float) -> tuple[float, float, float]:
         """R, dR/dt, d2R/dt2 of the start ramp at time t."""
@@ -330,7 +331,8 @@ def tetherdyn_line(case: Case):
     lt = LineType(ln.diameter, ln.mass_per_length, ln.cdn, ln.cdt, ln.can, ln.cat,
                   law=ElasticLaw(ln.ea))
     on_bed = bool(np.any(np.abs(case.anchors[:, 2] + case.depth) < 1e-9))
-    bed = Seabed(case.kbot * ln.diameter, case.cbot * ln.diameter) if on_bed else None
+    bed = (Seabed(case.kbot * ln.diameter, case.cbot * ln.diameter, contact=case.contact)
+           if on_bed else None)
     return lt, bed, empty_env(case.depth, case.rho, case.g)
 
 
@@ -447,3 +449,16 @@ def three_leg_case(period: float = 15.0, amplitude: float = 2.0) -> Case:
     return Case(CHAIN, anchors=np.array(anchors), centers=np.array(centers),
                 amplitude=np.array([amplitude, 0.0, 0.0]), period=period, phase=-math.pi / 2,
                 depth=50.0, kbot=3e4, cbot=3e3, name="three_leg")
+
+
+def catenary_case(kbot: float = 3.0e6, cbot: float = 3.0e5, contact: str = "nodal") -> Case:
+    """The field's most common line: the chain of :data:`CHAIN` as a catenary in 100 m of water,
+    about 71 m of its 250 m on the seabed (MoorPy: H = 76 kN, fairlead tension 146 kN), the
+    fairlead surging 5 m at 10 s after a 10 s half-cosine ramp. The seabed has MoorDyn's default
+    constants, kBot = 3e6 Pa/m and cBot = 3e5 Pa s/m, unless given; tetherdyn's contact model
+    is the nodal one unless given."""
+    return Case(CHAIN, anchors=np.array([[0.0, 0.0, -100.0]]),
+                centers=np.array([[210.0, 0.0, 0.0]]), amplitude=np.array([5.0, 0.0, 0.0]),
+                period=10.0, phase=0.0, depth=100.0, kbot=kbot, cbot=cbot, name="catenary",
+                ramp=10.0, contact=contact)
+

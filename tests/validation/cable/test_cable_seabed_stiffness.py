@@ -1,0 +1,85 @@
+"""A chain catenary on seabeds from soft clay to rock: right by default, convergent, and
+against MoorDyn on its default seabed.
+
+The line is :func:`cable_peers.catenary_case`: 250 m of chain in 100 m of water, about 71 m of
+it on the seabed, the fairlead surging 5 m at 10 s after a 10 s ramp. tetherdyn runs with its
+defaults (nodal seabed contact, BDF2 where a line rests on a seabed, automatic layout) and only
+the physics and the resolution set. Fairlead tension = |force the line exerts on the fairlead|.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+pytest.importorskip("moordyn")
+
+from cable_peers import catenary_case, moordyn_stable_dt, run_moordyn, run_tetherdyn
+
+pytestmark = pytest.mark.peer
+
+DURATION = 30.0  # the ramp and two periods of the surge [s]
+
+
+def _tension(run, times):
+    return np.interp(times, run.time, run.fairlead_tension[:, 0])
+
+
+def _clean(run) -> bool:
+    """Every step converged by the direct method itself (no retry, fallback or restart)."""
+    return all(r["status"] == 0 and r["message"] == "all steps converged"
+               for r in run.info["runs"])
+
+
+@pytest.fixture(scope="module")
+def md_default_bed():
+    case = catenary_case()
+    runs = {}
+    for n in (80, 160):
+        dt = moordyn_stable_dt(case.line, n, fraction=0.2, kbot=case.kbot, cbot=case.cbot)
+        runs[n] = run_moordyn(case, n, dt, DURATION, scheme="RK4")
+    return case, runs
+
+
+@pytest.mark.slow  # MoorDyn at 160 segments on a stiff seabed: ~20 s
+def test_catenary_on_moordyns_default_seabed_vs_moordyn(md_default_bed) -> None:
+    case, md = md_default_bed
+    times = md[160].time
+    ref = _tension(md[160], times)
+    peak = ref.max()
+    md_err = np.max(np.abs(_tension(md[80], times) - ref)) / peak
+    coarse = run_tetherdyn(case, 41, 0.2, DURATION)
+    fine = run_tetherdyn(case, 81, 0.05, DURATION)
+    assert _clean(coarse) and _clean(fine), (coarse.info, fine.info)
+    err_coarse = np.max(np.abs(_tension(coarse, times) - ref)) / peak
+    err_fine = np.max(np.abs(_tension(fine, times) - ref)) / peak
+    # MoorDyn's own 80-segment error against its 160 is the yardstick of a coarse run (measured
+    # 1.5 % of the peak over 100 s); tetherdyn at n 41, dt 0.2 s (41 substep nodes, 500 steps
+    # per 100 s) is measured at 1.1 %
+    assert err_coarse <= max(md_err, 0.015), (err_coarse, md_err)
+    # refined, within 0.6 % of the peak of MoorDyn's 160 segments (measured 0.5 % at n 161,
+    # dt 0.05 s over 100 s; MoorDyn's 160 and 320 differ by 0.26 %)
+    assert err_fine <= 0.006, err_fine
+    assert err_fine < err_coarse
+
+
+@pytest.mark.slow  # twelve runs of 20 s
+@pytest.mark.parametrize("kbot", [3e4, 3e6, 3e8])
+def test_refinement_reduces_the_error_whatever_the_seabed_stiffness(kbot) -> None:
+    # Self-convergence: halving dt (the layout's substeps follow it) against the run at a
+    # quarter of the finest step. The error must fall at every refinement; the observed order
+    # is reported (BDF2 is second order; the seabed's landing events cost some of it).
+    case = catenary_case(kbot, 0.1 * kbot)
+    ladder = [(21, 0.4), (41, 0.2), (81, 0.1)]
+    ref = run_tetherdyn(case, 161, 0.025, 20.0)
+    assert _clean(ref), ref.info
+    times = np.arange(0.0, 20.0 + 1e-9, 0.4)
+    t_ref = _tension(ref, times)
+    errs = []
+    for n, dt in ladder:
+        run = run_tetherdyn(case, n, dt, 20.0)
+        assert _clean(run), (n, dt, run.info)
+        errs.append(float(np.max(np.abs(_tension(run, times) - t_ref)) / t_ref.max()))
+    orders = [np.log2(errs[i] / errs[i + 1]) for i in range(len(errs) - 1)]
+    print(f"kBot {kbot:g} Pa/m: errors {errs}, observed orders {orders}")
+    assert all(errs[i + 1] < errs[i] for i in range(len(errs) - 1)), errs
