@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -116,6 +117,13 @@ class LineRun:
         Summary.
     n_nodes, n_segments : int
         Substep nodes and shooting segments of the layout used.
+    error_estimate : float
+        With ``simulate_line(error_estimate=True)``: the largest difference of either end's
+        tension magnitude from a companion run at twice the time step, at their common times
+        [N] (nan without). For a discretization that converges monotonically with order >= 1
+        it bounds this run's own error (its error is the difference times 1/(2^p - 1) <= 1).
+    error_estimate_relative : float
+        ``error_estimate`` over the largest end tension of this run [-].
     """
 
     time: NDArray[np.float64]
@@ -134,6 +142,8 @@ class LineRun:
     message: str
     n_nodes: int
     n_segments: int
+    error_estimate: float = math.nan
+    error_estimate_relative: float = math.nan
 
     @property
     def tension_start_magnitude(self) -> NDArray[np.float64]:

@@ -18,6 +18,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numpy.typing import NDArray
 
 from tetherdyn.cable.ends import End, ExternalEnd, encode_end
 from tetherdyn.cable.pack import growth_rates, interval_stats, make_layout, pack, set_tension_scale
@@ -228,6 +229,7 @@ def simulate_line(
     max_iter: int = 50,
     substeps: int | None = None,
     scheme: str | None = None,
+    error_estimate: bool = False,
 ) -> LineRun:
     """Simulate one line in the time domain with prescribed end conditions.
 
@@ -269,6 +271,9 @@ def simulate_line(
         (second order, L-stable: damps what the step does not resolve; ``alpha`` is then used
         only for the alpha = 1 retry of a failed step, which both schemes make). Default: BDF2
         with a seabed, Newmark-like without (:func:`scheme_code`).
+    error_estimate : bool, optional
+        Also run the line at twice the time step (half the cost again) and report the largest
+        end-tension difference as ``LineRun.error_estimate`` (a Richardson pair; see there).
 
     Returns
     -------
@@ -330,6 +335,13 @@ def simulate_line(
         msg += f"; {n_lumped} steps taken by the lumped-mass fallback (slack)"
     if n_ev > MAX_EVENTS:
         msg += f"; {n_ev} events, the first {MAX_EVENTS} kept"
+    est = est_rel = math.nan
+    if error_estimate:
+        coarse = simulate_line(line_type, length, envk, start, end, 2.0 * float(dt),
+                               float(duration), n_points, alpha, seabed, initial,
+                               float(duration), n_segments, tol, max_iter, substeps, scheme)
+        est, est_rel = _richardson_pair(t_start, t_end, coarse)
+        msg += f"; estimated error {est:.4g} N ({est_rel:.2%} of the largest end tension)"
     return LineRun(
         time=np.arange(nt, dtype=np.float64) * dt, tension_start=t_start, tension_end=t_end,
         shape_time=np.arange(n_out, dtype=np.float64) * (out_every * dt),
@@ -337,4 +349,21 @@ def simulate_line(
         shape_position=shp, shape_velocity=shv, shape_tension=sht, iterations=iters,
         residual=resid, step_status=stat, events=events, status=0 if n_fail == 0 else 1,
         message=msg, n_nodes=int(prep.props[3].size), n_segments=int(prep.props[4].size - 1),
+        error_estimate=est, error_estimate_relative=est_rel,
     )
+
+
+def _richardson_pair(t_start: NDArray[np.float64], t_end: NDArray[np.float64],
+                     coarse: LineRun) -> tuple[float, float]:
+    """Largest end-tension difference [N] (and over the largest end tension [-]) between the
+    run whose end tensions are ``t_start`` / ``t_end`` (every dt) and the ``coarse`` run of the
+    same line at 2 dt over the same duration, at their common times."""
+    m = min(coarse.time.size, (t_end.shape[0] + 1) // 2)
+    diff = 0.0
+    for fine, crs in ((t_start, coarse.tension_start), (t_end, coarse.tension_end)):
+        a = np.linalg.norm(fine[::2][:m], axis=1)
+        b = np.linalg.norm(crs[:m], axis=1)
+        diff = max(diff, float(np.max(np.abs(a - b))))
+    peak = max(float(np.max(np.linalg.norm(t_start, axis=1))),
+               float(np.max(np.linalg.norm(t_end, axis=1))))
+    return diff, diff / peak if peak > 0.0 else math.nan

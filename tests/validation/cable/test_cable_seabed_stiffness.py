@@ -89,3 +89,32 @@ def test_refinement_reduces_the_error_whatever_the_seabed_stiffness(kbot) -> Non
     orders = [np.log2(errs[i] / errs[i + 1]) for i in range(len(errs) - 1)]
     print(f"kBot {kbot:g} Pa/m: errors {errs}, observed orders {orders}")
     assert all(errs[i + 1] < errs[i] for i in range(len(errs) - 1)), errs
+
+
+@pytest.mark.slow  # three runs of 20 s, one at dt 0.025 s
+def test_error_estimate_bounds_the_error_of_the_run() -> None:
+    # simulate_line(error_estimate=True) reports the end-tension difference from a companion
+    # run at 2 dt. Reference for the run's true error: the same line at a quarter of the step
+    # and four times the points. For a monotone convergence of order p >= 1 the estimate
+    # bounds the error, and for p ~ 1-2 (measured: 1.1-1.9 on this line) it is at most
+    # 1 / (1/(2^p - 1)) ~ 1-3 times it; 4 leaves a margin for the noise of the landing nodes.
+    from cable_peers import tetherdyn_line
+
+    from tetherdyn.cable import FixedEnd, SinusoidalMotion, simulate_line
+
+    case = catenary_case()
+    lt, bed, env = tetherdyn_line(case)
+    ends = (FixedEnd(case.anchors[0]),
+            SinusoidalMotion(case.centers[0], case.amplitude, case.period, 0.0, case.ramp))
+    run = simulate_line(lt, case.line.length, env, *ends, dt=0.1, duration=20.0, n_points=41,
+                        seabed=bed, error_estimate=True)
+    ref = simulate_line(lt, case.line.length, env, *ends, dt=0.025, duration=20.0,
+                        n_points=161, seabed=bed)
+    assert "estimated error" in run.message
+    err = 0.0
+    for mine, theirs in ((run.tension_start_magnitude, ref.tension_start_magnitude),
+                         (run.tension_end_magnitude, ref.tension_end_magnitude)):
+        err = max(err, float(np.max(np.abs(mine - theirs[::4][:mine.size]))))
+    peak = max(run.tension_start_magnitude.max(), run.tension_end_magnitude.max())
+    print(f"estimate {run.error_estimate_relative:.3%}, error {err / peak:.3%}")
+    assert err <= run.error_estimate <= 4.0 * err, (run.error_estimate, err)
