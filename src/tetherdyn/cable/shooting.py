@@ -250,9 +250,10 @@ def nodal_contact(props, hist, k, dyn, adt, gam, y, jac, g, mode):
     direction pointed away from the solution. With the share fixed over the step the force is
     monotone in the penetration; the ramp's onset lags by one step.
 
-    ``mode`` is the node's assumed contact state for a Newton direction
-    (:func:`predict_contact`): 0 the model above; 1 in contact, the linear spring-damper
-    continued to any penetration (no clamp at zero force, no friction); -1 free (no force).
+    ``mode`` is the node's contact state for the step (:func:`set_contact_modes`,
+    :func:`flip_contact_modes`): 0 the unilateral law above; 1 in contact, the linear
+    spring-damper continued to any penetration (no clamp at zero force, no friction); -1 free
+    (no force).
     """
     rp, sub_s = props[0], props[3]
     ns = sub_s.size - 1
