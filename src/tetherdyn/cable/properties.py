@@ -288,6 +288,10 @@ class Seabed:
         _pos("seabed.stiffness", self.stiffness)
         if self.contact not in ("nodal", "distributed"):
             raise InputError("seabed.contact", self.contact, "'nodal' or 'distributed'")
+        if self.contact == "nodal" and self.friction > 0.0:
+            raise InputError("seabed.friction", self.friction,
+                             "0 with contact 'nodal' (its contact states carry no friction "
+                             "yet); use contact 'distributed' for a frictional seabed")
         _pos("seabed.damping", self.damping, allow_zero=True)
         _pos("seabed.friction", self.friction, allow_zero=True)
         _pos("seabed.friction_velocity", self.friction_velocity)

@@ -122,3 +122,13 @@ def test_nodal_force_jacobian_is_the_derivative_of_the_force(share):
         assert np.array(seabed_force(rp, r[0], r[2], *v, share))[2] > 0.0  # in contact
         # central differences of a smooth force: truncation ~h^2, round-off ~1e-16 F / h
         np.testing.assert_allclose(jac, fd, rtol=1e-5, atol=1e-4 * np.abs(fd).max())
+
+
+def test_nodal_contact_with_friction_is_refused_by_name():
+    # the nodal contact's per-step states are frictionless springs: a friction coefficient
+    # must not be dropped silently
+    from tetherdyn.errors import InputError
+
+    with pytest.raises(InputError, match="seabed.friction"):
+        Seabed(K, C, friction=0.5, contact="nodal")
+    assert Seabed(K, C, friction=0.5).contact == "distributed"
