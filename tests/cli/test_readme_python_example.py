@@ -42,7 +42,8 @@ def test_readme_python_example_is_clean_and_matches_moordyn(capsys) -> None:
                                                 cbot=case.cbot), 60.0, scheme="RK4")
     t_md = md.fairlead_tension[:, 0]
     t_td = np.interp(md.time, run.time, run.tension_end_magnitude)
-    # 3 % of the peak: MoorDyn's own error at 80 segments is 1.5 % of the peak against its
-    # 160-segment run on this line, and the README run (n 41, dt 0.2 s) is within 1 % of it
+    # 3 % of the peak: MoorDyn's own error at 80 segments is 0.5-0.8 % of the range against its
+    # 160-segment run on this line (bench_cable --quick), and the README's settings (n 41,
+    # dt 0.2 s) are 1.13 % of the peak from MoorDyn's 160 segments over 100 s
     assert abs(run.tension_end_magnitude.max() - t_md.max()) <= 0.03 * t_md.max()
     assert np.max(np.abs(t_td - t_md)) <= 0.03 * t_md.max()

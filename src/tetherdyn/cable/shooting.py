@@ -91,9 +91,8 @@ TRUST_FLOORS = 10.0
 #: Chord steps of :func:`solve_bvp`: a correction from reused Jacobian factors is taken only if
 #: it is at most this fraction of the step before it [-].
 CHORD_RATE = 0.1
-#: Newton steps of the nodal seabed contact: a segment node may enter the seabed at most this
-#: many resting penetrations w/k below the deeper of its depth and the seabed plane
-#: (:func:`project_contact`) [-].
+#: Start guess of the nodal seabed contact: a node out of contact may be extrapolated at most
+#: this many resting penetrations w/k into the seabed (:func:`project_contact`) [-].
 CONTACT_DEPTHS = 1.0
 #: Reference acceleration of the dynamic convergence test [m/s^2]: a Newton change of the
 #: positions is converged when the acceleration it implies, dr / tau^2, is below ``tol`` times
@@ -685,22 +684,16 @@ def flip_contact_modes(props, env, hist, dyn, adt, gam, t, y, work):
 
 @njit
 def project_contact(rp, y, yt):
-    """Project the trial unknowns ``yt`` (M+1, 6) so that no segment node that is out of
-    contact in ``y`` enters the seabed deeper than :data:`CONTACT_DEPTHS` resting penetrations
-    :math:`p_0 = w/k_b` (``rp[P_DAMPDEPTH]``); a node beyond is moved back along the seabed
-    normal (a projected Newton step, Bertsekas, *SIAM J. Control Optim.* 20, 1982). The line
-    search then judges the projected trial. A node already in contact is left alone: its
-    linearization holds the foundation (exact for the linear spring), and a node landing at
-    speed must go deeper than p_0 (1.1 m/s onto 6.25 m of chain on MoorDyn's default seabed:
-    about 2 cm).
+    """Project the start guess ``yt`` (M+1, 6) of a step so that no segment node that is out
+    of contact in the previous solution ``y`` enters the seabed deeper than
+    :data:`CONTACT_DEPTHS` resting penetrations :math:`p_0 = w/k_b` (``rp[P_DAMPDEPTH]``); a
+    node beyond is moved back along the seabed normal. A node already in contact is left
+    alone.
 
-    Why: with the nodal contact model a node in contact is a spring of stiffness
-    :math:`k_b w_k` (1.7 MN/m for 6.25 m of chain on MoorDyn's default seabed). The Newton
-    step from an iterate with a node just above the seabed knows nothing of the seabed there
-    and sends it centimetres into it, where it meets a force many times its weight. Scaling the
-    whole step back (a trust region) moved every node a little per iteration and took 6-12
-    iterations to land one node; the projection lands it in one, and the next Jacobian holds
-    its contact.
+    Why: the linear extrapolation of a node falling onto the seabed puts it centimetres into
+    the bed, where the spring of stiffness :math:`k_b w_k` (1.7 MN/m for 6.25 m of chain on
+    MoorDyn's default seabed) meets it with a force many times its weight; set at the resting
+    depth, the node starts in contact (:func:`set_contact_modes`) with a force near its weight.
     """
     cap = CONTACT_DEPTHS * rp[P_DAMPDEPTH]
     tsl = rp[P_TANSLOPE]

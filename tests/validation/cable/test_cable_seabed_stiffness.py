@@ -53,12 +53,13 @@ def test_catenary_on_moordyns_default_seabed_vs_moordyn(md_default_bed) -> None:
     assert _clean(coarse) and _clean(fine), (coarse.info, fine.info)
     err_coarse = np.max(np.abs(_tension(coarse, times) - ref)) / peak
     err_fine = np.max(np.abs(_tension(fine, times) - ref)) / peak
-    # MoorDyn's own 80-segment error against its 160 is the yardstick of a coarse run (measured
-    # 1.5 % of the peak over 100 s); tetherdyn at n 41, dt 0.2 s (41 substep nodes, 500 steps
-    # per 100 s) is measured at 1.1 %
+    # MoorDyn's own 80-segment error against its 160 is the yardstick of a coarse run (0.50 %
+    # of the range over 30 s in bench_cable --quick), with a floor of 1.5 % of the peak:
+    # tetherdyn at n 41, dt 0.2 s (41 substep nodes) is measured at 1.1 % over 100 s
     assert err_coarse <= max(md_err, 0.015), (err_coarse, md_err)
-    # refined, within 0.6 % of the peak of MoorDyn's 160 segments (measured 0.5 % at n 161,
-    # dt 0.05 s over 100 s; MoorDyn's 160 and 320 differ by 0.26 %)
+    # refined, within 0.6 % of the peak of MoorDyn's 160 segments (n 81, dt 0.05 s measured at
+    # 0.41 % of the range over 30 s in bench_cable --quick; the issue reports 0.26 % between
+    # MoorDyn's own 160 and 320 segments)
     assert err_fine <= 0.006, err_fine
     assert err_fine < err_coarse
 
