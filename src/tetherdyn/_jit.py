@@ -49,6 +49,8 @@ def njit_nocache(func: F) -> F:
 
 
 _PACKAGE = Path(__file__).resolve().parent
+#: Modules without kernels whose values kernels read as compile-time constants.
+_FROZEN = ("enums.py", "constants.py")
 
 
 def _cache_root() -> Path:
@@ -58,11 +60,12 @@ def _cache_root() -> Path:
 
 
 def _fingerprint() -> str:
-    """Hash of the names, sizes and contents of every module that defines kernels."""
+    """Hash of the names, sizes and contents of every module that defines kernels, and of the
+    leaf modules whose values kernels freeze in as constants (:data:`_FROZEN`)."""
     h = hashlib.sha1()
     for f in sorted(_PACKAGE.rglob("*.py")):
         text = f.read_bytes()
-        if b"njit" in text:
+        if b"njit" in text or f.name in _FROZEN:
             h.update(f"{f.relative_to(_PACKAGE)}:{len(text)};".encode())
             h.update(hashlib.sha1(text).digest())
     return h.hexdigest()

@@ -133,3 +133,60 @@ class CableFormulation(IntEnum):
 
     LARGE_ANGLE = 0
     SMALL_ANGLE = 1
+
+
+class LineStatus(IntEnum):
+    """Outcome of one line solve (``cable.shooting.solve_bvp``: 0-4) or line step
+    (``cable.step.line_step``: any).
+
+    The kernels read these codes as the module constants of :mod:`tetherdyn.cable.events`;
+    :func:`tetherdyn.cable.events.line_event` maps each to the :class:`Event` it logs.
+    """
+
+    CONVERGED = 0
+    MAX_ITER = 1  # Newton iteration limit reached
+    LINE_SEARCH = 2  # the line search found no decrease of the merit function
+    SINGULAR = 3  # Newton matrix singular
+    NON_FINITE = 4  # the start guess could not be evaluated (the line keeps its last shape)
+    DAMPED = 5  # converged only when retried with alpha = 1 (backward Euler)
+    RESTARTED = 6  # the dynamic step failed; quasi-static equilibrium at the new end positions
+    LUMPED = 7  # taken by the lumped-mass fallback (cable.lumped) at the requested scheme
+
+
+#: Line statuses of a step that is a valid step of the requested (or the damped) scheme.
+LINE_STEP_OK = (LineStatus.CONVERGED, LineStatus.DAMPED, LineStatus.LUMPED)
+
+
+class StepStatus(IntEnum):
+    """Status of a buoy or coupled time loop (``counters[K_STATUS]``); non-zero stops the run."""
+
+    OK = 0
+    NON_FINITE = 1  # non-finite buoy state
+    SINGULAR = 2  # singular buoy mass matrix
+
+
+class Event(IntEnum):
+    """Kind of a numerical event logged by a line run or a coupled run (one vocabulary).
+
+    The name users see is :func:`event_name`: the member's name in lower case; a line run (one
+    line, so no leg) drops the ``line_`` prefix (``LINE_LUMPED_STEP`` is ``lumped_step`` there).
+    """
+
+    COUPLING_NOT_CONVERGED = 1  # value: coupling error or residual [-]
+    LINE_NO_CONVERGENCE = 2  # value: scaled residual of the best iterate [-]
+    SLACK_START = 3  # value: minimum tension [N]
+    SLACK_END = 4  # value: minimum tension [N]
+    LINE_NON_FINITE = 5
+    BUOY_CORRECTOR_NOT_CONVERGED = 6  # value: number of unconverged sub-steps
+    BUOY_NON_FINITE = 7
+    BUOY_SINGULAR_MASS_MATRIX = 8
+    LINE_DAMPED_STEP = 9
+    LINE_QUASI_STATIC_RESTART = 10
+    LINE_LUMPED_STEP = 11
+    COUPLING_STEP_RETRIED = 12  # small-angle: the step is retried from a fresh Jacobian
+
+
+def event_name(kind: int, line_run: bool = False) -> str:
+    """Name of event code ``kind`` (``line_run``: as a line run reports it, without ``line_``)."""
+    name = Event(kind).name.lower()
+    return name.removeprefix("line_") if line_run else name

@@ -51,9 +51,11 @@ import numpy as np
 from scipy.optimize import brentq
 
 from tetherdyn._jit import njit
+from tetherdyn.enums import BuoyShape
 from tetherdyn.errors import InputError
 
-SPHERE, SPHEROID, CYLINDER, PROFILE = 0, 1, 2, 3
+#: Hull shape codes (:class:`tetherdyn.enums.BuoyShape`).
+SPHERE, SPHEROID, CYLINDER, PROFILE = (int(k) for k in BuoyShape)
 
 
 @njit

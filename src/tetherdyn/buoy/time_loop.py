@@ -36,6 +36,7 @@ from tetherdyn.buoy.rigid_body import (
     accelerations_into,
     state_derivative_into,
 )
+from tetherdyn.enums import IntegrationScheme, StepStatus
 from tetherdyn.integrate.schemes import RK4_C
 from tetherdyn.integrate.steps import (
     ab4_predict,
@@ -53,12 +54,12 @@ from tetherdyn.kinematics.points import point_position
 from tetherdyn.waves.field import RHO
 
 FREE, LINEAR, HYDRO = 0, 1, 2
-HEUN, ABM4, RK4 = 0, 1, 2  # tetherdyn.enums.IntegrationScheme
+HEUN, ABM4, RK4 = (int(k) for k in IntegrationScheme)
 
 B_MASS, B_INERTIA, B_ADDED, B_K, B_C, B_X0, N_BODY = 0, 1, 10, 46, 82, 118, 124
 
-#: Run status codes.
-OK, NONFINITE, SINGULAR = 0, 1, 2
+#: Run status codes (:class:`tetherdyn.enums.StepStatus`).
+OK, NONFINITE, SINGULAR = int(StepStatus.OK), int(StepStatus.NON_FINITE), int(StepStatus.SINGULAR)
 
 
 @njit

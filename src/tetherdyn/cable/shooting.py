@@ -56,6 +56,7 @@ import numpy as np
 from tetherdyn._jit import njit
 from tetherdyn.cable.banded import KL, W, band_apply, band_solve
 from tetherdyn.cable.collocation import gauss_substep, stage_positions
+from tetherdyn.cable.events import CONVERGED, LINE_SEARCH, MAX_ITER, NON_FINITE, SINGULAR
 from tetherdyn.cable.rhs import (
     BED_NODAL,
     H_P,
@@ -99,8 +100,6 @@ CONTACT_DEPTHS = 1.0
 #: this (or dr below ``tol`` L_ref, if that is finer).
 ACCEL_REF = 9.81
 
-# status codes of solve_bvp
-CONVERGED, MAX_ITER, LINE_SEARCH, SINGULAR, NON_FINITE = 0, 1, 2, 3, 4
 
 
 def make_work(props: tuple) -> tuple:
@@ -429,11 +428,12 @@ def solve_bvp(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, work, tol
               trust, reuse):
     """Damped Newton on the multiple-shooting system; ``y`` (M+1, 6) in: guess, out: solution.
 
-    Returns ``(status, iterations, residual)``: status 0 converged, 1 iteration limit,
-    2 line search failed, 3 singular matrix, 4 non-finite at the start guess; ``residual`` is the
-    largest scaled residual. On failure ``y`` holds the best (lowest-merit) iterate, which is
-    always finite unless status is 4. ``trust`` > 0 limits each Newton step to the tension trust
-    region of that fraction (:func:`tension_trust`); 0 takes the plain damped Newton step.
+    Returns ``(status, iterations, residual)``: status a :class:`tetherdyn.enums.LineStatus`
+    (CONVERGED, MAX_ITER, LINE_SEARCH, SINGULAR, or NON_FINITE at the start guess);
+    ``residual`` is the largest scaled residual. On failure ``y`` holds the best (lowest-merit)
+    iterate, which is always finite unless the status is NON_FINITE. ``trust`` > 0 limits each
+    Newton step to the tension trust region of that fraction (:func:`tension_trust`); 0 takes
+    the plain damped Newton step.
 
     **Chord steps.** After a full (undamped) step the next correction reuses the factorized
     Jacobian of the last iterate (a chord or Shamanskii step: Kelley, *Solving Nonlinear

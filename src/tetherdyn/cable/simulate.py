@@ -21,11 +21,12 @@ import numpy as np
 from numpy.typing import NDArray
 
 from tetherdyn.cable.ends import End, ExternalEnd, encode_end
+from tetherdyn.cable.events import CONVERGED, DAMPED, LUMPED, RESTARTED
 from tetherdyn.cable.pack import growth_rates, interval_stats, make_layout, pack, set_tension_scale
 from tetherdyn.cable.properties import LineType, Seabed
 from tetherdyn.cable.results import LineEvent, LineRun, LineStatics
 from tetherdyn.cable.rhs import I_SCHEME, new_history
-from tetherdyn.cable.shooting import CONVERGED, make_work, record_nodes
+from tetherdyn.cable.shooting import make_work, record_nodes
 from tetherdyn.cable.statics import (
     end_value,
     kernel_env,
@@ -34,19 +35,8 @@ from tetherdyn.cable.statics import (
     static_layout_solve,
     validate_line,
 )
-from tetherdyn.cable.step import (
-    DAMPED,
-    EV_DAMPED,
-    EV_LUMPED,
-    EV_NO_CONVERGENCE,
-    EV_NON_FINITE,
-    EV_RESTART,
-    EV_SLACK_END,
-    EV_SLACK_START,
-    LUMPED,
-    RESTARTED,
-    run_line,
-)
+from tetherdyn.cable.step import run_line
+from tetherdyn.enums import event_name
 from tetherdyn.errors import ConvergenceError, InputError
 from tetherdyn.waves.field import X_RADIUS
 
@@ -78,11 +68,6 @@ def scheme_code(scheme: str | None, seabed: Seabed | None = None) -> int:
     if scheme not in SCHEMES:
         raise InputError("scheme", scheme, f"one of {sorted(SCHEMES)}")
     return SCHEMES[scheme]
-
-_EVENT_NAMES = {EV_NO_CONVERGENCE: "no_convergence", EV_SLACK_START: "slack_start",
-                EV_SLACK_END: "slack_end", EV_NON_FINITE: "non_finite",
-                EV_DAMPED: "damped_step", EV_RESTART: "quasi_static_restart",
-                EV_LUMPED: "lumped_step"}
 
 
 class PreparedLine:
@@ -314,7 +299,7 @@ def simulate_line(
                     t_end, iters, resid, stat, shp, sht, shv, ev_t, ev_s, ev_k, ev_v)
     events = []
     for i in range(min(int(n_ev), MAX_EVENTS)):
-        kind = _EVENT_NAMES.get(int(ev_k[i]), "unknown")
+        kind = event_name(int(ev_k[i]), line_run=True)
         what = ("tension" if kind in ("slack_start", "slack_end") else "scaled residual")
         unit = " N" if what == "tension" else ""
         where = f", s = {ev_s[i]:.6g} m" if math.isfinite(ev_s[i]) else ""

@@ -82,10 +82,19 @@ import numpy as np
 from tetherdyn._jit import njit
 from tetherdyn.cable.banded import band_apply, band_factor
 from tetherdyn.cable.ends import end_condition
+from tetherdyn.cable.events import (
+    DAMPED,
+    EV_LINE_NO_CONV,
+    EV_SLACK_END,
+    EV_SLACK_START,
+    LUMPED,
+    NON_FINITE,
+    RESTARTED,
+    line_event,
+)
 from tetherdyn.cable.lumped import lumped_step
 from tetherdyn.cable.rhs import BED_NODAL, I_BED, I_SCHEME, P_LREF, P_TREF, P_TSLACK, set_predictors
 from tetherdyn.cable.shooting import (
-    NON_FINITE,
     TENSION_TRUST,
     assemble,
     flip_contact_modes,
@@ -102,18 +111,6 @@ from tetherdyn.cable.shooting import _maxabs as max_abs
 #: most, and its evaluation costs about one (fourteenth session, docs/theory/cable.md sec. 12).
 GUESS_ACCEPT = 10.0
 
-EV_NO_CONVERGENCE, EV_SLACK_START, EV_SLACK_END, EV_NON_FINITE, EV_DAMPED = 1, 2, 3, 4, 5
-EV_RESTART = 6
-EV_LUMPED = 7
-#: step status: converged only after retrying the step with alpha = 1
-DAMPED = 5
-#: step status: the dynamic step failed; the line was restarted at rest from its quasi-static
-#: equilibrium at the new end positions
-RESTARTED = 6
-#: step status: the dynamic step failed, or the line was still slack after a lumped step, and
-#: the step was taken by the lumped-mass fallback (:mod:`tetherdyn.cable.lumped`) at the
-#: requested scheme
-LUMPED = 7
 #: Newton iteration limit of the quasi-static restart.
 RESTART_MAX_ITER = 100
 #: Nodal seabed contact: contact-state updates of a step before it is solved with the
@@ -428,9 +425,10 @@ def run_line(props, env, state, work, dt, alpha, n_steps, code0, par0, tab0, cod
     """Compiled time loop of one line with prescribed end conditions.
 
     Row 0 of every output is the initial state (t = 0); row n holds t = n dt. Shapes are stored
-    every ``out_every`` steps. Events (time [s], arc length [m], kind EV_*, value: residual for
-    NO_CONVERGENCE, tension [N] for slack) go to the ``ev_*`` arrays; returns the number of
-    events (possibly larger than their capacity, which then holds the first ones).
+    every ``out_every`` steps. Events (time [s], arc length [m], kind a
+    :class:`tetherdyn.enums.Event` code, value: residual for a failed step, tension [N] for
+    slack) go to the ``ev_*`` arrays; returns the number of events (possibly larger than their
+    capacity, which then holds the first ones).
     """
     ynode = state[1]
     sub_s = props[3]
@@ -461,21 +459,10 @@ def run_line(props, env, state, work, dt, alpha, n_steps, code0, par0, tab0, cod
         iters[n] = its
         resid[n] = res
         status_out[n] = st
-        if st != 0:
-            if st == NON_FINITE:
-                kind = EV_NON_FINITE
-                where = math.nan
-            elif st == DAMPED:
-                kind = EV_DAMPED
-                where = math.nan
-            elif st == RESTARTED:
-                kind = EV_RESTART
-                where = math.nan
-            elif st == LUMPED:
-                kind = EV_LUMPED
-                where = math.nan
-            else:
-                kind = EV_NO_CONVERGENCE
+        kind = line_event(st)
+        if kind != 0:
+            where = math.nan
+            if kind == EV_LINE_NO_CONV:
                 where = worst_place(props, env, state, work, t, dt, alpha, bc0, val0, bc1,
                                     val1)
             if n_ev < cap:

@@ -50,9 +50,21 @@ import numpy as np
 from tetherdyn._jit import njit
 from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W, N_STATE
 from tetherdyn.buoy.time_loop import HYDRO, buoy_rhs, buoy_step, make_workspace
+from tetherdyn.cable.events import (
+    EV_BUOY_CORRECTOR,
+    EV_BUOY_NONFINITE,
+    EV_BUOY_SINGULAR,
+    EV_COUPLING,
+    EV_SLACK_END,
+    EV_SLACK_START,
+    ST_NONFINITE,
+    ST_OK,
+    ST_SINGULAR,
+    line_event,
+    line_step_ok,
+)
 from tetherdyn.cable.rhs import P_TSLACK, copy_history
-from tetherdyn.cable.shooting import NON_FINITE
-from tetherdyn.cable.step import DAMPED, LUMPED, RESTARTED, end_stiffness, line_step
+from tetherdyn.cable.step import end_stiffness, line_step
 from tetherdyn.integrate.steps import push_history, relative_change
 from tetherdyn.kinematics.euler_parameters import norm
 from tetherdyn.kinematics.points import point_position
@@ -82,17 +94,7 @@ N_CI = 10
 # status
 K_STEP, K_TAKEN, K_NEV, K_NBAD, K_STATUS = 0, 1, 2, 3, 4
 N_K = 8
-# run status
-ST_OK, ST_NONFINITE, ST_SINGULAR = 0, 1, 2
-# event kinds (tetherdyn.enums.CouplingEventKind)
-EV_COUPLING, EV_LINE_NO_CONV, EV_SLACK_START, EV_SLACK_END, EV_LINE_NONFINITE = 1, 2, 3, 4, 5
-#: A line step that converged only when retried with alpha = 1 (cable status DAMPED).
-EV_LINE_DAMPED = 9
-#: A failed line step handled by a quasi-static restart (cable status RESTARTED).
-EV_LINE_RESTART = 10
-#: A failed line step taken by the lumped-mass fallback (cable status LUMPED).
-EV_LINE_LUMPED = 11
-EV_BUOY_CORRECTOR, EV_BUOY_NONFINITE, EV_BUOY_SINGULAR = 6, 7, 8
+# run status (counters[K_STATUS]) and event kinds: tetherdyn.cable.events
 
 
 @njit
@@ -511,7 +513,7 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
         line_failed = False
         for i in range(n_legs):
             # a damped (alpha = 1) or lumped-mass fallback step converged: not a failure
-            if lst[i] != 0 and lst[i] != DAMPED and lst[i] != LUMPED:
+            if not line_step_ok(lst[i]):
                 line_failed = True
         if not (err < ctol) or line_failed:
             # a step whose buoy-line iteration or any line solve failed is not converged
@@ -529,16 +531,8 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
                 fbuoy[0, i, c] = fbuoy[1, i, c]
                 fbuoy[1, i, c] = fprev[i, c]
                 fbuoy[2, i, c] = fprev[i, c]
-            if lst[i] != 0:
-                kind = EV_LINE_NO_CONV
-                if lst[i] == NON_FINITE:
-                    kind = EV_LINE_NONFINITE
-                elif lst[i] == DAMPED:
-                    kind = EV_LINE_DAMPED
-                elif lst[i] == RESTARTED:
-                    kind = EV_LINE_RESTART
-                elif lst[i] == LUMPED:
-                    kind = EV_LINE_LUMPED
+            kind = line_event(lst[i])
+            if kind != 0:
                 _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, i, kind, lres[i])
             tmin = _min_tension(state[1])
             tsl = legs[i][0][0][P_TSLACK]

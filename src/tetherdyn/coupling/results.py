@@ -7,15 +7,19 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
+from tetherdyn.enums import Event, StepStatus, event_name
+
 __all__ = ["CHUNK_KEYS", "EVENT_NAMES", "CoupledEvent", "CoupledRun", "add_shapes",
            "next_block_size", "run_message"]
 
-#: Event kind codes of the kernel -> names (codes as :class:`tetherdyn.enums.CouplingEventKind`).
-EVENT_NAMES = {1: "coupling_not_converged", 2: "line_no_convergence", 3: "slack_start",
-               4: "slack_end", 5: "line_non_finite", 6: "buoy_corrector_not_converged",
-               7: "buoy_non_finite", 8: "buoy_singular_mass_matrix",
-               9: "line_damped_step", 10: "line_quasi_static_restart",
-               11: "line_lumped_step"}
+#: Event kind codes of the kernels -> names (generated from :class:`tetherdyn.enums.Event`).
+EVENT_NAMES = {int(kind): event_name(kind) for kind in Event}
+_LINE_FAILED = (event_name(Event.LINE_NO_CONVERGENCE), event_name(Event.LINE_NON_FINITE))
+_LINE_LUMPED = event_name(Event.LINE_LUMPED_STEP)
+_LINE_RESTART = event_name(Event.LINE_QUASI_STATIC_RESTART)
+#: One-line text of each run status.
+_STATUS_TEXT = {StepStatus.OK: "completed", StepStatus.NON_FINITE: "non-finite buoy state",
+                StepStatus.SINGULAR: "singular mass matrix"}
 
 #: Keys of the per-step arrays of a chunk (and of :class:`CoupledRun`), with shape and unit.
 CHUNK_KEYS = {
@@ -167,21 +171,21 @@ def run_message(status: int, done: int, dt: float, n_bad: int, events: list, ite
     n_retry : int, optional
         Steps that needed a damped retry (small-angle formulation).
     """
-    msg = {0: "completed", 1: "non-finite buoy state", 2: "singular mass matrix"}[status]
+    msg = _STATUS_TEXT[StepStatus(status)]
     if status != 0:
         msg += f" after t = {done * dt:.6g} s"
     msg += (f"; {n_bad} of {done} steps accepted without convergence ({iteration} or a line "
             "solve)" if n_bad else f"; all {done} steps converged")
     if n_retry > n_bad:
         msg += f" ({n_retry} after a damped retry)"
-    n_line = sum(e.kind in ("line_no_convergence", "line_non_finite") for e in events)
+    n_line = sum(e.kind in _LINE_FAILED for e in events)
     if n_line:
         msg += f"; {n_line} line solves failed (see events)"
-    n_lumped = sum(e.kind == "line_lumped_step" for e in events)
+    n_lumped = sum(e.kind == _LINE_LUMPED for e in events)
     if n_lumped:
         msg += (f"; {n_lumped} line steps taken by the lumped-mass fallback (slack; see "
                 "events)")
-    n_restart = sum(e.kind == "line_quasi_static_restart" for e in events)
+    n_restart = sum(e.kind == _LINE_RESTART for e in events)
     if n_restart:
         msg += f"; {n_restart} line quasi-static restarts"
     return msg

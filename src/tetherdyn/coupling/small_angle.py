@@ -42,8 +42,6 @@ from tetherdyn.cable.simulate import prepare_line
 from tetherdyn.coupling import small_angle_kernel as S
 from tetherdyn.coupling.results import (
     CHUNK_KEYS,
-    EVENT_NAMES,
-    CoupledEvent,
     CoupledRun,
     add_shapes,
     next_block_size,
@@ -68,12 +66,9 @@ from tetherdyn.kinematics.orientation import (
 )
 from tetherdyn.waves.field import G
 
-__all__ = ["SMALL_ANGLE_EVENT_NAMES", "SMALL_ANGLE_LIMIT", "run_small_angle",
+__all__ = ["SMALL_ANGLE_LIMIT", "run_small_angle",
            "simulate_small_angle", "small_angle_jacobians"]
 
-#: Event names of the small-angle loop: those of the large-angle loop plus the retried step.
-SMALL_ANGLE_EVENT_NAMES = {**EVENT_NAMES, S.EV_LINE_DAMPED: "line_damped_step",
-                           S.EV_RETRIED: "coupling_step_retried"}
 #: Rotation magnitude [rad] above which the run's message warns (about 17 degrees).
 SMALL_ANGLE_LIMIT = 0.3
 FIRST_BLOCK = 5
@@ -375,7 +370,7 @@ def run_small_angle(
             ev_leg, ev_kind, ev_value)
         wall = _time.perf_counter() - tic
         nrow, nsrow = int(nrow), int(nsrow)
-        new_events = _events_sa(ev_time, ev_leg, ev_kind, ev_value, n_ev_seen,
+        new_events = _events(ev_time, ev_leg, ev_kind, ev_value, n_ev_seen,
                                 int(counters[S.K_NEV]), system.leg_names)
         n_ev_seen = int(counters[S.K_NEV])
         chunk = _to_chunk(out, nrow, n_legs)
@@ -392,7 +387,7 @@ def run_small_angle(
             break
         block = next_block_size(wall, nb, block_seconds)
     status = int(counters[S.K_STATUS])
-    all_events = _events_sa(ev_time, ev_leg, ev_kind, ev_value, 0, int(counters[S.K_NEV]),
+    all_events = _events(ev_time, ev_leg, ev_kind, ev_value, 0, int(counters[S.K_NEV]),
                             system.leg_names)
     n_bad = int(counters[S.K_NBAD])
     n_retry = int(counters[S.K_NRETRY])
@@ -409,22 +404,6 @@ def run_small_angle(
         n_retried=n_retry, status=status, message=msg, initial_residual=p.initial_residual,
         shape_s=p.shape_s, shape_n_points=p.npts, leg_names=system.leg_names,
         settings=settings, wall_time=_time.perf_counter() - wall0)
-
-
-def _events_sa(ev_time: NDArray[np.float64], ev_leg: NDArray[np.int64],
-               ev_kind: NDArray[np.int64], ev_value: NDArray[np.float64], lo: int, hi: int,
-               names: list[str]) -> list[CoupledEvent]:
-    evs = _events(ev_time, ev_leg, ev_kind, ev_value, lo, hi, names)
-    out: list[CoupledEvent] = []
-    for e in evs:
-        if e.kind == "unknown":
-            code = int(ev_kind[lo + len(out)])
-            kind = SMALL_ANGLE_EVENT_NAMES.get(code, "unknown")
-            where = "buoy" if e.leg < 0 else names[e.leg]
-            e = CoupledEvent(e.time, e.leg, kind, e.value,
-                        f"{kind} at t = {e.time:.6g} s ({where}, value {e.value:.3g})")
-        out.append(e)
-    return out
 
 
 def simulate_small_angle(

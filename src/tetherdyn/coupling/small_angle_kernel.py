@@ -62,9 +62,18 @@ import numpy as np
 
 from tetherdyn._jit import njit
 from tetherdyn.buoy.rigid_body import solve6_inplace
+from tetherdyn.cable.events import (
+    EV_BUOY_NONFINITE,
+    EV_COUPLING,
+    EV_RETRIED,
+    EV_SLACK_END,
+    EV_SLACK_START,
+    ST_NONFINITE,
+    ST_OK,
+    line_event,
+    line_step_ok,
+)
 from tetherdyn.cable.rhs import P_TSLACK, copy_history
-from tetherdyn.cable.shooting import NON_FINITE
-from tetherdyn.cable.step import DAMPED, LUMPED
 from tetherdyn.coupling.kernel import _min_tension, _store_shapes
 from tetherdyn.coupling.small_angle_equations import (
     FD_MAXIT,
@@ -94,13 +103,7 @@ N_SI = 8
 # counters: steps done, events, unconverged steps, status, retried steps
 K_STEP, K_NEV, K_NBAD, K_STATUS, K_NRETRY, K_JACOK = 0, 1, 2, 3, 4, 5
 N_K = 8
-ST_OK, ST_NONFINITE, ST_SINGULAR = 0, 1, 2
-# event kinds: codes of tetherdyn.coupling.results.EVENT_NAMES, plus EV_RETRIED (small-angle
-# codes start at 20 so that the large-angle loop can add codes without a clash)
-EV_COUPLING, EV_LINE_NO_CONV, EV_SLACK_START, EV_SLACK_END, EV_LINE_NONFINITE = 1, 2, 3, 4, 5
-EV_BUOY_NONFINITE, EV_BUOY_SINGULAR, EV_LINE_DAMPED = 7, 8, 9
-EV_LINE_LUMPED = 11
-EV_RETRIED = 20
+# run status (counters[K_STATUS]) and event kinds: tetherdyn.cable.events
 #: Step halvings of the Newton line search.
 MAX_HALVINGS = 4
 #: Iterations of a step up to which a reused Jacobian is kept for the next step.
@@ -301,7 +304,8 @@ def run_block_small_angle(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f,
             break
         line_failed = False
         for i in range(n_legs):
-            if lst[i] != 0 and lst[i] != DAMPED:
+            # a damped (alpha = 1) or lumped-mass fallback step converged: not a failure
+            if not line_step_ok(lst[i]):
                 line_failed = True
         if not conv or line_failed:
             # a step whose Newton iteration or any line solve failed is not converged
@@ -322,14 +326,8 @@ def run_block_small_angle(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f,
         for i in range(n_legs):
             state, bk = legs[i][1], legs[i][3]
             state[2][:, :] = bk[1]
-            if lst[i] != 0:
-                kind = EV_LINE_NO_CONV
-                if lst[i] == NON_FINITE:
-                    kind = EV_LINE_NONFINITE
-                elif lst[i] == DAMPED:
-                    kind = EV_LINE_DAMPED
-                elif lst[i] == LUMPED:
-                    kind = EV_LINE_LUMPED
+            kind = line_event(lst[i])
+            if kind != 0:
                 _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, i, kind, lres[i])
             tmin = _min_tension(state[1])
             tsl = legs[i][0][0][P_TSLACK]
