@@ -1,7 +1,8 @@
 """Buoy benchmarks. Run ``python benchmarks/bench_buoy.py``.
 
-Sections: (1) loads and hydrostatics kernels -- reserved for the buoy-loads part (B1);
-(2) rigid-body time loop: wall time of a 100 s free-decay run.
+Sections: (1) loads and hydrostatics kernels: cost of one evaluation of all buoy loads of a
+tilted spar (50 strips, axial and exact hydrostatics); (2) rigid-body time loop: wall time of a
+100 s free-decay run.
 """
 
 from __future__ import annotations

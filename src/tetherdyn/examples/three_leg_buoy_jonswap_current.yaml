@@ -30,15 +30,15 @@
 #   from about 6 s (the foundation mode, omega = sqrt(k/m) ~ 12 rad/s, is not resolved by the
 #   step; docs/examples.md); alpha = 0.6 damped it but is first order. Measured with BDF2:
 #   20 s, every step converged, at most 3 coupling and 16 line iterations, no events.
-# SLACK (Dec 2026, docs/examples.md, eighth session): in the largest waves the chains go slack
-#   at their touchdowns as the fairlead drops at about 1 m/s (seven episodes in the first
-#   448 s, from 39.2 s). The direct integration method cannot integrate a slack line, so those
-#   leg steps are taken by the lumped-mass fallback (events line_lumped_step: 49 in that
-#   time; two line_non_finite steps, where the leg kept its shape for a step); every coupling
-#   step converges. The re-tensioning snaps are not resolved by dt = 0.2 s. The run is slow:
-#   one leg alone takes about 0.11-0.14 s per step, as the 200 wave components are summed at
-#   every collocation point (about 10 simulated seconds per minute for the coupled case, about
-#   1 in the slack stretches).
+# SLACK: in the largest waves the chains go slack at their touchdowns as the fairlead drops at
+#   about 1 m/s. The direct integration method cannot integrate a slack line, so those leg
+#   steps are taken by the lumped-mass fallback (events line_lumped_step); every coupling step
+#   converges. The re-tensioning snaps are not resolved by dt = 0.2 s. Measured over the full
+#   600 s (`tetherdyn run three_leg_buoy_jonswap_current`, docs/examples.md): 17 slack
+#   episodes, 75 lumped steps, no failed line step, 33.7 minutes on a machine shared with CI.
+#   The wave sums are most of that cost: the 200 components go through the local expansion
+#   (tetherdyn.waves.local_expansion), 3.9 times faster than summing them at every collocation
+#   point over the first 30 s (benchmarks/bench_coupled.py, case 5).
 name: three_leg_buoy_jonswap_current
 description: >
   3 m discus buoy (2500 kg) on three 120 m chain catenary legs 120 deg apart in 50 m of water,

@@ -46,11 +46,12 @@
 # the step (the thesis) or with the tangent correction, the buoy and the legs then integrate the
 # fairlead's motion with different discrete relations and the mismatch grows (the added-mass
 # instability of partitioned schemes): the fairlead tensions alternated from step to step, leg
-# solves failed, and over 100 s the roll and yaw turned unphysical (docs/examples.md, fourth
-# session). The default `solver.force_interpolation: auto` takes `consistent` here (legs over
-# half the buoy's mass), which gives the buoy the legs' own relations (docs/theory/coupling.md). Measured over the thesis's full 100 s (Dec 2026):
-# 0 deg and 45 deg, every step converged and no event; 90 deg, every coupling step converged,
-# 5 quasi-static restarts and 1 alpha = 1 retry of leg 2's solve (at 26.5-27.5 s and 42.5-43.5 s).
+# solves failed, and over 100 s the roll and yaw turned unphysical (docs/examples.md). The
+# default `solver.force_interpolation: auto` takes `consistent` here (legs over half the buoy's
+# mass), which gives the buoy the legs' own relations (docs/theory/coupling.md). Measured over
+# the thesis's full 100 s (`tetherdyn run two_leg_disc_0deg`, docs/examples.md): every step
+# converged, no line step retried or failed; the 45- and 90-degree cases likewise, pinned by
+# the slow tests in tests/verification/coupling/test_thesis_examples.py.
 name: two_leg_disc_0deg
 description: >
   Thesis chapter 5 two-leg, two-point mooring: 8 ft x 2 ft disc buoy (25.84 slug) on two 252 ft

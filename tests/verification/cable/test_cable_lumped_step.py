@@ -151,13 +151,13 @@ def test_chain_driven_slack_at_its_touchdown_takes_every_step():
     # the bundled three-leg example's chain (120 m, 9.63 kg/m, EA 41.3 MN, 50 m deep, on an
     # elastic seabed with damping and friction), its fairlead heaving 2.2 m at 4 s (3.5 m/s at
     # most, faster than the chain sinks): the touchdown goes slack in the troughs. (At 2 m the
-    # least tension was marginal, 89 N against the 98 N slack threshold, and 197 N after the
-    # fourteenth session's chord change: the path through the lumped steps decides it. At
-    # 2.2 m both codes go slack twice.) Slack must be
+    # least tension is marginal: 89 N against the 98 N slack threshold without the chord across
+    # time steps (cable.step), 197 N with it, so the path through the lumped steps decides it.
+    # At 2.2 m both go slack twice.) Slack must be
     # reported, and every step taken: by the shooting, or by the lumped step through slack --
     # no quasi-static restart, no failed or non-finite step -- with finite output. (A faster
-    # drop, 2.5 m at 4 s, slams the chain onto the seabed at 3-4 m/s and still fails a step or
-    # two: docs/theory/cable.md section 9; one since the lumped step's alpha = 1 retry.)
+    # drop, 2.5 m at 4 s, slams the chain onto the seabed at 3-4 m/s: docs/theory/cable.md
+    # section 9 has its measured lumped steps and retries; not pinned by a test.)
     from tetherdyn.cable import Seabed, SinusoidalMotion, simulate_line
 
     chain = LineType(0.0396, 9.63, 1.33, 0.64, 1.0, 0.5, law=ElasticLaw(4.13e7))

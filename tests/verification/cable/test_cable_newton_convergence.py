@@ -56,8 +56,9 @@ def test_converged_step_accelerations_are_within_the_tolerance():
         worst_t = max(worst_t, float(np.max(np.abs(state[1][:, 3:6] - tight[1][:, 3:6]))))
         state, work = tight, tight_work  # go on from the tightly converged step
     # the stopping rule bounds the last Newton change to tol ACCEL_REF in acceleration (9.8e-3
-    # m/s^2); the error left after it is smaller still (measured 8e-4 m/s^2; 0.12 before)
+    # m/s^2); the error left after it is smaller still (measured 8e-4 m/s^2; 0.12 with position
+    # changes judged against the line length)
     assert worst_a < TOL * ACCEL_REF, worst_a
     # tensions: within 10 N of the tight solve, 0.06 % of the 16 kN tension range of the run
-    # (measured 0.1 N; 257 N before)
+    # (measured 0.1 N; 257 N with that rule)
     assert worst_t < 10.0, worst_t

@@ -70,9 +70,9 @@ def test_snap_load_matches_axial_impedance():
 
 
 def test_damped_run_at_large_step_has_no_failed_step():
-    # alpha = 0.6 damps the unresolved axial modes (period 0.16 s < dt = 0.2 s). It failed
-    # steps until the line search started its trials' stage equations from the iterate's
-    # roots (cable.shooting.solve_bvp; third session)
+    # alpha = 0.6 damps the unresolved axial modes (period 0.16 s < dt = 0.2 s). It needs the
+    # line search to start its trials' stage equations from the iterate's roots
+    # (cable.shooting.solve_bvp); started from a rejected trial's roots it fails steps
     run = _run(0.2, 0.6, 40.0)
     assert not _failed(run)
     assert np.all(np.isfinite(run.tension_end_magnitude))
@@ -80,9 +80,8 @@ def test_damped_run_at_large_step_has_no_failed_step():
 
 
 @pytest.mark.xfail(strict=True, reason="open: the alpha = 1/2 unramped snap at dt > axial period "
-                   "has failed steps of the direct method (ninth session: 41 taken by the "
-                   "lumped-mass step through slack, 1 quasi-static restart); bdf2 runs it "
-                   "clean")
+                   "has failed steps of the direct method (taken by the lumped-mass step "
+                   "through slack, or by a quasi-static restart); bdf2 runs it clean")
 def test_unramped_snap_at_trapezoidal_has_no_failed_step():
     run = _run(0.2, 0.5, 12.0)
     assert not _failed(run)
@@ -91,7 +90,8 @@ def test_unramped_snap_at_trapezoidal_has_no_failed_step():
 
 @pytest.mark.slow
 def test_two_leg_disc_in_waves_has_no_failed_line_solve():
-    # failed from 4-8 s before the stage Newton was globalized (tetherdyn.cable.collocation)
+    # without the globalized stage Newton (tetherdyn.cable.collocation) the legs' solves fail
+    # from 4-8 s
     sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "coupling"))
     from coupling_cases import two_leg_disc
 

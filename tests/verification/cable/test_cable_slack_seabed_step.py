@@ -1,25 +1,27 @@
-"""A chain lying slack on the seabed: the step that failed every treatment is now taken.
+"""A chain lying slack on the seabed: the lumped step retried with alpha = 1 takes a step that
+every other treatment fails.
 
 The state is leg_1 of the bundled example ``three_leg_buoy_jonswap_current`` (120 m of 22 mm
 chain, 41 points, 140 substeps, BDF2, dt 0.2 s, its JONSWAP sea, current and seabed), saved
-from a coupled run at 446.8 s (tetherdyn 9398487 plus a checkpointing script, eleventh session;
+from a coupled run at 446.8 s (tetherdyn 9398487, with a script wrapping
+``coupling.kernel.run_block`` that saved the kernel's whole state before every step;
 ``data/three_leg_leg1_447s.npz``: the packed line, the Newmark history without the sea memo,
 the shape and the end positions of the step to 447.0 s that the coupled loop asked for). About
 30 links lie on the seabed at zero tension and exactly their unstretched length; the fairlead
 moves 7.6 cm over the step.
 
-On that code every treatment of this step failed: the shooting (its start cannot be evaluated:
+At 9398487 every treatment of this step fails: the shooting (its start cannot be evaluated:
 the collocation stage equations have no solution by the slack links), the tension trust region,
 the alpha = 1 retry, the lumped-mass step at BDF2 (its projected Newton stalls, the line search
 cut to nothing at merit 0.13, the largest residual 0.4 at the fairlead link) and the
-quasi-static restart. The coupled run recorded ``line_non_finite`` and reset the leg's
+quasi-static restart. The coupled run there recorded ``line_non_finite`` and reset the leg's
 velocities, and the fairlead tension jumped from 3.5 kN to 5.9 kN and then to 0.4 kN. The lumped
 step retried with alpha = 1 (``tetherdyn.cable.step.line_step``) converges in 116 iterations.
-This test fails on 9398487, the code before that retry (status 4, non-finite).
+This test fails on 9398487, which has no such retry (status 4, non-finite).
 
 This is a robustness regression, not a physics comparison: its reference is the lumped step's
 own convergence criterion (scaled residual below the thesis's 1e-3), the prescribed end
-positions, and a factor-2 bound on the fairlead tension's change over one step. With the fix,
+positions, and a factor-2 bound on the fairlead tension's change over one step. With the retry,
 the coupled run's fairlead tension goes 2.9, 3.5, 4.2, 5.1, 6.5 kN over 446.6-447.4 s.
 """
 

@@ -120,9 +120,9 @@ def test_folded_line_between_two_points_on_a_vertical():
 @pytest.mark.slow
 def test_stiff_seabed_catenary():
     # validation-refs 1, case B with a stiff foundation k = 1e8 N/m/m (sinks w/k = 10 um, less
-    # than the default finite-difference step 1e-7 L = 25 um: stalled before statics.py scaled
-    # it to the penetration). 6 143 substep nodes, 48 Newton iterations: 34-88 s measured on
-    # the loaded shared 2-core machine
+    # than the default finite-difference step 1e-7 L = 25 um: Newton stalls unless statics.py
+    # bounds that step by the penetration). 6 143 substep nodes, 48 Newton iterations: 34-88 s
+    # measured on the loaded shared 2-core machine
     k = 1e8
     env = empty_env(50.0, 1025.0, 9.81)
     lt = LineType(0.1, 1000.0 / 9.81, 0.0, 0.0, 0.0, law=ElasticLaw(5e8), weight_per_length=1e3)

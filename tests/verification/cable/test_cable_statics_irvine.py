@@ -149,8 +149,8 @@ def test_taut_line_anchored_on_the_seabed_is_irvine_without_contact():
     # 30.7 kN against the line's submerged weight w L = 11.2 kN): the seabed carries nothing, so
     # the statics is Irvine's suspended elastic catenary (cable.catenary, itself pinned to the
     # published cases above in test_catenary_closed_form.py), to 1e-6 as the suspended cases;
-    # and the layout gives it no foundation substeps (pack.interval_stats: one substep per
-    # interval, 41 nodes; before the fourteenth session the anchor's intervals got them).
+    # and the layout gives it no foundation substeps (pack.interval_stats counts a node as in
+    # contact only where the line rests or may come to rest: one substep per interval, 41 nodes).
     from tetherdyn.cable.catenary import solve_catenary
 
     w, ea, length, x_f, z_f = 84.0, 1e8, 133.0, 94.0, 94.0

@@ -85,9 +85,10 @@ def test_trapezoidal_snap_failure_is_recovered_and_reported():
     # alpha = 1/2 at dt = 0.2 s: the shooting cannot take some steps (the undamped unresolved
     # axial modes, the line going slack); each is reported with its time and taken by a fallback
     # -- the alpha = 1 retry, the lumped-mass step or a quasi-static restart -- instead of
-    # freezing (before: non_finite on every later step). Which fallback varies with the solver:
-    # since the thirteenth session's predicted stage slopes no step needs a restart (12 lumped
-    # steps, 2 alpha = 1 retries; before: 47 lumped, 1 restart).
+    # freezing (a non-converged iterate accepted as the step gives non_finite on every later
+    # step). Which fallback varies with the solver: with predicted stage slopes
+    # (cable.shooting.shoot_segment) no step needs a restart (12 lumped steps, 2 alpha = 1
+    # retries; without them 47 lumped, 1 restart).
     run = simulate_line(ROPE, 80.0, _env(), start=ANCHOR, end=SNAP, dt=0.2, duration=24.0,
                         n_points=21, alpha=0.5)
     taken = [e for e in run.events

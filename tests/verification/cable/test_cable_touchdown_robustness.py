@@ -7,14 +7,14 @@ its fairlead driven along the path that the coupled run gave it
 0.44 m/s; the least tension, at the touchdown, falls from 1.55 to 0.88 kN and the anchor
 tension from 1.7 to 1.0 kN within 0.8 s.
 
-Before the tension trust region (``tetherdyn.cable.shooting.tension_trust``, the retry in
-``tetherdyn.cable.step.line_step``) the shooting Newton failed there (29.2 s and 29.6-30.4 s):
-its full steps took the resting chain's tension near the touchdown down to 100-200 N, where the
+Without the tension trust region (``tetherdyn.cable.shooting.tension_trust``, the retry in
+``tetherdyn.cable.step.line_step``) the shooting Newton fails there (29.2 s and 29.6-30.4 s):
+its full steps take the resting chain's tension near the touchdown down to 100-200 N, where the
 layout sized for half the static tension (about 2.7 kN) no longer resolves the foundation's boundary
-layer, the collocation stage equations had no solution for part of the search direction, and
-the line search stalled; 6 steps of 29.2-30.4 s failed (5 quasi-static restarts, which jolted
-the fairlead tension from 7.2 to 2.2 kN and back within 0.4 s). This test fails on that code
-(27fab30) with exactly those steps.
+layer, the collocation stage equations have no solution for part of the search direction, and
+the line search stalls; 6 steps of 29.2-30.4 s fail (5 quasi-static restarts, which jolt
+the fairlead tension from 7.2 to 2.2 kN and back within 0.4 s). This test fails on 27fab30,
+which has no trust region, with exactly those steps.
 
 Reference: the solver's own convergence criterion (Newton tolerance 1e-3, the thesis's), met
 at every step without a retry at alpha = 1 or a restart (one such step is tolerated, see the
@@ -51,7 +51,7 @@ def test_chain_on_the_seabed_converges_every_step_while_the_fairlead_descends():
     # every step converged at the requested scheme: no alpha = 1 retry (5), no restart (6).
     # Measured: none. One is tolerated because these steps sit by a fold of the stage
     # equations, where a 24 micrometre change decides solvability, so a CPU that rounds
-    # differently (another SIMD width) may take another Newton path; the old code fails 6.
+    # differently (another SIMD width) may take another Newton path; 27fab30 fails 6.
     bad = np.nonzero(run.step_status != 0)[0]
     assert bad.size <= 1, run.time[bad]
     failed = [e for e in run.events if e.kind in ("quasi_static_restart", "damped_step",

@@ -30,8 +30,7 @@ def _run(heading, tol=1e-3, duration=4.0):
 @pytest.fixture(scope="module")
 def runs():
     # 45 degrees over two wave periods (12 s). With the tangent interpolation one step missed
-    # coupling convergence at 7.4 s (measured), and before the line-solver fixes of the third
-    # session the line solves failed from 4.2 s on; with the consistent profile every step
+    # coupling convergence at 7.4 s (measured); with the consistent profile every step
     # converges (docs/theory/coupling.md)
     return _run(0.0, tol=1e-7), _run(math.pi / 4, duration=12.0)
 

@@ -80,8 +80,8 @@ def _series(run) -> dict[str, np.ndarray]:
 
 
 # measured max |small - large| / range(large) over the last 15 s, in %, with the small-angle
-# mass matrix rotated with theta (T M_b T^T). With the matrix in body axes taken as global (the
-# code before this test) the spar was at heave 1.05, surge 0.99, pitch 0.77, tensions 1.07 (last
+# mass matrix rotated with theta (T M_b T^T). With the matrix in body axes taken as global the
+# spar was at heave 1.05, surge 0.99, pitch 0.77, tensions 1.07 (last
 # 20 s): the tilted anisotropic added mass (C_A11 0.039 against C_A22 0.939) gave a mean
 # set-down of 0.4 mm (0.26 % of the heave range) and a second harmonic in heave
 MEASURED = {

@@ -87,7 +87,7 @@ def _full_thesis_run(name: str, tmp_path: Path):
 def test_chapter5_oblique_waves_full_thesis_run(tmp_path: Path) -> None:
     # The shipped 45-degree two-leg case over 100 s. Its legs are heavier than the disc; with
     # the tangent interpolation this run had 46 failed line solves and the roll reached
-    # 0.59 rad, the yaw 1.2 rad (fourth session). With the consistent profile (default) every
+    # 0.59 rad, the yaw 1.2 rad (docs/examples.md). With the consistent profile (default) every
     # step must converge with no failed line solve.
     ds = _full_thesis_run("two_leg_disc_45deg", tmp_path)
     # The disc (8 ft, 1/41 of the 330 ft wave length) pitches and rolls well below resonance
@@ -104,9 +104,10 @@ def test_chapter5_oblique_waves_full_thesis_run(tmp_path: Path) -> None:
 @pytest.mark.slow
 def test_chapter5_waves_in_the_legs_plane_full_thesis_run(tmp_path: Path) -> None:
     # The shipped 90-degree case over 100 s: waves along +y, in the legs' plane, where the
-    # touchdown of the down-wave leg moves most. Before the smooth seabed-damping ramp (sixth
-    # session) leg 2 had 6 failed solves here (5 quasi-static restarts from 26.5 s) and the
-    # fairlead tensions then alternated step to step by ~1000 N.
+    # touchdown of the down-wave leg moves most. With a linear seabed-damping ramp instead of
+    # the smooth step (cable.rhs.damping_ramp) leg 2 had 6 failed solves here (5 quasi-static
+    # restarts from 26.5 s) and the fairlead tensions then alternated step to step by ~1000 N
+    # (docs/examples.md).
     ds = _full_thesis_run("two_leg_disc_90deg", tmp_path)
     # The disc rotates in the legs' plane (about x: "roll") and follows the wave slope k H / 2
     # quasi-statically, as at 45 degrees (measured 0.028 rad); bound 1.5 k H / 2.
@@ -120,11 +121,11 @@ def test_chapter5_waves_in_the_legs_plane_full_thesis_run(tmp_path: Path) -> Non
     # second differences of (omega dt)^2 = 0.15 times its amplitude, 0.08 times its range; the
     # tension's response has higher harmonics (measured 0.18 and 0.15 of the range with the
     # tolerance at 1e-6). At the case's tolerance, 1e-3, the tensions also carry the Newton's
-    # stopping error, which depends on the Newton's path: two paths that part at 35 s (the
-    # thirteenth session's predicted stage slopes; both runs converged at every step) end 0.6 %
-    # and 4.2 % of the range from the 1e-6 run, and the second differences of such an error
-    # reach 4 times it (0.17). So the bound is 0.4 of the range. The alternation before the
-    # smooth ramp had second differences of 1.1 and 1.5 times the range.
+    # stopping error, which depends on the Newton's path: two paths that part at 35 s (with and
+    # without the predicted stage slopes of cable.shooting.shoot_segment; both runs converged at
+    # every step) end 0.6 % and 4.2 % of the range from the 1e-6 run, and the second differences
+    # of such an error reach 4 times it (0.17). So the bound is 0.4 of the range. The alternation
+    # with the linear ramp had second differences of 1.1 and 1.5 times the range.
     ten = ds["tension"].sel(end="terminal").values[100:]  # t >= 50 s, full wave height
     d2 = np.abs(np.diff(ten, n=2, axis=0)).max(axis=0)
     rng = ten.max(axis=0) - ten.min(axis=0)
