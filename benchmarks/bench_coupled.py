@@ -93,7 +93,7 @@ def chapter5(n: int) -> None:
 
 def three_leg_sea(n: int) -> None:
     """The shipped three-leg example, n steps: exact sea, expanded sea, still water."""
-    from tetherdyn.waves.field import X_RADIUS, empty_env
+    from tetherdyn.waves.field import DEPTH, RHO, X_RADIUS, G, empty_env
 
     prep = prepare_run(load_case(example_path("three_leg_buoy_jonswap_current")))
     kw = dict(prep.coupling)
@@ -101,9 +101,9 @@ def three_leg_sea(n: int) -> None:
     sub = kw.pop("substeps")
     dt = prep.settings.time_step
     k = prep.system.kernel_env
-    exact = k[:1] + (k[1].copy(),) + k[2:]
-    exact[1][X_RADIUS] = 0.0
-    calm = empty_env(k[1][0], k[1][2], k[1][1])
+    exact = k._replace(rpar=k.rpar.copy())
+    exact.rpar[X_RADIUS] = 0.0
+    calm = empty_env(k.rpar[DEPTH], k.rpar[RHO], k.rpar[G])
     walls = {}
     for name, env in (("expanded", k), ("exact", exact), ("still water", calm)):
         w, run = timed(replace(prep.system, env=env), dt, n, sub, prep.initial, interp, **kw)

@@ -266,7 +266,7 @@ def added_mass_body(bp, rho, v_wet, out):
 
     Parameters
     ----------
-    bp : tuple
+    bp : BuoyParams
         Packed buoy (:mod:`tetherdyn.buoy.params`).
     rho : float
         Water density [kg/m^3].
@@ -275,7 +275,7 @@ def added_mass_body(bp, rho, v_wet, out):
     out : (6, 6) float64 array
         Output [kg, kg m, kg m^2].
     """
-    ipar, rpar, c = bp[0], bp[1], bp[3]
+    ipar, rpar, c = bp.ipar, bp.rpar, bp.amass
     vol = v_wet if ipar[6] == 1 else rpar[14]
     for i in range(6):
         for j in range(6):

@@ -94,7 +94,7 @@ def static_equilibrium(
     ----------
     spec : BuoySpec
         The buoy.
-    env : tuple
+    env : PackedEnv
         Packed environment (:mod:`tetherdyn.waves.field`) with density and gravity.
     tether_forces : array_like (n_points, 3), optional
         Constant forces on the buoy at its attachment points, global axes [N].
@@ -108,8 +108,8 @@ def static_equilibrium(
     Equilibrium
     """
     bp = pack_buoy(spec).bp
-    rho, g = float(env[1][RHO]), float(env[1][G])
-    n_att = bp[4].shape[0]
+    rho, g = float(env.rpar[RHO]), float(env.rpar[G])
+    n_att = bp.attach.shape[0]
     if tether_forces is None:
         forces = np.zeros((n_att, 3))
     else:
@@ -117,8 +117,8 @@ def static_equilibrium(
         if forces.shape[0] != n_att:
             raise InputError("tether_forces", forces.shape,
                              f"one force per attachment point ({n_att}, 3) [N]")
-    keel = float(bp[1][R_KEEL])
-    mass = float(bp[1][R_MASS])
+    keel = float(bp.rpar[R_KEEL])
+    mass = float(bp.rpar[R_MASS])
     hgt = float(spec.shape.height)
     q0 = np.array([1.0, 0.0, 0.0, 0.0])
     size = max(hgt, 2.0 * float(spec.shape.max_radius))

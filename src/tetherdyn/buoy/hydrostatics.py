@@ -186,7 +186,7 @@ def axial_hydrostatics(kind, sr, prof, keel, tan_max, env, r, rot, t):
         Keel position z'_K in the body frame [m].
     tan_max : float
         Cap on |tan(theta_rel)| [-].
-    env : tuple
+    env : PackedEnv
         Environment (:mod:`tetherdyn.waves.field`).
     r : (3,) array
         Position of G, global [m].
@@ -201,7 +201,7 @@ def axial_hydrostatics(kind, sr, prof, keel, tan_max, env, r, rot, t):
         Force [N] and moment about G [N m], global; wetted volume [m^3]; wet axial interval [m].
     """
     hgt = sr[2]
-    rho, g = env[1][RHO], env[1][G]
+    rho, g = env.rpar[RHO], env.rpar[G]
     nx, ny, nz, sk, c, zw = local_plane(kind, sr, prof, keel, env, r, rot, t)
     lo, hi = wet_interval(hgt, sk, c, zw)
     v1, m1, _ = cumulative(kind, sr, prof, hi)
@@ -328,7 +328,7 @@ def exact_hydrostatics(kind, sr, prof, keel, n_slices, env, r, rot, t):
         interval [m] (for the strip loads).
     """
     hgt = sr[2]
-    rho, g = env[1][RHO], env[1][G]
+    rho, g = env.rpar[RHO], env.rpar[G]
     nx, ny, nz, sk, c, zw = local_plane(kind, sr, prof, keel, env, r, rot, t)
     lo_ax, hi_ax = wet_interval(hgt, sk, c, zw)
     ex, ey, ez = rot[0, 2], rot[1, 2], rot[2, 2]
@@ -403,7 +403,7 @@ def hydrostatic_load(bp, env, r, rot, t):
 
     Returns ``(Fx, Fy, Fz, Mx, My, Mz, V, lo, hi)`` as :func:`axial_hydrostatics`.
     """
-    ipar, rpar, prof = bp[0], bp[1], bp[2]
+    ipar, rpar, prof = bp.ipar, bp.rpar, bp.prof
     sr = rpar[8:11]
     if ipar[1] == 1:
         return exact_hydrostatics(ipar[0], sr, prof, rpar[7], ipar[5], env, r, rot, t)

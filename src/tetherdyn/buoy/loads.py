@@ -53,13 +53,13 @@ def _arm(rot, px, py, pz):
 @njit
 def weight_load(bp, env):
     """Dry weight at G (2.3): :math:`F = -M g e_z`, no moment about G."""
-    return 0.0, 0.0, -bp[1][0] * env[1][G], 0.0, 0.0, 0.0
+    return 0.0, 0.0, -bp.rpar[0] * env.rpar[G], 0.0, 0.0, 0.0
 
 
 @njit
 def _added_part(bp, rho, vs, rot, ax, ay, az):
     """Added-mass part of the fluid-inertia load, :math:`R\\,\\rho V C_G[:, 0:3]\\,R^T \\dot u`."""
-    c = bp[3]
+    c = bp.amass
     ub0 = rot[0, 0] * ax + rot[1, 0] * ay + rot[2, 0] * az
     ub1 = rot[0, 1] * ax + rot[1, 1] * ay + rot[2, 1] * az
     ub2 = rot[0, 2] * ax + rot[1, 2] * ay + rot[2, 2] * az
@@ -78,7 +78,7 @@ def _added_part(bp, rho, vs, rot, ax, ay, az):
 @njit
 def _drag_point(bp, rho, rot, qx, qy, qz, a_perp, a_par):
     """Per-body-axis drag :math:`\\tfrac12\\rho C_{D,i} A_{D,i} |q| q_i`, global force (A.6)."""
-    rpar = bp[1]
+    rpar = bp.rpar
     qb0 = rot[0, 0] * qx + rot[1, 0] * qy + rot[2, 0] * qz
     qb1 = rot[0, 1] * qx + rot[1, 1] * qy + rot[2, 1] * qz
     qb2 = rot[0, 2] * qx + rot[1, 2] * qy + rot[2, 2] * qz
@@ -114,11 +114,11 @@ def froude_krylov_spread_moment(bp, env, rot, t, lo, hi, bx, by, bz):
     :math:`\\pm r_{max}/2` along :math:`m_i`; :math:`J` by the midpoint rule on
     ``ipar[I_NSTRIPS]`` strips.
     """
-    ipar, rpar, prof = bp[0], bp[1], bp[2]
+    ipar, rpar, prof = bp.ipar, bp.rpar, bp.prof
     kind = ipar[0]
     sr = rpar[8:11]
-    rho = env[1][RHO]
-    zfloor = -env[1][DEPTH]
+    rho = env.rpar[RHO]
+    zfloor = -env.rpar[DEPTH]
     n = ipar[4]
     dz = (hi - lo) / n
     jj = 0.0
@@ -171,11 +171,11 @@ def hydrodynamic_load(bp, env, r, rot, v, omega, t, lo, hi, want_drag, want_iner
 
     Returns ``(Fx, Fy, Fz, Mx, My, Mz)`` [N, N m].
     """
-    ipar, rpar, prof = bp[0], bp[1], bp[2]
+    ipar, rpar, prof = bp.ipar, bp.rpar, bp.prof
     kind = ipar[0]
     sr = rpar[8:11]
     keel = rpar[7]
-    rho = env[1][RHO]
+    rho = env.rpar[RHO]
     fx = fy = fz = mx = my = mz = 0.0
     if hi <= lo:
         return fx, fy, fz, mx, my, mz
@@ -189,7 +189,7 @@ def hydrodynamic_load(bp, env, r, rot, v, omega, t, lo, hi, want_drag, want_iner
     bx, by, bz = r[0] + arm_b * ex, r[1] + arm_b * ey, r[2] + arm_b * ez
     # a part of the hull below the seabed (a diverging or grounded buoy) queries the water at
     # the bed, as the line kernels do (cable/rhs.py), never the wave field below it
-    zfloor = -env[1][DEPTH]
+    zfloor = -env.rpar[DEPTH]
     ubx, uby, ubz, abx, aby, abz = fluid_kinematics(env, bx, by, max(bz, zfloor), t)
     wx, wy, wz = _cross(omega[0], omega[1], omega[2], arm_b * ex, arm_b * ey, arm_b * ez)
     qbx, qby, qbz = ubx - v[0] - wx, uby - v[1] - wy, ubz - v[2] - wz
@@ -280,7 +280,7 @@ def hydrodynamic_load(bp, env, r, rot, v, omega, t, lo, hi, want_drag, want_iner
 @njit
 def concentrated_load_force(bp, j, rot, t):
     """Force [N] of concentrated load j at time t, global axes (2.2.4)."""
-    cl_int, cl_real, tab = bp[5], bp[6], bp[7]
+    cl_int, cl_real, tab = bp.cl_int, bp.cl_real, bp.cl_table
     kind, frame = cl_int[j, 0], cl_int[j, 1]
     f0, f1, f2 = cl_real[j, 3], cl_real[j, 4], cl_real[j, 5]
     if kind == 1:
@@ -312,9 +312,9 @@ def concentrated_load_force(bp, j, rot, t):
 @njit
 def concentrated_loads(bp, rot, t):
     """Sum of the concentrated loads (2.2.4) with moments :math:`(R s'_j)\\times F_j` (2.2)."""
-    cl_real = bp[6]
+    cl_real = bp.cl_real
     fx = fy = fz = mx = my = mz = 0.0
-    for j in range(bp[0][8]):
+    for j in range(bp.ipar[8]):
         f0, f1, f2 = concentrated_load_force(bp, j, rot, t)
         lx, ly, lz = _arm(rot, cl_real[j, 0], cl_real[j, 1], cl_real[j, 2])
         cx, cy, cz = _cross(lx, ly, lz, f0, f1, f2)
@@ -333,9 +333,9 @@ def wind_loads(bp, env, r, rot, v, omega, t):
 
     Zero while the point is below the local free surface :math:`\\eta(x_p, y_p, t)`.
     """
-    wind = bp[8]
+    wind = bp.wind
     fx = fy = fz = mx = my = mz = 0.0
-    for j in range(bp[0][9]):
+    for j in range(bp.ipar[9]):
         lx, ly, lz = _arm(rot, wind[j, 0], wind[j, 1], wind[j, 2])
         if r[2] + lz <= elevation(env, r[0] + lx, r[1] + ly, t):
             continue
@@ -361,7 +361,7 @@ def tether_loads(bp, rot, tether_points_forces):
     global [N] (:math:`-T_j(L)` for a line ending at the buoy). Moment
     :math:`\\sum_j (R s'_{T_j}) \\times F_j`.
     """
-    att = bp[4]
+    att = bp.attach
     if tether_points_forces.shape[0] != att.shape[0]:
         raise ValueError("tether_points_forces must have one row per attachment point")
     fx = fy = fz = mx = my = mz = 0.0

@@ -1,8 +1,8 @@
 """Pack a :class:`~tetherdyn.buoy.spec.BuoySpec` into the flat arrays the load kernels read.
 
-Packed layout ``bp`` (a tuple; never changes during a run)
------------------------------------------------------------
-``bp = (ipar, rpar, prof, amass, attach, cl_int, cl_real, cl_table, wind)``
+Packed layout ``bp`` (a :class:`BuoyParams` named tuple; never changes during a run)
+------------------------------------------------------------------------------------
+``bp = BuoyParams(ipar, rpar, prof, amass, attach, cl_int, cl_real, cl_table, wind)``
 
 * ``ipar`` int64[16], indices ``I_*``:
   ``I_SHAPE`` (:class:`~tetherdyn.enums.BuoyShape`), ``I_HYDRO``
@@ -33,6 +33,7 @@ Packed layout ``bp`` (a tuple; never changes during a run)
 
 from __future__ import annotations
 
+from collections import namedtuple
 from dataclasses import dataclass
 
 import numpy as np
@@ -40,6 +41,9 @@ import numpy as np
 from tetherdyn.buoy.added_mass import resolve_added_mass
 from tetherdyn.buoy.spec import BuoySpec
 from tetherdyn.enums import AddedMassScaling, Hydrostatics, LoadFrame, LoadIntegration, LoadTime
+
+#: The packed buoy of the module docstring (field access compiles like indexing).
+BuoyParams = namedtuple("BuoyParams", "ipar rpar prof amass attach cl_int cl_real cl_table wind")
 
 I_SHAPE, I_HYDRO, I_DRAG, I_INERTIA, I_NSTRIPS, I_NSLICES, I_AMSCALE = 0, 1, 2, 3, 4, 5, 6
 I_NATT, I_NCL, I_NWIND = 7, 8, 9
@@ -60,7 +64,7 @@ class PackedBuoy:
 
     Attributes
     ----------
-    bp : tuple
+    bp : BuoyParams
         The packed tuple (module docstring).
     added_mass_sources : dict
         Source of every added-mass coefficient (``"user"``, ``"lamb_spheroid"``,
@@ -69,7 +73,7 @@ class PackedBuoy:
         Body z' [m] of the point the coefficients referred to before transformation to G.
     """
 
-    bp: tuple
+    bp: BuoyParams
     added_mass_sources: dict
     added_mass_reference_z: float
 
@@ -145,7 +149,7 @@ def pack_buoy(spec: BuoySpec) -> PackedBuoy:
         wind[j, 7] = w.air_density
     ipar[I_NWIND] = wind.shape[0]
 
-    bp = (
+    bp = BuoyParams(
         ipar,
         rpar,
         np.ascontiguousarray(prof),

@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 
 from tetherdyn.buoy import time_loop as tl
-from tetherdyn.buoy.params import R_IXX, R_IXY, R_IXZ, R_IYY, R_IYZ, R_IZZ, R_MASS
+from tetherdyn.buoy.params import R_IXX, R_IXY, R_IXZ, R_IYY, R_IYZ, R_IZZ, R_MASS, BuoyParams
 from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W, N_STATE
 from tetherdyn.errors import InputError
 from tetherdyn.integrate.schemes import scheme_code
@@ -171,16 +171,16 @@ def _resolve(body: Any, env: Any) -> tuple[int, np.ndarray, Any, Any, np.ndarray
         raise InputError("env", env, "an environment tuple (tetherdyn.waves.field) for a buoy")
     bp = packed_buoy(body)
     arr = np.zeros(tl.N_BODY)
-    rpar = bp[1]
+    rpar = bp.rpar
     arr[tl.B_MASS] = rpar[R_MASS]
     ixx, iyy, izz = rpar[R_IXX], rpar[R_IYY], rpar[R_IZZ]
     ixy, ixz, iyz = rpar[R_IXY], rpar[R_IXZ], rpar[R_IYZ]
     arr[tl.B_INERTIA : tl.B_INERTIA + 9] = [ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz]
-    return tl.HYDRO, arr, bp, env, np.ascontiguousarray(bp[4], dtype=np.float64)
+    return tl.HYDRO, arr, bp, env, np.ascontiguousarray(bp.attach, dtype=np.float64)
 
 
 @functools.cache
-def _placeholder_bp() -> tuple:
+def _placeholder_bp() -> BuoyParams:
     """A packed buoy of the right kernel types, unused by the FREE and LINEAR load models (one
     compiled specialization of the loop then serves every load model)."""
     from tetherdyn.buoy.params import pack_buoy
@@ -194,7 +194,7 @@ def _placeholder_bp() -> tuple:
     return pack_buoy(spec).bp
 
 
-def packed_buoy(body: Any) -> tuple:
+def packed_buoy(body: Any) -> BuoyParams:
     """The packed buoy tuple ``bp`` of a BuoySpec, a PackedBuoy or an already packed tuple."""
     from tetherdyn.buoy.params import PackedBuoy, pack_buoy
     from tetherdyn.buoy.spec import BuoySpec
@@ -203,8 +203,10 @@ def packed_buoy(body: Any) -> tuple:
         return pack_buoy(body).bp
     if isinstance(body, PackedBuoy):
         return body.bp
-    if isinstance(body, tuple) and len(body) == 9:
+    if isinstance(body, BuoyParams):
         return body
+    if isinstance(body, tuple) and len(body) == len(BuoyParams._fields):
+        return BuoyParams(*body)
     raise InputError("body", type(body).__name__,
                      "a BuoySpec, PackedBuoy, packed buoy tuple or RigidBodyProperties")
 
@@ -233,7 +235,7 @@ def simulate_buoy(
     body : BuoySpec, packed buoy parameters, or RigidBodyProperties
         The buoy (hydrostatics, added mass and loads of :mod:`tetherdyn.buoy`), or a bare rigid
         body without hydrodynamics.
-    env : tuple, optional
+    env : PackedEnv, optional
         Packed environment (:mod:`tetherdyn.waves.field`); required for a buoy.
     dt : float
         Output step [s]; the buoy is integrated with ``dt / substeps``.

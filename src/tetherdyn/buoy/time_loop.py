@@ -21,6 +21,7 @@ x_0 (6)]``.
 from __future__ import annotations
 
 import math
+from collections import namedtuple
 
 import numpy as np
 
@@ -96,11 +97,11 @@ def interpolate_forces(tt, tf, t, out):
 def _hydro_loads_into(bp, env, y, t, forces, ws):
     """All loads of :mod:`tetherdyn.buoy.loads` and the added mass at this immersion, into ``ws``.
 
-    Loads (global, about G) go to ``ws[3]``; the 6x6 added mass about G in body axes
+    Loads (global, about G) go to ``ws.loads``; the 6x6 added mass about G in body axes
     (:func:`tetherdyn.buoy.added_mass.added_mass_body`, scaled by the wetted volume if the buoy
-    says so) to ``ws[1]``.
+    says so) to ``ws.added_mass``.
     """
-    added, loads, rot, kin, out8 = ws[1], ws[3], ws[5], ws[6], ws[7]
+    added, loads, rot, kin, out8 = ws.added_mass, ws.loads, ws.rot, ws.kin, ws.load_out
     p = y[I_P : I_P + 4]
     rotation_matrix_into(p, rot)
     wx, wy, wz = rotate(p, y[I_W], y[I_W + 1], y[I_W + 2])
@@ -111,7 +112,7 @@ def _hydro_loads_into(bp, env, y, t, forces, ws):
     total_loads_into(bp, env, kin[0:3], rot, kin[3:6], kin[6:9], t, forces, out8)
     for i in range(6):
         loads[i] = out8[i]
-    added_mass_body(bp, env[1][RHO], out8[6], added)
+    added_mass_body(bp, env.rpar[RHO], out8[6], added)
 
 
 @njit
@@ -119,9 +120,9 @@ def buoy_rhs(t, y, mode, body, bp, env, attach, tt, tf, ws, out):
     """Right-hand side y' = f(t, y) of the buoy (see :mod:`tetherdyn.buoy.rigid_body`).
 
     ``ws`` is the workspace tuple of :func:`make_workspace`. The accelerations are left in
-    ``ws[4]`` (``r''`` global, ``omega''`` body). Returns False if the mass matrix is singular.
+    ``ws.acc`` (``r''`` global, ``omega''`` body). Returns False if the mass matrix is singular.
     """
-    fbuf, added, work, loads, acc = ws[0], ws[1], ws[2], ws[3], ws[4]
+    fbuf, added, work, loads, acc = ws.tether_force, ws.added_mass, ws.mat6, ws.loads, ws.acc
     interpolate_forces(tt, tf, t, fbuf)
     stiffness_correction(t, y, attach, ws, fbuf)
     p = y[I_P : I_P + 4]
@@ -160,15 +161,21 @@ def buoy_rhs(t, y, mode, body, bp, env, attach, tt, tf, ws, out):
     return ok
 
 
+#: Scratch of :func:`buoy_rhs` for n attachment points: tether forces (n, 3) [N], added mass
+#: (6, 6), a 6x6 work matrix, loads (6,) [N, N m], accelerations (6,) (r'' global [m/s^2],
+#: omega' body [rad/s^2]), rotation matrix (3, 3), kinematics (9,), load output (8,), then the
+#: tether-stiffness correction of :func:`stiffness_correction`: stiffness (n, 3, 3) [N/m],
+#: reference path (n, 6) [m], control (3,) = (t_n [s], dt [s], on).
+BuoyWork = namedtuple("BuoyWork", "tether_force added_mass mat6 loads acc rot kin load_out "
+                      "stiffness path control")
+
+
 @njit
 def make_workspace(n_points):
-    """Scratch arrays of :func:`buoy_rhs`: (tether forces (n, 3), added mass (6, 6), 6x6 work,
-    loads (6), accelerations (6), rotation matrix (3, 3), kinematics (9), load output (8),
-    then the tether-stiffness correction of :func:`stiffness_correction`: stiffness (n, 3, 3),
-    reference path (n, 6), control (3,) = (t_n, dt, on))."""
-    return (np.zeros((n_points, 3)), np.zeros((6, 6)), np.zeros((6, 6)), np.zeros(6),
-            np.zeros(6), np.zeros((3, 3)), np.zeros(9), np.zeros(8), np.zeros((n_points, 3, 3)),
-            np.zeros((n_points, 6)), np.zeros(3))
+    """The :data:`BuoyWork` of a buoy with ``n_points`` attachment points."""
+    return BuoyWork(np.zeros((n_points, 3)), np.zeros((6, 6)), np.zeros((6, 6)), np.zeros(6),
+                    np.zeros(6), np.zeros((3, 3)), np.zeros(9), np.zeros(8),
+                    np.zeros((n_points, 3, 3)), np.zeros((n_points, 6)), np.zeros(3))
 
 
 @njit
@@ -183,15 +190,15 @@ def stiffness_correction(t, y, attach, ws, forces):
 
     with :math:`\\mathbf x_j(t)` the attachment point of the buoy state y, :math:`\\mathbf
     x_j^n` its position at t_n and :math:`\\mathbf x_j^*` the position the legs were last
-    solved with (whose forces end the interpolant), :math:`\\mathbf K_j` = ``ws[8][j]``
+    solved with (whose forces end the interpolant), :math:`\\mathbf K_j` = ``ws.stiffness[j]``
     (:func:`tetherdyn.cable.step.end_stiffness`, summed over the legs at point j), the path in
-    ``ws[9]``, and ``ws[10] = (t_n, dt, on)``; nothing is added unless ``on``. See
+    ``ws.path``, and ``ws.control = (t_n, dt, on)``; nothing is added unless ``on``. See
     :mod:`tetherdyn.coupling.kernel` and docs/theory/coupling.md.
     """
-    ctl = ws[10]
+    ctl = ws.control
     if ctl[2] == 0.0:
         return
-    kk, path = ws[8], ws[9]
+    kk, path = ws.stiffness, ws.path
     u = min(max((t - ctl[0]) / ctl[1], 0.0), 1.0)
     r, p = y[I_R : I_R + 3], y[I_P : I_P + 4]
     for j in range(attach.shape[0]):
@@ -284,7 +291,7 @@ def run_buoy(y0, t0, dt, n_out, substeps, scheme, rk4_start, tol, max_iter, floo
     ok = buoy_rhs(t0, y, mode, body, bp, env, attach, tt, tf, ws, f0)
     push_history(fhist, f0)
     ys[0] = y
-    accs[0] = ws[4]
+    accs[0] = ws.acc
     if not ok:
         return ys, accs, iters, drift, 0, np.nan, SINGULAR, 0
     bad = 0
@@ -317,5 +324,5 @@ def run_buoy(y0, t0, dt, n_out, substeps, scheme, rk4_start, tol, max_iter, floo
                 return ys, accs, iters, drift, bad, t_bad, NONFINITE, k
         drift[k] = dmax
         ys[k + 1] = y
-        accs[k + 1] = ws[4]
+        accs[k + 1] = ws.acc
     return ys, accs, iters, drift, bad, t_bad, OK, n_out

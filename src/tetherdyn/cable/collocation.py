@@ -131,7 +131,7 @@ def stage_jacobian_fd(props, env, hist, k, dyn, adt, gam, t, st, jj, fst):
     Column steps :data:`FD_REL` times the line length (positions) or the reference tension
     (tensions); ``fst`` (2, 6) holds f at the stage values ``st`` (2, 6).
     """
-    rp, ip, table = props[0], props[1], props[2]
+    rp, ip, table = props.rp, props.ip, props.table
     lref, tref = rp[P_LREF], rp[P_TREF]
     for i in range(2):
         e = 2 * k + i
@@ -170,7 +170,7 @@ def _stage_jacobian(props, env, hist, k, dyn, adt, gam, t, h, st, jj, mm, piv, f
     :data:`WAVE_GRADIENT_SENS`, for the stage Newton if :data:`WAVE_GRADIENT_NEWTON`.
     """
     if ANALYTIC_JACOBIAN:
-        rp, ip, table = props[0], props[1], props[2]
+        rp, ip, table = props.rp, props.ip, props.table
         for i in range(2):
             line_rhs_jacobian(rp, ip, table, env, hist, 2 * k + i, dyn, adt, gam, t,
                               st[i, 0], st[i, 1], st[i, 2], st[i, 3], st[i, 4], st[i, 5],
@@ -194,7 +194,7 @@ def _stage_jacobian(props, env, hist, k, dyn, adt, gam, t, h, st, jj, mm, piv, f
 
 @njit
 def _stage_rhs(props, env, hist, k, dyn, adt, gam, t, st, fst):
-    rp, ip, table = props[0], props[1], props[2]
+    rp, ip, table = props.rp, props.ip, props.table
     for i in range(2):
         f0, f1, f2, f3, f4, f5 = line_rhs(rp, ip, table, env, hist, 2 * k + i, dyn, adt, gam, t,
                                           st[i, 0], st[i, 1], st[i, 2], st[i, 3], st[i, 4],
@@ -207,7 +207,7 @@ def _stage_rhs(props, env, hist, k, dyn, adt, gam, t, st, fst):
 def _residual(props, env, hist, k, dyn, adt, gam, t, y, kk, h, st, fst, bb):
     """Stage residual f(stages) - K into bb[:, 0]; returns its largest scaled entry (inf if not
     finite)."""
-    rp = props[0]
+    rp = props.rp
     lref, tref = rp[P_LREF], rp[P_TREF]
     _stage_values(y, kk, h, st)
     _stage_rhs(props, env, hist, k, dyn, adt, gam, t, st, fst)
@@ -228,7 +228,7 @@ def _residual(props, env, hist, k, dyn, adt, gam, t, y, kk, h, st, fst, bb):
 def _inner(props, env, hist, k, dyn, adt, gam, t, y, kk, cw, jac):
     """Globalized chord-Newton on the stage slopes kk (12,) of substep k.
 
-    The factorized iteration matrix of each substep is kept (``cw[0][k]``, ``cw[5][k]``) and
+    The factorized iteration matrix of each substep is kept (``cw.lu[k]``, ``cw.pivots[k]``) and
     reused by later sweeps; it is refreshed when missing, every :data:`REFRESH` iterations, and
     -- with ``jac`` -- at the solution, where dK/dy is left in cw.B[:, 1:7]. A warm start that
     already satisfies the stage equations costs two right-hand-side evaluations.
@@ -239,11 +239,12 @@ def _inner(props, env, hist, k, dyn, adt, gam, t, y, kk, cw, jac):
     this, a matrix kept from an earlier time level or a strongly nonlinear stage (low tension,
     large drag velocities after a snap) made the iteration diverge.
     """
-    rp = props[0]
-    bb, jj, st, fst, valid, kold, dk = cw[1], cw[2], cw[3], cw[6], cw[7], cw[8], cw[9]
-    mm = cw[0][k]
-    piv = cw[5][k]
-    h = props[3][k + 1] - props[3][k]
+    rp = props.rp
+    bb, jj, st, fst, valid = cw.b, cw.j, cw.stages, cw.rhs, cw.lu_valid
+    kold, dk = cw.last_slopes, cw.step
+    mm = cw.lu[k]
+    piv = cw.pivots[k]
+    h = props.sub_s[k + 1] - props.sub_s[k]
     lref, tref = rp[P_LREF], rp[P_TREF]
     ok = False
     fresh = False
@@ -334,11 +335,11 @@ def gauss_substep(props, env, hist, k, dyn, adt, gam, t, y, yout, cw, jac, dphi)
     stage rhs (2,6), LU valid flags (S,), last slopes (12,), step (12,))``. Returns False if
     the stage equations could not be solved.
     """
-    kk = cw[4][k]
+    kk = cw.slopes[k]
     ok = _inner(props, env, hist, k, dyn, adt, gam, t, y, kk, cw, jac)
     if not ok:
         # restart from the explicit slopes at the node
-        rp, ip, table = props[0], props[1], props[2]
+        rp, ip, table = props.rp, props.ip, props.table
         f0, f1, f2, f3, f4, f5 = line_rhs(rp, ip, table, env, hist, 2 * k, dyn, adt, gam, t,
                                           y[0], y[1], y[2], y[3], y[4], y[5])
         for i in range(2):
@@ -347,11 +348,11 @@ def gauss_substep(props, env, hist, k, dyn, adt, gam, t, y, yout, cw, jac, dphi)
         ok = _inner(props, env, hist, k, dyn, adt, gam, t, y, kk, cw, jac)
         if not ok:
             return False
-    h = props[3][k + 1] - props[3][k]
+    h = props.sub_s[k + 1] - props.sub_s[k]
     for c in range(6):
         yout[c] = y[c] + 0.5 * h * (kk[c] + kk[6 + c])
     if jac:
-        bb = cw[1]
+        bb = cw.b
         for r in range(6):
             for c in range(6):
                 v = 0.5 * h * (bb[r, 1 + c] + bb[6 + r, 1 + c])
@@ -364,7 +365,7 @@ def gauss_substep(props, env, hist, k, dyn, adt, gam, t, y, yout, cw, jac, dphi)
 @njit
 def stage_positions(props, k, y, kk):
     """Positions of the two stage points of substep k (for the Newmark history)."""
-    h = props[3][k + 1] - props[3][k]
+    h = props.sub_s[k + 1] - props.sub_s[k]
     p1x = y[0] + h * (A11 * kk[0] + A12 * kk[6])
     p1y = y[1] + h * (A11 * kk[1] + A12 * kk[7])
     p1z = y[2] + h * (A11 * kk[2] + A12 * kk[8])

@@ -148,8 +148,9 @@ def _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, f, a, jac,
     Unknown (and row) order: r_0, T_0, r_1, T_1, ..., r_S; node rows are the
     force balance / T_ref, link rows the Fischer-Burmeister function; columns are scaled by
     l_ref (positions) and T_ref (tensions). ``lw`` is the lumped work tuple."""
-    rp, ip, table, sub_s = props[0], props[1], props[2], props[3]
-    fseg, kseg, g, gj, tv, jout = lw[0], lw[1], lw[2], lw[3], lw[4], lw[5]
+    rp, ip, table, sub_s = props.rp, props.ip, props.table, props.sub_s
+    fseg, kseg, g, gj = lw.link_force, lw.link_stiffness, lw.node_load, lw.load_jac
+    tv, jout = lw.node_tension, lw.block
     ns = r.shape[0] - 1
     n = 4 * ns + 3
     lref, tref = rp[P_LREF], rp[P_TREF]
@@ -292,11 +293,11 @@ def lumped_step(props, env, state, work, t, adt, gam, bc0, v0, bc1, v1, tol):
 def _newton(props, env, state, work, t, adt, gam, bc0, v0, bc1, v1, tol, smooth):
     """The lumped step's projected Newton with the complementarity ``smooth``
     (:func:`_link_row`); commits on convergence."""
-    hist, ynode, yprev, yseg = state[0], state[1], state[2], state[3]
-    lw = work[24]
-    r, rt, f, ft, dz, a = lw[6], lw[7], lw[8], lw[9], lw[10], lw[11]
-    piv, tl, tlt = lw[12], lw[13], lw[14]
-    rp = props[0]
+    hist, ynode, yprev, yseg = state.hist, state.ynode, state.yprev, state.y
+    lw = work.lumped
+    r, rt, f, ft, dz, a = lw.pos, lw.pos_trial, lw.resid, lw.resid_trial, lw.dz, lw.band
+    piv, tl, tlt = lw.pivots, lw.link_tension, lw.link_tension_trial
+    rp = props.rp
     lref, tref = rp[P_LREF], rp[P_TREF]
     ns = ynode.shape[0] - 1
     n = 4 * ns + 3
@@ -378,10 +379,10 @@ def _newton(props, env, state, work, t, adt, gam, bc0, v0, bc1, v1, tol, smooth)
 def _commit(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, ynode, yprev, yseg, work,
             lw):
     """Advance the state to the converged lumped step: nodes, stage points, history, guesses."""
-    sub_s, seg = props[3], props[4]
-    fseg, g = lw[0], lw[2]
+    sub_s, seg = props.sub_s, props.seg
+    fseg, g = lw.link_force, lw.node_load
     ns = ynode.shape[0] - 1
-    _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, lw[8], lw[11], False, lw,
+    _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, lw.resid, lw.band, False, lw,
               True)
     for k in range(ns + 1):
         for c in range(6):
@@ -396,7 +397,7 @@ def _commit(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, ynode, yprev
             else:
                 tk = 0.5 * (fseg[k - 1, c] + fseg[k, c])
             ynode[k, 3 + c] = tk
-    slopes = work[9]
+    slopes = work.slopes
     for k in range(ns):
         h = sub_s[k + 1] - sub_s[k]
         p = (r[k, 0] + C1 * (r[k + 1, 0] - r[k, 0]), r[k, 1] + C1 * (r[k + 1, 1] - r[k, 1]),
@@ -414,6 +415,6 @@ def _commit(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, ynode, yprev
     for j in range(yseg.shape[0]):
         for c in range(6):
             yseg[j, c] = ynode[seg[j], c]
-    lw[15][0] = 1.0
+    lw.flag[0] = 1.0
 
 

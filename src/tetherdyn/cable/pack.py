@@ -1,6 +1,6 @@
 """Compile a line (type, length, seabed, discretization) into the flat arrays kernels read.
 
-``props = (rp, ip, table, sub_s, seg, outn)``:
+``props`` is a :class:`tetherdyn.cable.state.LineProps` ``(rp, ip, table, sub_s, seg, outn)``:
 
 * ``rp`` float64[N_RP] and ``ip`` int64[N_IP] -- properties, indices in
   :mod:`tetherdyn.cable.rhs` (``P_*``, ``I_*``); law codes from
@@ -78,6 +78,7 @@ from tetherdyn.cable.rhs import (
     P_VREF,
     P_W,
 )
+from tetherdyn.cable.state import LineProps
 from tetherdyn.enums import StrainLaw
 from tetherdyn.errors import InputError
 
@@ -271,20 +272,21 @@ def pack(
     sub_s: NDArray[np.float64],
     seg: NDArray[np.int64],
     outn: NDArray[np.int64],
-) -> tuple:
-    """The ``props`` tuple the kernels take (copies ``rp`` and sets the layout counters)."""
+) -> LineProps:
+    """The :class:`~tetherdyn.cable.state.LineProps` the kernels take (copies ``rp`` and sets
+    the layout counters)."""
     rp = np.array(rp, dtype=np.float64)
     ip = np.array(ip, dtype=np.int64)
     ip[I_NINT] = outn.size - 1
     ip[I_NSUB] = sub_s.size - 1
     ip[I_NSEG] = seg.size - 1
-    return (rp, ip, np.ascontiguousarray(table, dtype=np.float64),
+    return LineProps(rp, ip, np.ascontiguousarray(table, dtype=np.float64),
             np.ascontiguousarray(sub_s, dtype=np.float64), np.ascontiguousarray(seg),
             np.ascontiguousarray(outn))
 
 
 def interval_stats(
-    props: tuple, ynode: NDArray[np.float64], seabed: Seabed | None, margin: float
+    props: LineProps, ynode: NDArray[np.float64], seabed: Seabed | None, margin: float
 ) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
     """Smallest tension and seabed-contact flag per interval of a solved layout.
 
@@ -297,7 +299,7 @@ def interval_stats(
     benchmark line: 0.7 MN against 11 kN), and the foundation's substeps there would only cost.
     The neighbours of contact intervals are flagged too (the touchdown point moves).
     """
-    rp, outn = props[0], props[5]
+    rp, outn = props.rp, props.outn
     tm = np.linalg.norm(ynode[:, 3:6], axis=1)
     n_int = outn.size - 1
     tmin = np.array([tm[outn[i]:outn[i + 1] + 1].min() for i in range(n_int)])

@@ -89,7 +89,7 @@ _Z9 = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 def new_history(n_eval: int, memo: bool = True) -> NDArray[np.float64]:
     """Newmark history of ``n_eval`` evaluation points, at rest.
 
-    With ``memo`` (a sea that is expanded: ``env[1][X_RADIUS] > 0``) it has the empty fluid
+    With ``memo`` (a sea that is expanded: ``env.rpar[X_RADIUS] > 0``) it has the empty fluid
     memos, ``N_HIST`` columns; without, only the Newmark levels (``H_FLUID`` columns: in still
     water or a regular wave the wider rows would only cost memory traffic, about 20 % of a
     still-water line's run time).
@@ -129,11 +129,11 @@ def point_fluid(env, hist, e, rx, ry, rz, t):
         acceleration's gradient [1/s^2] (row-major); and whether those gradients are given
         (False: exact evaluation, gradients not computed).
     """
-    if env[1][X_RADIUS] > 0.0 and hist.shape[1] >= N_HIST:  # cheap test first: still water
+    if env.rpar[X_RADIUS] > 0.0 and hist.shape[1] >= N_HIST:  # cheap test first: still water
         ok, u, g, ga = expanded_kinematics(env, hist, e, H_FLUID, rx, ry, rz, t)
         if ok:
             return u, g, ga, True
-    depth = env[1][DEPTH]
+    depth = env.rpar[DEPTH]
     return fluid_kinematics(env, rx, ry, max(rz, -depth), t), _Z9, _Z9, False
 
 
@@ -326,7 +326,7 @@ def line_rhs(rp, ip, table, env, hist, e, dynamic, adt, gam, t, rx, ry, rz, tx, 
     ----------
     rp, ip, table : ndarray
         Packed line properties (:mod:`tetherdyn.cable.pack`).
-    env : tuple
+    env : PackedEnv
         Packed environment (:mod:`tetherdyn.waves.field`).
     hist : ndarray
         Newmark history (n_eval, 9): r^n, v^n, a^n at every evaluation point [m, m/s, m/s^2].

@@ -212,7 +212,7 @@ def fluid_gradients(env, rx, ry, rz, t, u0, wave_grad):
 
     Parameters
     ----------
-    env : tuple
+    env : PackedEnv
         Packed environment (:mod:`tetherdyn.waves.field`).
     rx, ry, rz : float
         Position [m] (z is clipped to the seabed as in :func:`~.rhs.line_rhs`; below it the
@@ -231,7 +231,7 @@ def fluid_gradients(env, rx, ry, rz, t, u0, wave_grad):
         :math:`\\partial u_i/\\partial x_j` [1/s] and :math:`\\partial \\dot u_i/\\partial x_j`
         [1/s^2] as row-major 9-tuples, and whether any entry is non-zero.
     """
-    ipar, rpar = env[0], env[1]
+    ipar, rpar = env.ipar, env.rpar
     depth = rpar[DEPTH]
     clipped = rz < -depth
     z = max(rz, -depth)
@@ -239,7 +239,7 @@ def fluid_gradients(env, rx, ry, rz, t, u0, wave_grad):
         kind = ipar[CURRENT_KIND]
         if kind == 0 or clipped or z > 0.0:
             return _Z9, _Z9, False
-        _, du = profile_speed(kind, rpar[C_SPEED], rpar[C_EXP], depth, env[4], z)
+        _, du = profile_speed(kind, rpar[C_SPEED], rpar[C_EXP], depth, env.current, z)
         if du == 0.0:
             return _Z9, _Z9, False
         g = (0.0, 0.0, du * rpar[C_COS], 0.0, 0.0, du * rpar[C_SIN], 0.0, 0.0, 0.0)

@@ -41,10 +41,10 @@ change :math:`\\max_i |\\Delta Y_i|/\\sigma_i` and the scaled residual are both 
 (the thesis's "relative change", default 0.001 in dynamics); in dynamics a position change is
 judged on the acceleration it implies, :math:`\\Delta r/\\tau^2` (:func:`solve_bvp`).
 
-Storage: ``props = (rp, ip, table, sub_s, seg, outn)`` (:mod:`tetherdyn.cable.pack`);
-``work`` from :func:`make_work`. Evaluation point e = 2 k + i (stage i of substep k) carries the
-Newmark history ``hist[e]``; ``hist`` has 3 S + 1 rows: 2 S stage rows, then one row per node
-(node velocities for output only).
+Storage: ``props`` a :class:`tetherdyn.cable.state.LineProps` (:mod:`tetherdyn.cable.pack`),
+``work`` a :class:`tetherdyn.cable.state.NewtonWork` from :func:`make_work`. Evaluation point
+e = 2 k + i (stage i of substep k) carries the Newmark history ``hist[e]``; ``hist`` has
+3 S + 1 rows: 2 S stage rows, then one row per node (node velocities for output only).
 """
 
 from __future__ import annotations
@@ -79,6 +79,7 @@ from tetherdyn.cable.rhs import (
     seabed_force,
 )
 from tetherdyn.cable.rhs_jacobian import seabed_force_jacobian
+from tetherdyn.cable.state import CollocationWork, LineProps, LumpedWork, NewtonWork
 
 #: Line-search: Armijo constant and maximum number of halvings.
 ARMIJO = 1e-4
@@ -101,81 +102,66 @@ CONTACT_DEPTHS = 1.0
 ACCEL_REF = 9.81
 
 
-
-def make_work(props: tuple) -> tuple:
-    """Scratch arrays of the Newton solver for a packed line (allocated once per line).
-
-    ``(A, F, Ft, dz, Yt, LU, B, J, stages, slopes, ya, yb, dphi, gacc, gtmp, pivots,
-    stage_rhs, LU_valid, stage_old, stage_step, slopes_base, band_pivots, step_guess,
-    step_slopes, lumped, slope_sens, node_in, node_base, predict, jac_key, contact_mode,
-    node_scratch)``;
-    ``step_guess`` and
-    ``step_slopes`` keep a time step's start (unknowns and stage slopes) for its retry
-    (:func:`tetherdyn.cable.step.line_step`), ``lumped`` is the scratch of the lumped-mass
-    fallback step (:func:`lumped_work`); ``slope_sens`` (S, 12, 6) holds dK/dy of every substep
-    from the last Jacobian, ``node_in`` / ``node_base`` (S, 6) the substep start states of the
-    last evaluation / of the current Newton iterate, and ``predict[0]`` = 1 switches on the
-    predicted stage slopes of a line-search trial (:func:`shoot_segment`); ``jac_key`` = (1, tau,
-    gamma, dyn) says that ``A`` holds the factors of a Jacobian of those time constants (its first
-    entry is 0 otherwise), which the next call of :func:`solve_bvp` with ``reuse`` may take as
-    its first chord. ``contact_mode`` (S + 1,) holds the nodal contact's state of each substep
-    node during a dynamic step (:func:`set_contact_modes`; 0: the unilateral law itself),
-    ``node_scratch`` (S + 1, 6) node states for its update (:func:`flip_contact_modes`).
-    """
-    m = int(props[1][I_NSEG])
-    ns = int(props[1][I_NSUB])
+def make_work(props: LineProps) -> NewtonWork:
+    """Scratch arrays of the Newton solver for a packed line (allocated once per line): the
+    :class:`tetherdyn.cable.state.NewtonWork` whose fields say what each holds."""
+    m = int(props.ip[I_NSEG])
+    ns = int(props.ip[I_NSUB])
     n = 6 * (m + 1)
-    return (np.zeros((n, W)), np.zeros(n), np.zeros(n), np.zeros(n), np.zeros((m + 1, 6)),
-            np.zeros((ns, 12, 12)), np.zeros((12, 7)), np.zeros((12, 6)), np.zeros((2, 6)),
-            np.zeros((ns, 12)), np.zeros(6), np.zeros(6), np.zeros((6, 6)), np.zeros((6, 6)),
-            np.zeros((6, 6)), np.zeros((ns, 12), dtype=np.int64), np.zeros((2, 6)),
-            np.zeros(ns, dtype=np.int64), np.zeros(12), np.zeros(12), np.zeros((ns, 12)),
-            np.zeros(n, dtype=np.int64), np.zeros((m + 1, 6)), np.zeros((ns, 12)),
-            lumped_work(ns + 1), np.zeros((ns, 12, 6)), np.zeros((ns, 6)), np.zeros((ns, 6)),
-            np.zeros(1, dtype=np.int64), np.zeros(4), np.zeros(ns + 1, dtype=np.int64),
-            np.zeros((ns + 1, 6)))
+    z = np.zeros
+    stage = {"stage_lu": z((ns, 12, 12)), "stage_b": z((12, 7)), "stage_j": z((12, 6)),
+             "stages": z((2, 6)), "slopes": z((ns, 12)), "stage_pivots": z((ns, 12), np.int64),
+             "stage_rhs": z((2, 6)), "lu_valid": z(ns, np.int64), "stage_old": z(12),
+             "stage_step": z(12)}
+    return NewtonWork(
+        band=z((n, W)), resid=z(n), resid_trial=z(n), dz=z(n), y_trial=z((m + 1, 6)),
+        ya=z(6), yb=z(6), dphi=z((6, 6)), gacc=z((6, 6)), gtmp=z((6, 6)),
+        slopes_base=z((ns, 12)), band_pivots=z(n, np.int64), step_guess=z((m + 1, 6)),
+        step_slopes=z((ns, 12)), lumped=lumped_work(ns + 1), slope_sens=z((ns, 12, 6)),
+        node_in=z((ns, 6)), node_base=z((ns, 6)), predict=z(1, np.int64), jac_key=z(4),
+        contact_mode=z(ns + 1, np.int64), node_scratch=z((ns + 1, 6)), **stage)
 
 
-def lumped_work(n_nodes: int) -> tuple:
-    """Scratch of :func:`tetherdyn.cable.lumped.lumped_step` for ``n_nodes`` substep nodes:
-    ``(link forces, link geometric stiffnesses, node loads, load Jacobians, node tension,
-    Jacobian block, positions, trial positions, residual, trial residual, correction, banded
-    matrix, pivots, link tensions, trial link tensions, flag)``; the unknowns are the node
-    positions and the link tensions, 4 (S + 1) - 1 of them; ``flag[0]`` is 1 after a step that
-    the lumped step took (:func:`tetherdyn.cable.step.line_step`).
-    """
+def lumped_work(n_nodes: int) -> LumpedWork:
+    """Scratch of :func:`tetherdyn.cable.lumped.lumped_step` for ``n_nodes`` substep nodes
+    (:class:`tetherdyn.cable.state.LumpedWork`); the unknowns are the node positions and the
+    link tensions, 4 (S + 1) - 1 of them."""
     ns = n_nodes - 1
     n = 4 * ns + 3
-    return (np.zeros((ns, 3)), np.zeros((ns, 3, 3)), np.zeros((n_nodes, 3)),
-            np.zeros((n_nodes, 3, 3)), np.zeros(3), np.zeros((6, 6)), np.zeros((n_nodes, 3)),
-            np.zeros((n_nodes, 3)), np.zeros(n), np.zeros(n), np.zeros(n), np.zeros((n, W)),
-            np.zeros(n, dtype=np.int64), np.zeros(ns), np.zeros(ns), np.zeros(1))
+    z = np.zeros
+    return LumpedWork(
+        link_force=z((ns, 3)), link_stiffness=z((ns, 3, 3)), node_load=z((n_nodes, 3)),
+        load_jac=z((n_nodes, 3, 3)), node_tension=z(3), block=z((6, 6)), pos=z((n_nodes, 3)),
+        pos_trial=z((n_nodes, 3)), resid=z(n), resid_trial=z(n), dz=z(n), band=z((n, W)),
+        pivots=z(n, np.int64), link_tension=z(ns), link_tension_trial=z(ns), flag=z(1))
 
 
 @njit
 def shoot_segment(props, env, hist, j, dyn, adt, gam, t, y0, work, jac, rec, ynode, commit):
-    """Map over segment j from y0 (6,) (result in work[10]); Jacobian in work[13] with ``jac``.
+    """Map over segment j from y0 (6,) (result in work.ya); Jacobian in work.gacc with ``jac``.
 
     ``rec``: write the substep nodes into ynode. ``commit`` 1: advance the Newmark history of the
     stage points (thesis 2.15) from the solution; 2: set it to rest (v = a = 0) at the solution.
     Returns False if a substep failed.
 
-    **Predicted stage slopes.** With ``work[28][0]`` = 1 (a line-search trial of
+    **Predicted stage slopes.** With ``work.predict[0]`` = 1 (a line-search trial of
     :func:`solve_bvp`) each substep's stage equations start from the slopes of the current
     iterate plus their first-order change, :math:`\\mathbf K + (\\partial\\mathbf K/\\partial
     \\mathbf y_k)\\,(\\mathbf y_k - \\mathbf y_k^{it})`, with the sensitivity of the last Jacobian
-    (kept in ``work[25]`` by every Jacobian evaluation). The start is then off by the square of
-    the change instead of the change, which saves chord iterations of the stage Newton. It is a
-    function of the trial point alone, so the residual along a search direction stays continuous.
+    (kept in ``work.slope_sens`` by every Jacobian evaluation). The start is then off by the
+    square of the change instead of the change, which saves chord iterations of the stage
+    Newton. It is a function of the trial point alone, so the residual along a search direction
+    stays continuous.
     """
-    seg = props[4]
-    cw = (work[5], work[6], work[7], work[8], work[9], work[15], work[16], work[17], work[18],
-          work[19])
-    ya, yb, dphi, gacc, gtmp = work[10], work[11], work[12], work[13], work[14]
-    sens, node_in, node_base = work[25], work[26], work[27]
-    predict = (not jac) and work[28][0] == 1
-    nodal = props[1][I_BED] == BED_NODAL
-    slopes = work[9]
+    seg = props.seg
+    cw = CollocationWork(work.stage_lu, work.stage_b, work.stage_j, work.stages, work.slopes,
+                         work.stage_pivots, work.stage_rhs, work.lu_valid, work.stage_old,
+                         work.stage_step)
+    ya, yb, dphi, gacc, gtmp = work.ya, work.yb, work.dphi, work.gacc, work.gtmp
+    sens, node_in, node_base = work.slope_sens, work.node_in, work.node_base
+    predict = (not jac) and work.predict[0] == 1
+    nodal = props.ip[I_BED] == BED_NODAL
+    slopes = work.slopes
     for c in range(6):
         ya[c] = y0[c]
     if jac:
@@ -187,7 +173,7 @@ def shoot_segment(props, env, hist, j, dyn, adt, gam, t, y0, work, jac, rec, yno
             for c in range(6):
                 ynode[k, c] = ya[c]
         if nodal and k > 0:
-            nodal_contact(props, hist, k, dyn, adt, gam, ya, jac, gacc, work[30][k])
+            nodal_contact(props, hist, k, dyn, adt, gam, ya, jac, gacc, work.contact_mode[k])
         if predict:
             for r in range(12):
                 acc = 0.0
@@ -199,12 +185,12 @@ def shoot_segment(props, env, hist, j, dyn, adt, gam, t, y0, work, jac, rec, yno
         if not gauss_substep(props, env, hist, k, dyn, adt, gam, t, ya, yb, cw, jac, dphi):
             return False
         if jac:
-            bb = cw[1]
+            bb = cw.b
             for r in range(12):
                 for c in range(6):
                     sens[k, r, c] = bb[r, 1 + c]
         if commit != 0:
-            p1x, p1y, p1z, p2x, p2y, p2z = stage_positions(props, k, ya, cw[4][k])
+            p1x, p1y, p1z, p2x, p2y, p2z = stage_positions(props, k, ya, cw.slopes[k])
             commit_row(hist, 2 * k, p1x, p1y, p1z, adt, gam, commit)
             commit_row(hist, 2 * k + 1, p2x, p2y, p2z, adt, gam, commit)
         if jac:
@@ -253,7 +239,7 @@ def nodal_contact(props, hist, k, dyn, adt, gam, y, jac, g, mode):
     spring-damper continued to any penetration (no clamp at zero force, no friction); -1 free
     (no force).
     """
-    rp, sub_s = props[0], props[3]
+    rp, sub_s = props.rp, props.sub_s
     ns = sub_s.size - 1
     wk = 0.5 * (sub_s[k + 1] - sub_s[k - 1])
     e = 2 * ns + k
@@ -312,12 +298,12 @@ def assemble(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, f, a, jac,
     ``bc0``/``bc1``: 0 position [m] or 1 external force on the line end [N] with value v0/v1
     (start: T(0) = -F; end: T(L) = +F). Returns the merit 0.5 |F|^2 (inf if not finite).
     """
-    rp = props[0]
+    rp = props.rp
     m = y.shape[0] - 1
     n = 6 * (m + 1)
     lref = rp[P_LREF]
     tref = rp[P_TREF]
-    ya, gacc = work[10], work[13]
+    ya, gacc = work.ya, work.gacc
     if jac:
         for i in range(n):
             for c in range(W):
@@ -443,9 +429,9 @@ def solve_bvp(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, work, tol
     :data:`CHORD_RATE` times the step before, or one the line search cannot take, is discarded
     and the Jacobian is assembled at the iterate.
 
-    **Chord across calls** (``reuse`` 1, or 2 when ``work[1]`` already holds the residual at
+    **Chord across calls** (``reuse`` 1, or 2 when ``work.resid`` already holds the residual at
     ``y`` from the caller's last evaluation, with its stage slopes and substep states in
-    ``work``: :func:`tetherdyn.cable.step.line_step`'s start guess). If ``work[29]`` says that
+    ``work``: :func:`tetherdyn.cable.step.line_step`'s start guess). If ``work.jac_key`` says that
     ``A`` still holds the factors of a Jacobian with the same time constants (tau, gamma, dyn)
     -- the last time step's, or the last coupling iteration's -- the first correction is a chord
     step with them, so that a time step assembles no Jacobian while the chord contracts. The
@@ -463,7 +449,7 @@ def solve_bvp(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, work, tol
     docs/theory/cable.md section 10).
 
     Every trial point of the line search starts its stage equations (collocation slopes) from
-    the solution at the current iterate (``work[20]``), not from the last trial: with stiff
+    the solution at the current iterate (``work.slopes_base``), not from the last trial: with stiff
     stages (seabed contact, low tension) the stage equations can have more than one root, and
     warm-starting from a rejected trial found another one, so that the residual at the *same*
     unknowns changed from one evaluation to the next and the search stalled at lam ~ 1e-9
@@ -471,15 +457,15 @@ def solve_bvp(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, work, tol
     trial raised its merit from 2.0e-3 to 2.4e-2). With it the residual along the search
     direction is continuous at lam -> 0 and the Armijo condition can always be met.
     """
-    a, f, ft, dz, yt = work[0], work[1], work[2], work[3], work[4]
-    slopes, base, piv = work[9], work[20], work[21]
-    node_in, node_base, predict = work[26], work[27], work[28]
-    rp = props[0]
+    a, f, ft, dz, yt = work.band, work.resid, work.resid_trial, work.dz, work.y_trial
+    slopes, base, piv = work.slopes, work.slopes_base, work.band_pivots
+    node_in, node_base, predict = work.node_in, work.node_base, work.predict
+    rp = props.rp
     m = y.shape[0] - 1
     n = 6 * (m + 1)
     lref = rp[P_LREF]
     tref = rp[P_TREF]
-    key = work[29]
+    key = work.jac_key
     pos_factor = 1.0
     if dyn != 0:
         pos_factor = max(1.0, lref / (ACCEL_REF * adt * adt))
@@ -631,7 +617,7 @@ def set_contact_modes(props, ynode, yprev, mode):
     states ``2 ynode - yprev`` (S+1, 6): ``mode`` 1 (in contact: the linear spring-damper,
     :func:`_spring_continued`) where the node will penetrate the seabed, else -1 (free).
     Returns the number of nodes in contact."""
-    rp = props[0]
+    rp = props.rp
     ns = ynode.shape[0] - 1
     tsl = rp[P_TANSLOPE]
     c = 1.0 / math.sqrt(1.0 + tsl * tsl)
@@ -648,8 +634,8 @@ def set_contact_modes(props, ynode, yprev, mode):
 
 @njit
 def flip_contact_modes(props, env, hist, dyn, adt, gam, t, y, work):
-    """One primal-dual active-set update of the nodes' contact states (``work[30]``) after a
-    step solved with them (segment unknowns ``y``); returns the number of nodes whose state
+    """One primal-dual active-set update of the nodes' contact states (``work.contact_mode``)
+    after a step solved with them (segment unknowns ``y``); returns the number of nodes whose state
     changed (0: the solution is a solution of the unilateral contact problem).
 
     A node in contact whose spring-damper force :math:`k_b p - c\\rho v_n` pulls it (is
@@ -658,8 +644,8 @@ def flip_contact_modes(props, env, hist, dyn, adt, gam, t, y, work):
     a smooth problem (the spring is linear), so the step's Newton converges as on a line
     without contact, and the update settles in one or two passes when nodes land or lift off.
     """
-    rp = props[0]
-    mode, ynode = work[30], work[31]
+    rp = props.rp
+    mode, ynode = work.contact_mode, work.node_scratch
     record_nodes(props, env, hist, dyn, adt, gam, t, y, ynode, work, 0)
     ns = ynode.shape[0] - 1
     tsl = rp[P_TANSLOPE]
@@ -715,7 +701,7 @@ def record_nodes(props, env, hist, dyn, adt, gam, t, y, ynode, work, commit):
     ``commit`` 0: nodes only; 1: also advance the Newmark history (stages and nodes) to this
     time level; 2: also set the history to rest at this state (initial condition).
     """
-    seg = props[4]
+    seg = props.seg
     m = y.shape[0] - 1
     for j in range(m):
         shoot_segment(props, env, hist, j, dyn, adt, gam, t, y[j], work, False, True, ynode,

@@ -27,6 +27,7 @@ from tetherdyn.cable.properties import LineType, Seabed
 from tetherdyn.cable.results import LineEvent, LineRun, LineStatics
 from tetherdyn.cable.rhs import I_SCHEME, new_history
 from tetherdyn.cable.shooting import make_work, record_nodes
+from tetherdyn.cable.state import LineProps, LineState, NewtonWork
 from tetherdyn.cable.statics import (
     end_value,
     kernel_env,
@@ -75,17 +76,18 @@ class PreparedLine:
 
     Attributes
     ----------
-    props : tuple
+    props : LineProps
         Packed line (:mod:`tetherdyn.cable.pack`).
-    state : tuple
+    state : LineState
         ``(hist, ynode, yprev, y)`` of :func:`tetherdyn.cable.step.line_step`.
-    work : tuple
+    work : NewtonWork
         Newton scratch arrays.
     statics : LineStatics
         The initial state on this layout.
     """
 
-    def __init__(self, props: tuple, state: tuple, work: tuple, statics: LineStatics) -> None:
+    def __init__(self, props: LineProps, state: LineState, work: NewtonWork,
+                 statics: LineStatics) -> None:
         self.props = props
         self.state = state
         self.work = work
@@ -159,20 +161,20 @@ def prepare_line(
                  else np.column_stack((initial.position, initial.tension_vector)))
         if abs(src_s[-1] - length) > 1e-9 * length:
             raise InputError("initial", "LineStatics", f"a state of a line of length {length} m")
-        ynode_s = np.column_stack([np.interp(props_s[3], src_s, src_y[:, c]) for c in range(6)])
-    rp = props_s[0]
+        ynode_s = np.column_stack([np.interp(props_s.sub_s, src_s, src_y[:, c]) for c in range(6)])
+    rp = props_s.rp
     tmin, contact = interval_stats(props_s, ynode_s, seabed, CONTACT_MARGIN * length)
     a_eff = 2.0 / 3.0 if code == 1 else float(alpha)
     nodal = seabed is not None and seabed.contact == "nodal"
     lam = growth_rates(rp, TENSION_SAFETY * tmin, contact, float(dt), a_eff, not nodal)
     lam_seg = growth_rates(rp, TENSION_SAFETY * tmin, contact, float(dt), a_eff)
     # the foundation substeps of the statics are kept as a minimum
-    n_sub_s = np.diff(props_s[5]).astype(np.int64)
+    n_sub_s = np.diff(props_s.outn).astype(np.int64)
     sub_s, seg, outn, _ = make_layout(length, n_points, lam, n_segments, substeps,
                                       None if substeps is not None else n_sub_s, lam_seg)
-    props = pack(rp, props_s[1], props_s[2], sub_s, seg, outn)
-    props[1][I_SCHEME] = code
-    yi = np.column_stack([np.interp(sub_s, props_s[3], ynode_s[:, c]) for c in range(6)])
+    props = pack(rp, props_s.ip, props_s.table, sub_s, seg, outn)
+    props.ip[I_SCHEME] = code
+    yi = np.column_stack([np.interp(sub_s, props_s.sub_s, ynode_s[:, c]) for c in range(6)])
     env_s = static_env(envk)
     if initial is None:
         yi, st, its2, res = solve_on_layout(props, env_s, yi, code0, v0, code1, v1, 1e-10, 100)
@@ -180,15 +182,15 @@ def prepare_line(
             raise ConvergenceError(f"initial statics on the dynamic layout did not converge "
                                    f"(residual {res:.3g})")
         its += its2
-    set_tension_scale(props[0], max(float(np.max(np.linalg.norm(yi[:, 3:6], axis=1))),
+    set_tension_scale(props.rp, max(float(np.max(np.linalg.norm(yi[:, 3:6], axis=1))),
                                     abs(rp[2]) * length))
     n_nodes = sub_s.size
-    hist = new_history(3 * (n_nodes - 1) + 1, memo=bool(envk[1][X_RADIUS] > 0.0))
+    hist = new_history(3 * (n_nodes - 1) + 1, memo=bool(envk.rpar[X_RADIUS] > 0.0))
     ynode = np.ascontiguousarray(yi)
     work = make_work(props)
     y_seg = np.ascontiguousarray(ynode[seg])
     record_nodes(props, env_s, hist, 0, 1.0, 1.0, 0.0, y_seg, ynode, work, 2)
-    state = (hist, ynode, ynode.copy(), y_seg)
+    state = LineState(hist, ynode, ynode.copy(), y_seg)
     from tetherdyn.cable.statics import statics_result
 
     stat = statics_result(props, ynode, CONVERGED if initial is None else st, its, res,
@@ -224,7 +226,7 @@ def simulate_line(
         Line properties.
     length : float
         Unstretched length L [m].
-    env : tuple or Environment
+    env : PackedEnv or Environment
         Packed environment (waves and current) or an object with ``.kernel``.
     start, end : End
         End conditions (fixed, sinusoidal or tabulated motion, force); ``ExternalEnd`` is only
@@ -278,7 +280,7 @@ def simulate_line(
     n_steps = int(round(duration / dt))
     out_every = 1 if output_interval is None else max(1, int(round(output_interval / dt)))
     n_out = n_steps // out_every + 1
-    npt = prep.props[5].size
+    npt = prep.props.outn.size
     nt = n_steps + 1
     t_start = np.zeros((nt, 3))
     t_end = np.zeros((nt, 3))
@@ -330,10 +332,10 @@ def simulate_line(
     return LineRun(
         time=np.arange(nt, dtype=np.float64) * dt, tension_start=t_start, tension_end=t_end,
         shape_time=np.arange(n_out, dtype=np.float64) * (out_every * dt),
-        shape_s=prep.props[3][prep.props[5]].copy(),
+        shape_s=prep.props.sub_s[prep.props.outn].copy(),
         shape_position=shp, shape_velocity=shv, shape_tension=sht, iterations=iters,
         residual=resid, step_status=stat, events=events, status=0 if n_fail == 0 else 1,
-        message=msg, n_nodes=int(prep.props[3].size), n_segments=int(prep.props[4].size - 1),
+        message=msg, n_nodes=int(prep.props.sub_s.size), n_segments=int(prep.props.seg.size - 1),
         error_estimate=est, error_estimate_relative=est_rel,
     )
 

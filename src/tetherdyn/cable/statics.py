@@ -68,8 +68,9 @@ from tetherdyn.cable.properties import LineType, Seabed
 from tetherdyn.cable.results import LineStatics
 from tetherdyn.cable.rhs import P_BEDDEPTH, P_EA, P_KBED, P_LREF, P_TANSLOPE, P_TFLOOR, P_W
 from tetherdyn.cable.shooting import CONVERGED, make_work, solve_bvp
+from tetherdyn.cable.state import LineProps
 from tetherdyn.errors import InputError
-from tetherdyn.waves.field import DEPTH, RHO, G
+from tetherdyn.waves.field import DEPTH, RHO, G, PackedEnv
 
 __all__ = ["solve_line_statics"]
 
@@ -79,19 +80,23 @@ MAX_PASSES = 4
 LREF_PENETRATION = 0.1
 
 
-def kernel_env(env: object) -> tuple:
-    """The packed environment tuple of ``env`` (a tuple, or an object with ``.kernel``)."""
+def kernel_env(env: object) -> PackedEnv:
+    """The packed environment of ``env`` (a :class:`PackedEnv`, its five arrays as a tuple, or
+    an object with ``.kernel``: :class:`tetherdyn.waves.environment.Environment`)."""
     k = getattr(env, "kernel", env)
-    if not isinstance(k, tuple) or len(k) < 2:
-        raise InputError("env", env, "a packed environment tuple or an Environment")
-    return k
+    if isinstance(k, PackedEnv):
+        return k
+    if isinstance(k, tuple) and len(k) == len(PackedEnv._fields):
+        return PackedEnv(*k)
+    raise InputError("env", env, "an Environment or a packed environment "
+                     "(tetherdyn.waves.field.PackedEnv)")
 
 
-def static_env(env: tuple) -> tuple:
+def static_env(env: PackedEnv) -> PackedEnv:
     """Copy of the packed environment with the waves switched off (current kept)."""
-    ipar = np.array(env[0], copy=True)
+    ipar = np.array(env.ipar, copy=True)
     ipar[0] = 0
-    return (ipar,) + tuple(env[1:])
+    return env._replace(ipar=ipar)
 
 
 def end_value(end: End, t: float) -> tuple[int, NDArray[np.float64]]:
@@ -107,7 +112,7 @@ def end_value(end: End, t: float) -> tuple[int, NDArray[np.float64]]:
 def validate_line(
     line_type: LineType,
     length: float,
-    env: tuple,
+    env: PackedEnv,
     start: End,
     end: End,
     n_points: int,
@@ -122,7 +127,7 @@ def validate_line(
         raise InputError("n_points", n_points, "an integer >= 3")
     if seabed is not None and not isinstance(seabed, Seabed):
         raise InputError("seabed", seabed, "a Seabed or None")
-    depth = float(env[1][DEPTH])
+    depth = float(env.rpar[DEPTH])
     vals = []
     for name, e in (("start", start), ("end", end)):
         code, v = end_value(e, 0.0)
@@ -255,8 +260,8 @@ def initial_guess(
 
 
 def solve_on_layout(
-    props: tuple,
-    env_s: tuple,
+    props: LineProps,
+    env_s: PackedEnv,
     ynode: NDArray[np.float64],
     code0: int,
     v0: NDArray[np.float64],
@@ -271,7 +276,7 @@ def solve_on_layout(
     """
     from tetherdyn.cable.shooting import record_nodes
 
-    seg = props[4]
+    seg = props.seg
     y = np.ascontiguousarray(ynode[seg].copy())
     if code0 == 0:
         y[0, 0:3] = v0
@@ -282,7 +287,7 @@ def solve_on_layout(
     else:
         y[-1, 3:6] = v1
     work = make_work(props)
-    hist = np.zeros((3 * (props[3].size - 1) + 1, 9))
+    hist = np.zeros((3 * (props.sub_s.size - 1) + 1, 9))
     st, its, res = solve_bvp(props, env_s, hist, 0, 1.0, 1.0, 0.0, int(code0), v0, int(code1),
                              v1, y, work, tol, max_iter, 0.0, 0)
     out = np.zeros_like(ynode)
@@ -290,11 +295,11 @@ def solve_on_layout(
     return out, int(st), int(its), float(res)
 
 
-def touchdown(props: tuple, ynode: NDArray[np.float64], has_bed: bool) -> float:
+def touchdown(props: LineProps, ynode: NDArray[np.float64], has_bed: bool) -> float:
     """First arc length where the clearance above the seabed changes sign [m] (nan if none)."""
     if not has_bed:
         return math.nan
-    rp, sub_s = props[0], props[3]
+    rp, sub_s = props.rp, props.sub_s
     clear = ynode[:, 2] - (-rp[P_BEDDEPTH] + rp[P_TANSLOPE] * ynode[:, 0])
     inside = clear <= 0.0
     idx = np.nonzero(inside[1:] != inside[:-1])[0]
@@ -309,23 +314,23 @@ def touchdown(props: tuple, ynode: NDArray[np.float64], has_bed: bool) -> float:
 def _layout_passes(props, ip, table, env_s, ynode, n_sub, length, n_points, seabed, code0, v0,
                    code1, v1, tol, max_iter, n_segments, status):
     """Solve / re-derive the layout / re-solve until the layout is stable (module docstring)."""
-    rp = props[0]
+    rp = props.rp
     total_it = 0
     res = math.inf
     for _ in range(MAX_PASSES):
-        set_tension_scale(props[0], max(float(np.max(np.linalg.norm(ynode[:, 3:6], axis=1))),
+        set_tension_scale(props.rp, max(float(np.max(np.linalg.norm(ynode[:, 3:6], axis=1))),
                                         abs(rp[P_W]) * length))
         tmin, contact = interval_stats(props, ynode, seabed, 1e-3 * length)
         nodal = seabed is not None and seabed.contact == "nodal"
-        lam = growth_rates(props[0], tmin, contact, None, 0.5, not nodal)
-        lam_seg = growth_rates(props[0], tmin, contact, None, 0.5)
+        lam = growth_rates(props.rp, tmin, contact, None, 0.5, not nodal)
+        lam_seg = growth_rates(props.rp, tmin, contact, None, 0.5)
         new_s, new_seg, new_outn, new_sub = make_layout(length, n_points, lam, n_segments,
                                                         min_substeps=n_sub, lam_seg=lam_seg)
         if status == CONVERGED and np.array_equal(new_sub, n_sub):
             break
         if not np.array_equal(new_sub, n_sub) or status == -1:
-            yi = np.column_stack([np.interp(new_s, props[3], ynode[:, c]) for c in range(6)])
-            props = pack(props[0], ip, table, new_s, new_seg, new_outn)
+            yi = np.column_stack([np.interp(new_s, props.sub_s, ynode[:, c]) for c in range(6)])
+            props = pack(props.rp, ip, table, new_s, new_seg, new_outn)
             n_sub, ynode = new_sub, yi
         ynode, status, its, res = solve_on_layout(props, env_s, ynode, code0, v0, code1, v1,
                                                   tol, max_iter)
@@ -338,7 +343,7 @@ def _layout_passes(props, ip, table, env_s, ynode, n_sub, length, n_points, seab
 def static_layout_solve(
     line_type: LineType,
     length: float,
-    env: tuple,
+    env: PackedEnv,
     code0: int,
     v0: NDArray[np.float64],
     code1: int,
@@ -349,7 +354,7 @@ def static_layout_solve(
     max_iter: int,
     n_segments: int | None,
     guess: str,
-) -> tuple[tuple, NDArray[np.float64], int, int, float]:
+) -> tuple[LineProps, NDArray[np.float64], int, int, float]:
     """Statics with layout refinement; returns ``(props, ynode, status, iterations, residual)``.
 
     On a stiff seabed the position scale ``rp[P_LREF]`` (Newton scaling and the finite-difference
@@ -359,7 +364,7 @@ def static_layout_solve(
     L again.
     """
     env_s = static_env(env)
-    rho, g, depth = float(env[1][RHO]), float(env[1][G]), float(env[1][DEPTH])
+    rho, g, depth = float(env.rpar[RHO]), float(env.rpar[G]), float(env.rpar[DEPTH])
     rp, ip, table = line_arrays(line_type, length, rho, g, depth, seabed, 0.0)
     if seabed is not None and rp[P_W] != 0.0:
         rp[P_LREF] = min(rp[P_LREF], LREF_PENETRATION * abs(rp[P_W]) / rp[P_KBED] / FD_REL)
@@ -371,7 +376,7 @@ def static_layout_solve(
         props0, ip, table, env_s, yg, n_sub, length, n_points, seabed, code0, v0, code1, v1,
         tol, max_iter, n_segments, -1)
     # hand back the standard position scale: callers (the dynamics) scale with it
-    props[0][P_LREF] = length
+    props.rp[P_LREF] = length
     return props, ynode, status, total_it, res
 
 
@@ -399,7 +404,7 @@ def solve_line_statics(
         Line properties.
     length : float
         Unstretched length L [m], > 0.
-    env : tuple or Environment
+    env : PackedEnv or Environment
         Packed environment (:func:`tetherdyn.waves.field.empty_env`) or an object with
         ``.kernel``; waves are ignored, the current loads the line.
     start, end : End
@@ -448,10 +453,10 @@ def solve_line_statics(
     return statics_result(props, ynode, status, its, res, seabed is not None)
 
 
-def statics_result(props: tuple, ynode: NDArray[np.float64], status: int, its: int, res: float,
+def statics_result(props: LineProps, ynode: NDArray[np.float64], status: int, its: int, res: float,
                    has_bed: bool) -> LineStatics:
     """Package a node solution as :class:`LineStatics`."""
-    sub_s, outn = props[3], props[5]
+    sub_s, outn = props.sub_s, props.outn
     pos = ynode[outn, 0:3].copy()
     tv = ynode[outn, 3:6].copy()
     return LineStatics(

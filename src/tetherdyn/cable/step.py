@@ -8,11 +8,13 @@ The coupling layer advances a line with :func:`line_step` inside its own compile
 * ``props`` -- packed line, :func:`tetherdyn.cable.pack.pack` (built by
   :func:`tetherdyn.cable.simulate.prepare_line`, which also returns ``state`` and ``work``);
 * ``env`` -- packed environment (:mod:`tetherdyn.waves.field`);
-* ``state = (hist, ynode, yprev, y)`` -- Newmark history (3 S + 1, 9) [r, v, a at the 2 S
-  collocation points, then at the S + 1 nodes], the solution at the S + 1 substep nodes (S + 1, 6)
-  [r (m), T (N)] at the last accepted level (updated in place: this is the output state), the one
-  before (for the extrapolated guess) and the segment unknowns (M + 1, 6) (scratch);
-* ``work`` -- Newton scratch, :func:`tetherdyn.cable.shooting.make_work`;
+* ``state`` -- :class:`tetherdyn.cable.state.LineState` ``(hist, ynode, yprev, y)``: Newmark
+  history (3 S + 1, 9) [r, v, a at the 2 S collocation points, then at the S + 1 nodes], the
+  solution at the S + 1 substep nodes (S + 1, 6) [r (m), T (N)] at the last accepted level
+  (updated in place: this is the output state), the one before (for the extrapolated guess) and
+  the segment unknowns (M + 1, 6) (scratch);
+* ``work`` -- Newton scratch, :class:`tetherdyn.cable.state.NewtonWork`
+  (:func:`tetherdyn.cable.shooting.make_work`);
 * ``t_new`` [s], ``dt`` [s] > 0, ``alpha`` in [0.5, 1] -- the new time level, step and
   integration control (thesis 2.15; gamma = (1 - alpha)/alpha);
 * ``bc0, val0`` / ``bc1, val1`` -- start / terminal condition: code
@@ -30,9 +32,10 @@ region** (:func:`tetherdyn.cable.shooting.tension_trust`: no node's tension may 
 its current value in one iteration). It is the same equation, so a step that converges there
 is an ordinary converged step (status 0). Why: on a chain resting on the seabed the full Newton
 step can take the tension near the touchdown to under a tenth of its value, where the layout's
-substeps no longer resolve the foundation and the stage equations have no solution; the
-bundled three-leg example failed there (docs/examples.md, seventh session). The alpha = 1
-retry below then starts from the trust-region attempt's best iterate.
+substeps no longer resolve the foundation and the stage equations have no solution (a leg of
+the bundled three-leg example fails there without it:
+tests/verification/cable/test_cable_touchdown_robustness.py). The alpha = 1 retry below then
+starts from the trust-region attempt's best iterate.
 
 If that fails too, the step is retried once with alpha = 1 for that step only (status
 :data:`DAMPED`, event ``damped_step``): backward Euler damps the unresolved high-frequency
@@ -48,29 +51,30 @@ retry) are next taken by the **lumped-mass fallback** (status :data:`LUMPED`, ev
 discretized as a chain of tension-only links, which needs no tangent and so goes through slack. Why:
 the three-leg example's chains go slack at the touchdown as the fairlead drops fast; there the
 shooting fails on any layout, and the quasi-static restarts that handled it jolted the fairlead
-tension (docs/examples.md, eighth session). A lumped step that fails at the requested scheme is
+tension (docs/examples.md, the three-leg case). A lumped step that fails at the requested scheme is
 retried once with alpha = 1 for that step, as the shooting is (still status :data:`LUMPED`): on a
 chain lying slack on the seabed its projected Newton can stall at BDF2 (line search cut to nothing,
 residual 0.4 at the fairlead link) where backward Euler converges in 116 iterations (the three-leg
-example's leg_1 at 447.0 s, docs/examples.md, eleventh session). After a lumped step, a step that
-starts **slack** (least node tension below the slack threshold ``P_TSLACK``, 1 % of the line's
-weight) goes to the lumped step first, and to the shooting only if that fails: on a slack line the
-shooting's tangent T/|T| is undefined, and its Newton can "converge" there to spurious tensions
-(300 N on a freely falling line, tests/verification/cable/test_cable_lumped_step.py). Only after a
-lumped step: a line with a free end under a small force (the hanging-chain test's tip force of 0.1 %
-of its weight) is "slack" by that threshold on every step, and the shooting takes it well. Unless
-the lumped step takes it, the step is handled by a **quasi-static restart** (status
-:data:`RESTARTED`, event ``quasi_static_restart``): the line's static equilibrium at the new end
-positions (drag of the fluid velocity at t_new on the line at rest), solved from the last accepted
-shape, becomes the state, at rest (giving it the velocity of its displacement over the step was
-tried and failed more often: the jump from the failed dynamic shape is not a motion). The line's own
-dynamics are lost at that step, but its shape and tensions stay physical and finite and the next
-step starts cleanly; the alternative, accepting a non-converged iterate, left kinked shapes that no
-later step could integrate. If even that fails, the best (lowest-merit, always finite) iterate is
-accepted and the history advanced from it; the caller records an event. Halving the step is not
-attempted: a smaller step makes the spatial problem stiffer (lambda ~ 1/(alpha dt)), which the fixed
-layout cannot follow. If even the start guess cannot be evaluated (non-finite), the line keeps its
-previous shape and its velocities and accelerations are set to zero (event NON_FINITE).
+example's leg_1 at 447.0 s: tests/verification/cable/test_cable_slack_seabed_step.py). After a
+lumped step, a step that starts **slack** (least node tension below the slack threshold
+``P_TSLACK``, 1 % of the line's weight) goes to the lumped step first, and to the shooting only if
+that fails: on a slack line the shooting's tangent T/|T| is undefined, and its Newton can "converge"
+there to spurious tensions (300 N on a freely falling line,
+tests/verification/cable/test_cable_lumped_step.py). Only after a lumped step: a line with a free
+end under a small force (the hanging-chain test's tip force of 0.1 % of its weight) is "slack" by
+that threshold on every step, and the shooting takes it well. Unless the lumped step takes it, the
+step is handled by a **quasi-static restart** (status :data:`RESTARTED`, event
+``quasi_static_restart``): the line's static equilibrium at the new end positions (drag of the fluid
+velocity at t_new on the line at rest), solved from the last accepted shape, becomes the state, at
+rest (giving it the velocity of its displacement over the step was tried and failed more often: the
+jump from the failed dynamic shape is not a motion). The line's own dynamics are lost at that step,
+but its shape and tensions stay physical and finite and the next step starts cleanly; the
+alternative, accepting a non-converged iterate, left kinked shapes that no later step could
+integrate. If even that fails, the best (lowest-merit, always finite) iterate is accepted and the
+history advanced from it; the caller records an event. Halving the step is not attempted: a smaller
+step makes the spatial problem stiffer (lambda ~ 1/(alpha dt)), which the fixed layout cannot
+follow. If even the start guess cannot be evaluated (non-finite), the line keeps its previous shape
+and its velocities and accelerations are set to zero (event NON_FINITE).
 """
 
 from __future__ import annotations
@@ -108,7 +112,7 @@ from tetherdyn.cable.shooting import _maxabs as max_abs
 #: The start guess takes the extrapolation without evaluating the previous solution when the
 #: extrapolation's largest scaled residual is at most this many times the Newton tolerance [-]:
 #: it is then in the Newton's quadratic basin, where the other guess could save one iteration at
-#: most, and its evaluation costs about one (fourteenth session, docs/theory/cable.md sec. 12).
+#: most, and its evaluation costs about one (docs/theory/cable.md sec. 12).
 GUESS_ACCEPT = 10.0
 
 #: Newton iteration limit of the quasi-static restart.
@@ -148,17 +152,18 @@ def _start_guess(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, ynode,
     previous solution if the extrapolation's largest scaled residual exceeds
     :data:`GUESS_ACCEPT` ``tol`` and the previous solution's merit is lower.
 
-    What is left behind is the evaluation of the guess chosen: its residual in ``work[1]``, its
+    What is left behind is the evaluation of the guess chosen: its residual in ``work.resid``, its
     stage slopes and substep states in ``work``, so that the Newton starts from it (``reuse`` 2
     of :func:`~tetherdyn.cable.shooting.solve_bvp`) and its first Jacobian starts its stage
-    equations solved. The extrapolation's slopes and states wait in ``work[23]`` (the step's
-    start slopes, which :func:`line_step` sets after this) and ``work[27]`` (which
+    equations solved. The extrapolation's slopes and states wait in ``work.step_slopes`` (the step's
+    start slopes, which :func:`line_step` sets after this) and ``work.node_base`` (which
     ``solve_bvp`` sets before use) while the previous solution is evaluated."""
-    seg = props[4]
+    seg = props.seg
     m = y.shape[0] - 1
     n = 6 * (m + 1)
-    f, ft, a, yt, slopes, kept = work[1], work[2], work[0], work[4], work[9], work[23]
-    node_in, node_kept = work[26], work[27]
+    f, ft, a, yt = work.resid, work.resid_trial, work.band, work.y_trial
+    slopes, kept = work.slopes, work.step_slopes
+    node_in, node_kept = work.node_in, work.node_base
     for j in range(m + 1):
         k = seg[j]
         for c in range(6):
@@ -166,8 +171,8 @@ def _start_guess(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, ynode,
             yt[j, c] = ynode[k, c]
     _fix_bcs(y, bc0, val0, bc1, val1)
     _fix_bcs(yt, bc0, val0, bc1, val1)
-    if props[1][I_BED] == BED_NODAL:
-        project_contact(props[0], yt, y)  # no node extrapolated deep into the seabed
+    if props.ip[I_BED] == BED_NODAL:
+        project_contact(props.rp, yt, y)  # no node extrapolated deep into the seabed
     m1 = assemble(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, y, f, a, False,
                   work)
     if math.isfinite(m1) and max_abs(f, n) <= GUESS_ACCEPT * tol:
@@ -191,7 +196,7 @@ def _start_guess(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, ynode,
 def _lumped_with(props, env, state, work, t_new, adt, gam, scheme, bc0, val0, bc1, val1, tol):
     """:func:`~tetherdyn.cable.lumped.lumped_step` with the predictors of the time constants
     ``(adt, gam)`` and ``scheme`` set first; returns its ``(ok, iterations, residual)``."""
-    set_predictors(state[0], adt, gam, scheme)
+    set_predictors(state.hist, adt, gam, scheme)
     return lumped_step(props, env, state, work, t_new, adt, gam, bc0, val0, bc1, val1, tol)
 
 
@@ -212,7 +217,7 @@ def _settle_contact(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, y, 
         its += it1
         if st != 0:
             return st, its, res
-    work[30][:] = 0
+    work.contact_mode[:] = 0
     st, it1, res = solve_bvp(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, y,
                              work, tol, max_iter, 0.0, 0)
     return st, its + it1, res
@@ -221,15 +226,15 @@ def _settle_contact(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, y, 
 @njit
 def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, tol, max_iter):
     """Advance one line by one time step (see the module docstring for the arguments)."""
-    hist, ynode, yprev, y = state[0], state[1], state[2], state[3]
-    seg = props[4]
+    hist, ynode, yprev, y = state.hist, state.ynode, state.yprev, state.y
+    seg = props.seg
     m = y.shape[0] - 1
-    scheme = props[1][I_SCHEME]
+    scheme = props.ip[I_SCHEME]
     adt, gam = step_constants(scheme, dt, alpha)
     set_predictors(hist, adt, gam, scheme)
     its = 0
-    flag = work[24][15]
-    slack = flag[0] > 0.0 and _min_tension(ynode, props[3])[0] < props[0][P_TSLACK]
+    flag = work.lumped.flag
+    slack = flag[0] > 0.0 and _min_tension(ynode, props.sub_s)[0] < props.rp[P_TSLACK]
     flag[0] = 0.0
     if slack:
         # still slack after a lumped step: the direct method has no tangent where T = 0 (its
@@ -238,10 +243,10 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
                                    val1, tol)
         if ok:
             return LUMPED, its, res
-    slopes, y_start, slopes_start = work[9], work[22], work[23]
-    nodal = props[1][I_BED] == BED_NODAL
+    slopes, y_start, slopes_start = work.slopes, work.step_guess, work.step_slopes
+    nodal = props.ip[I_BED] == BED_NODAL
     if nodal:
-        set_contact_modes(props, ynode, yprev, work[30])
+        set_contact_modes(props, ynode, yprev, work.contact_mode)
     _start_guess(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, ynode, yprev, y, work,
                  tol)
     y_start[:, :] = y
@@ -294,7 +299,7 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
     if status != 0 and status != DAMPED:
         # quasi-static restart: the equilibrium at the new end positions (fluid velocity at
         # t_new for the drag), from the last accepted shape; the line is then at rest there
-        work[30][:] = 0
+        work.contact_mode[:] = 0
         for j in range(m + 1):
             k = seg[j]
             for c in range(6):
@@ -342,30 +347,30 @@ def end_stiffness(props, env, state, work, t_new, dt, alpha, status, bc0, val0, 
             kout[i, j] = 0.0
     if bc1 != 0 or not (status == 0 or status == DAMPED):
         return False
-    hist, y = state[0], state[3]
+    hist, y = state.hist, state.y
     if status == DAMPED:
         adt, gam = dt, 0.0  # the retry's predictors (alpha = 1) are in hist
     else:
-        adt, gam = step_constants(props[1][I_SCHEME], dt, alpha)
-    a, f, key = work[0], work[1], work[29]
+        adt, gam = step_constants(props.ip[I_SCHEME], dt, alpha)
+    a, f, key = work.band, work.resid, work.jac_key
     key[0] = 0.0
     merit = assemble(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, y, f, a, True,
                      work)
     if not math.isfinite(merit):
         return False
-    rp = props[0]
+    rp = props.rp
     lref, tref = rp[P_LREF], rp[P_TREF]
     m = y.shape[0] - 1
     n = 6 * (m + 1)
-    rhs = work[3]  # the Newton correction's scratch, free once the step is done
-    if not band_factor(a, work[21], n):
+    rhs = work.dz  # the Newton correction's scratch, free once the step is done
+    if not band_factor(a, work.band_pivots, n):
         return False
     # the factors at the converged step: the next step's first chord (solve_bvp's reuse)
     key[0], key[1], key[2], key[3] = 1.0, adt, gam, 1.0
     for j in range(3):
         rhs[:n] = 0.0
         rhs[n - 3 + j] = 1.0 / lref  # -dF/dx_j of the row (Y_M - x)/lref, scaled units
-        band_apply(a, work[21], rhs, n)
+        band_apply(a, work.band_pivots, rhs, n)
         for i in range(3):
             kout[i, j] = -tref * rhs[6 * m + 3 + i]
     return True
@@ -374,10 +379,10 @@ def end_stiffness(props, env, state, work, t_new, dt, alpha, status, bc0, val0, 
 @njit
 def worst_place(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1):
     """Arc length [m] of the segment end with the largest scaled residual (for events)."""
-    hist, y = state[0], state[3]
-    sub_s, seg = props[3], props[4]
-    f, a = work[2], work[0]
-    adt, gam = step_constants(props[1][I_SCHEME], dt, alpha)
+    hist, y = state.hist, state.y
+    sub_s, seg = props.sub_s, props.seg
+    f, a = work.resid_trial, work.band
+    adt, gam = step_constants(props.ip[I_SCHEME], dt, alpha)
     assemble(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, y, f, a, False, work)
     n = 6 * y.shape[0]
     best = -1.0
@@ -406,8 +411,8 @@ def _min_tension(ynode, sub_s):
 
 @njit
 def _store_shape(props, state, io, shape_pos, shape_ten, shape_vel):
-    hist, ynode = state[0], state[1]
-    outn = props[5]
+    hist, ynode = state.hist, state.ynode
+    outn = props.outn
     ns = ynode.shape[0] - 1
     for i in range(outn.shape[0]):
         k = outn[i]
@@ -430,10 +435,10 @@ def run_line(props, env, state, work, dt, alpha, n_steps, code0, par0, tab0, cod
     slack) go to the ``ev_*`` arrays; returns the number of events (possibly larger than their
     capacity, which then holds the first ones).
     """
-    ynode = state[1]
-    sub_s = props[3]
+    ynode = state.ynode
+    sub_s = props.sub_s
     ns = ynode.shape[0] - 1
-    tsl = props[0][P_TSLACK]
+    tsl = props.rp[P_TSLACK]
     val0 = np.zeros(3)
     val1 = np.zeros(3)
     n_ev = 0

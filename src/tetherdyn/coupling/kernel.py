@@ -119,8 +119,8 @@ def solve_legs(legs, n_legs, leg_att, anchors, env, attach, rx, p, t_new, dt, al
     """
     for i in range(n_legs):
         props, state, work, bk = legs[i]
-        hist, ynode, yprev = state[0], state[1], state[2]
-        hb, yb, ypb, ylast = bk[0], bk[1], bk[2], bk[3]
+        hist, ynode, yprev = state.hist, state.ynode, state.yprev
+        hb, yb, ypb, ylast = bk.hist, bk.ynode, bk.yprev, bk.y
         copy_history(hist, hb)
         if first:
             ynode[:, :] = yb
@@ -247,8 +247,8 @@ def _fill_table(tt, tf, t_n, dt, n_sub, fm1, f0, f1, parabolic, n_legs, leg_att,
 @njit
 def _sum_stiffness(ws, kleg, n_legs, leg_att):
     """Sum the legs' step stiffnesses ``kleg`` (n_legs, 3, 3) per attachment point into
-    ``ws[8]`` (once per step: they come from the predictor solve)."""
-    kk = ws[8]
+    ``ws.stiffness`` (once per step: they come from the predictor solve)."""
+    kk = ws.stiffness
     kk[:, :, :] = 0.0
     for i in range(n_legs):
         j = leg_att[i]
@@ -261,8 +261,8 @@ def _sum_stiffness(ws, kleg, n_legs, leg_att):
 def _set_path(ws, attach, y_n, rx, p, t_n, dt, on):
     """Load the reference path of the stiffness correction into ``ws``: the attachment points
     from their position at t_n (buoy state ``y_n``) to the one of the pose (rx, p) the legs
-    were last solved with, and the control ``ws[10] = (t_n, dt, on)``."""
-    path, ctl = ws[9], ws[10]
+    were last solved with, and the control ``ws.control = (t_n, dt, on)``."""
+    path, ctl = ws.path, ws.control
     ctl[0], ctl[1], ctl[2] = t_n, dt, 1.0 if on else 0.0
     if not on:
         return
@@ -328,7 +328,7 @@ def _record(row, t, y, acc, env, legs, n_legs, out_time, out_y, out_acc, out_eta
     out_acc[row, :] = acc
     out_eta[row] = elevation(env, y[I_R], y[I_R + 1], t)
     for i in range(n_legs):
-        ynode = legs[i][1][1]
+        ynode = legs[i].state.ynode
         m = ynode.shape[0] - 1
         for c in range(3):
             out_ten[row, i, 0, c] = ynode[0, 3 + c]
@@ -339,9 +339,9 @@ def _record(row, t, y, acc, env, legs, n_legs, out_time, out_y, out_acc, out_eta
 def _store_shapes(row, t, legs, n_legs, shp_time, shp_pos, shp_ten, shp_vel):
     shp_time[row] = t
     for i in range(n_legs):
-        props, state = legs[i][0], legs[i][1]
-        hist, ynode = state[0], state[1]
-        outn = props[5]
+        props, state = legs[i].props, legs[i].state
+        hist, ynode = state.hist, state.ynode
+        outn = props.outn
         ns = ynode.shape[0] - 1
         for q in range(outn.shape[0]):
             k = outn[q]
@@ -373,7 +373,7 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
     ctol, btol, ffloor = ctrl_f[CF_CTOL], ctrl_f[CF_BTOL], ctrl_f[CF_FFLOOR]
     n_sub, scheme, max_iter = ctrl_i[CI_SUB], ctrl_i[CI_SCHEME], ctrl_i[CI_MAXIT]
     cmax, bmax, rk4_start = ctrl_i[CI_CMAXIT], ctrl_i[CI_BMAXIT], ctrl_i[CI_RK4START] != 0
-    attach = bp[4]
+    attach = bp.attach
     n_att = attach.shape[0]
     n = N_STATE
     ws = make_workspace(n_att)
@@ -419,7 +419,7 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
         for i in range(n_legs):
             if slack[i] == 1:
                 _event(ev_time, ev_leg, ev_kind, ev_value, counters, 0.0, i, EV_SLACK_START,
-                       _min_tension(legs[i][1][1]))
+                       _min_tension(legs[i].state.ynode))
     for _ in range(n_steps):
         if counters[K_STATUS] != ST_OK:
             break
@@ -432,10 +432,10 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
         fh_save[:, :] = fhist
         taken0 = counters[K_TAKEN]
         for i in range(n_legs):
-            state, bk = legs[i][1], legs[i][3]
-            copy_history(bk[0], state[0])
-            bk[1][:, :] = state[1]
-            bk[2][:, :] = state[2]
+            state, bk = legs[i].state, legs[i].backup
+            copy_history(bk.hist, state.hist)
+            bk.ynode[:, :] = state.ynode
+            bk.yprev[:, :] = state.yprev
             lit[i] = 0
         # 2. predict the translation at t1 without rotation
         for c in range(3):
@@ -525,8 +525,8 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
                    float(bbad))
         # accept: legs' previous level is t_n, force history shifts
         for i in range(n_legs):
-            state, bk = legs[i][1], legs[i][3]
-            state[2][:, :] = bk[1]
+            state, bk = legs[i].state, legs[i].backup
+            state.yprev[:, :] = bk.ynode
             for c in range(3):
                 fbuoy[0, i, c] = fbuoy[1, i, c]
                 fbuoy[1, i, c] = fprev[i, c]
@@ -534,8 +534,8 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
             kind = line_event(lst[i])
             if kind != 0:
                 _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, i, kind, lres[i])
-            tmin = _min_tension(state[1])
-            tsl = legs[i][0][0][P_TSLACK]
+            tmin = _min_tension(state.ynode)
+            tsl = legs[i].props.rp[P_TSLACK]
             if slack[i] == 0 and tmin < tsl:
                 slack[i] = 1
                 _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, i, EV_SLACK_START, tmin)
@@ -543,7 +543,7 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
                 slack[i] = 0
                 _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, i, EV_SLACK_END, tmin)
         # derivative and accelerations at t1 with the accepted forces
-        ws[10][2] = 0.0  # the accepted forces at t1, no correction
+        ws.control[2] = 0.0  # the accepted forces at t1, no correction
         tt1[0] = t1
         tf1[:, :, :] = 0.0
         for i in range(n_legs):
@@ -551,7 +551,7 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
                 tf1[0, leg_att[i], c] += fprev[i, c]
         buoy_rhs(t1, y, HYDRO, body, bp, env, attach, tt1, tf1, ws, f0)
         fhist[0, :] = f0
-        acc[:] = ws[4]
+        acc[:] = ws.acc
         counters[K_TAKEN] = taken0 + n_sub
         counters[K_STEP] = step + 1
         _record(row, t1, y, acc, env, legs, n_legs, out_time, out_y, out_acc, out_eta, out_ten)

@@ -28,11 +28,22 @@ import numpy as np
 from numpy.typing import NDArray
 
 from tetherdyn.buoy import time_loop as tl
-from tetherdyn.buoy.params import R_IXX, R_IXY, R_IXZ, R_IYY, R_IYZ, R_IZZ, R_MASS, pack_buoy
+from tetherdyn.buoy.params import (
+    R_IXX,
+    R_IXY,
+    R_IXZ,
+    R_IYY,
+    R_IYZ,
+    R_IZZ,
+    R_MASS,
+    BuoyParams,
+    pack_buoy,
+)
 from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W, N_STATE
 from tetherdyn.cable.ends import ExternalEnd, FixedEnd
 from tetherdyn.cable.rhs import P_TSLACK
 from tetherdyn.cable.simulate import prepare_line
+from tetherdyn.cable.state import Leg, backup_of
 from tetherdyn.coupling import kernel as K
 from tetherdyn.coupling.results import (
     CHUNK_KEYS,
@@ -127,9 +138,9 @@ def resolve_force_interpolation(name: str, system: CoupledSystem, rho: float) ->
     return "consistent" if legs_mass_ratio(system, rho) > HEAVY_LEGS_RATIO else "tangent"
 
 
-def _body_array(bp: tuple) -> NDArray[np.float64]:
+def _body_array(bp: BuoyParams) -> NDArray[np.float64]:
     arr = np.zeros(tl.N_BODY)
-    rpar = bp[1]
+    rpar = bp.rpar
     arr[tl.B_MASS] = rpar[R_MASS]
     ixx, iyy, izz = rpar[R_IXX], rpar[R_IYY], rpar[R_IZZ]
     ixy, ixz, iyz = rpar[R_IXY], rpar[R_IXZ], rpar[R_IYZ]
@@ -153,7 +164,7 @@ def _initial_buoy_state(system: CoupledSystem, initial: Any) -> NDArray[np.float
 
 
 @functools.cache
-def _leg_tuple_dummy() -> tuple:
+def _leg_tuple_dummy() -> Leg:
     """A leg tuple of the kernel's types, for systems without legs (never read)."""
     from tetherdyn.cable.properties import ElasticLaw, LineType
     from tetherdyn.waves.field import empty_env
@@ -162,12 +173,10 @@ def _leg_tuple_dummy() -> tuple:
                   law=ElasticLaw(1e6))
     prep = prepare_line(lt, 1.0, empty_env(10.0, 1000.0, 9.81), FixedEnd((0.0, 0.0, -5.0)),
                         ExternalEnd((0.0, 0.0, -4.0)), 1.0, 3)
-    st = prep.state
-    return (prep.props, st, prep.work, tuple(np.array(a, copy=True)
-                                             for a in (st[0], st[1], st[2], st[1])))
+    return Leg(prep.props, prep.state, prep.work, backup_of(prep.state))
 
 
-def _typed_list(items: list[tuple]) -> Any:
+def _typed_list(items: list[Leg]) -> Any:
     from numba.typed import List
 
     lst = List()
@@ -244,10 +253,10 @@ def run_coupled(
     wall0 = _time.perf_counter()
     env = system.kernel_env
     requested = force_interpolation
-    force_interpolation = resolve_force_interpolation(requested, system, float(env[1][RHO]))
+    force_interpolation = resolve_force_interpolation(requested, system, float(env.rpar[RHO]))
     bp = pack_buoy(system.buoy).bp
     body = _body_array(bp)
-    attach = np.ascontiguousarray(bp[4], dtype=np.float64)
+    attach = np.ascontiguousarray(bp.attach, dtype=np.float64)
     n_att = attach.shape[0]
     y = _initial_buoy_state(system, initial)
     n_legs = len(system.legs)
@@ -261,9 +270,7 @@ def run_coupled(
         except InputError as exc:
             raise InputError(f"system.legs[{i}]", exc.value if hasattr(exc, "value") else lg,
                              str(exc)) from exc
-        st = prep.state
-        backup = tuple(np.array(a, copy=True) for a in (st[0], st[1], st[2], st[1]))
-        legs_py.append((prep.props, st, prep.work, backup))
+        legs_py.append(Leg(prep.props, prep.state, prep.work, backup_of(prep.state)))
     legs = _typed_list(legs_py if legs_py else [_leg_tuple_dummy()])
     leg_att = np.array([lg.attachment for lg in system.legs] or [0], dtype=np.int64)
     anchors = np.array([lg.anchor for lg in system.legs] or [[0.0, 0.0, 0.0]],
@@ -291,19 +298,19 @@ def run_coupled(
     ok = tl.buoy_rhs(0.0, y, tl.HYDRO, body, bp, env, attach, tt1, tf1, ws, f0)
     if not ok:
         raise InputError("system.buoy", "mass matrix", "a regular mass + added-mass matrix")
-    acc = np.array(ws[4], copy=True)
-    initial_residual = np.array(ws[3], copy=True)
+    acc = np.array(ws.acc, copy=True)
+    initial_residual = np.array(ws.loads, copy=True)
     fhist = np.zeros((4, N_STATE))
     fhist[0] = f0
     # scales: relative-change floors and force floor
     size = float(system.buoy.shape.max_radius)
-    gval = float(env[1][G])
+    gval = float(env.rpar[G])
     tsc = math.sqrt(size / gval)
     floor = np.ones(N_STATE)
     floor[I_R:I_R + 3] = size
     floor[I_V:I_V + 3] = size / tsc
     floor[I_W:I_W + 3] = 1.0 / tsc
-    fscale = max(float(bp[1][R_MASS]) * gval,
+    fscale = max(float(bp.rpar[R_MASS]) * gval,
                  float(np.max(np.linalg.norm(fbuoy[1], axis=1))) if n_legs else 0.0)
     ctrl_f = np.zeros(K.N_CF)
     ctrl_f[K.CF_DT], ctrl_f[K.CF_ALPHA], ctrl_f[K.CF_TOL] = dt, alpha, tol

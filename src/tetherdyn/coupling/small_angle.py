@@ -34,11 +34,22 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from tetherdyn.buoy.params import R_IXX, R_IXY, R_IXZ, R_IYY, R_IYZ, R_IZZ, R_MASS, pack_buoy
+from tetherdyn.buoy.params import (
+    R_IXX,
+    R_IXY,
+    R_IXZ,
+    R_IYY,
+    R_IYZ,
+    R_IZZ,
+    R_MASS,
+    BuoyParams,
+    pack_buoy,
+)
 from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W
 from tetherdyn.cable.ends import ExternalEnd, FixedEnd
 from tetherdyn.cable.rhs import P_TSLACK
 from tetherdyn.cable.simulate import prepare_line
+from tetherdyn.cable.state import Leg, backup_of
 from tetherdyn.coupling import small_angle_kernel as S
 from tetherdyn.coupling.results import (
     CHUNK_KEYS,
@@ -64,7 +75,7 @@ from tetherdyn.kinematics.orientation import (
     tait_bryan_into,
     to_rotation_vector,
 )
-from tetherdyn.waves.field import G
+from tetherdyn.waves.field import G, PackedEnv
 
 __all__ = ["SMALL_ANGLE_LIMIT", "run_small_angle",
            "simulate_small_angle", "small_angle_jacobians"]
@@ -80,8 +91,8 @@ _JEVERY = {"step": 0, "iteration": 1, "reuse": 2}
 class _Prepared:
     """Compiled pieces of a small-angle run (internal)."""
 
-    env: tuple
-    bp: tuple
+    env: PackedEnv
+    bp: BuoyParams
     body: NDArray[np.float64]
     attach: NDArray[np.float64]
     legs: Any
@@ -100,8 +111,8 @@ class _Prepared:
     shape_s: NDArray[np.float64]
 
 
-def _body(bp: tuple) -> NDArray[np.float64]:
-    r = bp[1]
+def _body(bp: BuoyParams) -> NDArray[np.float64]:
+    r = bp.rpar
     ixx, iyy, izz, ixy, ixz, iyz = (r[R_IXX], r[R_IYY], r[R_IZZ], r[R_IXY], r[R_IXZ],
                                     r[R_IYZ])
     return np.array([r[R_MASS], ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz])
@@ -113,7 +124,7 @@ def _prepare(system: CoupledSystem, dt: float, alpha: float, initial: Any,
     env = system.kernel_env
     bp = pack_buoy(system.buoy).bp
     body = _body(bp)
-    attach = np.ascontiguousarray(bp[4], dtype=np.float64)
+    attach = np.ascontiguousarray(bp.attach, dtype=np.float64)
     y = _initial_buoy_state(system, initial)
     x0 = np.zeros(6)
     x0[0:3] = y[I_R:I_R + 3]
@@ -131,9 +142,7 @@ def _prepare(system: CoupledSystem, dt: float, alpha: float, initial: Any,
                                 system.seabed, n_segments=n_segments)
         except InputError as exc:
             raise InputError(f"system.legs[{i}]", lg, str(exc)) from exc
-        st = prep.state
-        backup = tuple(np.array(a, copy=True) for a in (st[0], st[1], st[2], st[1]))
-        legs_py.append((prep.props, st, prep.work, backup))
+        legs_py.append(Leg(prep.props, prep.state, prep.work, backup_of(prep.state)))
     legs = _typed_list(legs_py if legs_py else [_leg_tuple_dummy()])
     leg_att = np.array([lg.attachment for lg in system.legs] or [0], dtype=np.int64)
     anchors = np.array([lg.anchor for lg in system.legs] or [[0.0, 0.0, 0.0]],
@@ -141,7 +150,7 @@ def _prepare(system: CoupledSystem, dt: float, alpha: float, initial: Any,
     # initial accelerations from the equations of motion at t = 0
     ws = S.make_workspace(n_legs)
     S.buoy_terms(bp, body, env, x0, v0, 0.0, ws)
-    rhs = np.array(ws[0], copy=True)
+    rhs = np.array(ws.loads, copy=True)
     slack = np.zeros(max(n_legs, 1), dtype=np.int64)
     fmax = 0.0
     for i, t in enumerate(legs_py):
@@ -153,14 +162,14 @@ def _prepare(system: CoupledSystem, dt: float, alpha: float, initial: Any,
         rhs[3:6] += np.cross(arm, f)
         if np.min(np.linalg.norm(ynode[:, 3:6], axis=1)) < t[0][0][P_TSLACK]:
             slack[i] = 1
-    mt = np.array(ws[1], copy=True)
+    mt = np.array(ws.mass, copy=True)
     try:
         a0 = np.linalg.solve(mt, rhs)
     except np.linalg.LinAlgError:
         raise InputError("system.buoy", "mass matrix",
                          "a regular mass + added-mass matrix") from None
-    gval = float(env[1][G])
-    fref = max(float(bp[1][R_MASS]) * gval, fmax)
+    gval = float(env.rpar[G])
+    fref = max(float(bp.rpar[R_MASS]) * gval, fmax)
     npts = np.array([len(t[0][5]) for t in legs_py], dtype=np.int64)
     p_max = int(npts.max()) if n_legs else 0
     shape_s = np.full((n_legs, p_max), np.nan)
@@ -200,7 +209,7 @@ def small_angle_jacobians(system: CoupledSystem, dt: float, *, alpha: float = 0.
     p = _prepare(system, dt, alpha, initial)
     n = max(p.n_legs, 1)
     for i in range(p.n_legs):
-        st, bk = p.legs[i][1], p.legs[i][3]
+        st, bk = p.legs[i].state, p.legs[i].backup
         for k in range(3):
             bk[k][:, :] = st[k]
     x = p.x + dt * p.v + 0.5 * dt * dt * p.a
@@ -332,7 +341,7 @@ def run_small_angle(
                 "coupling_max_iter": int(coupling_max_iter), "jacobian": jacobian,
                 "jacobian_update": jacobian_update, "relaxation": float(relaxation),
                 "retry": bool(retry), "shape_every": int(shp_every),
-                "leg_segments": [int(p.legs[i][0][4].size - 1) for i in range(p.n_legs)],
+                "leg_segments": [int(p.legs[i].props.seg.size - 1) for i in range(p.n_legs)],
                 "force_reference": float(p.fref), "length_reference": float(p.size),
                 "ignored": sorted(ignored)}
     x, v, a, slack = p.x, p.v, p.a, p.slack

@@ -39,6 +39,7 @@ Scratch: the tuple of :func:`make_workspace`.
 from __future__ import annotations
 
 import math
+from collections import namedtuple
 
 import numpy as np
 
@@ -95,29 +96,29 @@ def solve_leg(leg, env, anchor, px, py, pz, t1, dt, alpha, tol, max_iter, first,
     solution; ``keep``: store the solution as the new last kept one. Returns ``(status,
     iterations, residual, Fx, Fy, Fz)`` with F = -T(L) the force on the buoy [N].
     """
-    props, state, work, bk = leg[0], leg[1], leg[2], leg[3]
-    hist, ynode, yprev = state[0], state[1], state[2]
-    copy_history(hist, bk[0])
+    props, state, work, bk = leg.props, leg.state, leg.work, leg.backup
+    hist, ynode, yprev = state.hist, state.ynode, state.yprev
+    copy_history(hist, bk.hist)
     if first:
-        ynode[:, :] = bk[1]
-        yprev[:, :] = bk[2]
+        ynode[:, :] = bk.ynode
+        yprev[:, :] = bk.yprev
     else:
-        ynode[:, :] = bk[3]
-        yprev[:, :] = bk[3]
+        ynode[:, :] = bk.y
+        yprev[:, :] = bk.y
     for c in range(3):
         val0[c] = anchor[c]
     val1[0], val1[1], val1[2] = px, py, pz
     st, its, res = line_step(props, env, state, work, t1, dt, alpha, 0, val0, 0, val1, tol,
                              max_iter)
     if keep:
-        bk[3][:, :] = ynode
+        bk.y[:, :] = ynode
     m = ynode.shape[0] - 1
     return st, its, res, -ynode[m, 3], -ynode[m, 4], -ynode[m, 5]
 
 
 @njit
 def buoy_terms(bp, body, env, x, v, t, ws):
-    """External loads (ws[0], 6) and mass + added-mass matrix (ws[1], 6x6) at (x, v, t).
+    """External loads (ws.loads, 6) and mass + added-mass matrix (ws.mass, 6x6) at (x, v, t).
 
     The matrix is :math:`T (M_{rb} + A) T^T`, T = diag(R, R) with R the exact rotation of
     theta: rigid-body inertia about G and added mass (A.3-A.5) are given in body axes and the
@@ -128,13 +129,13 @@ def buoy_terms(bp, body, env, x, v, t, ws):
 
     ``body``: ``[M, I_G (9, row-major)]``. Returns the wetted volume [m^3].
     """
-    loads, mt, rot, pbuf, zf, out8 = ws[0], ws[1], ws[2], ws[3], ws[4], ws[5]
+    loads, mt, rot, pbuf, zf, out8 = ws.loads, ws.mass, ws.rot, ws.quat, ws.no_tether, ws.load_out
     rotation_of(x[3], x[4], x[5], pbuf, rot)
     total_loads_into(bp, env, x[0:3], rot, v[0:3], v[3:6], t, zf, out8)
     for i in range(6):
         loads[i] = out8[i]
-    mb = ws[18]
-    added_mass_body(bp, env[1][RHO], out8[6], mb)
+    mb = ws.mass_body
+    added_mass_body(bp, env.rpar[RHO], out8[6], mb)
     for i in range(3):
         mb[i, i] += body[0]
         for j in range(3):
@@ -157,11 +158,12 @@ def _subtract_tether(rvec, x, px, py, pz, fx, fy, fz):
 
 @njit
 def _buoy_residual(bp, body, env, x, xn, vn, an, t1, dt, alpha, ws, rvec):
-    """The buoy's part of R(X), M X'' - F_ext, into ``rvec`` (Newmark X', X'' into ws[6], ws[7])."""
-    v, a = ws[6], ws[7]
+    """The buoy's part of R(X), M X'' - F_ext, into ``rvec`` (Newmark X', X'' into ``ws.vel``,
+    ``ws.acc``)."""
+    v, a = ws.vel, ws.acc
     newmark(x, xn, vn, an, alpha * dt, (1.0 - alpha) / alpha, v, a)
     buoy_terms(bp, body, env, x, v, t1, ws)
-    loads, mt = ws[0], ws[1]
+    loads, mt = ws.loads, ws.mass
     for i in range(6):
         s = 0.0
         for j in range(6):
@@ -177,7 +179,7 @@ def residual(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, a
     Returns the scaled residual max(|R_F| / F_ref, |R_M| / (F_ref r_w)) (inf if not finite).
     """
     _buoy_residual(bp, body, env, x, xn, vn, an, t1, dt, alpha, ws, rvec)
-    val0, val1 = ws[8], ws[9]
+    val0, val1 = ws.val0, ws.val1
     for i in range(n_legs):
         j = leg_att[i]
         px, py, pz = attachment_point(x, attach, j)
@@ -211,9 +213,9 @@ def _buoy_jacobian(bp, env, x, v, t1, adt, mt, jac, rot):
     for i in range(6):
         for j in range(6):
             jac[i, j] = mt[i, j] / (adt * adt)
-    ipar, rpar, prof = bp[0], bp[1], bp[2]
+    ipar, rpar, prof = bp.ipar, bp.rpar, bp.prof
     kind, sr, keel = ipar[0], rpar[8:11], rpar[7]
-    rho, g = env[1][RHO], env[1][G]
+    rho, g = env.rpar[RHO], env.rpar[G]
     h = hydrostatic_load(bp, env, x[0:3], rot, t1)
     vol, lo, hi = h[6], h[7], h[8]
     if vol <= 0.0 or hi <= lo:
@@ -232,7 +234,7 @@ def _buoy_jacobian(bp, env, x, v, t1, adt, mt, jac, rot):
     # drag at B: F = R diag(k) R^T q |q|, q = u_B - v - theta' x b, b = arm e
     bx, by, bz = arm * rot[0, 2], arm * rot[1, 2], arm * rot[2, 2]
     # query point clamped to the seabed as the line's loads do (cable.rhs)
-    u = fluid_kinematics(env, x[0] + bx, x[1] + by, max(x[2] + bz, -env[1][DEPTH]), t1)
+    u = fluid_kinematics(env, x[0] + bx, x[1] + by, max(x[2] + bz, -env.rpar[DEPTH]), t1)
     wx, wy, wz = v[3], v[4], v[5]
     q0 = u[0] - v[0] - (wy * bz - wz * by)
     q1 = u[1] - v[1] - (wz * bx - wx * bz)
@@ -321,9 +323,9 @@ def jacobian(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, a
     number of Jacobian line solves that did not converge.
     """
     adt = alpha * dt
-    val0, val1, r0, r1, xp = ws[8], ws[9], ws[10], ws[11], ws[12]
-    kmat, sk, ak, fk = ws[13], ws[14], ws[15], ws[16]
-    fwork = ws[17]
+    val0, val1, r0, r1, xp = ws.val0, ws.val1, ws.res_base, ws.res_trial, ws.x_trial
+    kmat, sk, ak, fk = ws.kmat, ws.sk, ws.ak, ws.fk
+    fwork = ws.leg_force
     bad = 0
     tmp_lres = np.zeros(max(n_legs, 1))
     tmp_lst = np.zeros(max(n_legs, 1), dtype=np.int64)
@@ -347,12 +349,12 @@ def jacobian(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, a
                 jac[i, k] = (r1[i] - r0[i]) / h
         return bad
     # analytic: the buoy's own terms ...
-    v, a = ws[6], ws[7]
+    v, a = ws.vel, ws.acc
     gam = (1.0 - alpha) / alpha
     newmark(x, xn, vn, an, adt, gam, v, a)
     buoy_terms(bp, body, env, x, v, t1, ws)
-    _buoy_jacobian(bp, env, x, v, t1, adt, ws[1], jac, ws[2])
-    _rotated_mass_jacobian(ws[1], a, jac)
+    _buoy_jacobian(bp, env, x, v, t1, adt, ws.mass, jac, ws.rot)
+    _rotated_mass_jacobian(ws.mass, a, jac)
     # ... and the legs' end stiffness K = dF/dr_L, three re-solves each
     for i in range(n_legs):
         j = leg_att[i]
@@ -407,7 +409,7 @@ def _residual_nokeep(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, x
                      dt, alpha, fref, size, ws, force, lit, rvec):
     """R(X) with the legs solved from the kept base solution, which is not replaced."""
     _buoy_residual(bp, body, env, x, xn, vn, an, t1, dt, alpha, ws, rvec)
-    val0, val1 = ws[8], ws[9]
+    val0, val1 = ws.val0, ws.val1
     for i in range(n_legs):
         j = leg_att[i]
         px, py, pz = attachment_point(x, attach, j)
@@ -417,13 +419,25 @@ def _residual_nokeep(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, x
         _subtract_tether(rvec, x, px, py, pz, fx, fy, fz)
 
 
+#: Scratch of the small-angle kernels for n legs: loads (6,) [N, N m], mass + added-mass
+#: matrix (6, 6), rotation matrix (3, 3), Euler-parameter buffer (4,), zero tether forces
+#: (n, 3) for the external loads, load output (8,), Newmark X' and X'' (6,), the legs' end
+#: values (3,) at the anchor and the buoy, the base and perturbed residuals (6,), the
+#: perturbed state (6,), the analytic Jacobian's 3x3 blocks (kmat, sk, ak, fk), the legs'
+#: forces at a perturbed state (n, 3) [N] and the body-axes added mass (6, 6).
+SmallAngleWork = namedtuple(
+    "SmallAngleWork", "loads mass rot quat no_tether load_out vel acc val0 val1 res_base "
+    "res_trial x_trial kmat sk ak fk leg_force mass_body")
+
+
 def make_workspace(n_legs):
-    """Scratch tuple of the kernels (loads, mass matrix, rotation, ..., see the code)."""
-    return (np.zeros(6), np.zeros((6, 6)), np.zeros((3, 3)), np.zeros(4),
-            np.zeros((max(n_legs, 1), 3)), np.zeros(8), np.zeros(6), np.zeros(6), np.zeros(3),
-            np.zeros(3), np.zeros(6), np.zeros(6), np.zeros(6), np.zeros((3, 3)),
-            np.zeros((3, 3)), np.zeros((3, 3)), np.zeros((3, 3)), np.zeros((max(n_legs, 1), 3)),
-            np.zeros((6, 6)))
+    """The :data:`SmallAngleWork` of a system of ``n_legs`` legs."""
+    n = max(n_legs, 1)
+    return SmallAngleWork(np.zeros(6), np.zeros((6, 6)), np.zeros((3, 3)), np.zeros(4),
+                          np.zeros((n, 3)), np.zeros(8), np.zeros(6), np.zeros(6), np.zeros(3),
+                          np.zeros(3), np.zeros(6), np.zeros(6), np.zeros(6), np.zeros((3, 3)),
+                          np.zeros((3, 3)), np.zeros((3, 3)), np.zeros((3, 3)), np.zeros((n, 3)),
+                          np.zeros((6, 6)))
 
 
 make_workspace_jit = njit(make_workspace)

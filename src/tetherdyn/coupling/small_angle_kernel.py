@@ -146,7 +146,7 @@ def _record(row, t, x, v, a, env, legs, n_legs, out_time, out_x, out_v, out_a, o
         out_a[row, i] = a[i]
     out_eta[row] = elevation(env, x[0], x[1], t)
     for i in range(n_legs):
-        ynode = legs[i][1][1]
+        ynode = legs[i].state.ynode
         m = ynode.shape[0] - 1
         for c in range(3):
             out_ten[row, i, 0, c] = ynode[0, 3 + c]
@@ -171,7 +171,7 @@ def run_block_small_angle(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f,
     ctol, fref, size, lam_max = ctrl_f[SF_CTOL], ctrl_f[SF_FREF], ctrl_f[SF_SIZE], ctrl_f[SF_LAM]
     max_iter, cmax, jmode = ctrl_i[SI_MAXIT], ctrl_i[SI_CMAXIT], ctrl_i[SI_JAC]
     jevery, allow_retry = ctrl_i[SI_JEVERY], ctrl_i[SI_RETRY] != 0
-    attach = bp[4]
+    attach = bp.attach
     nl = max(n_legs, 1)
     ws = make_workspace_jit(n_legs)
     adt = alpha * dt
@@ -200,7 +200,7 @@ def run_block_small_angle(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f,
             out_lit[0, i], out_lres[0, i], out_lst[0, i] = 0, 0.0, 0
             if slack[i] == 1:
                 _event(ev_time, ev_leg, ev_kind, ev_value, counters, 0.0, i, EV_SLACK_START,
-                       _min_tension(legs[i][1][1]))
+                       _min_tension(legs[i].state.ynode))
         if shp_every > 0:
             _store_shapes(0, 0.0, legs, n_legs, shp_time, shp_pos, shp_ten, shp_vel)
             srow = 1
@@ -211,10 +211,10 @@ def run_block_small_angle(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f,
         step = counters[K_STEP]
         t1 = (step + 1) * dt
         for i in range(n_legs):
-            state, bk = legs[i][1], legs[i][3]
-            copy_history(bk[0], state[0])
-            bk[1][:, :] = state[1]
-            bk[2][:, :] = state[2]
+            state, bk = legs[i].state, legs[i].backup
+            copy_history(bk.hist, state.hist)
+            bk.ynode[:, :] = state.ynode
+            bk.yprev[:, :] = state.yprev
             lit[i] = 0
         # 1. extrapolate
         for i in range(6):
@@ -324,13 +324,13 @@ def run_block_small_angle(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f,
         vs[:] = vnew
         acs[:] = anew
         for i in range(n_legs):
-            state, bk = legs[i][1], legs[i][3]
-            state[2][:, :] = bk[1]
+            state, bk = legs[i].state, legs[i].backup
+            state.yprev[:, :] = bk.ynode
             kind = line_event(lst[i])
             if kind != 0:
                 _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, i, kind, lres[i])
-            tmin = _min_tension(state[1])
-            tsl = legs[i][0][0][P_TSLACK]
+            tmin = _min_tension(state.ynode)
+            tsl = legs[i].props.rp[P_TSLACK]
             if slack[i] == 0 and tmin < tsl:
                 slack[i] = 1
                 _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, i, EV_SLACK_START, tmin)

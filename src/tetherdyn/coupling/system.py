@@ -22,7 +22,9 @@ from numpy.typing import ArrayLike, NDArray
 
 from tetherdyn.buoy.spec import BuoySpec
 from tetherdyn.cable.properties import LineType, Seabed
+from tetherdyn.cable.statics import kernel_env
 from tetherdyn.errors import InputError
+from tetherdyn.waves.field import PackedEnv
 
 __all__ = ["CoupledSystem", "Leg"]
 
@@ -96,12 +98,9 @@ class CoupledSystem:
         self.validate()
 
     @property
-    def kernel_env(self) -> tuple:
-        """The packed environment tuple."""
-        k = getattr(self.env, "kernel", self.env)
-        if not isinstance(k, tuple) or len(k) < 2:
-            raise InputError("env", self.env, "an Environment or a packed environment tuple")
-        return k
+    def kernel_env(self) -> PackedEnv:
+        """The packed environment (:func:`tetherdyn.cable.statics.kernel_env`)."""
+        return kernel_env(self.env)
 
     @property
     def leg_names(self) -> list[str]:

@@ -28,7 +28,7 @@ from numpy.typing import NDArray
 
 from tetherdyn.buoy.geometry import wetted_volume
 from tetherdyn.buoy.loads import total_loads
-from tetherdyn.buoy.params import pack_buoy
+from tetherdyn.buoy.params import BuoyParams, pack_buoy
 from tetherdyn.buoy.rigid_body import I_P, I_R, N_STATE
 from tetherdyn.cable.ends import FixedEnd
 from tetherdyn.cable.results import LineStatics
@@ -36,7 +36,7 @@ from tetherdyn.cable.statics import solve_line_statics, static_env
 from tetherdyn.errors import ConvergenceError, InputError
 from tetherdyn.kinematics.euler_parameters import multiply, rotation_matrix
 from tetherdyn.kinematics.orientation import quaternion_from_rotation_vector
-from tetherdyn.waves.field import RHO, G
+from tetherdyn.waves.field import RHO, G, PackedEnv
 
 __all__ = ["SystemEquilibrium", "solve_equilibrium"]
 
@@ -98,11 +98,11 @@ def leg_statics(system: Any, r: NDArray, q: NDArray, tol: float = 1e-10) -> list
     return out
 
 
-def net_load(system: Any, bp: tuple, env_s: tuple, r: NDArray, q: NDArray
+def net_load(system: Any, bp: BuoyParams, env_s: PackedEnv, r: NDArray, q: NDArray
              ) -> tuple[NDArray[np.float64], list[LineStatics]]:
     """Net static load on the buoy (6,) [N, N m] and the legs' statics at pose (r, q)."""
     legs = leg_statics(system, r, q)
-    forces = np.zeros((bp[4].shape[0], 3))
+    forces = np.zeros((bp.attach.shape[0], 3))
     for lg, st in zip(system.legs, legs, strict=True):
         forces[lg.attachment] += st.end_force_end
     f, m = total_loads(bp, env_s, np.asarray(r, dtype=np.float64), rotation_matrix(q),
@@ -148,7 +148,7 @@ def solve_equilibrium(
     env_s = static_env(env)
     spec = system.buoy
     bp = pack_buoy(spec).bp
-    rho, g = float(env[1][RHO]), float(env[1][G])
+    rho, g = float(env.rpar[RHO]), float(env.rpar[G])
     size = max(float(spec.shape.height), 2.0 * float(spec.shape.max_radius))
     fsc = rho * g * max(wetted_volume(spec.shape, spec.shape.height), 1e-300)
     scale_f = np.array([fsc] * 3 + [fsc * size] * 3)

@@ -25,7 +25,7 @@ from tetherdyn.waves.batch import (
     total_acceleration_many,
 )
 from tetherdyn.waves.dispersion import wave_number
-from tetherdyn.waves.field import empty_env
+from tetherdyn.waves.field import PackedEnv, empty_env
 from tetherdyn.waves.irregular import analyse_record, realize_spectrum
 from tetherdyn.waves.local_expansion import expansion_parameters
 from tetherdyn.waves.nonlinear import FourierWave, stokes5, stream_function
@@ -58,7 +58,7 @@ class Environment:
 
     Attributes
     ----------
-    kernel : tuple
+    kernel : PackedEnv
         ``(ipar, rpar, comp, fourier, current)`` passed to the kernels.
     depth, rho, g : float
         Depth [m], density [kg/m^3], gravity [m/s^2].
@@ -84,7 +84,7 @@ class Environment:
         Mean removed from a recorded elevation [m].
     """
 
-    kernel: tuple
+    kernel: PackedEnv
     depth: float
     rho: float
     g: float
@@ -235,9 +235,9 @@ def make_environment(*, depth: float, rho: float, g: float, waves: WaveSpec | No
     kind, speed, cc, sc, expo, table = pack_current(current, depth)
     ipar[F.CURRENT_KIND] = kind
     rpar[F.C_SPEED], rpar[F.C_COS], rpar[F.C_SIN], rpar[F.C_EXP] = speed, cc, sc, expo
-    kernel = (ipar, rpar, np.ascontiguousarray(comp, dtype=float),
+    kernel = F.PackedEnv(ipar, rpar, np.ascontiguousarray(comp, dtype=float),
               np.ascontiguousarray(four, dtype=float), np.ascontiguousarray(table, dtype=float))
     return Environment(kernel=kernel, depth=float(depth), rho=float(rho), g=float(g),
                        waves=waves, current=current, stretching=stretching,
-                       ramp_duration=float(ramp_duration), components=kernel[2].copy(),
+                       ramp_duration=float(ramp_duration), components=kernel.comp.copy(),
                        fourier=fw, **extra)  # type: ignore[arg-type]

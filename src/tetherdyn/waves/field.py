@@ -1,8 +1,9 @@
 """The environment as kernels see it: one packed tuple of arrays, and point evaluators.
 
-Every physics kernel that needs the sea (cable, buoy, coupled loop) receives an ``env`` tuple
+Every physics kernel that needs the sea (cable, buoy, coupled loop) receives an ``env``, a
+:class:`PackedEnv` named tuple
 
-    env = (ipar, rpar, comp, fourier, current)
+    env = PackedEnv(ipar, rpar, comp, fourier, current)
 
 * ``ipar`` int64[4]: ``[wave_kind, stretching, current_kind, n_fourier]`` (codes of
   :mod:`tetherdyn.enums`: :class:`~tetherdyn.enums.WaveKind`,
@@ -52,6 +53,8 @@ returned at a fixed point).
 
 from __future__ import annotations
 
+from collections import namedtuple
+
 import numpy as np
 
 from tetherdyn._jit import njit
@@ -66,6 +69,9 @@ from tetherdyn.waves.linear_kernels import (
     velocity_from_phases,
 )
 
+#: The packed environment of the module docstring (field access compiles like indexing).
+PackedEnv = namedtuple("PackedEnv", "ipar rpar comp fourier current")
+
 DEPTH, G, RHO, RAMP, COS_H, SIN_H = 0, 1, 2, 3, 4, 5
 F_K, F_OMEGA, F_PHASE, F_C = 6, 7, 8, 9
 C_COS, C_SIN, C_SPEED, C_EXP = 10, 11, 12, 13
@@ -79,7 +85,7 @@ _LINEAR_SUM, _FOURIER = 1, 2
 _WHEELER, _EXTRAPOLATION = 0, 1
 
 
-def empty_env(depth: float, rho: float, g: float) -> tuple:
+def empty_env(depth: float, rho: float, g: float) -> PackedEnv:
     """Still water, no current: the environment of a statics run or a test in calm water.
 
     Parameters
@@ -101,7 +107,7 @@ def empty_env(depth: float, rho: float, g: float) -> tuple:
     rpar[DEPTH], rpar[G], rpar[RHO] = depth, g, rho
     rpar[COS_H] = 1.0
     rpar[C_COS] = 1.0
-    return (ipar, rpar, np.zeros((0, 6)), np.zeros((0, 2)), np.zeros((0, 2)))
+    return PackedEnv(ipar, rpar, np.zeros((0, 6)), np.zeros((0, 2)), np.zeros((0, 2)))
 
 
 @njit
@@ -133,7 +139,7 @@ def elevation(env, x, y, t):
 
     Parameters
     ----------
-    env : tuple
+    env : PackedEnv
         Packed environment.
     x, y : float
         Horizontal position [m].
@@ -145,29 +151,29 @@ def elevation(env, x, y, t):
     float
         Elevation [m], ramp included.
     """
-    ipar, rpar = env[0], env[1]
+    ipar, rpar = env.ipar, env.rpar
     kind = ipar[WAVE_KIND]
     if kind == 0:
         return 0.0
     r, _ = ramp(rpar, t)
     if kind == _LINEAR_SUM:
-        return r * linear_elevation(env[2], x, y, t)
-    eta, _ = fourier_elevation(env[3], ipar[N_FOURIER], _fourier_theta(rpar, x, y, t))
+        return r * linear_elevation(env.comp, x, y, t)
+    eta, _ = fourier_elevation(env.fourier, ipar[N_FOURIER], _fourier_theta(rpar, x, y, t))
     return r * eta
 
 
 @njit
 def slope(env, x, y, t):
     """Free-surface slope ``(d eta/dx, d eta/dy)`` [-], ramp included."""
-    ipar, rpar = env[0], env[1]
+    ipar, rpar = env.ipar, env.rpar
     kind = ipar[WAVE_KIND]
     if kind == 0:
         return 0.0, 0.0
     r, _ = ramp(rpar, t)
     if kind == _LINEAR_SUM:
-        _, _, ex, ey = linear_surface(env[2], x, y, t)
+        _, _, ex, ey = linear_surface(env.comp, x, y, t)
         return r * ex, r * ey
-    _, deta = fourier_elevation(env[3], ipar[N_FOURIER], _fourier_theta(rpar, x, y, t))
+    _, deta = fourier_elevation(env.fourier, ipar[N_FOURIER], _fourier_theta(rpar, x, y, t))
     dk = r * deta * rpar[F_K]
     return dk * rpar[COS_H], dk * rpar[SIN_H]
 
@@ -185,7 +191,7 @@ def _check_depth(h, z):
 def _linear_point(env, x, y, z, t, full):
     """Ramped, stretched linear field: (wet, v(3), a_local(3), grad(9) row-major du_i/dx_j,
     eta)."""
-    ipar, rpar, comp = env[0], env[1], env[2]
+    ipar, rpar, comp = env.ipar, env.rpar, env.comp
     h = rpar[DEPTH]
     r, dr = ramp(rpar, t)
     cs = np.empty((comp.shape[0], 2))
@@ -235,7 +241,7 @@ def _linear_point(env, x, y, z, t, full):
 @njit
 def _fourier_point(env, x, y, z, t, full):
     """Ramped Fourier wave field: (wet, v(3), a_local(3), grad(9) row-major du_i/dx_j, eta)."""
-    ipar, rpar, four = env[0], env[1], env[3]
+    ipar, rpar, four = env.ipar, env.rpar, env.fourier
     h = rpar[DEPTH]
     nf = ipar[N_FOURIER]
     r, dr = ramp(rpar, t)
@@ -257,7 +263,7 @@ def _fourier_point(env, x, y, z, t, full):
 
 @njit
 def _point(env, x, y, z, t, full):
-    ipar, rpar = env[0], env[1]
+    ipar, rpar = env.ipar, env.rpar
     h = rpar[DEPTH]
     z = _check_depth(h, z)
     kind = ipar[WAVE_KIND]
@@ -299,7 +305,7 @@ def fluid_kinematics(env, x, y, z, t):
 
     Parameters
     ----------
-    env : tuple
+    env : PackedEnv
         Packed environment.
     x, y, z : float
         Position [m], z up from the still-water level, z >= -depth.
@@ -320,8 +326,9 @@ def fluid_kinematics(env, x, y, z, t):
     res, zc = _point(env, x, y, z, t, False)
     if res[0] == 0.0:
         return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
-    ipar, rpar = env[0], env[1]
-    u, _ = profile_speed(ipar[CURRENT_KIND], rpar[C_SPEED], rpar[C_EXP], rpar[DEPTH], env[4], zc)
+    ipar, rpar = env.ipar, env.rpar
+    u, _ = profile_speed(ipar[CURRENT_KIND], rpar[C_SPEED], rpar[C_EXP], rpar[DEPTH],
+                         env.current, zc)
     return (res[1] + u * rpar[C_COS], res[2] + u * rpar[C_SIN], res[3],
             res[4], res[5], res[6])
 
@@ -347,8 +354,9 @@ def fluid_total_acceleration(env, x, y, z, t):
     res, zc = _point(env, x, y, z, t, True)
     if res[0] == 0.0:
         return 0.0, 0.0, 0.0
-    ipar, rpar = env[0], env[1]
-    u, du = profile_speed(ipar[CURRENT_KIND], rpar[C_SPEED], rpar[C_EXP], rpar[DEPTH], env[4], zc)
+    ipar, rpar = env.ipar, env.rpar
+    u, du = profile_speed(ipar[CURRENT_KIND], rpar[C_SPEED], rpar[C_EXP], rpar[DEPTH],
+                          env.current, zc)
     cc, sc = rpar[C_COS], rpar[C_SIN]
     vx = res[1] + u * cc
     vy = res[2] + u * sc

@@ -1,4 +1,4 @@
-"""Kernels of the linear (Airy) wave field: sums over the components of ``env[2]``.
+"""Kernels of the linear (Airy) wave field: sums over the components of ``env.comp``.
 
 Each component ``j`` is a linear wave (Airy theory; Dean & Dalrymple 1991, ch. 3-4)
 

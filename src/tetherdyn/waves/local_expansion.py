@@ -138,7 +138,7 @@ def clear_memo(memo: NDArray[np.float64], c0: int) -> None:
 def _anchor(env, memo, row, c0, x, y, z, t):
     """Evaluate the sea at the anchor and store it (with the gradients if the row is wet)."""
     eta, ux, uy, uz, ax, ay, az = wave_point(env, x, y, z, t)
-    rpar = env[1]
+    rpar = env.rpar
     rad = rpar[X_RADIUS]
     memo[row, c0 + M_T] = t
     memo[row, c0 + M_R] = x
@@ -169,7 +169,7 @@ def expanded_kinematics(env, memo, row, c0, x, y, z, t):
 
     Parameters
     ----------
-    env : tuple
+    env : PackedEnv
         Packed environment (:mod:`tetherdyn.waves.field`).
     memo : ndarray
         float64 ``(n_rows, >= c0 + MEMO_WIDTH)``; row ``row``, columns from ``c0``, hold this
@@ -192,7 +192,7 @@ def expanded_kinematics(env, memo, row, c0, x, y, z, t):
         :math:`\\mathsf G_a` [1/s^2] (row-major 9-tuples; their z column is zero below the
         seabed, where the clipped field does not depend on z).
     """
-    ipar, rpar = env[0], env[1]
+    ipar, rpar = env.ipar, env.rpar
     rad = rpar[X_RADIUS]
     if ipar[WAVE_KIND] != _LINEAR_SUM or rad <= 0.0:
         return False, (0.0, 0.0, 0.0, 0.0, 0.0, 0.0), _Z9, _Z9
@@ -232,7 +232,7 @@ def expanded_kinematics(env, memo, row, c0, x, y, z, t):
     az = memo[row, u + 5] + memo[row, p + 6] * dx + memo[row, p + 7] * dy + memo[row, p + 8] * dz
     kind = ipar[CURRENT_KIND]
     if kind != 0:
-        uc, _ = profile_speed(kind, rpar[C_SPEED], rpar[C_EXP], h, env[4], zc)
+        uc, _ = profile_speed(kind, rpar[C_SPEED], rpar[C_EXP], h, env.current, zc)
         ux += uc * rpar[C_COS]
         uy += uc * rpar[C_SIN]
     vals = (ux, uy, uz, ax, ay, az)

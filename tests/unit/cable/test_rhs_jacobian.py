@@ -24,6 +24,7 @@ from tetherdyn.cable.properties import (
 )
 from tetherdyn.cable.rhs import H_P, H_Q, P_LREF, P_TFLOOR, P_TREF, line_rhs, new_history
 from tetherdyn.cable.rhs_jacobian import line_rhs_jacobian
+from tetherdyn.cable.state import LineProps
 from tetherdyn.current.profile import CurrentProfile
 from tetherdyn.enums import CurrentKind
 from tetherdyn.waves.environment import make_environment
@@ -149,7 +150,8 @@ def test_fd_stage_jacobian_agrees():
         hist[i, H_Q:H_Q + 3] = v - a * adt
     fst = np.array([line_rhs(rp, ip, table, env, hist, i, 1, adt, gam, t, *st[i])
                     for i in range(2)])
-    props = (rp, ip, table)
+    # only the property vectors are read; the layout arrays are placeholders
+    props = LineProps(rp, ip, table, np.zeros(1), np.zeros(1, np.int64), np.zeros(1, np.int64))
     jfd = np.zeros((12, 6))
     stage_jacobian_fd(props, env, hist, 0, 1, adt, gam, t, st, jfd, fst)
     jan = np.zeros((12, 6))

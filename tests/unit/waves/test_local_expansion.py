@@ -38,7 +38,7 @@ def sea(stretching=Stretching.WHEELER):
 
 def bounds(env):
     """Largest wave velocity and acceleration the sea can produce (sums of amplitudes)."""
-    c = env.kernel[2]
+    c = env.kernel.comp
     a, w, k = np.abs(c[:, 0]), c[:, 1], c[:, 2]
     coth = 1.0 / np.tanh(k * H)
     return float(np.sum(a * w * coth)), float(np.sum(a * w * w * coth))
@@ -73,7 +73,7 @@ def test_within_its_radius_the_expansion_meets_taylors_bound(z0, stretching):
     # error by about 4 (first-order expansion: remainder ~ d^2; 2.5-6 allows for the
     # forward-difference gradient's own O(k d_fd) error and for round-off).
     env = sea(stretching)
-    rad = env.kernel[1][X_RADIUS]
+    rad = env.kernel.rpar[X_RADIUS]
     v_max, a_max = bounds(env)
     assert 0.01 < rad < 0.1  # 3.1 cm for this sea (docstring): it is on
     rng = np.random.default_rng(7)
@@ -130,7 +130,7 @@ def test_gradients_are_the_fields_own():
 def test_beyond_the_radius_or_at_another_time_it_re_anchors():
     # A fresh anchor is an exact evaluation (1e-13 m/s: the same sum, another call order).
     env = sea()
-    rad = env.kernel[1][X_RADIUS]
+    rad = env.kernel.rpar[X_RADIUS]
     m = memo()
     r0 = np.array([0.0, 0.0, -25.0])
     expanded(env, m, r0)
@@ -147,7 +147,7 @@ def test_near_the_surface_and_in_air_the_field_is_evaluated_exactly():
     # Within R (1 + S) of the free surface a point within R of the anchor could be in air:
     # the expansion declines (ok False) and the caller evaluates the field exactly.
     env = sea()
-    rad = env.kernel[1][X_RADIUS]
+    rad = env.kernel.rpar[X_RADIUS]
     x, y = 3.0, 7.0
     eta = float(env.elevation(x, y, T))
     for z in (eta - 0.5 * rad, eta + 0.1):
@@ -171,20 +171,20 @@ def test_below_the_seabed_it_is_the_clipped_field():
 def test_regular_and_fourier_waves_are_never_expanded():
     # One component (Airy) or a Fourier wave: the bookkeeping would cost what it saves.
     airy = make_environment(depth=H, rho=1025.0, g=9.81, waves=AiryWave(height=2.0, period=8.0))
-    assert airy.kernel[1][X_RADIUS] == 0.0
+    assert airy.kernel.rpar[X_RADIUS] == 0.0
     sf = make_environment(depth=H, rho=1025.0, g=9.81,
                           waves=StreamFunctionWave(height=4.0, period=9.0, order=12))
     for env in (airy, sf):
         ok, _, _, _ = expanded(env, memo(), (0.0, 0.0, -20.0))
         assert not ok
-    assert math.isfinite(sea().kernel[1][X_RADIUS])
+    assert math.isfinite(sea().kernel.rpar[X_RADIUS])
 
 
 def test_two_places_in_turn_keep_both_expansions():
     # A step's iterations alternate between two places (a start guess and the line of the
     # iteration before): both stay anchored, so coming back to the first re-uses its expansion.
     env = sea()
-    rad = env.kernel[1][X_RADIUS]
+    rad = env.kernel.rpar[X_RADIUS]
     m = memo()
     a = np.array([2.0, 1.0, -30.0])
     b = a + np.array([0.0, 5.0 * rad, 0.0])

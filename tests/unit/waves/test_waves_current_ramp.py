@@ -123,7 +123,7 @@ def test_seabed_error_and_tolerance():
 
 def test_empty_env_contract():
     env = empty_env(30.0, 1025.0, 9.81)
-    assert env[1][DEPTH] == 30.0 and env[1][RHO] == 1025.0 and env[1][G] == 9.81
+    assert env.rpar[DEPTH] == 30.0 and env.rpar[RHO] == 1025.0 and env.rpar[G] == 9.81
     assert fluid_kinematics(env, 0.0, 0.0, -3.0, 1.0) == (0.0,) * 6
 
 

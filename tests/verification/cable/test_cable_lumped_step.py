@@ -50,12 +50,12 @@ def test_every_link_is_slack_or_obeys_the_strain_law(name):
     prep = prepare_line(lt, 10.0, env, ForceEnd(clump), FixedEnd([0.0, 0.0, -1.0]), 0.1, 21,
                         0.5, None, None, None, None, "bdf2")
     adt, gam = step_constants(1, 0.1, 0.5)
-    set_predictors(prep.state[0], adt, gam, 1)
+    set_predictors(prep.state.hist, adt, gam, 1)
     ok, its, res = lumped_step(prep.props, env, prep.state, prep.work, 0.1, adt, gam, 1, clump,
                                0, np.array([0.0, 0.0, -1.3]), 1e-10)
     assert ok
-    r, tl = prep.work[24][6], prep.work[24][13]
-    h = np.diff(prep.props[3])
+    r, tl = prep.work.lumped.pos, prep.work.lumped.link_tension
+    h = np.diff(prep.props.sub_s)
     strain = np.linalg.norm(np.diff(r, axis=0), axis=1) / h - 1.0
     slack = tl <= 1e-8 * 198.1
     assert slack.any() and (~slack).any(), (strain, tl)
@@ -75,7 +75,7 @@ def test_hanging_chain_with_a_clump_weight_stays_at_rest():
     clump = ForceEnd([0.0, 0.0, -100.0])
     prep = prepare_line(lt, 10.0, env, clump, FixedEnd([0.0, 0.0, -1.0]), 0.1, 21, 0.5,
                         None, None, None, None, "bdf2")
-    hist, ynode = prep.state[0], prep.state[1]
+    hist, ynode = prep.state.hist, prep.state.ynode
     z_static = ynode[:, 2].copy()
     adt, gam = step_constants(1, 0.1, 0.5)
     set_predictors(hist, adt, gam, 1)
@@ -109,11 +109,11 @@ def test_slack_line_in_vacuum_falls_freely():
     free = np.zeros(3)
     prep = prepare_line(lt, 10.0, env, FixedEnd([0.0, 0.0, -5.0]), FixedEnd([10.0, 0.0, -5.0]),
                         dt, 11, 0.5, None, init, None, None, "bdf2")
-    hist, ynode = prep.state[0], prep.state[1]
+    hist, ynode = prep.state.hist, prep.state.ynode
     ns = ynode.shape[0] - 1
     # the state at rest, straight (the direct method's own initialization crumples a T = 0 line
     # within each segment, as its tangent has no direction there)
-    sub_s = prep.props[3]
+    sub_s = prep.props.sub_s
     for k in range(ns + 1):
         ynode[k] = (sub_s[k], 0.0, -5.0, 0.0, 0.0, 0.0)
         commit_row(hist, 2 * ns + k, sub_s[k], 0.0, -5.0, 1.0, 0.0, 2)
@@ -121,7 +121,7 @@ def test_slack_line_in_vacuum_falls_freely():
         for i, c in enumerate((0.5 - np.sqrt(3.0) / 6.0, 0.5 + np.sqrt(3.0) / 6.0)):
             x = sub_s[k] + c * (sub_s[k + 1] - sub_s[k])
             commit_row(hist, 2 * k + i, x, 0.0, -5.0, 1.0, 0.0, 2)
-    prep.state[2][:, :] = ynode
+    prep.state.yprev[:, :] = ynode
     x0 = ynode[:, 0].copy()
     adt, gam = step_constants(1, dt, 0.5)
     for n in range(1, 21):

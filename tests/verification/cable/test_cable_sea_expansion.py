@@ -32,8 +32,8 @@ def test_end_tensions_with_and_without_the_expansion_agree():
     data = np.loadtxt(PATH, delimiter=",", comments="#", skiprows=5)
     drive = TabulatedMotion(data[:, 0], data[:, 1:4])
     env = compile_environment(case)
-    assert env.kernel[1][X_RADIUS] > 0.0  # the example's sea is expanded
-    exact = env.kernel[:1] + (env.kernel[1].copy(),) + env.kernel[2:]
+    assert env.kernel.rpar[X_RADIUS] > 0.0  # the example's sea is expanded
+    exact = env.kernel._replace(rpar=env.kernel.rpar.copy())
     exact[1][X_RADIUS] = 0.0
     runs = [simulate_line(leg.line_type, leg.length, e, leg.start, drive, 0.2, 10.0,
                           n_points=leg.n_points, seabed=compile_seabed(case), tol=1e-8)

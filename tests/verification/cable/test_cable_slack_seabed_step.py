@@ -31,9 +31,11 @@ from pathlib import Path
 
 import numpy as np
 
+from tetherdyn.cable.events import LUMPED
 from tetherdyn.cable.rhs import H_FLUID, new_history
 from tetherdyn.cable.shooting import make_work
-from tetherdyn.cable.step import LUMPED, line_step
+from tetherdyn.cable.state import LineState
+from tetherdyn.cable.step import line_step
 from tetherdyn.io.case import build_environment, example_path, load_case
 
 DATA = Path(__file__).resolve().parent / "data" / "three_leg_leg1_447s.npz"
@@ -46,7 +48,7 @@ def test_slack_chain_on_the_seabed_step_is_taken_by_the_lumped_fallback():
     hist = new_history(d["hist"].shape[0], memo=True)
     hist[:, :H_FLUID] = d["hist"]
     ynode = d["ynode"].copy()
-    state = (hist, ynode, d["yprev"].copy(), np.zeros((props[4].size, 6)))
+    state = LineState(hist, ynode, d["yprev"].copy(), np.zeros((props.seg.size, 6)))
     t_before = float(np.linalg.norm(ynode[-1, 3:6]))
     status, _, res = line_step(props, env, state, make_work(props), float(d["t_new"]),
                                float(d["dt"]), float(d["alpha"]), 0, d["val0"], 0, d["val1"],

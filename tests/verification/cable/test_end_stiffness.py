@@ -39,7 +39,7 @@ def _stepper(scheme: str, dt: float):
             a[...] = b
         st, _, _ = line_step(pl.props, envk, pl.state, pl.work, dt, dt, 0.5, 0, ANCHOR, 0,
                              np.asarray(x, float), 1e-10, 50)
-        return st, -pl.state[1][-1, 3:6].copy()
+        return st, -pl.state.ynode[-1, 3:6].copy()
 
     return pl, envk, solve
 
