@@ -1,7 +1,7 @@
 """Cable solver benchmark: tetherdyn's direct integration side by side with MoorDyn v2.
 
 Run ``python benchmarks/bench_cable.py [--quick] [--jump-start]``. Three cases (see
-``tests/validation/cable/cable_peers.py``): a chain with most of its length on the seabed, a taut
+``tests/_peers/cable_peers.py``): a chain with most of its length on the seabed, a taut
 stiff synthetic line, and a three-leg chain mooring whose fairleads surge together.
 
 **Start.** The fairleads start from rest at their mean position with a half-cosine ramp over the
@@ -45,10 +45,10 @@ from pathlib import Path
 
 import numpy as np
 
-HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE.parent / "tests" / "validation" / "cable"))
+import _root  # noqa: F401  (the repository root on sys.path, for tests._peers)
 
-from cable_peers import (  # noqa: E402
+# isort: split
+from tests._peers.cable_peers import (
     catenary_case,
     chain_case,
     moordyn_stable_dt,
@@ -60,6 +60,7 @@ from cable_peers import (  # noqa: E402
     three_leg_case,
 )
 
+HERE = Path(__file__).resolve().parent
 DT_OUT = 0.05  # [s]
 WINDOW = 0.5  # smoothing window [s], as in the validation tests
 MD_FRACTIONS = (0.2, 0.4)  # RK4 step / shortest node period (RK4 is stable up to ~0.45)

@@ -1,6 +1,6 @@
 """Wall time of the coupled loop (run: ``python benchmarks/bench_coupled.py [--quick]``).
 
-Cases (SI, assumptions in tests/verification/coupling/coupling_cases.py):
+Cases (SI, assumptions in tests/_peers/coupling_cases.py):
 1. the thesis's sphere case (31 integration points, dt 0.066 s, 1500 steps, 50 sub-steps);
 2. the two-leg disc case (dt 0.2 s, 20 sub-steps), 20 steps;
 3. cost versus the number of legs, 1..8 legs evenly spread around the disc, 10 steps (tangent
@@ -23,11 +23,11 @@ import math
 import sys
 import time
 from dataclasses import replace
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests/verification/coupling"))
+import _root  # noqa: F401  (the repository root on sys.path, for tests._peers)
 
-from coupling_cases import thesis_sphere, two_leg_disc
+# isort: split
+from tests._peers.coupling_cases import thesis_sphere, two_leg_disc
 
 from tetherdyn.coupling import Leg, simulate_coupled
 from tetherdyn.io.case import example_path, load_case

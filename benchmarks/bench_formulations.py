@@ -2,7 +2,7 @@
 
 Run: ``python benchmarks/bench_formulations.py [--quick]``.
 
-Cases (SI, assumptions in tests/verification/coupling/coupling_cases.py):
+Cases (SI, assumptions in tests/_peers/coupling_cases.py):
 1. the thesis's sphere case (H 2.5 ft, T 4 s; 31 points; dt 0.066 s): large angle with 20 and
    50 buoy sub-steps (thesis range) against small angle with the analytic and the
    finite-difference Jacobian (once per step), the analytic one kept across steps ("reuse")
@@ -14,11 +14,11 @@ ms per step, mean coupling iterations, line Newton iterations per step, run mess
 
 import sys
 import time
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests/verification/coupling"))
+import _root  # noqa: F401  (the repository root on sys.path, for tests._peers)
 
-from coupling_cases import thesis_sphere, two_leg_disc
+# isort: split
+from tests._peers.coupling_cases import thesis_sphere, two_leg_disc
 
 from tetherdyn.coupling import simulate_coupled, simulate_small_angle
 from tetherdyn.statics import solve_equilibrium

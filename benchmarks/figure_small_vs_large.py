@@ -3,7 +3,7 @@
 Run: ``python benchmarks/figure_small_vs_large.py [--quick]``
 (writes docs/figures/small_vs_large_angle.png).
 
-The thesis's sphere case (tests/verification/coupling/coupling_cases.py, T 4 s, 3.44 m depth,
+The thesis's sphere case (tests/_peers/coupling_cases.py, T 4 s, 3.44 m depth,
 k = 0.31 1/m) in Airy waves of increasing height; 16 s runs (3 s ramp), amplitudes as half the
 range over the last 8 s; tolerances 1e-5 so that the iteration errors do not show. Left: pitch
 amplitude [deg] of the small-angle and large-angle formulations against the wave slope k H / 2
@@ -13,7 +13,6 @@ the large-angle range) and the same for heave and surge.
 
 import math
 import sys
-from pathlib import Path
 
 import matplotlib
 
@@ -21,14 +20,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tests/verification/coupling"))
+from _root import ROOT  # the repository root, put on sys.path for tests._peers
 
-from coupling_cases import thesis_sphere  # noqa: E402
+# isort: split
+from tests._peers.coupling_cases import thesis_sphere
 
-from tetherdyn.coupling import simulate_coupled, simulate_small_angle  # noqa: E402
-from tetherdyn.statics import solve_equilibrium  # noqa: E402
-from tetherdyn.waves.dispersion import wave_number  # noqa: E402
+from tetherdyn.coupling import simulate_coupled, simulate_small_angle
+from tetherdyn.statics import solve_equilibrium
+from tetherdyn.waves.dispersion import wave_number
 
 
 def main(quick: bool) -> None:

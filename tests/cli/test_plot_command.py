@@ -2,17 +2,13 @@
 
 from __future__ import annotations
 
-import importlib.util
 from pathlib import Path
+
+from tests._peers import results_synthetic as S
 
 from tetherdyn.cli.main import main
 from tetherdyn.io.netcdf import write_dataset
 from tetherdyn.model.result import assemble
-
-_spec = importlib.util.spec_from_file_location(
-    "results_synthetic", Path(__file__).parents[1] / "io" / "test_results_synthetic.py")
-S = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(S)
 
 PNG = b"\x89PNG\r\n\x1a\n"
 

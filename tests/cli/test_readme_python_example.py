@@ -1,21 +1,19 @@
 """The README's Python example runs clean and agrees with MoorDyn on the same line.
 
 The block is executed as it stands in README.md. Reference: MoorDyn v2 (peer program) on the
-same chain, seabed and fairlead motion (``tests/validation/cable/cable_peers.py``), 80 segments
+same chain, seabed and fairlead motion (``tests/_peers/cable_peers.py``), 80 segments
 with RK4 at a fifth of the shortest node period over the same 60 s.
 """
 
 from __future__ import annotations
 
 import re
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "tests" / "validation" / "cable"))
 
 
 def _python_block() -> str:
@@ -27,7 +25,7 @@ def _python_block() -> str:
 
 @pytest.mark.peer
 def test_readme_python_example_is_clean_and_matches_moordyn(capsys) -> None:
-    from cable_peers import catenary_case, moordyn_stable_dt, run_moordyn
+    from tests._peers.cable_peers import catenary_case, moordyn_stable_dt, run_moordyn
 
     scope: dict = {}
     exec(compile(_python_block(), "README.md", "exec"), scope)

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import contextlib
 import hashlib
-import importlib.util
 import signal
 import subprocess
 import sys
@@ -16,14 +15,12 @@ from pathlib import Path
 import netCDF4
 import numpy as np
 import pytest
+from tests._peers import results_synthetic as S
 
 from tetherdyn.io.netcdf import InterruptedResultWarning, ResultWriter, open_result, write_dataset
 from tetherdyn.model.result import assemble
 
-_HELPER = Path(__file__).with_name("test_results_synthetic.py")
-_spec = importlib.util.spec_from_file_location("results_synthetic", _HELPER)
-S = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(S)
+_HELPER = Path(S.__file__)  # run as a script by the kill test
 
 
 def _stream(path: Path, chunks: list[dict]) -> None:

@@ -3,19 +3,14 @@
 from __future__ import annotations
 
 import csv
-import importlib.util
 from pathlib import Path
 
 import numpy as np
+from tests._peers import results_synthetic as S
 
 from tetherdyn.analysis.statistics import solver_health, summarize
 from tetherdyn.io.csv_export import to_csv
 from tetherdyn.model.result import assemble
-
-_spec = importlib.util.spec_from_file_location(
-    "results_synthetic", Path(__file__).with_name("test_results_synthetic.py"))
-S = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(S)
 
 
 def test_csv_header_has_units_and_values_match(tmp_path: Path) -> None:

@@ -2,19 +2,13 @@
 
 from __future__ import annotations
 
-import importlib.util
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
+from tests._peers import results_synthetic as S
 
 from tetherdyn.model.result import VARIABLES, VARIABLES_ATTRIBUTES, assemble
-
-_spec = importlib.util.spec_from_file_location(
-    "results_synthetic", Path(__file__).with_name("test_results_synthetic.py"))
-S = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(S)
 
 #: UDUNITS strings the results may use (the brief's list plus rad s-2 and N).
 UDUNITS = {"m", "m s-1", "m s-2", "rad", "rad s-1", "rad s-2", "N", "1", "s"}

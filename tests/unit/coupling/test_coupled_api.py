@@ -2,40 +2,23 @@
 the kernel as plain Python (NUMBA_DISABLE_JIT=1)."""
 
 import math
-import os
 import subprocess
 import sys
 
 import numpy as np
 import pytest
+from tests._peers.coupling_cases import tethered_sphere
 
-from tetherdyn.buoy.shapes import Sphere
-from tetherdyn.buoy.spec import AddedMassSpec, BuoySpec
 from tetherdyn.cable.properties import ElasticLaw, LineType
 from tetherdyn.coupling import CHUNK_KEYS, CoupledSystem, Leg, run_coupled, simulate_coupled
 from tetherdyn.errors import InputError
 from tetherdyn.statics import calibrate, solve_equilibrium
-from tetherdyn.waves.field import empty_env
 
 RHO, G = 1025.0, 9.81
 
 
-def _system(ea=3.7e5, n_points=11):
-    r, m = 0.5, 200.0
-    vol = 4 / 3 * math.pi * r**3
-    am = AddedMassSpec(source="user", C_A11=0.5, C_A22=0.5, C_A33=0.5, C_A26=0.0, C_A66=0.0,
-                       scaling="constant", reference_volume=vol)
-    spec = BuoySpec(mass=m, shape=Sphere(r), keel_z=-r, inertia_axial=20.0,
-                    inertia_transverse=20.0, added_mass=am, attachment_points=[(0, 0, -r)],
-                    initial_position=(0.0, 0.0, -5.0))
-    lt = LineType(diameter=0.01, mass_per_length=0.1, cdn=1.0, cdt=0.0, can=1.0,
-                  law=ElasticLaw(ea))
-    return CoupledSystem(spec, [Leg(lt, 19.8, (0.0, 0.0, -25.5), 0, n_points)],
-                         empty_env(60.0, RHO, G))
-
-
 def test_chunks_join_to_the_single_run():
-    s = _system()
+    s = tethered_sphere()
     eq = solve_equilibrium(s)
     y0 = eq.buoy_state.copy()
     y0[0] += 0.1
@@ -52,7 +35,7 @@ def test_chunks_join_to_the_single_run():
 
 
 def test_static_equilibrium_balances_buoyancy():
-    s = _system()
+    s = tethered_sphere()
     eq = solve_equilibrium(s)
     assert eq.converged
     vol = 4 / 3 * math.pi * 0.5**3
@@ -64,7 +47,7 @@ def test_static_equilibrium_balances_buoyancy():
 
 
 def test_calibration_hits_the_draft():
-    s = _system()
+    s = tethered_sphere()
     # the tether stretches by T/(EA/L): a target top depth fixes EA (closed form)
     cal = calibrate(s, draft=5.6)  # keel 5.6 m deep: G at -5.1 m, tether top at -5.6 m
     t0 = (RHO * 4 / 3 * math.pi * 0.5**3 - 200.0) * G
@@ -78,7 +61,7 @@ def test_calibration_hits_the_draft():
 
 
 def test_input_errors_name_the_field():
-    s = _system()
+    s = tethered_sphere()
     with pytest.raises(InputError, match="alpha"):
         simulate_coupled(s, 0.1, 1.0, alpha=0.3)
     with pytest.raises(InputError, match="substeps"):
@@ -92,7 +75,7 @@ def test_input_errors_name_the_field():
 
 
 def test_n_segments_sets_the_legs_shooting_segments():
-    s = _system()
+    s = tethered_sphere()
     eq = solve_equilibrium(s)
     y0 = eq.buoy_state.copy()
     y0[2] += 0.05
@@ -113,14 +96,13 @@ def test_n_segments_sets_the_legs_shooting_segments():
 
 
 @pytest.mark.slow
-def test_kernel_runs_as_plain_python():
-    here = os.path.dirname(__file__)
-    code = (f"import sys; sys.path.insert(0, {here!r}); import test_coupled_api as t; "
-            "from tetherdyn.coupling import simulate_coupled; s = t._system(n_points=5); "
+def test_kernel_runs_as_plain_python(child_env):
+    code = ("from tests._peers.coupling_cases import tethered_sphere; "
+            "from tetherdyn.coupling import simulate_coupled; s = tethered_sphere(n_points=5); "
             "r = simulate_coupled(s, 0.2, 0.4, substeps=2); "
             "assert r.success and r.time.size == 3, r.message; print('ok')"
             )
-    env = dict(os.environ, NUMBA_DISABLE_JIT="1")
+    env = dict(child_env, NUMBA_DISABLE_JIT="1")
     out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
                          timeout=600)
     assert out.returncode == 0 and "ok" in out.stdout, out.stderr[-2000:]
@@ -131,7 +113,7 @@ def test_auto_force_interpolation_picks_consistent_for_heavy_legs():
     # tether (tangent), 50x the mass per length gives 0.50 + 0.0080 = 0.51 > 0.5 (consistent)
     from tetherdyn.coupling.simulate import legs_mass_ratio
 
-    light = _system()
+    light = tethered_sphere()
     ratio = legs_mass_ratio(light, RHO)
     assert ratio == pytest.approx((0.1 + RHO * math.pi * 0.01**2 / 4) * 19.8 / 200.0, rel=1e-12)
     lt = LineType(diameter=0.01, mass_per_length=5.0, cdn=1.0, cdt=0.0, can=1.0,

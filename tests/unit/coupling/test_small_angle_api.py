@@ -1,8 +1,6 @@
 """Small-angle coupled API: chunk format, blocking, input errors, symmetry of a two-leg
 mooring, case dispatch through ``tetherdyn run``, the kernel as plain Python."""
 
-import math
-import os
 import subprocess
 import sys
 from importlib import resources
@@ -10,14 +8,10 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from tests._peers.coupling_cases import tethered_sphere, two_leg_disc
 
-from tetherdyn.buoy.shapes import Sphere
-from tetherdyn.buoy.spec import AddedMassSpec, BuoySpec
-from tetherdyn.cable.properties import ElasticLaw, LineType
 from tetherdyn.coupling import (
     CHUNK_KEYS,
-    CoupledSystem,
-    Leg,
     run_coupled,
     run_small_angle,
     simulate_small_angle,
@@ -25,28 +19,12 @@ from tetherdyn.coupling import (
 from tetherdyn.enums import CableFormulation
 from tetherdyn.errors import InputError
 from tetherdyn.statics import solve_equilibrium
-from tetherdyn.waves.field import empty_env
 
 RHO, G = 1025.0, 9.81
-HERE = Path(__file__).resolve().parents[2] / "verification" / "coupling"
-
-
-def _system():
-    r, m = 0.5, 200.0
-    vol = 4 / 3 * math.pi * r**3
-    am = AddedMassSpec(source="user", C_A11=0.5, C_A22=0.5, C_A33=0.5, C_A26=0.0, C_A66=0.0,
-                       scaling="constant", reference_volume=vol)
-    spec = BuoySpec(mass=m, shape=Sphere(r), keel_z=-r, inertia_axial=20.0,
-                    inertia_transverse=20.0, added_mass=am, attachment_points=[(0, 0, -r)],
-                    initial_position=(0.0, 0.0, -5.0))
-    lt = LineType(diameter=0.01, mass_per_length=0.1, cdn=1.0, cdt=0.0, can=1.0,
-                  law=ElasticLaw(3.7e5))
-    return CoupledSystem(spec, [Leg(lt, 19.8, (0.0, 0.0, -25.5), 0, 11)],
-                         empty_env(60.0, RHO, G))
 
 
 def test_chunks_have_the_large_angle_format_and_join_to_one_run():
-    s = _system()
+    s = tethered_sphere()
     y0 = solve_equilibrium(s).buoy_state.copy()
     y0[0] += 0.1
     y0[2] += 0.01
@@ -71,18 +49,15 @@ def test_chunks_have_the_large_angle_format_and_join_to_one_run():
                                 {"coupling_max_iter": 0}])
 def test_bad_input_names_the_field(kw):
     with pytest.raises(InputError):
-        run_small_angle(_system(), 0.05, 0.1, **kw)
+        run_small_angle(tethered_sphere(), 0.05, 0.1, **kw)
 
 
 def test_large_angle_only_keywords_are_ignored_and_recorded():
-    summ = run_small_angle(_system(), 0.05, 0.1, substeps=50, scheme="abm4")
+    summ = run_small_angle(tethered_sphere(), 0.05, 0.1, substeps=50, scheme="abm4")
     assert summ.status == 0 and summ.settings["ignored"] == ["scheme", "substeps"]
 
 
 def test_two_leg_mooring_keeps_its_symmetry():
-    sys.path.insert(0, str(HERE))
-    from coupling_cases import two_leg_disc
-
     s = two_leg_disc(height=0.4, ramp=3.0)
     # 4 s at dt 0.2 s as the large-angle two-leg test (the line solver fails later in this
     # case, events line_non_finite, in both formulations: reported to the cable layer)
@@ -130,13 +105,12 @@ def test_run_command_with_small_angle(tmp_path: Path):
     assert np.all(np.isfinite(ds["tension"].values))
 
 
-def test_kernel_runs_as_plain_python():
-    code = (f"import sys; sys.path.insert(0, {str(Path(__file__).parent)!r})\n"
-            "from test_small_angle_api import _system\n"
+def test_kernel_runs_as_plain_python(child_env):
+    code = ("from tests._peers.coupling_cases import tethered_sphere\n"
             "from tetherdyn.coupling import simulate_small_angle\n"
-            "r = simulate_small_angle(_system(), 0.05, 0.1)\n"
+            "r = simulate_small_angle(tethered_sphere(), 0.05, 0.1)\n"
             "assert r.success, r.message\n")
-    env = dict(os.environ, NUMBA_DISABLE_JIT="1")
+    env = dict(child_env, NUMBA_DISABLE_JIT="1")
     res = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
                          timeout=300)
     assert res.returncode == 0, res.stderr[-2000:]

@@ -18,7 +18,7 @@ import pytest
 
 pytest.importorskip("moordyn")
 
-from cable_peers import (
+from tests._peers.cable_peers import (
     chain_case,
     moordyn_stable_dt,
     relative_error,

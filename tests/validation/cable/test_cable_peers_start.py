@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from cable_peers import chain_case, smooth_start, taut_case
+from tests._peers.cable_peers import chain_case, smooth_start, taut_case
 
 from tetherdyn.cable import SinusoidalMotion
 

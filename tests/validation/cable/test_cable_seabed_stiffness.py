@@ -14,7 +14,7 @@ import pytest
 
 pytest.importorskip("moordyn")
 
-from cable_peers import catenary_case, moordyn_stable_dt, run_moordyn, run_tetherdyn
+from tests._peers.cable_peers import catenary_case, moordyn_stable_dt, run_moordyn, run_tetherdyn
 
 pytestmark = pytest.mark.peer
 
@@ -99,7 +99,7 @@ def test_error_estimate_bounds_the_error_of_the_run() -> None:
     # and four times the points. For a monotone convergence of order p >= 1 the estimate
     # bounds the error, and for p ~ 1-2 (measured: 1.1-1.9 on this line) it is at most
     # 1 / (1/(2^p - 1)) ~ 1-3 times it; 4 leaves a margin for the noise of the landing nodes.
-    from cable_peers import tetherdyn_line
+    from tests._peers.cable_peers import tetherdyn_line
 
     from tetherdyn.cable import FixedEnd, SinusoidalMotion, simulate_line
 

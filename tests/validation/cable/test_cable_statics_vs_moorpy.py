@@ -17,7 +17,7 @@ import pytest
 
 pytest.importorskip("moorpy")
 
-from cable_peers import moorpy_catenary
+from tests._peers.cable_peers import moorpy_catenary
 
 from tetherdyn.cable import ElasticLaw, FixedEnd, LineType, Seabed, solve_line_statics
 from tetherdyn.cable.catenary import solve_catenary

@@ -4,9 +4,9 @@ tetherdyn's coupled large-angle simulation (``simulate_coupled``, started from
 ``solve_equilibrium``'s pose in the current plus an offset) against MoorDyn-C v2 (PyPI
 ``moordyn``) with the buoy as a free POINT (mass, volume, CdA, Ca) on the line end and a fixed
 anchor. The harness and the coefficient mapping (``CdA = C_D pi R^2``, ``Ca = C_A``) are in
-``coupled_peers.py``. Free decay in current (no waves: see ``coupled_peers``): the buoy swings
-2 m back downstream (drag-dominated creep towards its equilibrium 2.6 m downstream) while
-ringing axially (tether spring, period ~1 s).
+``tests/_peers/coupled_peers.py``. Free decay in current (no waves: see ``coupled_peers``): the
+buoy swings 2 m back downstream (drag-dominated creep towards its equilibrium 2.6 m downstream)
+while ringing axially (tether spring, period ~1 s).
 
 Compared after a 0.5 s settle period (the start, where both codes' tension jumps from the
 static line's value as the buoy is released): buoy surge, heave and tension at the buoy, each
@@ -30,7 +30,7 @@ import pytest
 
 pytest.importorskip("moordyn")
 
-from coupled_peers import (
+from tests._peers.coupled_peers import (
     TETHER,
     TETHER_DRAG,
     BuoyCase,

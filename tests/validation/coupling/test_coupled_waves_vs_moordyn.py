@@ -25,7 +25,7 @@ import pytest
 
 pytest.importorskip("moordyn")
 
-from coupled_peers import TETHER, BuoyCase, WaveCase, run_moordyn_waves, run_tetherdyn
+from tests._peers.coupled_peers import TETHER, BuoyCase, WaveCase, run_moordyn_waves, run_tetherdyn
 
 DURATION = 15.0  # [s] the 5 s ramp plus two wave periods
 OUT_DT = 0.02  # [s] MoorDyn output interval (the coarse tetherdyn step)

@@ -5,7 +5,7 @@ thesis's tolerance 0.001 on the scaled change and residual. The history the next
 from holds the step's velocities and accelerations, dr / tau and dr / tau^2 of its positions,
 so at small time steps a position error the test lets through is amplified 1 / tau^2; the
 alpha = 1/2 rule damps none of it. Judged against the line length alone (the code of 3a68fb7),
-the 250 m chain of the benchmark (``tests/validation/cable/cable_peers.py``, 180 m on
+the 250 m chain of the benchmark (``tests/_peers/cable_peers.py``, 180 m on
 the seabed, surging 2 m in 15 s) at dt = 0.025 s left steps with accelerations 0.12 m/s^2 and
 tensions 257 N away from the fully converged step, and its fairlead tension drifted 0.8 % of
 the range above the converged solution in 30 s (2.6 % at dt = 0.0125 s; docs/theory/cable.md

@@ -1,6 +1,6 @@
 """Robustness of the cable step on a light synthetic rope under dynamic loading.
 
-The line is a leg of ``two_leg_disc`` (tests/verification/coupling/coupling_cases.py): 80 m,
+The line is a leg of ``two_leg_disc`` (tests/_peers/coupling_cases.py): 80 m,
 d 0.04 m, 2 kg/m, EA 2e6 N, C_Dn 1.2, C_Dt 0.02, C_A 1, anchor (0, 60, -40) m, fairlead
 (0, 0.9, -0.3) m, depth 50 m. The fairlead starts a 6 s sinusoidal motion without a ramp, so its
 velocity jumps at t = 0 (a physical snap load).
@@ -18,8 +18,6 @@ clean (tests/verification/cable/test_cable_time_schemes.py).
 from __future__ import annotations
 
 import math
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -92,8 +90,7 @@ def test_unramped_snap_at_trapezoidal_has_no_failed_step():
 def test_two_leg_disc_in_waves_has_no_failed_line_solve():
     # without the globalized stage Newton (tetherdyn.cable.collocation) the legs' solves fail
     # from 4-8 s
-    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "coupling"))
-    from coupling_cases import two_leg_disc
+    from tests._peers.coupling_cases import two_leg_disc
 
     from tetherdyn.coupling import simulate_coupled
     from tetherdyn.statics import solve_equilibrium

@@ -2,7 +2,8 @@
 
 The line is leg_1 of the bundled example ``three_leg_buoy_jonswap_current`` (120 m of 22 mm
 chain in that example's JONSWAP sea, 200 components, with its sheared current and seabed), its
-fairlead driven along the path of the coupled run (``data/three_leg_leg1_fairlead.csv``), for
+fairlead driven along the path of the coupled run (fixture ``three_leg_fairlead``:
+``tests/regression/cable/data/three_leg_leg1_fairlead.csv``), for
 the first 10 s. The reference is the same line with every evaluation of the sea done exactly
 (the expansion switched off: radius 0), which tests/verification/waves checks against Airy
 theory. Both runs use a Newton tolerance of 1e-8, so that what is compared is the sea and not
@@ -12,24 +13,19 @@ to ~100 N here).
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 
 from tetherdyn.cable.ends import TabulatedMotion
 from tetherdyn.cable.simulate import simulate_line
-from tetherdyn.io.case import example_path, load_case
 from tetherdyn.model.compile import compile_environment
 from tetherdyn.model.compile_lines import compile_line, compile_seabed
 from tetherdyn.waves.field import X_RADIUS
 
-PATH = Path(__file__).resolve().parent / "data" / "three_leg_leg1_fairlead.csv"
 
-
-def test_end_tensions_with_and_without_the_expansion_agree():
-    case = load_case(example_path("three_leg_buoy_jonswap_current"))
+def test_end_tensions_with_and_without_the_expansion_agree(three_leg_case, three_leg_fairlead):
+    case = three_leg_case
     leg = compile_line(case, 0)
-    data = np.loadtxt(PATH, delimiter=",", comments="#", skiprows=5)
+    data = three_leg_fairlead
     drive = TabulatedMotion(data[:, 0], data[:, 1:4])
     env = compile_environment(case)
     assert env.kernel.rpar[X_RADIUS] > 0.0  # the example's sea is expanded

@@ -7,7 +7,7 @@ iteration must converge on every step.
 
 import numpy as np
 import pytest
-from coupling_cases import failures, thesis_sphere
+from tests._peers.coupling_cases import failures, thesis_sphere
 
 from tetherdyn.coupling import simulate_coupled
 from tetherdyn.statics import solve_equilibrium

@@ -12,8 +12,8 @@ import math
 
 import numpy as np
 import pytest
-from coupling_cases import RHO, failures, submerged_sphere
 from scipy.optimize import brentq
+from tests._peers.coupling_cases import RHO, failures, submerged_sphere
 
 from tetherdyn.coupling import simulate_coupled
 from tetherdyn.statics import solve_equilibrium

@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 import pytest
-from coupling_cases import RHO, G, failures
+from tests._peers.coupling_cases import RHO, G, failures
 
 from tetherdyn.buoy.rigid_body import initial_state
 from tetherdyn.buoy.shapes import Sphere

@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 import pytest
-from coupling_cases import failures, two_leg_disc
+from tests._peers.coupling_cases import failures, two_leg_disc
 
 from tetherdyn.coupling import simulate_coupled
 from tetherdyn.statics import solve_equilibrium

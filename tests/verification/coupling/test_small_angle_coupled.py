@@ -11,8 +11,8 @@ import math
 
 import numpy as np
 import pytest
-from coupling_cases import RHO, submerged_sphere, thesis_sphere, two_leg_disc
 from scipy.optimize import brentq
+from tests._peers.coupling_cases import RHO, submerged_sphere, thesis_sphere, two_leg_disc
 
 from tetherdyn.coupling import simulate_coupled, simulate_small_angle, small_angle_jacobians
 from tetherdyn.statics import solve_equilibrium

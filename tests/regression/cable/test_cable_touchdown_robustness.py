@@ -25,25 +25,21 @@ smoothness bound on it cannot tell a restart from the dynamics here.)
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
 from tetherdyn.cable.ends import TabulatedMotion
 from tetherdyn.cable.simulate import simulate_line
-from tetherdyn.io.case import example_path, load_case
 from tetherdyn.model.compile import compile_environment
 from tetherdyn.model.compile_lines import compile_line, compile_seabed
 
-PATH = Path(__file__).resolve().parent / "data" / "three_leg_leg1_fairlead.csv"
-
 
 @pytest.mark.slow
-def test_chain_on_the_seabed_converges_every_step_while_the_fairlead_descends():
-    case = load_case(example_path("three_leg_buoy_jonswap_current"))
+def test_chain_on_the_seabed_converges_every_step_while_the_fairlead_descends(three_leg_case,
+                                                                              three_leg_fairlead):
+    case = three_leg_case
     leg = compile_line(case, 0)
-    data = np.loadtxt(PATH, delimiter=",", comments="#", skiprows=5)
+    data = three_leg_fairlead
     drive = TabulatedMotion(data[:, 0], data[:, 1:4])
     run = simulate_line(leg.line_type, leg.length, compile_environment(case), leg.start, drive,
                         0.2, float(data[-1, 0]), n_points=leg.n_points, alpha=0.5,

@@ -1,10 +1,10 @@
 """Side-by-side harness for the cable solver: MoorDyn v2 (Python wrapper) and MoorPy.
 
-Not a test module. ``tests/validation/cable/test_*.py`` and ``benchmarks/bench_cable.py`` import
-it (the benchmark puts this folder on ``sys.path``). It writes a MoorDyn v2 input file (LINE
-TYPES, POINTS with fixed anchors and coupled fairleads, LINES, OPTIONS) in a temporary folder,
-drives the coupled fairleads through ``moordyn.Step`` with a prescribed sinusoidal motion and
-returns time series of the fairlead and anchor forces.
+Not a test module. ``tests/validation/cable/test_*.py``, the README example's test and
+``benchmarks/bench_cable.py`` import it as ``tests._peers.cable_peers``. It writes a MoorDyn v2
+input file (LINE TYPES, POINTS with fixed anchors and coupled fairleads, LINES, OPTIONS) in a
+temporary folder, drives the coupled fairleads through ``moordyn.Step`` with a prescribed
+sinusoidal motion and returns time series of the fairlead and anchor forces.
 
 Conventions are tetherdyn's: SI, z up, still-water level z = 0, seabed at z = -depth.
 

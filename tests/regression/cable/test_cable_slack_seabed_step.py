@@ -36,15 +36,15 @@ from tetherdyn.cable.rhs import H_FLUID, new_history
 from tetherdyn.cable.shooting import make_work
 from tetherdyn.cable.state import LineState
 from tetherdyn.cable.step import line_step
-from tetherdyn.io.case import build_environment, example_path, load_case
+from tetherdyn.io.case import build_environment
 
 DATA = Path(__file__).resolve().parent / "data" / "three_leg_leg1_447s.npz"
 
 
-def test_slack_chain_on_the_seabed_step_is_taken_by_the_lumped_fallback():
+def test_slack_chain_on_the_seabed_step_is_taken_by_the_lumped_fallback(three_leg_case):
     d = np.load(DATA)
     props = tuple(d[k] for k in ("rp", "ip", "table", "sub_s", "seg", "outn"))
-    env = build_environment(load_case(example_path("three_leg_buoy_jonswap_current"))).kernel
+    env = build_environment(three_leg_case).kernel
     hist = new_history(d["hist"].shape[0], memo=True)
     hist[:, :H_FLUID] = d["hist"]
     ynode = d["ynode"].copy()

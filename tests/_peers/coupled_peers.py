@@ -1,9 +1,9 @@
 """Side-by-side harness: tetherdyn's coupled large-angle run vs MoorDyn v2 on a submerged buoy.
 
-Not a test module (``test_coupled_vs_moordyn.py`` imports it). The case is the submerged sphere
-of ``tests/verification/coupling/coupling_cases.py`` (:func:`submerged_sphere`: R 0.5 m,
-M 200 kg, C_A 0.5) given drag and put in a uniform current, on one taut light line
-(``tests/validation/cable/cable_peers.py`` :class:`LineSpec`, with normal drag and added mass).
+Not a test module (``tests/validation/coupling/test_coupled_*vs_moordyn.py`` import it). The
+case is the submerged sphere of ``tests/_peers/coupling_cases.py`` (:func:`submerged_sphere`:
+R 0.5 m, M 200 kg, C_A 0.5) given drag and put in a uniform current, on one taut light line
+(``tests/_peers/cable_peers.py`` :class:`LineSpec`, with normal drag and added mass).
 
 **Attachment at the centre.** The tether is attached at the sphere's centre G (the centre of
 buoyancy too), so every load on the buoy (tether, weight, buoyancy, drag, added mass) acts
@@ -40,7 +40,6 @@ Conventions: SI, z up, still-water level z = 0.
 from __future__ import annotations
 
 import math
-import sys
 import tempfile
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -48,13 +47,8 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-_HERE = Path(__file__).resolve().parent
-for _p in (_HERE.parent / "cable", _HERE.parent.parent / "verification" / "coupling"):
-    if str(_p) not in sys.path:
-        sys.path.insert(0, str(_p))
-
-from cable_peers import RHO, G, LineSpec, _f, _quiet, tetherdyn_line  # noqa: E402
-from coupling_cases import submerged_sphere  # noqa: E402
+from .cable_peers import RHO, G, LineSpec, _f, _quiet, tetherdyn_line
+from .coupling_cases import submerged_sphere
 
 
 @dataclass(frozen=True)
@@ -151,7 +145,7 @@ def tetherdyn_system(case: BuoyCase, n_points: int, wave: WaveCase | None = None
 
 def tetherdyn_line_spec(line: LineSpec):
     """tetherdyn ``LineType`` of a LineSpec (via cable_peers.tetherdyn_line)."""
-    from cable_peers import Case
+    from .cable_peers import Case
 
     c = Case(line, anchors=np.zeros((1, 3)), centers=np.zeros((1, 3)) + [0, 0, 1],
              amplitude=np.zeros(3), period=1.0, depth=1e3)

@@ -1,4 +1,4 @@
-"""Shared builders of the coupled-model verification tests (helper module, no tests here).
+"""Builders of the coupled cases shared by the tests and the coupled benchmarks (no tests here).
 
 Every value is SI and stated; thesis cases are converted from US units (1 ft = 0.3048 m,
 1 slug = 14.5939 kg, 1 lbf = 4.44822 N) with the assumptions written next to them.
@@ -36,6 +36,24 @@ def submerged_sphere(ea=3.7e5, zc=-5.0, lstr=20.0, m=0.1, d=0.01, radius=0.5, ma
                   weight_per_length=weight)
     leg = Leg(lt, length, (0.0, 0.0, zc - radius - lstr), 0, 21)
     return CoupledSystem(spec, [leg], empty_env(60.0, RHO, G))
+
+
+def tethered_sphere(ea=3.7e5, n_points=11):
+    """The sphere of :func:`submerged_sphere` (R 0.5 m, M 200 kg, C_A 0.5, no drag, inertia
+    20 kg m^2, G at -5 m) on a 19.8 m tether (d 0.01 m, 0.1 kg/m, C_Dn 1, C_An 1, axial
+    stiffness ``ea`` [N], ``n_points`` points) from its bottom point to an anchor at -25.5 m, in
+    60 m of still water: the small case of the coupled API tests."""
+    r, m = 0.5, 200.0
+    vol = 4 / 3 * math.pi * r**3
+    am = AddedMassSpec(source="user", C_A11=0.5, C_A22=0.5, C_A33=0.5, C_A26=0.0, C_A66=0.0,
+                       scaling="constant", reference_volume=vol)
+    spec = BuoySpec(mass=m, shape=Sphere(r), keel_z=-r, inertia_axial=20.0,
+                    inertia_transverse=20.0, added_mass=am, attachment_points=[(0, 0, -r)],
+                    initial_position=(0.0, 0.0, -5.0))
+    lt = LineType(diameter=0.01, mass_per_length=0.1, cdn=1.0, cdt=0.0, can=1.0,
+                  law=ElasticLaw(ea))
+    return CoupledSystem(spec, [Leg(lt, 19.8, (0.0, 0.0, -25.5), 0, n_points)],
+                         empty_env(60.0, RHO, G))
 
 
 def thesis_sphere(heading=0.0, height=2.5 * FT, period=4.0, ramp=3.0, c1=13.5):
