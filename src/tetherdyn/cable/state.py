@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from collections import namedtuple
 
-__all__ = ["CollocationWork", "Leg", "LineProps", "LineState", "LumpedWork", "NewtonWork"]
+__all__ = ["CollocationWork", "CompiledLeg", "LineProps", "LineState", "LumpedWork", "NewtonWork"]
 
 LineProps = namedtuple("LineProps", "rp ip table sub_s seg outn")
 LineProps.__doc__ = """A line compiled for the kernels (:func:`tetherdyn.cable.pack.make_props`).
@@ -96,8 +96,8 @@ residual, correction; band (4 S + 3, W), pivots (4 S + 3,) int: the banded Newto
 link_tension, link_tension_trial (S,) [N]; flag (1,): 1 after a step the lumped step took.
 """
 
-Leg = namedtuple("Leg", "props state work backup")
-Leg.__doc__ = """One leg of a coupled system: :class:`LineProps`, :class:`LineState`,
+CompiledLeg = namedtuple("CompiledLeg", "props state work backup")
+CompiledLeg.__doc__ = """One leg of a coupled system: :class:`LineProps`, :class:`LineState`,
 :class:`NewtonWork`, and ``backup``, a :class:`LineState` holding the leg at the start of the
 coupled step (restored before every re-solve of the step; its ``y`` is the last solution)."""
 

@@ -17,7 +17,6 @@ whole system; the net load on the buoy at t = 0 is reported as ``initial_residua
 
 from __future__ import annotations
 
-import functools
 import math
 import time as _time
 from collections.abc import Callable
@@ -40,19 +39,19 @@ from tetherdyn.buoy.params import (
     pack_buoy,
 )
 from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W, N_STATE
-from tetherdyn.cable.ends import ExternalEnd, FixedEnd
-from tetherdyn.cable.rhs import P_TSLACK
-from tetherdyn.cable.simulate import prepare_line
-from tetherdyn.cable.state import Leg, backup_of
 from tetherdyn.coupling import kernel as K
 from tetherdyn.coupling.results import (
     CHUNK_KEYS,
-    EVENT_NAMES,
     CoupledEvent,
     CoupledRun,
-    add_shapes,
-    next_block_size,
-    run_message,
+)
+from tetherdyn.coupling.scaffold import (
+    EventLog,
+    ShapeBuffers,
+    compile_legs,
+    run_blocks,
+    summary_message,
+    validate_controls,
 )
 from tetherdyn.coupling.system import CoupledSystem
 from tetherdyn.errors import InputError
@@ -62,10 +61,6 @@ from tetherdyn.waves.field import RHO, G
 
 __all__ = ["CoupledSummary", "run_coupled", "simulate_coupled"]
 
-#: Capacity of the event arrays (events beyond it are counted, not stored).
-MAX_EVENTS = 10000
-#: Steps of the first block (it includes the JIT warm-up; later blocks are sized by timing).
-FIRST_BLOCK = 5
 
 
 @dataclass
@@ -163,47 +158,6 @@ def _initial_buoy_state(system: CoupledSystem, initial: Any) -> NDArray[np.float
     return y0
 
 
-@functools.cache
-def _leg_tuple_dummy() -> Leg:
-    """A leg tuple of the kernel's types, for systems without legs (never read)."""
-    from tetherdyn.cable.properties import ElasticLaw, LineType
-    from tetherdyn.waves.field import empty_env
-
-    lt = LineType(diameter=0.01, mass_per_length=1.0, cdn=0.0, cdt=0.0, can=0.0,
-                  law=ElasticLaw(1e6))
-    prep = prepare_line(lt, 1.0, empty_env(10.0, 1000.0, 9.81), FixedEnd((0.0, 0.0, -5.0)),
-                        ExternalEnd((0.0, 0.0, -4.0)), 1.0, 3)
-    return Leg(prep.props, prep.state, prep.work, backup_of(prep.state))
-
-
-def _typed_list(items: list[Leg]) -> Any:
-    from numba.typed import List
-
-    lst = List()
-    for it in items:
-        lst.append(it)
-    return lst
-
-
-def _validate(dt: float, duration: float, substeps: int, alpha: float, tol: float,
-              max_iter: int, coupling_tol: float, coupling_max_iter: int,
-              shape_interval: float | None, block_seconds: float) -> None:
-    for name, val in (("dt", dt), ("tol", tol), ("coupling_tol", coupling_tol),
-                      ("block_seconds", block_seconds)):
-        if not (math.isfinite(val) and val > 0.0):
-            raise InputError(name, val, "a finite number > 0")
-    if not (math.isfinite(duration) and duration >= 0.0):
-        raise InputError("duration", duration, "a duration >= 0 [s]")
-    if not (0.5 <= alpha <= 1.0):
-        raise InputError("alpha", alpha, "an integration control in [0.5, 1] (thesis 2.15)")
-    for name, val in (("substeps", substeps), ("max_iter", max_iter),
-                      ("coupling_max_iter", coupling_max_iter)):
-        if not (isinstance(val, int | np.integer) and val >= 1):
-            raise InputError(name, val, "an integer >= 1")
-    if shape_interval is not None and not (shape_interval > 0.0):
-        raise InputError("shape_interval", shape_interval, "an interval > 0 [s] or None")
-
-
 def run_coupled(
     system: CoupledSystem,
     dt: float,
@@ -242,8 +196,8 @@ def run_coupled(
         raise InputError("system", system, "a CoupledSystem")
     coupling_tol = tol if coupling_tol is None else float(coupling_tol)
     coupling_max_iter = max_iter if coupling_max_iter is None else coupling_max_iter
-    _validate(float(dt), float(duration), substeps, float(alpha), float(tol), max_iter,
-              coupling_tol, coupling_max_iter, shape_interval, float(block_seconds))
+    validate_controls(float(dt), float(duration), substeps, float(alpha), float(tol), max_iter,
+                      coupling_tol, coupling_max_iter, shape_interval, float(block_seconds))
     code = scheme_code(scheme)
     if force_interpolation not in FORCE_INTERPOLATIONS:
         raise InputError("force_interpolation", force_interpolation,
@@ -259,35 +213,14 @@ def run_coupled(
     attach = np.ascontiguousarray(bp.attach, dtype=np.float64)
     n_att = attach.shape[0]
     y = _initial_buoy_state(system, initial)
-    n_legs = len(system.legs)
     pts = system.attachment_global(y[I_R:I_R + 3], y[I_P:I_P + 4])
-    legs_py = []
-    for i, lg in enumerate(system.legs):
-        try:
-            prep = prepare_line(lg.line_type, lg.length, env, FixedEnd(lg.anchor),
-                                ExternalEnd(pts[i]), float(dt), int(lg.n_points), float(alpha),
-                                system.seabed, n_segments=n_segments, scheme=line_scheme)
-        except InputError as exc:
-            raise InputError(f"system.legs[{i}]", exc.value if hasattr(exc, "value") else lg,
-                             str(exc)) from exc
-        legs_py.append(Leg(prep.props, prep.state, prep.work, backup_of(prep.state)))
-    legs = _typed_list(legs_py if legs_py else [_leg_tuple_dummy()])
-    leg_att = np.array([lg.attachment for lg in system.legs] or [0], dtype=np.int64)
-    anchors = np.array([lg.anchor for lg in system.legs] or [[0.0, 0.0, 0.0]],
-                       dtype=np.float64).reshape(-1, 3)
-    npts = np.array([len(t[0][5]) for t in legs_py], dtype=np.int64)
-    p_max = int(npts.max()) if n_legs else 0
-    shape_s = np.full((n_legs, p_max), np.nan)
-    for i, t in enumerate(legs_py):
-        shape_s[i, :npts[i]] = t[0][3][t[0][5]]
+    cl = compile_legs(system, env, pts, dt, alpha, n_segments=n_segments,
+                      line_scheme=line_scheme)
+    n_legs, leg_att = cl.n_legs, cl.attachment
     # forces on the buoy at t = 0, history of the interpolation
     fbuoy = np.zeros((3, max(n_legs, 1), 3))
-    slack = np.zeros(max(n_legs, 1), dtype=np.int64)
-    for i, t in enumerate(legs_py):
-        ynode = t[1][1]
-        fbuoy[:, i, :] = -ynode[-1, 3:6]
-        if np.min(np.linalg.norm(ynode[:, 3:6], axis=1)) < t[0][0][P_TSLACK]:
-            slack[i] = 1
+    fbuoy[:] = cl.buoy_forces()
+    slack = cl.slack_flags()
     # initial derivative and accelerations
     ws = tl.make_workspace(n_att)
     tt1 = np.zeros(1)
@@ -326,10 +259,7 @@ def run_coupled(
                                              if force_interpolation == "consistent"
                                              else K.LINEAR_WEIGHTS)
     counters = np.zeros(K.N_K, dtype=np.int64)
-    ev_time = np.zeros(MAX_EVENTS)
-    ev_leg = np.zeros(MAX_EVENTS, dtype=np.int64)
-    ev_kind = np.zeros(MAX_EVENTS, dtype=np.int64)
-    ev_value = np.zeros(MAX_EVENTS)
+    log = EventLog.empty()
     n_total = int(round(duration / dt))
     shp_every = 1 if shape_interval is None else max(1, int(round(shape_interval / dt)))
     if n_legs == 0:
@@ -343,18 +273,10 @@ def run_coupled(
                 "coupling_max_iter": int(coupling_max_iter), "starter": starter,
                 "shape_every": int(shp_every), "relative_change_floor": floor.tolist(),
                 "force_floor": float(ctrl_f[K.CF_FFLOOR]),
-                "leg_segments": [int(lp[0][4].size - 1) for lp in legs_py]}
-    done = 0
-    n_ev_seen = 0
-    first_row = 0
-    block = FIRST_BLOCK
+                "leg_segments": cl.segments}
     legs_n = max(n_legs, 1)
-    while True:
-        nb = min(block, n_total - done)
-        start_row = 1 if done == 0 else 0
-        if nb <= 0 and not start_row:
-            break
-        rows = nb + start_row
+
+    def step(nb: int, rows: int, shapes: ShapeBuffers) -> tuple[int, int, dict]:
         out_time = np.zeros(rows)
         out_y = np.zeros((rows, N_STATE))
         out_acc = np.zeros((rows, 6))
@@ -367,44 +289,30 @@ def run_coupled(
         out_lit = np.zeros((rows, legs_n), dtype=np.int64)
         out_lres = np.zeros((rows, legs_n))
         out_lst = np.zeros((rows, legs_n), dtype=np.int64)
-        n_shp = (rows // shp_every + 2) if shp_every > 0 else 1
-        shp_time = np.zeros(n_shp)
-        shp_pos = np.full((n_shp, legs_n, max(p_max, 1), 3), np.nan)
-        shp_vel = np.full((n_shp, legs_n, max(p_max, 1), 3), np.nan)
-        shp_ten = np.full((n_shp, legs_n, max(p_max, 1)), np.nan)
-        tic = _time.perf_counter()
         nrow, nsrow = K.run_block(
-            legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, floor, y, acc, f0,
-            fhist, fbuoy, slack, counters, nb, shp_every, out_time, out_y, out_acc, out_eta,
-            out_ten, out_cit, out_cerr, out_bit, out_bbad, out_lit, out_lres, out_lst, shp_time,
-            shp_pos, shp_ten, shp_vel, ev_time, ev_leg, ev_kind, ev_value)
-        wall = _time.perf_counter() - tic
-        nrow, nsrow = int(nrow), int(nsrow)
-        new_events = _events(ev_time, ev_leg, ev_kind, ev_value, n_ev_seen,
-                             int(counters[K.K_NEV]), system.leg_names)
-        n_ev_seen = int(counters[K.K_NEV])
-        chunk = _chunk(out_time, out_y, out_acc, out_eta, out_ten, out_cit, out_cerr,
-                       out_bit, out_bbad, out_lit, out_lres, out_lst, nrow, n_legs)
-        add_shapes(chunk, shp_time, shp_pos, shp_vel, shp_ten, nsrow, n_legs, new_events,
-                   first_row)
-        first_row += nrow
-        done = int(counters[K.K_STEP])
-        if on_chunk is not None:
-            on_chunk(chunk)
-        if counters[K.K_STATUS] != K.ST_OK or done >= n_total:
-            break
-        block = next_block_size(wall, nb, block_seconds)
+            cl.legs, n_legs, leg_att, cl.anchors, bp, body, env, ctrl_f, ctrl_i, floor, y, acc,
+            f0, fhist, fbuoy, slack, counters, nb, shp_every, out_time, out_y, out_acc,
+            out_eta, out_ten, out_cit, out_cerr, out_bit, out_bbad, out_lit, out_lres, out_lst,
+            shapes.time, shapes.position, shapes.tension, shapes.velocity, *log.arrays)
+        m = int(nrow)
+        return m, int(nsrow), _chunk(out_time, out_y, out_acc, out_eta, out_ten, out_cit,
+                                     out_cerr, out_bit, out_bbad, out_lit, out_lres, out_lst,
+                                     m, n_legs)
+
+    done = run_blocks(step, n_total=n_total, counters=counters, k_step=K.K_STEP,
+                      k_nev=K.K_NEV, k_status=K.K_STATUS, log=log, legs=cl,
+                      names=system.leg_names, shape_every=shp_every,
+                      block_seconds=block_seconds, on_chunk=on_chunk)
     status = int(counters[K.K_STATUS])
-    all_events = _events(ev_time, ev_leg, ev_kind, ev_value, 0, int(counters[K.K_NEV]),
-                         system.leg_names)
+    n_events = int(counters[K.K_NEV])
+    all_events = log.events(0, n_events, system.leg_names)
     n_bad = int(counters[K.K_NBAD])
-    msg = run_message(status, done, dt, n_bad, all_events, "buoy-line iteration")
-    if counters[K.K_NEV] > MAX_EVENTS:
-        msg += f"; {int(counters[K.K_NEV])} events, the first {MAX_EVENTS} kept"
+    msg = summary_message(status, done, dt, n_bad, all_events, n_events,
+                          "buoy-line iteration")
     return CoupledSummary(
         n_steps=done, events=all_events, n_events=int(counters[K.K_NEV]), n_unconverged=n_bad,
-        status=status, message=msg, initial_residual=initial_residual, shape_s=shape_s,
-        shape_n_points=npts, leg_names=system.leg_names, settings=settings,
+        status=status, message=msg, initial_residual=initial_residual, shape_s=cl.shape_s,
+        shape_n_points=cl.n_points, leg_names=system.leg_names, settings=settings,
         wall_time=_time.perf_counter() - wall0)
 
 
@@ -419,18 +327,6 @@ def _chunk(t, ys, accs, eta, ten, cit, cerr, bit, bbad, lit, lres, lst, m, n_leg
         "buoy_unconverged_substeps": bbad[:m].copy(), "line_iterations": lit[:m, :n_legs].copy(),
         "line_residual": lres[:m, :n_legs].copy(), "line_status": lst[:m, :n_legs].copy(),
     }
-
-
-def _events(ev_time, ev_leg, ev_kind, ev_value, lo, hi, names) -> list[CoupledEvent]:
-    out = []
-    for i in range(lo, min(hi, ev_time.shape[0])):
-        kind = EVENT_NAMES.get(int(ev_kind[i]), "unknown")
-        leg = int(ev_leg[i])
-        where = "buoy" if leg < 0 else names[leg]
-        out.append(CoupledEvent(float(ev_time[i]), leg, kind, float(ev_value[i]),
-                                f"{kind} at t = {ev_time[i]:.6g} s ({where}, value "
-                                f"{ev_value[i]:.3g})"))
-    return out
 
 
 def simulate_coupled(

@@ -46,27 +46,21 @@ from tetherdyn.buoy.params import (
     pack_buoy,
 )
 from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W
-from tetherdyn.cable.ends import ExternalEnd, FixedEnd
-from tetherdyn.cable.rhs import P_TSLACK
-from tetherdyn.cable.simulate import prepare_line
-from tetherdyn.cable.state import Leg, backup_of
 from tetherdyn.coupling import small_angle_kernel as S
 from tetherdyn.coupling.results import (
     CHUNK_KEYS,
     CoupledRun,
-    add_shapes,
-    next_block_size,
-    run_message,
 )
-from tetherdyn.coupling.simulate import (
-    MAX_EVENTS,
-    CoupledSummary,
-    _events,
-    _initial_buoy_state,
-    _leg_tuple_dummy,
-    _typed_list,
-    _validate,
+from tetherdyn.coupling.scaffold import (
+    CompiledLegs,
+    EventLog,
+    ShapeBuffers,
+    compile_legs,
+    run_blocks,
+    summary_message,
+    validate_controls,
 )
+from tetherdyn.coupling.simulate import CoupledSummary, _initial_buoy_state
 from tetherdyn.coupling.system import CoupledSystem
 from tetherdyn.errors import InputError
 from tetherdyn.kinematics.euler_parameters import rotate
@@ -95,10 +89,7 @@ class _Prepared:
     bp: BuoyParams
     body: NDArray[np.float64]
     attach: NDArray[np.float64]
-    legs: Any
-    n_legs: int
-    leg_att: NDArray[np.int64]
-    anchors: NDArray[np.float64]
+    legs: CompiledLegs
     x: NDArray[np.float64]
     v: NDArray[np.float64]
     a: NDArray[np.float64]
@@ -106,9 +97,6 @@ class _Prepared:
     initial_residual: NDArray[np.float64]
     fref: float
     size: float
-    npts: NDArray[np.int64]
-    p_max: int
-    shape_s: NDArray[np.float64]
 
 
 def _body(bp: BuoyParams) -> NDArray[np.float64]:
@@ -132,36 +120,21 @@ def _prepare(system: CoupledSystem, dt: float, alpha: float, initial: Any,
     v0 = np.zeros(6)
     v0[0:3] = y[I_V:I_V + 3]
     v0[3:6] = rotate(y[I_P:I_P + 4], y[I_W], y[I_W + 1], y[I_W + 2])
-    n_legs = len(system.legs)
-    legs_py = []
-    for i, lg in enumerate(system.legs):
-        pt = np.array(S.attachment_point(x0, attach, lg.attachment))
-        try:
-            prep = prepare_line(lg.line_type, lg.length, env, FixedEnd(lg.anchor),
-                                ExternalEnd(pt), float(dt), int(lg.n_points), float(alpha),
-                                system.seabed, n_segments=n_segments)
-        except InputError as exc:
-            raise InputError(f"system.legs[{i}]", lg, str(exc)) from exc
-        legs_py.append(Leg(prep.props, prep.state, prep.work, backup_of(prep.state)))
-    legs = _typed_list(legs_py if legs_py else [_leg_tuple_dummy()])
-    leg_att = np.array([lg.attachment for lg in system.legs] or [0], dtype=np.int64)
-    anchors = np.array([lg.anchor for lg in system.legs] or [[0.0, 0.0, 0.0]],
-                       dtype=np.float64).reshape(-1, 3)
+    pts = np.array([S.attachment_point(x0, attach, lg.attachment) for lg in system.legs])
+    cl = compile_legs(system, env, pts.reshape(-1, 3), dt, alpha, n_segments=n_segments)
+    n_legs = cl.n_legs
     # initial accelerations from the equations of motion at t = 0
     ws = S.make_workspace(n_legs)
     S.buoy_terms(bp, body, env, x0, v0, 0.0, ws)
     rhs = np.array(ws.loads, copy=True)
-    slack = np.zeros(max(n_legs, 1), dtype=np.int64)
+    forces = cl.buoy_forces()
     fmax = 0.0
-    for i, t in enumerate(legs_py):
-        ynode = t[1][1]
-        f = -ynode[-1, 3:6]
+    for i in range(n_legs):
+        f = forces[i]
         fmax = max(fmax, float(np.linalg.norm(f)))
-        arm = np.array(S.attachment_point(x0, attach, leg_att[i])) - x0[0:3]
+        arm = np.array(S.attachment_point(x0, attach, cl.attachment[i])) - x0[0:3]
         rhs[0:3] += f
         rhs[3:6] += np.cross(arm, f)
-        if np.min(np.linalg.norm(ynode[:, 3:6], axis=1)) < t[0][0][P_TSLACK]:
-            slack[i] = 1
     mt = np.array(ws.mass, copy=True)
     try:
         a0 = np.linalg.solve(mt, rhs)
@@ -170,16 +143,9 @@ def _prepare(system: CoupledSystem, dt: float, alpha: float, initial: Any,
                          "a regular mass + added-mass matrix") from None
     gval = float(env.rpar[G])
     fref = max(float(bp.rpar[R_MASS]) * gval, fmax)
-    npts = np.array([len(t[0][5]) for t in legs_py], dtype=np.int64)
-    p_max = int(npts.max()) if n_legs else 0
-    shape_s = np.full((n_legs, p_max), np.nan)
-    for i, t in enumerate(legs_py):
-        shape_s[i, :npts[i]] = t[0][3][t[0][5]]
-    return _Prepared(env=env, bp=bp, body=body, attach=attach, legs=legs, n_legs=n_legs,
-                     leg_att=leg_att, anchors=anchors, x=x0, v=v0, a=a0, slack=slack,
-                     initial_residual=rhs,
-                     fref=fref, size=float(system.buoy.shape.max_radius), npts=npts,
-                     p_max=p_max, shape_s=shape_s)
+    return _Prepared(env=env, bp=bp, body=body, attach=attach, legs=cl, x=x0, v=v0, a=a0,
+                     slack=cl.slack_flags(), initial_residual=rhs, fref=fref,
+                     size=float(system.buoy.shape.max_radius))
 
 
 def small_angle_jacobians(system: CoupledSystem, dt: float, *, alpha: float = 0.5,
@@ -207,27 +173,29 @@ def small_angle_jacobians(system: CoupledSystem, dt: float, *, alpha: float = 0.
         [N/m, N/rad, N m/m, N m/rad]; R the residual [N, N m] there.
     """
     p = _prepare(system, dt, alpha, initial)
-    n = max(p.n_legs, 1)
-    for i in range(p.n_legs):
-        st, bk = p.legs[i].state, p.legs[i].backup
-        for k in range(3):
-            bk[k][:, :] = st[k]
+    cl = p.legs
+    n = max(cl.n_legs, 1)
+    for i in range(cl.n_legs):
+        st, bk = cl.legs[i].state, cl.legs[i].backup
+        bk.hist[:, :] = st.hist
+        bk.ynode[:, :] = st.ynode
+        bk.yprev[:, :] = st.yprev
     x = p.x + dt * p.v + 0.5 * dt * dt * p.a
     if offset is not None:
         x = x + np.asarray(offset, dtype=np.float64)
-    ws = S.make_workspace(p.n_legs)
+    ws = S.make_workspace(cl.n_legs)
     force = np.zeros((n, 3))
     lit = np.zeros(n, dtype=np.int64)
     lres = np.zeros(n)
     lst = np.zeros(n, dtype=np.int64)
     r = np.zeros(6)
-    S.residual(p.legs, p.n_legs, p.leg_att, p.anchors, p.bp, p.body, p.env, p.attach, x, p.x,
+    S.residual(cl.legs, cl.n_legs, cl.attachment, cl.anchors, p.bp, p.body, p.env, p.attach, x, p.x,
                p.v, p.a, dt, dt, alpha, tol, max_iter, True, p.fref, p.size, ws, force, lit,
                lres, lst, r)
     out = []
     for mode in (S.JAC_ANALYTIC, S.JAC_FD):
         jac = np.zeros((6, 6))
-        S.jacobian(p.legs, p.n_legs, p.leg_att, p.anchors, p.bp, p.body, p.env, p.attach, x,
+        S.jacobian(cl.legs, cl.n_legs, cl.attachment, cl.anchors, p.bp, p.body, p.env, p.attach, x,
                    p.x, p.v, p.a, dt, dt, alpha, max_iter, p.fref, p.size, mode, ws, force,
                    lit, jac)
         out.append(jac)
@@ -305,8 +273,8 @@ def run_small_angle(
         raise InputError("run_small_angle", sorted(unknown), "keywords of run_small_angle")
     coupling_tol = tol if coupling_tol is None else float(coupling_tol)
     coupling_max_iter = max_iter if coupling_max_iter is None else coupling_max_iter
-    _validate(float(dt), float(duration), 1, float(alpha), float(tol), max_iter, coupling_tol,
-              coupling_max_iter, shape_interval, float(block_seconds))
+    validate_controls(float(dt), float(duration), 1, float(alpha), float(tol), max_iter,
+                      coupling_tol, coupling_max_iter, shape_interval, float(block_seconds))
     if jacobian not in _JAC:
         raise InputError("jacobian", jacobian, "'analytic' or 'finite_difference'")
     if jacobian_update not in _JEVERY:
@@ -315,7 +283,8 @@ def run_small_angle(
         raise InputError("relaxation", relaxation, "a Newton relaxation in (0, 1]")
     wall0 = _time.perf_counter()
     p = _prepare(system, float(dt), float(alpha), initial, n_segments)
-    n_legs = p.n_legs
+    cl = p.legs
+    n_legs = cl.n_legs
     legs_n = max(n_legs, 1)
     ctrl_f = np.zeros(S.N_SF)
     ctrl_f[S.SF_DT], ctrl_f[S.SF_ALPHA], ctrl_f[S.SF_TOL] = dt, alpha, tol
@@ -327,10 +296,7 @@ def run_small_angle(
     ctrl_i[S.SI_RETRY] = 1 if retry else 0
     counters = np.zeros(S.N_K, dtype=np.int64)
     jac = np.zeros((6, 6))
-    ev_time = np.zeros(MAX_EVENTS)
-    ev_leg = np.zeros(MAX_EVENTS, dtype=np.int64)
-    ev_kind = np.zeros(MAX_EVENTS, dtype=np.int64)
-    ev_value = np.zeros(MAX_EVENTS)
+    log = EventLog.empty()
     n_total = int(round(duration / dt))
     shp_every = 1 if shape_interval is None else max(1, int(round(shape_interval / dt)))
     if n_legs == 0:
@@ -341,22 +307,14 @@ def run_small_angle(
                 "coupling_max_iter": int(coupling_max_iter), "jacobian": jacobian,
                 "jacobian_update": jacobian_update, "relaxation": float(relaxation),
                 "retry": bool(retry), "shape_every": int(shp_every),
-                "leg_segments": [int(p.legs[i].props.seg.size - 1) for i in range(p.n_legs)],
+                "leg_segments": cl.segments,
                 "force_reference": float(p.fref), "length_reference": float(p.size),
                 "ignored": sorted(ignored)}
     x, v, a, slack = p.x, p.v, p.a, p.slack
-    done = 0
-    n_ev_seen = 0
-    first_row = 0
-    block = FIRST_BLOCK
     theta_max = float(np.linalg.norm(x[3:6]))
-    p_max = max(p.p_max, 1)
-    while True:
-        nb = min(block, n_total - done)
-        start_row = 1 if done == 0 else 0
-        if nb <= 0 and not start_row:
-            break
-        rows = nb + start_row
+
+    def step(nb: int, rows: int, shapes: ShapeBuffers) -> tuple[int, int, dict]:
+        nonlocal theta_max
         out = {"time": np.zeros(rows), "x": np.zeros((rows, 6)), "v": np.zeros((rows, 6)),
                "a": np.zeros((rows, 6)), "eta": np.zeros(rows),
                "ten": np.zeros((rows, legs_n, 2, 3)),
@@ -365,53 +323,37 @@ def run_small_angle(
                "lit": np.zeros((rows, legs_n), dtype=np.int64),
                "lres": np.zeros((rows, legs_n)),
                "lst": np.zeros((rows, legs_n), dtype=np.int64)}
-        n_shp = (rows // shp_every + 2) if shp_every > 0 else 1
-        shp_time = np.zeros(n_shp)
-        shp_pos = np.full((n_shp, legs_n, p_max, 3), np.nan)
-        shp_vel = np.full((n_shp, legs_n, p_max, 3), np.nan)
-        shp_ten = np.full((n_shp, legs_n, p_max), np.nan)
-        tic = _time.perf_counter()
         nrow, nsrow = S.run_block_small_angle(
-            p.legs, n_legs, p.leg_att, p.anchors, p.bp, p.body, p.env, ctrl_f, ctrl_i, x, v, a,
-            slack, counters, jac, nb, shp_every, out["time"], out["x"], out["v"], out["a"],
-            out["eta"], out["ten"], out["cit"], out["cerr"], out["jev"], out["retry"],
-            out["lit"], out["lres"], out["lst"], shp_time, shp_pos, shp_ten, shp_vel, ev_time,
-            ev_leg, ev_kind, ev_value)
-        wall = _time.perf_counter() - tic
-        nrow, nsrow = int(nrow), int(nsrow)
-        new_events = _events(ev_time, ev_leg, ev_kind, ev_value, n_ev_seen,
-                                int(counters[S.K_NEV]), system.leg_names)
-        n_ev_seen = int(counters[S.K_NEV])
-        chunk = _to_chunk(out, nrow, n_legs)
-        if nrow:
-            theta_max = max(theta_max, float(np.max(np.linalg.norm(out["x"][:nrow, 3:6],
-                                                                   axis=1))))
-        add_shapes(chunk, shp_time, shp_pos, shp_vel, shp_ten, nsrow, n_legs, new_events,
-                   first_row)
-        first_row += nrow
-        done = int(counters[S.K_STEP])
-        if on_chunk is not None:
-            on_chunk(chunk)
-        if counters[S.K_STATUS] != S.ST_OK or done >= n_total:
-            break
-        block = next_block_size(wall, nb, block_seconds)
+            cl.legs, n_legs, cl.attachment, cl.anchors, p.bp, p.body, p.env, ctrl_f, ctrl_i,
+            x, v, a, slack, counters, jac, nb, shp_every, out["time"], out["x"], out["v"],
+            out["a"], out["eta"], out["ten"], out["cit"], out["cerr"], out["jev"],
+            out["retry"], out["lit"], out["lres"], out["lst"], shapes.time, shapes.position,
+            shapes.tension, shapes.velocity, *log.arrays)
+        m = int(nrow)
+        if m:
+            theta_max = max(theta_max, float(np.max(np.linalg.norm(out["x"][:m, 3:6], axis=1))))
+        return m, int(nsrow), _to_chunk(out, m, n_legs)
+
+    done = run_blocks(step, n_total=n_total, counters=counters, k_step=S.K_STEP,
+                      k_nev=S.K_NEV, k_status=S.K_STATUS, log=log, legs=cl,
+                      names=system.leg_names, shape_every=shp_every,
+                      block_seconds=block_seconds, on_chunk=on_chunk)
     status = int(counters[S.K_STATUS])
-    all_events = _events(ev_time, ev_leg, ev_kind, ev_value, 0, int(counters[S.K_NEV]),
-                            system.leg_names)
+    n_events = int(counters[S.K_NEV])
+    all_events = log.events(0, n_events, system.leg_names)
     n_bad = int(counters[S.K_NBAD])
     n_retry = int(counters[S.K_NRETRY])
-    msg = run_message(status, done, dt, n_bad, all_events, "buoy Newton iteration", n_retry)
+    msg = summary_message(status, done, dt, n_bad, all_events, n_events,
+                          "buoy Newton iteration", n_retry)
     if theta_max > SMALL_ANGLE_LIMIT:
         msg += (f"; rotation reached {math.degrees(theta_max):.3g} deg: beyond the small-angle "
                 "range, use formulation large_angle")
-    if counters[S.K_NEV] > MAX_EVENTS:
-        msg += f"; {int(counters[S.K_NEV])} events, the first {MAX_EVENTS} kept"
     settings["n_retried"] = n_retry
     settings["max_rotation"] = theta_max
     return CoupledSummary(
         n_steps=done, events=all_events, n_events=int(counters[S.K_NEV]), n_unconverged=n_bad,
         n_retried=n_retry, status=status, message=msg, initial_residual=p.initial_residual,
-        shape_s=p.shape_s, shape_n_points=p.npts, leg_names=system.leg_names,
+        shape_s=cl.shape_s, shape_n_points=cl.n_points, leg_names=system.leg_names,
         settings=settings, wall_time=_time.perf_counter() - wall0)
 
 

@@ -34,7 +34,7 @@ import numpy as np
 from tetherdyn.cable.events import LUMPED
 from tetherdyn.cable.rhs import H_FLUID, new_history
 from tetherdyn.cable.shooting import make_work
-from tetherdyn.cable.state import LineState
+from tetherdyn.cable.state import LineProps, LineState
 from tetherdyn.cable.step import line_step
 from tetherdyn.io.case import build_environment
 
@@ -43,7 +43,7 @@ DATA = Path(__file__).resolve().parent / "data" / "three_leg_leg1_447s.npz"
 
 def test_slack_chain_on_the_seabed_step_is_taken_by_the_lumped_fallback(three_leg_case):
     d = np.load(DATA)
-    props = tuple(d[k] for k in ("rp", "ip", "table", "sub_s", "seg", "outn"))
+    props = LineProps(*(d[k] for k in LineProps._fields))
     env = build_environment(three_leg_case).kernel
     hist = new_history(d["hist"].shape[0], memo=True)
     hist[:, :H_FLUID] = d["hist"]

@@ -1,0 +1,265 @@
+"""What both coupled formulations share: the legs compiled at the initial pose, the event log,
+and the loop that calls a formulation's compiled block kernel block by block.
+
+A formulation (:mod:`tetherdyn.coupling.simulate`, large angle; :mod:`tetherdyn.coupling.
+small_angle`) supplies only its step: a function that runs its kernel for ``nb`` steps into
+fresh output rows and returns the rows and shapes it wrote and the block's chunk
+(:data:`tetherdyn.coupling.results.CHUNK_KEYS`). :func:`run_blocks` sizes the blocks to take
+about ``block_seconds`` of wall time each, attaches the shapes and the new events to every chunk
+and hands it to ``on_chunk`` as the run goes, so a results writer stores each block before the
+next is computed.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+import time as _time
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from tetherdyn.cable.ends import ExternalEnd, FixedEnd
+from tetherdyn.cable.events import ST_OK
+from tetherdyn.cable.properties import ElasticLaw, LineType
+from tetherdyn.cable.rhs import P_TSLACK
+from tetherdyn.cable.simulate import prepare_line
+from tetherdyn.cable.state import CompiledLeg, backup_of
+from tetherdyn.coupling.results import (
+    EVENT_NAMES,
+    CoupledEvent,
+    add_shapes,
+    next_block_size,
+    run_message,
+)
+from tetherdyn.coupling.system import CoupledSystem
+from tetherdyn.errors import InputError
+from tetherdyn.waves.field import PackedEnv, empty_env
+
+__all__ = ["FIRST_BLOCK", "MAX_EVENTS", "CompiledLegs", "EventLog", "ShapeBuffers",
+           "compile_legs", "run_blocks", "summary_message", "validate_controls"]
+
+#: Capacity of the event arrays (events beyond it are counted, not stored).
+MAX_EVENTS = 10000
+#: Steps of the first block (it includes the JIT warm-up; later blocks are sized by timing).
+FIRST_BLOCK = 5
+
+
+@dataclass
+class CompiledLegs:
+    """The legs of a coupled system compiled for the cable step at the initial pose.
+
+    Attributes
+    ----------
+    legs : numba typed List of :class:`tetherdyn.cable.state.CompiledLeg`
+        What the kernels take (one placeholder leg, never read, for a system without legs).
+    n_legs : int
+    attachment : (max(n_legs, 1),) int
+        Buoy attachment point of each leg.
+    anchors : (max(n_legs, 1), 3) float
+        Anchor positions [m].
+    n_points : (n_legs,) int
+        Output points of each leg.
+    p_max : int
+        Largest ``n_points`` (0 without legs).
+    shape_s : (n_legs, p_max) float
+        Unstretched arc length of the output points [m], nan-padded.
+    segments : list of int
+        Shooting segments of each leg.
+    """
+
+    legs: Any
+    n_legs: int
+    attachment: NDArray[np.int64]
+    anchors: NDArray[np.float64]
+    n_points: NDArray[np.int64]
+    p_max: int
+    shape_s: NDArray[np.float64]
+    segments: list[int]
+
+    def buoy_forces(self) -> NDArray[np.float64]:
+        """Force of each leg on the buoy, -T(L), at the compiled state [N], (max(n, 1), 3)."""
+        f = np.zeros((max(self.n_legs, 1), 3))
+        for i in range(self.n_legs):
+            f[i] = -self.legs[i].state.ynode[-1, 3:6]
+        return f
+
+    def slack_flags(self) -> NDArray[np.int64]:
+        """1 for each leg whose least node tension is below its slack threshold, else 0."""
+        slack = np.zeros(max(self.n_legs, 1), dtype=np.int64)
+        for i in range(self.n_legs):
+            leg = self.legs[i]
+            tmin = np.min(np.linalg.norm(leg.state.ynode[:, 3:6], axis=1))
+            slack[i] = 1 if tmin < leg.props.rp[P_TSLACK] else 0
+        return slack
+
+
+@functools.cache
+def _placeholder_leg() -> CompiledLeg:
+    """A leg of the kernels' types for a system without legs (never read)."""
+    lt = LineType(diameter=0.01, mass_per_length=1.0, cdn=0.0, cdt=0.0, can=0.0,
+                  law=ElasticLaw(1e6))
+    prep = prepare_line(lt, 1.0, empty_env(10.0, 1000.0, 9.81), FixedEnd((0.0, 0.0, -5.0)),
+                        ExternalEnd((0.0, 0.0, -4.0)), 1.0, 3)
+    return CompiledLeg(prep.props, prep.state, prep.work, backup_of(prep.state))
+
+
+def _typed_list(items: list[CompiledLeg]) -> Any:
+    from numba.typed import List
+
+    lst = List()
+    for it in items:
+        lst.append(it)
+    return lst
+
+
+def compile_legs(system: CoupledSystem, env: PackedEnv, points: NDArray[np.float64],
+                 dt: float, alpha: float, *, n_segments: int | None = None,
+                 line_scheme: str | None = None) -> CompiledLegs:
+    """Compile every leg between its anchor and its attachment point ``points[i]`` [m], each in
+    its own static equilibrium (:func:`tetherdyn.cable.simulate.prepare_line`)."""
+    items = []
+    for i, lg in enumerate(system.legs):
+        try:
+            prep = prepare_line(lg.line_type, lg.length, env, FixedEnd(lg.anchor),
+                                ExternalEnd(points[i]), float(dt), int(lg.n_points),
+                                float(alpha), system.seabed, n_segments=n_segments,
+                                scheme=line_scheme)
+        except InputError as exc:
+            raise InputError(f"system.legs[{i}]", getattr(exc, "value", lg), str(exc)) from exc
+        items.append(CompiledLeg(prep.props, prep.state, prep.work, backup_of(prep.state)))
+    n_legs = len(items)
+    n_points = np.array([leg.props.outn.size for leg in items], dtype=np.int64)
+    p_max = int(n_points.max()) if n_legs else 0
+    shape_s = np.full((n_legs, p_max), np.nan)
+    for i, leg in enumerate(items):
+        shape_s[i, :n_points[i]] = leg.props.sub_s[leg.props.outn]
+    return CompiledLegs(
+        legs=_typed_list(items if items else [_placeholder_leg()]), n_legs=n_legs,
+        attachment=np.array([lg.attachment for lg in system.legs] or [0], dtype=np.int64),
+        anchors=np.array([lg.anchor for lg in system.legs] or [[0.0, 0.0, 0.0]],
+                         dtype=np.float64).reshape(-1, 3),
+        n_points=n_points, p_max=p_max, shape_s=shape_s,
+        segments=[int(leg.props.seg.size - 1) for leg in items])
+
+
+@dataclass
+class EventLog:
+    """The kernels' event arrays: time [s], leg (-1: buoy or coupling), kind
+    (:class:`tetherdyn.enums.Event`) and value, for at most ``capacity`` events."""
+
+    time: NDArray[np.float64]
+    leg: NDArray[np.int64]
+    kind: NDArray[np.int64]
+    value: NDArray[np.float64]
+
+    @classmethod
+    def empty(cls, capacity: int = MAX_EVENTS) -> EventLog:
+        return cls(np.zeros(capacity), np.zeros(capacity, dtype=np.int64),
+                   np.zeros(capacity, dtype=np.int64), np.zeros(capacity))
+
+    @property
+    def arrays(self) -> tuple[NDArray[Any], ...]:
+        """``(time, leg, kind, value)`` in the order the kernels take them."""
+        return self.time, self.leg, self.kind, self.value
+
+    def events(self, lo: int, hi: int, names: list[str]) -> list[CoupledEvent]:
+        """Events ``lo`` to ``hi`` (those stored), with ``names`` of the legs."""
+        out = []
+        for i in range(lo, min(hi, self.time.shape[0])):
+            kind = EVENT_NAMES.get(int(self.kind[i]), "unknown")
+            leg = int(self.leg[i])
+            where = "buoy" if leg < 0 else names[leg]
+            out.append(CoupledEvent(float(self.time[i]), leg, kind, float(self.value[i]),
+                                    f"{kind} at t = {self.time[i]:.6g} s ({where}, value "
+                                    f"{self.value[i]:.3g})"))
+        return out
+
+
+@dataclass
+class ShapeBuffers:
+    """Line-shape snapshots of one block: times (m,) [s], positions and velocities
+    (m, legs, p, 3) [m, m/s] and tensions (m, legs, p) [N], nan-padded."""
+
+    time: NDArray[np.float64]
+    position: NDArray[np.float64]
+    velocity: NDArray[np.float64]
+    tension: NDArray[np.float64]
+
+    @classmethod
+    def allocate(cls, rows: int, every: int, n_legs: int, p_max: int) -> ShapeBuffers:
+        n = (rows // every + 2) if every > 0 else 1
+        legs, p = max(n_legs, 1), max(p_max, 1)
+        return cls(np.zeros(n), np.full((n, legs, p, 3), np.nan),
+                   np.full((n, legs, p, 3), np.nan), np.full((n, legs, p), np.nan))
+
+
+#: A formulation's block: ``(nb, rows, shapes) -> (rows written, shapes written, chunk)``.
+BlockStep = Callable[[int, int, ShapeBuffers], tuple[int, int, dict]]
+
+
+def run_blocks(step: BlockStep, *, n_total: int, counters: NDArray[np.int64],
+               k_step: int, k_nev: int, k_status: int, log: EventLog, legs: CompiledLegs,
+               names: list[str], shape_every: int, block_seconds: float,
+               on_chunk: Callable[[dict], None] | None) -> int:
+    """Run ``n_total`` steps block by block; returns the steps done.
+
+    The first block also writes the initial state (one more row); the run stops early when the
+    kernel's status (``counters[k_status]``) is not OK.
+    """
+    done, n_ev_seen, first_row, block = 0, 0, 0, FIRST_BLOCK
+    while True:
+        nb = min(block, n_total - done)
+        rows = nb + (1 if done == 0 else 0)
+        if nb <= 0 and rows <= 0:
+            break
+        shapes = ShapeBuffers.allocate(rows, shape_every, legs.n_legs, legs.p_max)
+        tic = _time.perf_counter()
+        nrow, nsrow, chunk = step(nb, rows, shapes)
+        wall = _time.perf_counter() - tic
+        new_events = log.events(n_ev_seen, int(counters[k_nev]), names)
+        n_ev_seen = int(counters[k_nev])
+        add_shapes(chunk, shapes.time, shapes.position, shapes.velocity, shapes.tension,
+                   nsrow, legs.n_legs, new_events, first_row)
+        first_row += nrow
+        done = int(counters[k_step])
+        if on_chunk is not None:
+            on_chunk(chunk)
+        if counters[k_status] != ST_OK or done >= n_total:
+            break
+        block = next_block_size(wall, nb, block_seconds)
+    return done
+
+
+def summary_message(status: int, done: int, dt: float, n_bad: int,
+                    events: list[CoupledEvent], n_events: int, iteration: str,
+                    n_retry: int = 0) -> str:
+    """:func:`tetherdyn.coupling.results.run_message`, plus a note when events were dropped."""
+    msg = run_message(status, done, dt, n_bad, events, iteration, n_retry)
+    if n_events > MAX_EVENTS:
+        msg += f"; {n_events} events, the first {MAX_EVENTS} kept"
+    return msg
+
+
+def validate_controls(dt: float, duration: float, substeps: int, alpha: float, tol: float,
+                      max_iter: int, coupling_tol: float, coupling_max_iter: int,
+                      shape_interval: float | None, block_seconds: float) -> None:
+    """Check the run controls both formulations take; an :class:`InputError` names the first
+    bad one."""
+    for name, val in (("dt", dt), ("tol", tol), ("coupling_tol", coupling_tol),
+                      ("block_seconds", block_seconds)):
+        if not (math.isfinite(val) and val > 0.0):
+            raise InputError(name, val, "a finite number > 0")
+    if not (math.isfinite(duration) and duration >= 0.0):
+        raise InputError("duration", duration, "a duration >= 0 [s]")
+    if not (0.5 <= alpha <= 1.0):
+        raise InputError("alpha", alpha, "an integration control in [0.5, 1] (thesis 2.15)")
+    for name, val in (("substeps", substeps), ("max_iter", max_iter),
+                      ("coupling_max_iter", coupling_max_iter)):
+        if not (isinstance(val, int | np.integer) and val >= 1):
+            raise InputError(name, val, "an integer >= 1")
+    if shape_interval is not None and not (shape_interval > 0.0):
+        raise InputError("shape_interval", shape_interval, "an interval > 0 [s] or None")
