@@ -34,7 +34,7 @@ is an ordinary converged step (status 0). Why: on a chain resting on the seabed 
 step can take the tension near the touchdown to under a tenth of its value, where the layout's
 substeps no longer resolve the foundation and the stage equations have no solution (a leg of
 the bundled three-leg example fails there without it:
-tests/verification/cable/test_cable_touchdown_robustness.py). The alpha = 1 retry below then
+tests/regression/cable/test_cable_touchdown_robustness.py). The alpha = 1 retry below then
 starts from the trust-region attempt's best iterate.
 
 If that fails too, the step is retried once with alpha = 1 for that step only (status
@@ -55,7 +55,7 @@ tension (docs/examples.md, the three-leg case). A lumped step that fails at the 
 retried once with alpha = 1 for that step, as the shooting is (still status :data:`LUMPED`): on a
 chain lying slack on the seabed its projected Newton can stall at BDF2 (line search cut to nothing,
 residual 0.4 at the fairlead link) where backward Euler converges in 116 iterations (the three-leg
-example's leg_1 at 447.0 s: tests/verification/cable/test_cable_slack_seabed_step.py). After a
+example's leg_1 at 447.0 s: tests/regression/cable/test_cable_slack_seabed_step.py). After a
 lumped step, a step that starts **slack** (least node tension below the slack threshold
 ``P_TSLACK``, 1 % of the line's weight) goes to the lumped step first, and to the shooting only if
 that fails: on a slack line the shooting's tangent T/|T| is undefined, and its Newton can "converge"
