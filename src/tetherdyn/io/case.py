@@ -2,7 +2,8 @@
 
 * :func:`load_case` reads a file (``yaml.safe_load``), validates it strictly and raises one
   :class:`CaseError` listing **every** problem (key path, value, what is allowed); checks that
-  span sections (:mod:`tetherdyn.model.checks`) run once the schema is satisfied.
+  compile parts of the case (:mod:`tetherdyn.model.checks`) run once the schema is satisfied,
+  the buoy's physics checks once its own section is.
 * :func:`validate_case` does the same for an already-parsed mapping.
 * :func:`build_environment` compiles the environment (reading a wave record if there is one);
   errors from the physics are reported with the ``environment.`` prefix.
@@ -22,7 +23,7 @@ from tetherdyn.errors import InputError
 from tetherdyn.io.errors import CaseError, did_you_mean, format_validation_error, show
 from tetherdyn.io.record import read_record
 from tetherdyn.model.case import Case
-from tetherdyn.model.checks import case_problems
+from tetherdyn.model.checks import case_problems, with_section_problems
 from tetherdyn.model.compile import compile_environment
 from tetherdyn.model.environment import RecordedSea
 
@@ -77,7 +78,8 @@ def validate_case(data: Any, base_dir: str | Path | None = None,
     try:
         case = Case.model_validate(data, context=ctx)
     except ValidationError as exc:
-        raise CaseError(format_validation_error(exc, Case, data), source=source) from None
+        problems = with_section_problems(format_validation_error(exc, Case, data), data, ctx)
+        raise CaseError(problems, source=source) from None
     problems = case_problems(case)
     if problems:
         raise CaseError(problems, source=source)

@@ -15,16 +15,18 @@ Frames
   x''), converted to Euler parameters.
 
 :func:`tetherdyn.model.compile_buoy.compile_buoy` turns the validated section into a
-:class:`tetherdyn.buoy.BuoySpec`; the physics checks of that class (centre of gravity inside
-the hull, attachment points on the hull, positive-definite inertia, added-mass sources) run
-when the case is validated and are reported with their key path.
+:class:`tetherdyn.buoy.BuoySpec`. The physics checks of that class (centre of gravity inside
+the hull, attachment points on the hull, positive-definite inertia, added-mass sources) are
+made by compiling it, once the section satisfies the schema
+(:func:`tetherdyn.model.checks.buoy_problems`, run when a case is validated); they are
+reported with their key path.
 """
 
 from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import Field, ValidationInfo, model_validator
+from pydantic import Field, model_validator
 from pydantic_core import PydanticCustomError
 
 from tetherdyn.model.spec import PositiveInt, Spec, StrictInt
@@ -269,17 +271,3 @@ class BuoySection(Spec):
     hull_tolerance: NonNegative[Length] | None = Field(
         None, description="How far a point may lie outside the hull (default 5 % of the hull "
                           "size).")
-
-    @model_validator(mode="after")
-    def _physics(self, info: ValidationInfo) -> BuoySection:
-        from tetherdyn.errors import InputError
-        from tetherdyn.model.compile_buoy import build_buoy_spec
-
-        ctx = info.context if isinstance(info.context, dict) else {}
-        try:
-            build_buoy_spec(self, ctx.get("base_dir"), resolve_added_mass=True)
-        except InputError as exc:
-            from tetherdyn.model.spec import physics_error
-
-            raise physics_error(exc.field.removeprefix("buoy."), exc) from None
-        return self

@@ -2,8 +2,8 @@
 
 Each section is a strict model (:mod:`tetherdyn.model.environment`, :mod:`~tetherdyn.model.lines`,
 :mod:`~tetherdyn.model.buoy`, :mod:`~tetherdyn.model.solver`). Checks that span sections (a
-line's type and buoy point exist, anchors above the seabed) are in
-:mod:`tetherdyn.model.checks`, run by :func:`tetherdyn.io.case.validate_case`.
+line's type and buoy point exist, anchors above the seabed) and the physics checks of the buoy
+are in :mod:`tetherdyn.model.checks`, run by :func:`tetherdyn.io.case.validate_case`.
 
 Validate a mapping with :meth:`Case.model_validate` (it reads ``units:`` first and validates the
 rest in that unit system); load a file with :func:`tetherdyn.io.case.load_case`.
@@ -23,6 +23,20 @@ from tetherdyn.model.resolve import annotated, resolved
 from tetherdyn.model.solver import OutputSpec, SolverSpec
 from tetherdyn.model.spec import Spec
 from tetherdyn.model.units import UNIT_SYSTEMS
+
+
+def validation_context(obj: Any, context: dict[str, Any] | None = None) -> dict[str, Any]:
+    """The validation context of the case mapping ``obj``: ``context`` with the unit system.
+
+    ``units`` is the mapping's ``units:`` key when it names a unit system, else the one
+    ``context`` gives, else SI. A section validated on its own with this context reads bare
+    numbers as it does inside the case.
+    """
+    ctx = dict(context or {})
+    if isinstance(obj, dict) and obj.get("units") in UNIT_SYSTEMS:
+        ctx["units"] = obj["units"]
+    ctx.setdefault("units", "SI")
+    return ctx
 
 
 class Case(Spec):
@@ -62,10 +76,7 @@ class Case(Spec):
 
         ``context`` may give ``base_dir`` (folder against which relative file paths resolve).
         """
-        ctx = dict(context or {})
-        if isinstance(obj, dict) and obj.get("units") in UNIT_SYSTEMS:
-            ctx["units"] = obj["units"]
-        ctx.setdefault("units", "SI")
+        ctx = validation_context(obj, context)
         case = super().model_validate(obj, strict=strict, from_attributes=from_attributes,
                                       context=ctx, **kwargs)
         if ctx.get("base_dir") is not None:

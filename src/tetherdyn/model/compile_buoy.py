@@ -3,7 +3,8 @@
 The only place where the names of the ``buoy:`` section (``kind: sphere``, ``frame: body``,
 hull-frame points, roll/pitch/yaw) become the physics' classes, body-frame points and Euler
 parameters. Physics input errors are re-raised with the user's key path
-(``buoy.centre_of_gravity``, ``buoy.attachment_points.tether``, ``buoy.shape.points[2][1]``).
+(``buoy.centre_of_gravity``, ``buoy.attachment_points.tether``, ``buoy.shape.points[2][1]``);
+:func:`tetherdyn.model.checks.buoy_problems` makes these checks when a case is validated.
 """
 
 from __future__ import annotations
@@ -16,19 +17,26 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from tetherdyn.errors import InputError
+from tetherdyn.model.buoy import (
+    BuoySection,
+    ConstantLoad,
+    CylinderShape,
+    ProfileShape,
+    SinusoidalLoad,
+    SphereShape,
+    SpheroidShape,
+)
 from tetherdyn.model.units import vector3
 
 if TYPE_CHECKING:  # pragma: no cover
     from tetherdyn.buoy import BuoySpec
     from tetherdyn.buoy.shapes import Shape
-    from tetherdyn.model.buoy import BuoySection
     from tetherdyn.model.case import Case
 
 
 def compile_shape(spec: Any) -> Shape:
     """The physics hull shape of a shape spec."""
     from tetherdyn.buoy.shapes import Profile, Sphere, Spheroid, VerticalCylinder
-    from tetherdyn.model.buoy import CylinderShape, ProfileShape, SphereShape, SpheroidShape
 
     if isinstance(spec, SphereShape):
         return Sphere(0.5 * spec.diameter)
@@ -110,7 +118,6 @@ def build_buoy_spec(section: BuoySection, base_dir: str | Path | None = None,
         From the physics, with the case key path (``buoy.centre_of_gravity``).
     """
     from tetherdyn.buoy import AddedMassSpec, BuoySpec, ConcentratedLoad, WindLoad
-    from tetherdyn.model.buoy import ConstantLoad, SinusoidalLoad
 
     cg = section.centre_of_gravity
     try:

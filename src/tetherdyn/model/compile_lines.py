@@ -29,6 +29,7 @@ from tetherdyn.cable import (
     TabulatedMotion,
 )
 from tetherdyn.errors import InputError
+from tetherdyn.model.compile_buoy import initial_attachment_positions
 from tetherdyn.model.lines import (
     AnchorEnd,
     BuoyEnd,
@@ -119,8 +120,6 @@ def seabed_z(case: Case, x: float) -> float:
 
 
 def _buoy_end(spec: BuoyEnd, case: Case, field: str) -> BuoyAttachedEnd:
-    from tetherdyn.model.compile_buoy import initial_attachment_positions
-
     if case.buoy is None:
         raise InputError(f"{field}.kind", "buoy", "an end of kind 'buoy' needs a buoy section")
     names = list(case.buoy.attachment_points)

@@ -35,11 +35,11 @@ def did_you_mean(word: str, allowed: list[str] | tuple[str, ...]) -> str:
     return f"; did you mean {close[0]!r}?" if close else ""
 
 
-def physics_error(path: str, exc: Exception) -> PydanticCustomError:
-    """A physics :class:`~tetherdyn.errors.InputError` as a ``cross_field`` validation error.
+def physics_message(exc: Exception) -> str:
+    """The value and what is allowed of a physics :class:`~tetherdyn.errors.InputError`.
 
-    ``path`` is the key path relative to the model whose validator raises (``"law.strain"``);
-    :mod:`tetherdyn.io.errors` prefixes the model's own path. The physics value is in SI.
+    ``"5 (SI): centre of gravity inside the hull"`` (numbers from the physics are SI), a text
+    value quoted, ``"missing: ..."`` when the physics names no value.
     """
     value = getattr(exc, "value", None)
     allowed = getattr(exc, "allowed", str(exc))
@@ -48,12 +48,21 @@ def physics_error(path: str, exc: Exception) -> PydanticCustomError:
     if isinstance(value, tuple):
         value = list(value)
     if value is None:
-        msg = f"missing: {allowed}"
-    elif isinstance(value, str):
-        msg = f"{value!r}: {allowed}"
-    else:
-        msg = f"{show(value)} (SI): {allowed}"
-    return PydanticCustomError("cross_field", "{msg}", {"path": path, "msg": msg})
+        return f"missing: {allowed}"
+    if isinstance(value, str):
+        return f"{value!r}: {allowed}"
+    return f"{show(value)} (SI): {allowed}"
+
+
+def physics_error(path: str, exc: Exception) -> PydanticCustomError:
+    """A physics :class:`~tetherdyn.errors.InputError` as a ``cross_field`` validation error.
+
+    ``path`` is the key path relative to the model whose validator raises (``"law.strain"``);
+    :mod:`tetherdyn.io.errors` prefixes the model's own path. The message is
+    :func:`physics_message`.
+    """
+    return PydanticCustomError("cross_field", "{msg}", {"path": path,
+                                                        "msg": physics_message(exc)})
 
 
 def show(value: Any) -> str:
