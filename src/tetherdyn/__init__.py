@@ -3,13 +3,118 @@
 Cables are solved by the direct integration method (a Newmark-like time discretization turning
 each step into a two-point boundary-value problem in arc length, solved by shooting); buoys are
 rigid bodies with hydrostatics, Morison and Froude-Krylov loads. See ``docs/`` for the theory.
+
+Public API (``docs/user-guide.md``, section "Python API")
+---------------------------------------------------------
+Cases: :func:`load_case` (a case file or a bundled example's name -> :class:`Case`),
+:func:`run` (the coupled run ``tetherdyn run`` makes -> :class:`CaseRun`, results as an
+:class:`xarray.Dataset`), :func:`open_result` (a results file), :func:`example_names`.
+One line: :func:`simulate_line` -> :class:`LineRun`, :func:`solve_line_statics` ->
+:class:`LineStatics`, with :class:`LineType`, the laws, the ends, :class:`Seabed` and
+:func:`empty_env` (still water). One buoy: :func:`simulate_buoy` -> :class:`BuoyRun`
+(:class:`BuoySpec`). Buoy and lines: :func:`simulate_coupled` -> :class:`CoupledRun`
+(:class:`CoupledSystem`, :class:`Leg`). Errors: :class:`InputError`, :class:`CaseError`,
+:class:`ConvergenceError`.
+
+The names are imported on first use (PEP 562), so ``import tetherdyn`` loads neither Numba nor
+the physics: ``tetherdyn --help`` stays fast.
 """
 
+from importlib import import_module
 from importlib.metadata import PackageNotFoundError, version
+from typing import TYPE_CHECKING, Any
 
 try:
     __version__ = version("tetherdyn")
 except PackageNotFoundError:  # pragma: no cover - running from a source tree without install
     __version__ = "0.0.0+unknown"
 
-__all__ = ["__version__"]
+#: Public name -> the module that defines it (imported when the name is first used).
+_EXPORTS: dict[str, str] = {
+    # cases
+    "Case": "tetherdyn.model.case",
+    "CaseRun": "tetherdyn.io.runner",
+    "example_names": "tetherdyn.io.case",
+    "load_case": "tetherdyn.io.case",
+    "open_result": "tetherdyn.io.netcdf",
+    "run": "tetherdyn.io.runner",
+    # errors
+    "CaseError": "tetherdyn.io.errors",
+    "ConvergenceError": "tetherdyn.errors",
+    "InputError": "tetherdyn.errors",
+    # one line
+    "ElasticLaw": "tetherdyn.cable",
+    "FixedEnd": "tetherdyn.cable",
+    "ForceEnd": "tetherdyn.cable",
+    "LineRun": "tetherdyn.cable",
+    "LineStatics": "tetherdyn.cable",
+    "LineType": "tetherdyn.cable",
+    "PolynomialLaw": "tetherdyn.cable",
+    "Seabed": "tetherdyn.cable",
+    "SinusoidalMotion": "tetherdyn.cable",
+    "TableLaw": "tetherdyn.cable",
+    "TabulatedMotion": "tetherdyn.cable",
+    "empty_env": "tetherdyn.waves.field",
+    "simulate_line": "tetherdyn.cable",
+    "solve_line_statics": "tetherdyn.cable",
+    # one buoy
+    "BuoyRun": "tetherdyn.buoy.simulate",
+    "BuoySpec": "tetherdyn.buoy",
+    "simulate_buoy": "tetherdyn.buoy.simulate",
+    # buoy and lines
+    "CoupledRun": "tetherdyn.coupling",
+    "CoupledSystem": "tetherdyn.coupling",
+    "Leg": "tetherdyn.coupling",
+    "simulate_coupled": "tetherdyn.coupling",
+}
+
+__all__ = [
+    "__version__",
+    "BuoyRun", "BuoySpec", "Case", "CaseError", "CaseRun", "ConvergenceError", "CoupledRun",
+    "CoupledSystem", "ElasticLaw", "FixedEnd", "ForceEnd", "InputError", "Leg", "LineRun",
+    "LineStatics", "LineType", "PolynomialLaw", "Seabed", "SinusoidalMotion", "TableLaw",
+    "TabulatedMotion", "empty_env", "example_names", "load_case", "open_result", "run",
+    "simulate_buoy", "simulate_coupled", "simulate_line", "solve_line_statics",
+]
+
+if TYPE_CHECKING:  # pragma: no cover
+    from tetherdyn.buoy import BuoySpec
+    from tetherdyn.buoy.simulate import BuoyRun, simulate_buoy
+    from tetherdyn.cable import (
+        ElasticLaw,
+        FixedEnd,
+        ForceEnd,
+        LineRun,
+        LineStatics,
+        LineType,
+        PolynomialLaw,
+        Seabed,
+        SinusoidalMotion,
+        TableLaw,
+        TabulatedMotion,
+        simulate_line,
+        solve_line_statics,
+    )
+    from tetherdyn.coupling import CoupledRun, CoupledSystem, Leg, simulate_coupled
+    from tetherdyn.errors import ConvergenceError, InputError
+    from tetherdyn.io.case import example_names, load_case
+    from tetherdyn.io.errors import CaseError
+    from tetherdyn.io.netcdf import open_result
+    from tetherdyn.io.runner import CaseRun, run
+    from tetherdyn.model.case import Case
+    from tetherdyn.waves.field import empty_env
+
+
+def __getattr__(name: str) -> Any:
+    """The public name ``name``, imported from its module on first use."""
+    module = _EXPORTS.get(name)
+    if module is None:
+        raise AttributeError(f"module 'tetherdyn' has no attribute {name!r}")
+    value = getattr(import_module(module), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    """The module's names, the lazily imported ones included."""
+    return sorted(set(globals()) | set(_EXPORTS))

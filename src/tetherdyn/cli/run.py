@@ -1,6 +1,7 @@
 """``tetherdyn run CASE -o out.nc [--csv out.csv]``: a coupled time-domain run.
 
-The case is compiled (:func:`tetherdyn.model.system.compile_system`), the coupled loop
+The run is :func:`tetherdyn.io.runner.run` (``tetherdyn.run`` in Python): the case is compiled
+(:func:`tetherdyn.model.system.compile_system`), the coupled loop
 (:func:`tetherdyn.coupling.run_coupled`) runs block by block and every block is appended to the
 NetCDF file as it comes (:class:`tetherdyn.io.netcdf.ResultWriter`): a run that is stopped
 keeps what it computed. A progress bar on stderr shows the simulated time, steps per second
@@ -14,7 +15,6 @@ to it, status ``failed``); 2 invalid input; 130 interrupted by Ctrl-C (status
 
 from __future__ import annotations
 
-import json
 import time
 from pathlib import Path
 from typing import Annotated, Any
@@ -22,13 +22,10 @@ from typing import Annotated, Any
 import typer
 
 from tetherdyn.cli._common import CASE_HELP, ensure_parent, load, quantity_option
-from tetherdyn.io.errors import CaseError
 from tetherdyn.model.case import Case
 from tetherdyn.model.units import TIME
 
 EXIT_FAILED, EXIT_INTERRUPTED = 1, 130
-#: Line shapes stored over a run when the case gives no output interval.
-DEFAULT_SNAPSHOTS = 100
 
 
 def default_output(case: Case, case_arg: str) -> Path:
@@ -39,14 +36,6 @@ def default_output(case: Case, case_arg: str) -> Path:
         return p if p.is_absolute() or case.base_dir is None else case.base_dir / p
     stem = case.name or (case.source.stem if case.source else Path(case_arg).stem)
     return Path(f"{stem}.nc")
-
-
-def case_text(case: Case) -> str:
-    """The resolved case (SI) as YAML, for the file's ``case`` attribute."""
-    import yaml
-
-    return yaml.safe_dump(case.resolved_with_units(), sort_keys=False, allow_unicode=True,
-                          width=100)
 
 
 class _Progress:
@@ -142,75 +131,22 @@ def run(
     summary: Annotated[bool, typer.Option(help="Print the summary tables at the end.")] = True,
 ) -> None:
     """Run the coupled buoy-mooring simulation of CASE, writing results as it goes."""
-    from tetherdyn.errors import ConvergenceError, InputError
-    from tetherdyn.io.case import build_environment
-    from tetherdyn.io.netcdf import ResultWriter, open_result
-    from tetherdyn.model.result import COMPLETE, FAILED, INTERRUPTED, global_attributes
-    from tetherdyn.model.simulation import coupled_runner, prepare_run
-    from tetherdyn.model.system import result_layout
+    from tetherdyn.io.runner import run as run_case
+    from tetherdyn.io.runner import time_window
+    from tetherdyn.model.result import FAILED, INTERRUPTED
 
     c = load(case)
-    env = build_environment(c)
-    try:
-        prep = prepare_run(c, env)
-    except InputError as exc:
-        if isinstance(exc, CaseError):
-            raise
-        raise CaseError([f"{exc.field}: {exc.value!r}: {exc.allowed}"],
-                        source=None if c.source is None else str(c.source)) from None
-    except ConvergenceError as exc:
-        raise CaseError([str(exc)], source=None if c.source is None else str(c.source)) from None
-    system, s = prep.system, prep.settings
-    step = quantity_option(dt, TIME, c.units, "--dt") if dt is not None else s.time_step
+    step = quantity_option(dt, TIME, c.units, "--dt") if dt is not None else None
     t_end = (quantity_option(duration, TIME, c.units, "--duration") if duration is not None
-             else s.duration)
-    if step is None or t_end is None:
-        missing = "solver.time_step" if step is None else "solver.duration"
-        raise CaseError([f"{missing}: required by `tetherdyn run` (or give --dt / --duration)"])
-    if not (step > 0.0 and t_end >= step):
-        raise CaseError([f"--duration: {t_end:g} s: must be at least one time step ({step:g} s)"])
-    interval = getattr(c.output, "interval", None) if c.output is not None else None
-    shape_interval = float(interval) if interval else max(step, t_end / DEFAULT_SNAPSHOTS)
+             else None)
+    step, t_end = time_window(c, step, t_end, names=("--dt", "--duration"),
+                              by="`tetherdyn run`")
     out = ensure_parent(output if output is not None else default_output(c, case))
-    name = c.name or (c.source.stem if c.source else "")
-    settings: dict[str, Any] = {"time_step": step, "duration": t_end,
-                                "shape_interval": shape_interval,
-                                "initial_state": s.initial_state, **prep.coupling}
-    attrs = global_attributes(case_text(c), name=name,
-                              extra={"settings": json.dumps(settings, sort_keys=True)})
-    writer = ResultWriter(out, result_layout(system), attrs)
-    status, message = COMPLETE, ""
     with _Progress(t_end, progress) as bar:
-        def on_chunk(chunk: dict[str, Any]) -> None:
-            writer.append(chunk)
-            bar.update(chunk)
-
-        try:
-            summ: Any = coupled_runner(s)(system, step, t_end, shape_interval=shape_interval,
-                                          initial=prep.initial, on_chunk=on_chunk,
-                                          **prep.coupling)
-            message = str(summ.message)
-            if int(summ.status) != 0:
-                status = FAILED
-        except KeyboardInterrupt:
-            status, message = INTERRUPTED, "interrupted by the user"
-        except (ValueError, ZeroDivisionError, FloatingPointError) as exc:
-            # raised inside a compiled kernel (e.g. a diverged buoy reaching below the seabed):
-            # the blocks already written stay in the file, which is marked failed
-            t_last = writer.n_steps * step
-            status = FAILED
-            message = (f"stopped near t = {t_last:.6g} s: {exc} (the simulated state diverged; "
-                       "the steps before are in the file)")
-        except BaseException:
-            writer.close(FAILED)
-            raise
-    writer.close(status)
-    typer.echo(f"{out}: {status}, {writer.n_steps} steps. {message}".rstrip(), err=True)
-    import warnings
-
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # the status is reported above
-        ds = open_result(out)
+        result = run_case(c, duration=t_end, time_step=step, output=out, on_chunk=bar.update)
+    typer.echo(f"{out}: {result.status}, {result.n_steps} steps. {result.message}".rstrip(),
+               err=True)
+    ds = result.dataset
     if csv_out is not None:
         from tetherdyn.io.csv_export import to_csv
 
@@ -218,9 +154,9 @@ def run(
         typer.echo(f"wrote {csv_out}", err=True)
     if summary:
         print_summary(ds)
-    if status == INTERRUPTED:
+    if result.status == INTERRUPTED:
         raise typer.Exit(EXIT_INTERRUPTED)
-    if status == FAILED:
+    if result.status == FAILED:
         raise typer.Exit(EXIT_FAILED)
 
 

@@ -1,9 +1,9 @@
 """Loading case files: YAML -> validated :class:`~tetherdyn.model.case.Case`, errors in user terms.
 
-* :func:`load_case` reads a file (``yaml.safe_load``), validates it strictly and raises one
-  :class:`CaseError` listing **every** problem (key path, value, what is allowed); checks that
-  compile parts of the case (:mod:`tetherdyn.model.checks`) run once the schema is satisfied,
-  the buoy's physics checks once its own section is.
+* :func:`load_case` reads a file (``yaml.safe_load``), or the bundled example of that name,
+  validates it strictly and raises one :class:`CaseError` listing **every** problem (key path,
+  value, what is allowed); checks that compile parts of the case (:mod:`tetherdyn.model.checks`)
+  run once the schema is satisfied, the buoy's physics checks once its own section is.
 * :func:`validate_case` does the same for an already-parsed mapping.
 * :func:`build_environment` compiles the environment (reading a wave record if there is one);
   errors from the physics are reported with the ``environment.`` prefix.
@@ -87,8 +87,17 @@ def validate_case(data: Any, base_dir: str | Path | None = None,
 
 
 def load_case(path: str | Path) -> Case:
-    """Read and validate the case file ``path`` (see :func:`validate_case`)."""
-    p = Path(path)
+    """Read and validate the case file ``path``, or the bundled example so named.
+
+    ``path`` is resolved by :func:`resolve_case_path` (``"osu_sphere_test5"`` names the bundled
+    example when no such file exists here); see :func:`validate_case` for the checks.
+
+    Raises
+    ------
+    CaseError
+        With every problem found (a missing file, YAML syntax, the schema, the checks).
+    """
+    p = resolve_case_path(path)
     data = read_case_data(p)
     case = validate_case(data, base_dir=p.resolve().parent, source=str(p))
     return case.with_source(p)
