@@ -22,6 +22,7 @@ kernel :func:`end_condition` evaluates at any time.
 from __future__ import annotations
 
 import math
+from collections import namedtuple
 from dataclasses import dataclass
 
 import numpy as np
@@ -60,6 +61,10 @@ def _table(name: str, times: ArrayLike, values: ArrayLike) -> tuple[NDArray, NDA
         raise InputError(name + ".times", times, "strictly increasing times [s]")
     return t, v
 
+
+#: How the time loop drives one end (:func:`encode_end`, read by :func:`end_condition`): code
+#: (:class:`tetherdyn.enums.LineEndKind`), par (9,) and a table (n, 4) of (t, x, y, z) rows.
+EndDrive = namedtuple("EndDrive", "code par table")
 
 @dataclass(frozen=True, eq=False)
 class FixedEnd:
@@ -193,8 +198,8 @@ class ExternalEnd:
 End = FixedEnd | SinusoidalMotion | TabulatedMotion | ForceEnd | ExternalEnd
 
 
-def encode_end(end: End, name: str = "end") -> tuple[int, NDArray[np.float64], NDArray[np.float64]]:
-    """Kernel encoding of an end: ``(LineEndKind code, par (8,), tab (n, 4))``.
+def encode_end(end: End, name: str = "end") -> EndDrive:
+    """Kernel encoding of an end: :data:`EndDrive` ``(LineEndKind code, par (9,), tab (n, 4))``.
 
     ``par`` holds ``[cx, cy, cz, ax, ay, az, period, phase, ramp]`` for a sinusoid, the position or
     force in ``par[0:3]`` otherwise; ``tab`` rows are ``(t, x, y, z)`` for tables.
@@ -224,7 +229,7 @@ def encode_end(end: End, name: str = "end") -> tuple[int, NDArray[np.float64], N
     else:
         raise InputError(name, end, "a FixedEnd, SinusoidalMotion, TabulatedMotion, ForceEnd "
                          "or ExternalEnd")
-    return int(code), par, np.ascontiguousarray(tab)
+    return EndDrive(int(code), par, np.ascontiguousarray(tab))
 
 
 @njit

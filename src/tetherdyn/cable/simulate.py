@@ -27,7 +27,14 @@ from tetherdyn.cable.properties import LineType, Seabed
 from tetherdyn.cable.results import LineEvent, LineRun, LineStatics
 from tetherdyn.cable.rhs import I_SCHEME, new_history
 from tetherdyn.cable.shooting import make_work, record_nodes
-from tetherdyn.cable.state import LineProps, LineState, NewtonWork
+from tetherdyn.cable.state import (
+    LineEvents,
+    LineProps,
+    LineRows,
+    LineShapes,
+    LineState,
+    NewtonWork,
+)
 from tetherdyn.cable.statics import (
     end_value,
     kernel_env,
@@ -282,23 +289,16 @@ def simulate_line(
     n_out = n_steps // out_every + 1
     npt = prep.props.outn.size
     nt = n_steps + 1
-    t_start = np.zeros((nt, 3))
-    t_end = np.zeros((nt, 3))
-    iters = np.zeros(nt, dtype=np.int64)
-    resid = np.zeros(nt)
-    stat = np.zeros(nt, dtype=np.int64)
-    shp = np.zeros((n_out, npt, 3))
-    sht = np.zeros((n_out, npt))
-    shv = np.zeros((n_out, npt, 3))
-    ev_t = np.zeros(MAX_EVENTS)
-    ev_s = np.zeros(MAX_EVENTS)
-    ev_k = np.zeros(MAX_EVENTS, dtype=np.int64)
-    ev_v = np.zeros(MAX_EVENTS)
-    c0, p0, tb0 = encode_end(start, "start")
-    c1, p1, tb1 = encode_end(end, "end")
+    z = np.zeros
+    rows = LineRows(z((nt, 3)), z((nt, 3)), z(nt, np.int64), z(nt), z(nt, np.int64))
+    shapes = LineShapes(z((n_out, npt, 3)), z((n_out, npt)), z((n_out, npt, 3)))
+    log = LineEvents(z(MAX_EVENTS), z(MAX_EVENTS), z(MAX_EVENTS, np.int64), z(MAX_EVENTS))
     n_ev = run_line(prep.props, envk, prep.state, prep.work, float(dt), float(alpha), n_steps,
-                    c0, p0, tb0, c1, p1, tb1, float(tol), int(max_iter), out_every, t_start,
-                    t_end, iters, resid, stat, shp, sht, shv, ev_t, ev_s, ev_k, ev_v)
+                    encode_end(start, "start"), encode_end(end, "end"), float(tol),
+                    int(max_iter), out_every, rows, shapes, log)
+    t_start, t_end, iters, resid, stat = rows
+    shp, sht, shv = shapes
+    ev_t, ev_s, ev_k, ev_v = log
     events = []
     for i in range(min(int(n_ev), MAX_EVENTS)):
         kind = event_name(int(ev_k[i]), line_run=True)

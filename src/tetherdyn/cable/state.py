@@ -11,7 +11,8 @@ from __future__ import annotations
 
 from collections import namedtuple
 
-__all__ = ["CollocationWork", "CompiledLeg", "LineProps", "LineState", "LumpedWork", "NewtonWork"]
+__all__ = ["CollocationWork", "CompiledLeg", "LineEvents", "LineProps", "LineRows", "LineShapes",
+           "LineState", "LumpedWork", "NewtonWork"]
 
 LineProps = namedtuple("LineProps", "rp ip table sub_s seg outn")
 LineProps.__doc__ = """A line compiled for the kernels (:func:`tetherdyn.cable.pack.make_props`).
@@ -106,3 +107,18 @@ def backup_of(state: LineState) -> LineState:
     """A fresh :class:`LineState` to back ``state`` up in (its ``y`` sized like ``ynode``)."""
     return LineState(state.hist.copy(), state.ynode.copy(), state.yprev.copy(),
                      state.ynode.copy())
+
+
+LineRows = namedtuple("LineRows", "t_start t_end iters resid status")
+LineRows.__doc__ = """Per-step outputs of a line run, n steps (row 0: t = 0): t_start, t_end
+(n + 1, 3) the internal tension vector at s = 0 and s = L [N]; iters (n + 1,) int Newton
+iterations; resid (n + 1,) scaled residual; status (n + 1,) int
+(:class:`tetherdyn.enums.LineStatus`)."""
+
+LineShapes = namedtuple("LineShapes", "position tension velocity")
+LineShapes.__doc__ = """Shapes of a line run at the output points, k snapshots of p points:
+position (k, p, 3) [m], tension magnitude (k, p) [N], velocity (k, p, 3) [m/s]."""
+
+LineEvents = namedtuple("LineEvents", "time s kind value")
+LineEvents.__doc__ = """Event log of a line run, capacity c: time (c,) [s], arc length s (c,)
+[m] (nan if not localized), kind (c,) int (:class:`tetherdyn.enums.Event`), value (c,)."""

@@ -424,17 +424,25 @@ def _store_shape(props, state, io, shape_pos, shape_ten, shape_vel):
 
 
 @njit
-def run_line(props, env, state, work, dt, alpha, n_steps, code0, par0, tab0, code1, par1, tab1,
-             tol, max_iter, out_every, t_start, t_end, iters, resid, status_out, shape_pos,
-             shape_ten, shape_vel, ev_time, ev_s, ev_kind, ev_value):
+def run_line(props, env, state, work, dt, alpha, n_steps, end0, end1, tol, max_iter, out_every,
+             rows, shapes, log):
     """Compiled time loop of one line with prescribed end conditions.
 
-    Row 0 of every output is the initial state (t = 0); row n holds t = n dt. Shapes are stored
-    every ``out_every`` steps. Events (time [s], arc length [m], kind a
-    :class:`tetherdyn.enums.Event` code, value: residual for a failed step, tension [N] for
-    slack) go to the ``ev_*`` arrays; returns the number of events (possibly larger than their
-    capacity, which then holds the first ones).
+    ``end0`` / ``end1``: :data:`tetherdyn.cable.ends.EndDrive` of the start and terminal ends.
+    Row 0 of every output is the initial state (t = 0); row n holds t = n dt: the end tensions,
+    Newton iterations, residual and status (:class:`tetherdyn.enums.LineStatus`) go to ``rows``
+    (:data:`tetherdyn.cable.state.LineRows`), the shapes every ``out_every`` steps to
+    ``shapes`` (:data:`tetherdyn.cable.state.LineShapes`). Events (time [s], arc length [m],
+    kind a :class:`tetherdyn.enums.Event` code, value: residual for a failed step, tension [N]
+    for slack) go to ``log`` (:data:`tetherdyn.cable.state.LineEvents`); returns the number of
+    events (possibly larger than their capacity, which then holds the first ones).
     """
+    t_start, t_end, iters, resid = rows.t_start, rows.t_end, rows.iters, rows.resid
+    status_out = rows.status
+    shape_pos, shape_ten, shape_vel = shapes.position, shapes.tension, shapes.velocity
+    ev_time, ev_s, ev_kind, ev_value = log.time, log.s, log.kind, log.value
+    code0, par0, tab0 = end0.code, end0.par, end0.table
+    code1, par1, tab1 = end1.code, end1.par, end1.table
     ynode = state.ynode
     sub_s = props.sub_s
     ns = ynode.shape[0] - 1

@@ -98,10 +98,10 @@ N_K = 8
 
 
 @njit
-def _event(ev_time, ev_leg, ev_kind, ev_value, counters, t, leg, kind, value):
+def _event(log, counters, t, leg, kind, value):
     i = counters[K_NEV]
-    if i < ev_time.shape[0]:
-        ev_time[i], ev_leg[i], ev_kind[i], ev_value[i] = t, leg, kind, value
+    if i < log.time.shape[0]:
+        log.time[i], log.leg[i], log.kind[i], log.value[i] = t, leg, kind, value
     counters[K_NEV] = i + 1
 
 
@@ -322,22 +322,22 @@ def _min_tension(ynode):
 
 
 @njit
-def _record(row, t, y, acc, env, legs, n_legs, out_time, out_y, out_acc, out_eta, out_ten):
-    out_time[row] = t
-    out_y[row, :] = y
-    out_acc[row, :] = acc
-    out_eta[row] = elevation(env, y[I_R], y[I_R + 1], t)
+def _record(row, t, y, acc, env, legs, n_legs, rows):
+    rows.time[row] = t
+    rows.y[row, :] = y
+    rows.acc[row, :] = acc
+    rows.eta[row] = elevation(env, y[I_R], y[I_R + 1], t)
     for i in range(n_legs):
         ynode = legs[i].state.ynode
         m = ynode.shape[0] - 1
         for c in range(3):
-            out_ten[row, i, 0, c] = ynode[0, 3 + c]
-            out_ten[row, i, 1, c] = ynode[m, 3 + c]
+            rows.ten[row, i, 0, c] = ynode[0, 3 + c]
+            rows.ten[row, i, 1, c] = ynode[m, 3 + c]
 
 
 @njit
-def _store_shapes(row, t, legs, n_legs, shp_time, shp_pos, shp_ten, shp_vel):
-    shp_time[row] = t
+def _store_shapes(row, t, legs, n_legs, shapes):
+    shapes.time[row] = t
     for i in range(n_legs):
         props, state = legs[i].props, legs[i].state
         hist, ynode = state.hist, state.ynode
@@ -347,28 +347,29 @@ def _store_shapes(row, t, legs, n_legs, shp_time, shp_pos, shp_ten, shp_vel):
             k = outn[q]
             e = 2 * ns + k  # node rows follow the 2 S collocation rows (cable.step)
             for c in range(3):
-                shp_pos[row, i, q, c] = ynode[k, c]
-                shp_vel[row, i, q, c] = hist[e, 3 + c]
-            shp_ten[row, i, q] = math.sqrt(ynode[k, 3] ** 2 + ynode[k, 4] ** 2
+                shapes.position[row, i, q, c] = ynode[k, c]
+                shapes.velocity[row, i, q, c] = hist[e, 3 + c]
+            shapes.tension[row, i, q] = math.sqrt(ynode[k, 3] ** 2 + ynode[k, 4] ** 2
                                            + ynode[k, 5] ** 2)
 
 
 @njit
-def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, floor, y, acc, f0,
-              fhist, fbuoy, slack, counters, n_steps, shp_every, out_time, out_y, out_acc,
-              out_eta, out_ten, out_cit, out_cerr, out_bit, out_bbad, out_lit, out_lres,
-              out_lst, shp_time, shp_pos, shp_ten, shp_vel, ev_time, ev_leg, ev_kind, ev_value):
+def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, floor, carried,
+              n_steps, shp_every, rows, shapes, log):
     """Advance the coupled system by up to ``n_steps`` cable steps (module docstring).
 
-    Carried state (updated in place): ``y`` buoy state (13,) at the last accepted time, ``acc``
-    its accelerations (6,), ``f0`` its derivative (13,), ``fhist`` (4, 13) ABM4 history,
-    ``fbuoy`` (3, n_legs, 3) forces on the buoy at t_{n-1}, t_n and the latest iterate,
-    ``slack`` (n_legs,) slack flags, ``counters`` (see ``K_*``), the legs' states.
+    ``carried``: the :data:`tetherdyn.coupling.records.CoupledState` carried between blocks
+    (updated in place), with the legs' states. Outputs go to ``rows``
+    (:data:`~tetherdyn.coupling.records.CoupledRows`), ``shapes``
+    (:data:`~tetherdyn.coupling.records.ShapeRows`, every ``shp_every`` steps; 0: none) and
+    ``log`` (:data:`~tetherdyn.coupling.records.EventArrays`).
 
     When ``counters[K_STEP] == 0`` the initial state is written first (row 0). Returns the
     number of output rows written and the number of shape rows; stops early (status in
     ``counters[K_STATUS]``) on a non-finite or singular buoy.
     """
+    y, acc, f0, fhist = carried.y, carried.acc, carried.f0, carried.fhist
+    fbuoy, slack, counters = carried.fbuoy, carried.slack, carried.counters
     dt, alpha, tol = ctrl_f[CF_DT], ctrl_f[CF_ALPHA], ctrl_f[CF_TOL]
     ctol, btol, ffloor = ctrl_f[CF_CTOL], ctrl_f[CF_BTOL], ctrl_f[CF_FFLOOR]
     n_sub, scheme, max_iter = ctrl_i[CI_SUB], ctrl_i[CI_SCHEME], ctrl_i[CI_MAXIT]
@@ -408,17 +409,17 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
     row = 0
     srow = 0
     if counters[K_STEP] == 0 and counters[K_STATUS] == ST_OK:
-        _record(0, 0.0, y, acc, env, legs, n_legs, out_time, out_y, out_acc, out_eta, out_ten)
-        out_cit[0], out_cerr[0], out_bit[0], out_bbad[0] = 0, 0.0, 0, 0
+        _record(0, 0.0, y, acc, env, legs, n_legs, rows)
+        rows.cit[0], rows.cerr[0], rows.bit[0], rows.bbad[0] = 0, 0.0, 0, 0
         for i in range(n_legs):
-            out_lit[0, i], out_lres[0, i], out_lst[0, i] = 0, 0.0, 0
+            rows.lit[0, i], rows.lres[0, i], rows.lst[0, i] = 0, 0.0, 0
         if shp_every > 0:
-            _store_shapes(0, 0.0, legs, n_legs, shp_time, shp_pos, shp_ten, shp_vel)
+            _store_shapes(0, 0.0, legs, n_legs, shapes)
             srow = 1
         row = 1
         for i in range(n_legs):
             if slack[i] == 1:
-                _event(ev_time, ev_leg, ev_kind, ev_value, counters, 0.0, i, EV_SLACK_START,
+                _event(log, counters, 0.0, i, EV_SLACK_START,
                        _min_tension(legs[i].state.ynode))
     for _ in range(n_steps):
         if counters[K_STATUS] != ST_OK:
@@ -480,7 +481,7 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
             if status != ST_OK:
                 counters[K_STATUS] = status
                 kind = EV_BUOY_SINGULAR if status == ST_SINGULAR else EV_BUOY_NONFINITE
-                _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, -1, kind, 0.0)
+                _event(log, counters, t1, -1, kind, 0.0)
                 break
             # 5. legs at t1 with the buoy's attachment points
             for c in range(3):
@@ -519,9 +520,9 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
             # a step whose buoy-line iteration or any line solve failed is not converged
             counters[K_NBAD] += 1
         if not (err < ctol):
-            _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, -1, EV_COUPLING, err)
+            _event(log, counters, t1, -1, EV_COUPLING, err)
         if bbad > 0:
-            _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, -1, EV_BUOY_CORRECTOR,
+            _event(log, counters, t1, -1, EV_BUOY_CORRECTOR,
                    float(bbad))
         # accept: legs' previous level is t_n, force history shifts
         for i in range(n_legs):
@@ -533,15 +534,15 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
                 fbuoy[2, i, c] = fprev[i, c]
             kind = line_event(lst[i])
             if kind != 0:
-                _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, i, kind, lres[i])
+                _event(log, counters, t1, i, kind, lres[i])
             tmin = _min_tension(state.ynode)
             tsl = legs[i].props.rp[P_TSLACK]
             if slack[i] == 0 and tmin < tsl:
                 slack[i] = 1
-                _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, i, EV_SLACK_START, tmin)
+                _event(log, counters, t1, i, EV_SLACK_START, tmin)
             elif slack[i] == 1 and tmin > 2.0 * tsl:
                 slack[i] = 0
-                _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, i, EV_SLACK_END, tmin)
+                _event(log, counters, t1, i, EV_SLACK_END, tmin)
         # derivative and accelerations at t1 with the accepted forces
         ws.control[2] = 0.0  # the accepted forces at t1, no correction
         tt1[0] = t1
@@ -554,17 +555,17 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
         acc[:] = ws.acc
         counters[K_TAKEN] = taken0 + n_sub
         counters[K_STEP] = step + 1
-        _record(row, t1, y, acc, env, legs, n_legs, out_time, out_y, out_acc, out_eta, out_ten)
-        out_cit[row] = k
-        out_cerr[row] = err
-        out_bit[row] = passes
-        out_bbad[row] = bbad
+        _record(row, t1, y, acc, env, legs, n_legs, rows)
+        rows.cit[row] = k
+        rows.cerr[row] = err
+        rows.bit[row] = passes
+        rows.bbad[row] = bbad
         for i in range(n_legs):
-            out_lit[row, i] = lit[i]
-            out_lres[row, i] = lres[i]
-            out_lst[row, i] = lst[i]
+            rows.lit[row, i] = lit[i]
+            rows.lres[row, i] = lres[i]
+            rows.lst[row, i] = lst[i]
         row += 1
-        if shp_every > 0 and (step + 1) % shp_every == 0 and srow < shp_time.shape[0]:
-            _store_shapes(srow, t1, legs, n_legs, shp_time, shp_pos, shp_ten, shp_vel)
+        if shp_every > 0 and (step + 1) % shp_every == 0 and srow < shapes.time.shape[0]:
+            _store_shapes(srow, t1, legs, n_legs, shapes)
             srow += 1
     return row, srow

@@ -28,6 +28,7 @@ from tetherdyn.cable.properties import ElasticLaw, LineType
 from tetherdyn.cable.rhs import P_TSLACK
 from tetherdyn.cable.simulate import prepare_line
 from tetherdyn.cable.state import CompiledLeg, backup_of
+from tetherdyn.coupling.records import EventArrays, ShapeRows
 from tetherdyn.coupling.results import (
     EVENT_NAMES,
     CoupledEvent,
@@ -39,8 +40,8 @@ from tetherdyn.coupling.system import CoupledSystem
 from tetherdyn.errors import InputError
 from tetherdyn.waves.field import PackedEnv, empty_env
 
-__all__ = ["FIRST_BLOCK", "MAX_EVENTS", "CompiledLegs", "EventLog", "ShapeBuffers",
-           "compile_legs", "run_blocks", "summary_message", "validate_controls"]
+__all__ = ["FIRST_BLOCK", "MAX_EVENTS", "CompiledLegs", "EventLog",
+           "compile_legs", "run_blocks", "shape_rows", "summary_message", "validate_controls"]
 
 #: Capacity of the event arrays (events beyond it are counted, not stored).
 MAX_EVENTS = 10000
@@ -162,9 +163,9 @@ class EventLog:
                    np.zeros(capacity, dtype=np.int64), np.zeros(capacity))
 
     @property
-    def arrays(self) -> tuple[NDArray[Any], ...]:
-        """``(time, leg, kind, value)`` in the order the kernels take them."""
-        return self.time, self.leg, self.kind, self.value
+    def arrays(self) -> EventArrays:
+        """The arrays as the kernels take them."""
+        return EventArrays(self.time, self.leg, self.kind, self.value)
 
     def events(self, lo: int, hi: int, names: list[str]) -> list[CoupledEvent]:
         """Events ``lo`` to ``hi`` (those stored), with ``names`` of the legs."""
@@ -179,26 +180,17 @@ class EventLog:
         return out
 
 
-@dataclass
-class ShapeBuffers:
-    """Line-shape snapshots of one block: times (m,) [s], positions and velocities
-    (m, legs, p, 3) [m, m/s] and tensions (m, legs, p) [N], nan-padded."""
-
-    time: NDArray[np.float64]
-    position: NDArray[np.float64]
-    velocity: NDArray[np.float64]
-    tension: NDArray[np.float64]
-
-    @classmethod
-    def allocate(cls, rows: int, every: int, n_legs: int, p_max: int) -> ShapeBuffers:
-        n = (rows // every + 2) if every > 0 else 1
-        legs, p = max(n_legs, 1), max(p_max, 1)
-        return cls(np.zeros(n), np.full((n, legs, p, 3), np.nan),
-                   np.full((n, legs, p, 3), np.nan), np.full((n, legs, p), np.nan))
+def shape_rows(rows: int, every: int, n_legs: int, p_max: int) -> ShapeRows:
+    """Nan-filled :data:`tetherdyn.coupling.records.ShapeRows` for a block of ``rows`` rows
+    with a snapshot every ``every`` steps (one unused slot if ``every`` is 0)."""
+    n = (rows // every + 2) if every > 0 else 1
+    legs, p = max(n_legs, 1), max(p_max, 1)
+    return ShapeRows(np.zeros(n), np.full((n, legs, p, 3), np.nan),
+                     np.full((n, legs, p), np.nan), np.full((n, legs, p, 3), np.nan))
 
 
 #: A formulation's block: ``(nb, rows, shapes) -> (rows written, shapes written, chunk)``.
-BlockStep = Callable[[int, int, ShapeBuffers], tuple[int, int, dict]]
+BlockStep = Callable[[int, int, ShapeRows], tuple[int, int, dict]]
 
 
 def run_blocks(step: BlockStep, *, n_total: int, counters: NDArray[np.int64],
@@ -216,7 +208,7 @@ def run_blocks(step: BlockStep, *, n_total: int, counters: NDArray[np.int64],
         rows = nb + (1 if done == 0 else 0)
         if nb <= 0 and rows <= 0:
             break
-        shapes = ShapeBuffers.allocate(rows, shape_every, legs.n_legs, legs.p_max)
+        shapes = shape_rows(rows, shape_every, legs.n_legs, legs.p_max)
         tic = _time.perf_counter()
         nrow, nsrow, chunk = step(nb, rows, shapes)
         wall = _time.perf_counter() - tic

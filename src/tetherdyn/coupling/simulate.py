@@ -40,6 +40,7 @@ from tetherdyn.buoy.params import (
 )
 from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W, N_STATE
 from tetherdyn.coupling import kernel as K
+from tetherdyn.coupling.records import CoupledRows, CoupledState, ShapeRows, coupled_rows
 from tetherdyn.coupling.results import (
     CHUNK_KEYS,
     CoupledEvent,
@@ -47,7 +48,6 @@ from tetherdyn.coupling.results import (
 )
 from tetherdyn.coupling.scaffold import (
     EventLog,
-    ShapeBuffers,
     compile_legs,
     run_blocks,
     summary_message,
@@ -276,28 +276,15 @@ def run_coupled(
                 "leg_segments": cl.segments}
     legs_n = max(n_legs, 1)
 
-    def step(nb: int, rows: int, shapes: ShapeBuffers) -> tuple[int, int, dict]:
-        out_time = np.zeros(rows)
-        out_y = np.zeros((rows, N_STATE))
-        out_acc = np.zeros((rows, 6))
-        out_eta = np.zeros(rows)
-        out_ten = np.zeros((rows, legs_n, 2, 3))
-        out_cit = np.zeros(rows, dtype=np.int64)
-        out_cerr = np.zeros(rows)
-        out_bit = np.zeros(rows, dtype=np.int64)
-        out_bbad = np.zeros(rows, dtype=np.int64)
-        out_lit = np.zeros((rows, legs_n), dtype=np.int64)
-        out_lres = np.zeros((rows, legs_n))
-        out_lst = np.zeros((rows, legs_n), dtype=np.int64)
-        nrow, nsrow = K.run_block(
-            cl.legs, n_legs, leg_att, cl.anchors, bp, body, env, ctrl_f, ctrl_i, floor, y, acc,
-            f0, fhist, fbuoy, slack, counters, nb, shp_every, out_time, out_y, out_acc,
-            out_eta, out_ten, out_cit, out_cerr, out_bit, out_bbad, out_lit, out_lres, out_lst,
-            shapes.time, shapes.position, shapes.tension, shapes.velocity, *log.arrays)
+    carried = CoupledState(y, acc, f0, fhist, fbuoy, slack, counters)
+
+    def step(nb: int, n_rows: int, shapes: ShapeRows) -> tuple[int, int, dict]:
+        rows = coupled_rows(n_rows, legs_n)
+        nrow, nsrow = K.run_block(cl.legs, n_legs, leg_att, cl.anchors, bp, body, env, ctrl_f,
+                                  ctrl_i, floor, carried, nb, shp_every, rows, shapes,
+                                  log.arrays)
         m = int(nrow)
-        return m, int(nsrow), _chunk(out_time, out_y, out_acc, out_eta, out_ten, out_cit,
-                                     out_cerr, out_bit, out_bbad, out_lit, out_lres, out_lst,
-                                     m, n_legs)
+        return m, int(nsrow), _chunk(rows, m, n_legs)
 
     done = run_blocks(step, n_total=n_total, counters=counters, k_step=K.K_STEP,
                       k_nev=K.K_NEV, k_status=K.K_STATUS, log=log, legs=cl,
@@ -316,16 +303,19 @@ def run_coupled(
         wall_time=_time.perf_counter() - wall0)
 
 
-def _chunk(t, ys, accs, eta, ten, cit, cerr, bit, bbad, lit, lres, lst, m, n_legs) -> dict:
+def _chunk(r: CoupledRows, m: int, n_legs: int) -> dict:
+    """The chunk (:data:`tetherdyn.coupling.results.CHUNK_KEYS`) of the first ``m`` rows."""
+    ys = r.y
     return {
-        "time": t[:m].copy(), "position": ys[:m, I_R:I_R + 3].copy(),
+        "time": r.time[:m].copy(), "position": ys[:m, I_R:I_R + 3].copy(),
         "quaternion": ys[:m, I_P:I_P + 4].copy(), "velocity": ys[:m, I_V:I_V + 3].copy(),
-        "omega_body": ys[:m, I_W:I_W + 3].copy(), "acceleration": accs[:m].copy(),
-        "wave_elevation": eta[:m].copy(), "tension": ten[:m, :n_legs].copy(),
-        "coupling_iterations": cit[:m].copy(), "coupling_error": cerr[:m].copy(),
-        "buoy_corrector_iterations": bit[:m].copy(),
-        "buoy_unconverged_substeps": bbad[:m].copy(), "line_iterations": lit[:m, :n_legs].copy(),
-        "line_residual": lres[:m, :n_legs].copy(), "line_status": lst[:m, :n_legs].copy(),
+        "omega_body": ys[:m, I_W:I_W + 3].copy(), "acceleration": r.acc[:m].copy(),
+        "wave_elevation": r.eta[:m].copy(), "tension": r.ten[:m, :n_legs].copy(),
+        "coupling_iterations": r.cit[:m].copy(), "coupling_error": r.cerr[:m].copy(),
+        "buoy_corrector_iterations": r.bit[:m].copy(),
+        "buoy_unconverged_substeps": r.bbad[:m].copy(),
+        "line_iterations": r.lit[:m, :n_legs].copy(),
+        "line_residual": r.lres[:m, :n_legs].copy(), "line_status": r.lst[:m, :n_legs].copy(),
     }
 
 

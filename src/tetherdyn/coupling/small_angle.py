@@ -47,6 +47,7 @@ from tetherdyn.buoy.params import (
 )
 from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W
 from tetherdyn.coupling import small_angle_kernel as S
+from tetherdyn.coupling.records import ShapeRows, SmallAngleRows, SmallAngleState, small_angle_rows
 from tetherdyn.coupling.results import (
     CHUNK_KEYS,
     CoupledRun,
@@ -54,7 +55,6 @@ from tetherdyn.coupling.results import (
 from tetherdyn.coupling.scaffold import (
     CompiledLegs,
     EventLog,
-    ShapeBuffers,
     compile_legs,
     run_blocks,
     summary_message,
@@ -203,8 +203,8 @@ def small_angle_jacobians(system: CoupledSystem, dt: float, *, alpha: float = 0.
 
 
 
-def _to_chunk(out: dict, m: int, n_legs: int) -> dict:
-    th = out["x"][:m, 3:6]
+def _to_chunk(out: SmallAngleRows, m: int, n_legs: int) -> dict:
+    th = out.x[:m, 3:6]
     phi = np.linalg.norm(th, axis=1)
     safe = np.where(phi > 0.0, phi, 1.0)
     n = th / safe[:, None]
@@ -218,19 +218,19 @@ def _to_chunk(out: dict, m: int, n_legs: int) -> dict:
         return w * c - s * np.cross(n, w) + (1.0 - c) * nd * n
 
     acc = np.empty((m, 6))
-    acc[:, 0:3] = out["a"][:m, 0:3]
-    acc[:, 3:6] = to_body(out["a"][:m, 3:6])
+    acc[:, 0:3] = out.a[:m, 0:3]
+    acc[:, 3:6] = to_body(out.a[:m, 3:6])
     return {
-        "time": out["time"][:m].copy(), "position": out["x"][:m, 0:3].copy(), "quaternion": q,
-        "velocity": out["v"][:m, 0:3].copy(), "omega_body": to_body(out["v"][:m, 3:6]),
-        "acceleration": acc, "wave_elevation": out["eta"][:m].copy(),
-        "tension": out["ten"][:m, :n_legs].copy(), "coupling_iterations": out["cit"][:m].copy(),
-        "coupling_error": out["cerr"][:m].copy(),
-        "buoy_corrector_iterations": out["jev"][:m].copy(),
-        "buoy_unconverged_substeps": out["retry"][:m].copy(),
-        "line_iterations": out["lit"][:m, :n_legs].copy(),
-        "line_residual": out["lres"][:m, :n_legs].copy(),
-        "line_status": out["lst"][:m, :n_legs].copy(),
+        "time": out.time[:m].copy(), "position": out.x[:m, 0:3].copy(), "quaternion": q,
+        "velocity": out.v[:m, 0:3].copy(), "omega_body": to_body(out.v[:m, 3:6]),
+        "acceleration": acc, "wave_elevation": out.eta[:m].copy(),
+        "tension": out.ten[:m, :n_legs].copy(), "coupling_iterations": out.cit[:m].copy(),
+        "coupling_error": out.cerr[:m].copy(),
+        "buoy_corrector_iterations": out.jev[:m].copy(),
+        "buoy_unconverged_substeps": out.retry[:m].copy(),
+        "line_iterations": out.lit[:m, :n_legs].copy(),
+        "line_residual": out.lres[:m, :n_legs].copy(),
+        "line_status": out.lst[:m, :n_legs].copy(),
     }
 
 
@@ -313,26 +313,18 @@ def run_small_angle(
     x, v, a, slack = p.x, p.v, p.a, p.slack
     theta_max = float(np.linalg.norm(x[3:6]))
 
-    def step(nb: int, rows: int, shapes: ShapeBuffers) -> tuple[int, int, dict]:
+    carried = SmallAngleState(x, v, a, slack, counters, jac)
+
+    def step(nb: int, n_rows: int, shapes: ShapeRows) -> tuple[int, int, dict]:
         nonlocal theta_max
-        out = {"time": np.zeros(rows), "x": np.zeros((rows, 6)), "v": np.zeros((rows, 6)),
-               "a": np.zeros((rows, 6)), "eta": np.zeros(rows),
-               "ten": np.zeros((rows, legs_n, 2, 3)),
-               "cit": np.zeros(rows, dtype=np.int64), "cerr": np.zeros(rows),
-               "jev": np.zeros(rows, dtype=np.int64), "retry": np.zeros(rows, dtype=np.int64),
-               "lit": np.zeros((rows, legs_n), dtype=np.int64),
-               "lres": np.zeros((rows, legs_n)),
-               "lst": np.zeros((rows, legs_n), dtype=np.int64)}
-        nrow, nsrow = S.run_block_small_angle(
-            cl.legs, n_legs, cl.attachment, cl.anchors, p.bp, p.body, p.env, ctrl_f, ctrl_i,
-            x, v, a, slack, counters, jac, nb, shp_every, out["time"], out["x"], out["v"],
-            out["a"], out["eta"], out["ten"], out["cit"], out["cerr"], out["jev"],
-            out["retry"], out["lit"], out["lres"], out["lst"], shapes.time, shapes.position,
-            shapes.tension, shapes.velocity, *log.arrays)
+        rows = small_angle_rows(n_rows, legs_n)
+        nrow, nsrow = S.run_block_small_angle(cl.legs, n_legs, cl.attachment, cl.anchors, p.bp,
+                                              p.body, p.env, ctrl_f, ctrl_i, carried, nb,
+                                              shp_every, rows, shapes, log.arrays)
         m = int(nrow)
         if m:
-            theta_max = max(theta_max, float(np.max(np.linalg.norm(out["x"][:m, 3:6], axis=1))))
-        return m, int(nsrow), _to_chunk(out, m, n_legs)
+            theta_max = max(theta_max, float(np.max(np.linalg.norm(rows.x[:m, 3:6], axis=1))))
+        return m, int(nsrow), _to_chunk(rows, m, n_legs)
 
     done = run_blocks(step, n_total=n_total, counters=counters, k_step=S.K_STEP,
                       k_nev=S.K_NEV, k_status=S.K_STATUS, log=log, legs=cl,

@@ -111,10 +111,10 @@ REUSE_MAX_ITER = 2
 
 
 @njit
-def _event(ev_time, ev_leg, ev_kind, ev_value, counters, t, leg, kind, value):
+def _event(log, counters, t, leg, kind, value):
     i = counters[K_NEV]
-    if i < ev_time.shape[0]:
-        ev_time[i], ev_leg[i], ev_kind[i], ev_value[i] = t, leg, kind, value
+    if i < log.time.shape[0]:
+        log.time[i], log.leg[i], log.kind[i], log.value[i] = t, leg, kind, value
     counters[K_NEV] = i + 1
 
 
@@ -137,36 +137,36 @@ def _change(dx, lam, size):
 
 
 @njit
-def _record(row, t, x, v, a, env, legs, n_legs, out_time, out_x, out_v, out_a, out_eta,
-            out_ten):
-    out_time[row] = t
+def _record(row, t, x, v, a, env, legs, n_legs, rows):
+    rows.time[row] = t
     for i in range(6):
-        out_x[row, i] = x[i]
-        out_v[row, i] = v[i]
-        out_a[row, i] = a[i]
-    out_eta[row] = elevation(env, x[0], x[1], t)
+        rows.x[row, i] = x[i]
+        rows.v[row, i] = v[i]
+        rows.a[row, i] = a[i]
+    rows.eta[row] = elevation(env, x[0], x[1], t)
     for i in range(n_legs):
         ynode = legs[i].state.ynode
         m = ynode.shape[0] - 1
         for c in range(3):
-            out_ten[row, i, 0, c] = ynode[0, 3 + c]
-            out_ten[row, i, 1, c] = ynode[m, 3 + c]
+            rows.ten[row, i, 0, c] = ynode[0, 3 + c]
+            rows.ten[row, i, 1, c] = ynode[m, 3 + c]
 
 
 @njit
-def run_block_small_angle(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, xs,
-                          vs, acs, slack, counters, jac, n_steps, shp_every, out_time, out_x,
-                          out_v, out_a, out_eta, out_ten, out_cit, out_cerr, out_jev,
-                          out_retry, out_lit, out_lres, out_lst, shp_time, shp_pos, shp_ten,
-                          shp_vel, ev_time, ev_leg, ev_kind, ev_value):
+def run_block_small_angle(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i,
+                          carried, n_steps, shp_every, rows, shapes, log):
     """Advance the coupled system by up to ``n_steps`` steps (module docstring).
 
-    Carried state (in place): ``xs``, ``vs``, ``acs`` (6,) the buoy's X, X', X'' at the last
-    accepted time; ``slack`` (n_legs,); ``counters`` (``K_*``); ``jac`` (6, 6) the last
-    Jacobian (reused across steps with ``jac_every`` 2); the legs' states. When
-    ``counters[K_STEP] == 0`` the initial state is written first (row 0). Returns the numbers of
-    output rows and of shape rows written.
+    ``carried``: the :data:`tetherdyn.coupling.records.SmallAngleState` carried between blocks
+    (in place): X, X', X'' (6,) at the last accepted time, slack flags, counters (``K_*``) and
+    the last Jacobian (reused across steps with ``jac_every`` 2); the legs' states too. Outputs
+    go to ``rows`` (:data:`~tetherdyn.coupling.records.SmallAngleRows`), ``shapes`` and ``log``
+    as in :func:`tetherdyn.coupling.kernel.run_block`. When ``counters[K_STEP] == 0`` the
+    initial state is written first (row 0). Returns the numbers of output rows and of shape rows
+    written.
     """
+    xs, vs, acs, slack = carried.x, carried.v, carried.a, carried.slack
+    counters, jac = carried.counters, carried.jac
     dt, alpha, tol = ctrl_f[SF_DT], ctrl_f[SF_ALPHA], ctrl_f[SF_TOL]
     ctol, fref, size, lam_max = ctrl_f[SF_CTOL], ctrl_f[SF_FREF], ctrl_f[SF_SIZE], ctrl_f[SF_LAM]
     max_iter, cmax, jmode = ctrl_i[SI_MAXIT], ctrl_i[SI_CMAXIT], ctrl_i[SI_JAC]
@@ -193,16 +193,15 @@ def run_block_small_angle(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f,
     row = 0
     srow = 0
     if counters[K_STEP] == 0 and counters[K_STATUS] == ST_OK:
-        _record(0, 0.0, xs, vs, acs, env, legs, n_legs, out_time, out_x, out_v, out_a, out_eta,
-                out_ten)
-        out_cit[0], out_cerr[0], out_jev[0], out_retry[0] = 0, 0.0, 0, 0
+        _record(0, 0.0, xs, vs, acs, env, legs, n_legs, rows)
+        rows.cit[0], rows.cerr[0], rows.jev[0], rows.retry[0] = 0, 0.0, 0, 0
         for i in range(n_legs):
-            out_lit[0, i], out_lres[0, i], out_lst[0, i] = 0, 0.0, 0
+            rows.lit[0, i], rows.lres[0, i], rows.lst[0, i] = 0, 0.0, 0
             if slack[i] == 1:
-                _event(ev_time, ev_leg, ev_kind, ev_value, counters, 0.0, i, EV_SLACK_START,
+                _event(log, counters, 0.0, i, EV_SLACK_START,
                        _min_tension(legs[i].state.ynode))
         if shp_every > 0:
-            _store_shapes(0, 0.0, legs, n_legs, shp_time, shp_pos, shp_ten, shp_vel)
+            _store_shapes(0, 0.0, legs, n_legs, shapes)
             srow = 1
         row = 1
     for _ in range(n_steps):
@@ -296,11 +295,11 @@ def run_block_small_angle(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f,
             if attempt == 0 and allow_retry:
                 retried = 1
                 counters[K_NRETRY] += 1
-                _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, -1, EV_RETRIED,
+                _event(log, counters, t1, -1, EV_RETRIED,
                        min(err, mk))
         if not math.isfinite(best):
             counters[K_STATUS] = ST_NONFINITE
-            _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, -1, EV_BUOY_NONFINITE, 0.0)
+            _event(log, counters, t1, -1, EV_BUOY_NONFINITE, 0.0)
             break
         line_failed = False
         for i in range(n_legs):
@@ -311,7 +310,7 @@ def run_block_small_angle(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f,
             # a step whose Newton iteration or any line solve failed is not converged
             counters[K_NBAD] += 1
         if not conv:
-            _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, -1, EV_COUPLING, best)
+            _event(log, counters, t1, -1, EV_COUPLING, best)
             err = best
             xk[:] = xbest
             if not last_is_best:
@@ -328,30 +327,29 @@ def run_block_small_angle(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f,
             state.yprev[:, :] = bk.ynode
             kind = line_event(lst[i])
             if kind != 0:
-                _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, i, kind, lres[i])
+                _event(log, counters, t1, i, kind, lres[i])
             tmin = _min_tension(state.ynode)
             tsl = legs[i].props.rp[P_TSLACK]
             if slack[i] == 0 and tmin < tsl:
                 slack[i] = 1
-                _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, i, EV_SLACK_START, tmin)
+                _event(log, counters, t1, i, EV_SLACK_START, tmin)
             elif slack[i] == 1 and tmin > 2.0 * tsl:
                 slack[i] = 0
-                _event(ev_time, ev_leg, ev_kind, ev_value, counters, t1, i, EV_SLACK_END, tmin)
+                _event(log, counters, t1, i, EV_SLACK_END, tmin)
         counters[K_JACOK] = 1 if (jevery == 2 and conv and retried == 0
                                   and k_tot <= REUSE_MAX_ITER) else 0
         counters[K_STEP] = step + 1
-        _record(row, t1, xs, vs, acs, env, legs, n_legs, out_time, out_x, out_v, out_a, out_eta,
-                out_ten)
-        out_cit[row] = k_tot
-        out_cerr[row] = err
-        out_jev[row] = n_jac
-        out_retry[row] = retried
+        _record(row, t1, xs, vs, acs, env, legs, n_legs, rows)
+        rows.cit[row] = k_tot
+        rows.cerr[row] = err
+        rows.jev[row] = n_jac
+        rows.retry[row] = retried
         for i in range(n_legs):
-            out_lit[row, i] = lit[i]
-            out_lres[row, i] = lres[i]
-            out_lst[row, i] = lst[i]
+            rows.lit[row, i] = lit[i]
+            rows.lres[row, i] = lres[i]
+            rows.lst[row, i] = lst[i]
         row += 1
-        if shp_every > 0 and (step + 1) % shp_every == 0 and srow < shp_time.shape[0]:
-            _store_shapes(srow, t1, legs, n_legs, shp_time, shp_pos, shp_ten, shp_vel)
+        if shp_every > 0 and (step + 1) % shp_every == 0 and srow < shapes.time.shape[0]:
+            _store_shapes(srow, t1, legs, n_legs, shapes)
             srow += 1
     return row, srow
