@@ -145,8 +145,9 @@ def froude_krylov_spread_moment(bp, env, rot, t, lo, hi, bx, by, bz):
     return mx, my, mz
 
 
+# lint budget: one closed-form evaluation, term by term as the docstring's equations
 @njit
-def hydrodynamic_load(bp, env, r, rot, v, omega, t, lo, hi, want_drag, want_inertia):
+def hydrodynamic_load(bp, env, r, rot, v, omega, t, lo, hi, want_drag, want_inertia):  # noqa: PLR0915
     """Drag plus Froude-Krylov and fluid-inertia loads on the wet interval [lo, hi].
 
     Fluid inertia (A.7, C.18-C.21, C.33-C.35): the Froude-Krylov part is the volume integral

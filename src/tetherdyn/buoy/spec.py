@@ -188,7 +188,8 @@ class BuoySpec:
         return max(rho - self.shape.radius_at(zeta), 0.0)
 
     # ------------------------------------------------------------------ validation
-    def validate(self) -> None:
+    # lint budget: one check per field of the buoy specification, in file order
+    def validate(self) -> None:  # noqa: C901
         """Raise :class:`~tetherdyn.errors.InputError` naming the first invalid field."""
         if not (math.isfinite(self.mass) and self.mass > 0.0):
             raise InputError("buoy.mass", self.mass, "a mass > 0 [kg]")

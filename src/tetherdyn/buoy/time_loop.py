@@ -210,8 +210,9 @@ def stiffness_correction(t, y, attach, ws, forces):
             forces[j, c] += kk[j, c, 0] * ex + kk[j, c, 1] * ey + kk[j, c, 2] * ez
 
 
+# lint budget: compiled kernel: arrays and scalars passed flat as the inner loop uses them
 @njit
-def buoy_step(t, y, h, scheme, n_taken, rk4_start, tol, max_iter, floor, mode, body, bp, env,
+def buoy_step(t, y, h, scheme, n_taken, rk4_start, tol, max_iter, floor, mode, body, bp, env,  # noqa: PLR0913
               attach, tt, tf, ws, f0, fhist, tmp, f1, stages, out):
     """Advance the buoy one step h [s] from (t, y) with the given scheme, into ``out``.
 
@@ -258,8 +259,9 @@ def _all_finite(y):
     return True
 
 
+# lint budget: compiled kernel: arrays and scalars passed flat as the inner loop uses them
 @njit
-def run_buoy(y0, t0, dt, n_out, substeps, scheme, rk4_start, tol, max_iter, floor, mode, body,
+def run_buoy(y0, t0, dt, n_out, substeps, scheme, rk4_start, tol, max_iter, floor, mode, body,  # noqa: PLR0913
              bp, env, attach, tt, tf):
     """Integrate the buoy over ``n_out`` output steps of ``dt`` [s], each of ``substeps`` steps.
 

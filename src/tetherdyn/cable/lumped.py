@@ -139,8 +139,9 @@ def _link_row(rp, ip, table, r, tl, k, h, ks, tref, smooth):
     return a + b - rho, pa + pb * deps * ks * tref, pb * ks / h, e
 
 
+# lint budget: compiled kernel: arrays and scalars passed flat as the inner loop uses them
 @njit
-def _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, f, a, jac, lw,
+def _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, f, a, jac, lw,  # noqa: PLR0913
               smooth):
     """Scaled residual f (4 S + 3) and with ``jac`` the banded matrix a of the lumped step at
     node positions r (S+1, 3) and link tensions tl (S,); returns the merit 0.5 |f|^2 (inf if
@@ -289,8 +290,9 @@ def lumped_step(props, env, state, work, t, adt, gam, bc0, v0, bc1, v1, tol):
     return ok, its + its2, res
 
 
+# lint budget: the projected Newton with its line search and fallbacks in one place
 @njit
-def _newton(props, env, state, work, t, adt, gam, bc0, v0, bc1, v1, tol, smooth):
+def _newton(props, env, state, work, t, adt, gam, bc0, v0, bc1, v1, tol, smooth):  # noqa: C901
     """The lumped step's projected Newton with the complementarity ``smooth``
     (:func:`_link_row`); commits on convergence."""
     hist, ynode, yprev, yseg = state.hist, state.ynode, state.yprev, state.y
@@ -375,8 +377,9 @@ def _newton(props, env, state, work, t, adt, gam, bc0, v0, bc1, v1, tol, smooth)
     return True, its, res
 
 
+# lint budget: compiled kernel: arrays and scalars passed flat as the inner loop uses them
 @njit
-def _commit(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, ynode, yprev, yseg, work,
+def _commit(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, ynode, yprev, yseg, work,  # noqa: PLR0913
             lw):
     """Advance the state to the converged lumped step: nodes, stage points, history, guesses."""
     sub_s, seg = props.sub_s, props.seg

@@ -320,8 +320,10 @@ def seabed_force_jacobian(rp, dyn, adt, rx, rz, vx, vy, vz, share):
     return bx, by, bz, dfb
 
 
+# lint budget: the six unknowns come as scalars so the inner loop allocates nothing;
+# one closed-form evaluation, term by term as the docstring's equations
 @njit
-def line_rhs_jacobian(rp, ip, table, env, hist, e, dynamic, adt, gam, t, rx, ry, rz, tx, ty,
+def line_rhs_jacobian(rp, ip, table, env, hist, e, dynamic, adt, gam, t, rx, ry, rz, tx, ty,  # noqa: PLR0913, PLR0915
                       tz, jout, row0, wave_grad):
     """dy/ds of the cable ODE and its Jacobian at one evaluation point (module docstring).
 

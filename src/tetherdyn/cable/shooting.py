@@ -409,8 +409,9 @@ def _direction(a, f, dz, n, piv, fresh, key, adt, gam, dyn):
     return True
 
 
+# lint budget: compiled kernel: arrays and scalars passed flat as the inner loop uses them
 @njit
-def solve_bvp(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, work, tol, max_iter,
+def solve_bvp(props, env, hist, dyn, adt, gam, t, bc0, v0, bc1, v1, y, work, tol, max_iter,  # noqa: PLR0913
               trust, reuse):
     """Damped Newton on the multiple-shooting system; ``y`` (M+1, 6) in: guess, out: solution.
 

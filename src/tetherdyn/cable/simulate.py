@@ -205,7 +205,8 @@ def prepare_line(
     return PreparedLine(props, state, work, stat)
 
 
-def simulate_line(
+# lint budget: one keyword per solver setting of the case file's `solver` section
+def simulate_line(  # noqa: PLR0913
     line_type: LineType,
     length: float,
     env: object,

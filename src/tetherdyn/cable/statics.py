@@ -311,7 +311,8 @@ def touchdown(props: LineProps, ynode: NDArray[np.float64], has_bed: bool) -> fl
     return float(sub_s[k] + f * (sub_s[k + 1] - sub_s[k]))
 
 
-def _layout_passes(props, ip, table, env_s, ynode, n_sub, length, n_points, seabed, code0, v0,
+# lint budget: the layout loop takes the statics problem as the solver does
+def _layout_passes(props, ip, table, env_s, ynode, n_sub, length, n_points, seabed, code0, v0,  # noqa: PLR0913
                    code1, v1, tol, max_iter, n_segments, status):
     """Solve / re-derive the layout / re-solve until the layout is stable (module docstring)."""
     rp = props.rp

@@ -105,8 +105,9 @@ def _event(log, counters, t, leg, kind, value):
     counters[K_NEV] = i + 1
 
 
+# lint budget: compiled kernel: arrays and scalars passed flat as the inner loop uses them
 @njit
-def solve_legs(legs, n_legs, leg_att, anchors, env, attach, rx, p, t_new, dt, alpha, tol,
+def solve_legs(legs, n_legs, leg_att, anchors, env, attach, rx, p, t_new, dt, alpha, tol,  # noqa: PLR0913
                max_iter, first, force, lit, lres, lst, val0, val1, kleg, want_k):
     """Solve every leg at t_new with the attachment points of the buoy pose (rx, p).
 
@@ -281,8 +282,9 @@ def _finite(a):
     return True
 
 
+# lint budget: compiled kernel: arrays and scalars passed flat as the inner loop uses them
 @njit
-def _integrate_buoy(y, t_n, dt, n_sub, scheme, rk4_start, btol, bmaxit, floor, body, bp, env,
+def _integrate_buoy(y, t_n, dt, n_sub, scheme, rk4_start, btol, bmaxit, floor, body, bp, env,  # noqa: PLR0913
                     attach, tt, tf, ws, f0, fhist, taken0, tmp, f1, stages, out):
     """N sub-steps of the buoy from (t_n, y) in place. Returns (corrector passes, unconverged
     sub-steps, status)."""
@@ -353,8 +355,9 @@ def _store_shapes(row, t, legs, n_legs, shapes):
                                            + ynode[k, 5] ** 2)
 
 
+# lint budget: the whole coupled step in one compiled loop (each extra kernel costs compile time)
 @njit
-def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, floor, carried,
+def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, floor, carried,  # noqa: C901, PLR0915
               n_steps, shp_every, rows, shapes, log):
     """Advance the coupled system by up to ``n_steps`` cable steps (module docstring).
 

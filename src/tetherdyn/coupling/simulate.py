@@ -158,7 +158,8 @@ def _initial_buoy_state(system: CoupledSystem, initial: Any) -> NDArray[np.float
     return y0
 
 
-def run_coupled(
+# lint budget: one keyword per solver setting of the case file's `solver` section
+def run_coupled(  # noqa: PLR0913
     system: CoupledSystem,
     dt: float,
     duration: float,
@@ -319,7 +320,8 @@ def _chunk(r: CoupledRows, m: int, n_legs: int) -> dict:
     }
 
 
-def simulate_coupled(
+# lint budget: one keyword per solver setting of the case file's `solver` section
+def simulate_coupled(  # noqa: PLR0913
     system: CoupledSystem,
     dt: float,
     duration: float,

@@ -234,7 +234,8 @@ def _to_chunk(out: SmallAngleRows, m: int, n_legs: int) -> dict:
     }
 
 
-def run_small_angle(
+# lint budget: one keyword per solver setting of the case file's `solver` section
+def run_small_angle(  # noqa: PLR0913
     system: CoupledSystem,
     dt: float,
     duration: float,
@@ -349,7 +350,8 @@ def run_small_angle(
         settings=settings, wall_time=_time.perf_counter() - wall0)
 
 
-def simulate_small_angle(
+# lint budget: one keyword per solver setting of the case file's `solver` section
+def simulate_small_angle(  # noqa: PLR0913
     system: CoupledSystem,
     dt: float,
     duration: float,

@@ -171,8 +171,9 @@ def _buoy_residual(bp, body, env, x, xn, vn, an, t1, dt, alpha, ws, rvec):
         rvec[i] = s - loads[i]
 
 
+# lint budget: compiled kernel: arrays and scalars passed flat as the inner loop uses them
 @njit
-def residual(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, an, t1, dt,
+def residual(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, an, t1, dt,  # noqa: PLR0913
              alpha, tol, max_iter, first, fref, size, ws, force, lit, lres, lst, rvec):
     """Buoy residual R(X) (module docstring) into ``rvec``; legs solved (and kept) at X.
 
@@ -314,8 +315,9 @@ def _rotated_mass_jacobian(mt, a, jac):
             jac[i, 3 + k] += col[i] - s
 
 
+# lint budget: compiled kernel: arrays and scalars passed flat as the inner loop uses them
 @njit
-def jacobian(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, an, t1, dt,
+def jacobian(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, an, t1, dt,  # noqa: PLR0913
              alpha, max_iter, fref, size, mode, ws, force, lit, jac):
     """dR/dX at X (module docstring), analytic (``mode`` 0) or by finite differences (1).
 
@@ -404,8 +406,9 @@ def jacobian(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, a
     return bad
 
 
+# lint budget: compiled kernel: arrays and scalars passed flat as the inner loop uses them
 @njit
-def _residual_nokeep(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, an, t1,
+def _residual_nokeep(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, an, t1,  # noqa: PLR0913
                      dt, alpha, fref, size, ws, force, lit, rvec):
     """R(X) with the legs solved from the kept base solution, which is not replaced."""
     _buoy_residual(bp, body, env, x, xn, vn, an, t1, dt, alpha, ws, rvec)

@@ -152,8 +152,9 @@ def _record(row, t, x, v, a, env, legs, n_legs, rows):
             rows.ten[row, i, 1, c] = ynode[m, 3 + c]
 
 
+# lint budget: the whole coupled step in one compiled loop (each extra kernel costs compile time)
 @njit
-def run_block_small_angle(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i,
+def run_block_small_angle(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i,  # noqa: C901, PLR0915
                           carried, n_steps, shp_every, rows, shapes, log):
     """Advance the coupled system by up to ``n_steps`` steps (module docstring).
 
