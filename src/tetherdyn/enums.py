@@ -163,6 +163,7 @@ class StepStatus(IntEnum):
     OK = 0
     NON_FINITE = 1  # non-finite buoy state
     SINGULAR = 2  # singular buoy mass matrix
+    RUNAWAY = 3  # the buoy's rotation left the formulation's range (small-angle: |theta| bound)
 
 
 class Event(IntEnum):
@@ -184,6 +185,7 @@ class Event(IntEnum):
     LINE_QUASI_STATIC_RESTART = 10
     LINE_LUMPED_STEP = 11
     COUPLING_STEP_RETRIED = 12  # small-angle: the step is retried from a fresh Jacobian
+    BUOY_RUNAWAY = 13  # value: rotation magnitude |theta| [rad] that stopped the run
 
 
 def event_name(kind: int, line_run: bool = False) -> str:

@@ -19,7 +19,8 @@ _LINE_LUMPED = event_name(Event.LINE_LUMPED_STEP)
 _LINE_RESTART = event_name(Event.LINE_QUASI_STATIC_RESTART)
 #: One-line text of each run status.
 _STATUS_TEXT = {StepStatus.OK: "completed", StepStatus.NON_FINITE: "non-finite buoy state",
-                StepStatus.SINGULAR: "singular mass matrix"}
+                StepStatus.SINGULAR: "singular mass matrix",
+                StepStatus.RUNAWAY: "rotation beyond the small-angle range (runaway)"}
 
 #: Keys of the per-step arrays of a chunk (and of :class:`CoupledRun`), with shape and unit.
 CHUNK_KEYS = {

@@ -76,6 +76,10 @@ __all__ = ["SMALL_ANGLE_LIMIT", "run_small_angle",
 
 #: Rotation magnitude [rad] above which the run's message warns (about 17 degrees).
 SMALL_ANGLE_LIMIT = 0.3
+#: Default rotation magnitude [rad] at which a small-angle run stops as a runaway (90 degrees:
+#: five times the warning limit; sin(theta) is then 0.64 of theta and the linearized rotation
+#: describes no motion of the buoy).
+MAX_ROTATION = 0.5 * math.pi
 FIRST_BLOCK = 5
 _JAC = {"analytic": S.JAC_ANALYTIC, "finite_difference": S.JAC_FD}
 _JEVERY = {"step": 0, "iteration": 1, "reuse": 2}
@@ -254,6 +258,7 @@ def run_small_angle(  # noqa: PLR0913
     relaxation: float = 1.0,
     retry: bool = True,
     n_segments: int | None = None,
+    max_rotation: float = MAX_ROTATION,
     **ignored: Any,
 ) -> CoupledSummary:
     """Run the small-angle coupled simulation block by block, handing each block to ``on_chunk``.
@@ -282,6 +287,8 @@ def run_small_angle(  # noqa: PLR0913
         raise InputError("jacobian_update", jacobian_update, "'step', 'iteration' or 'reuse'")
     if not (0.0 < relaxation <= 1.0):
         raise InputError("relaxation", relaxation, "a Newton relaxation in (0, 1]")
+    if not (math.isfinite(max_rotation) and max_rotation > 0.0):
+        raise InputError("max_rotation", max_rotation, "a rotation magnitude > 0 [rad]")
     wall0 = _time.perf_counter()
     p = _prepare(system, float(dt), float(alpha), initial, n_segments)
     cl = p.legs
@@ -291,6 +298,7 @@ def run_small_angle(  # noqa: PLR0913
     ctrl_f[S.SF_DT], ctrl_f[S.SF_ALPHA], ctrl_f[S.SF_TOL] = dt, alpha, tol
     ctrl_f[S.SF_CTOL], ctrl_f[S.SF_FREF], ctrl_f[S.SF_SIZE] = coupling_tol, p.fref, p.size
     ctrl_f[S.SF_LAM] = relaxation
+    ctrl_f[S.SF_ROTMAX] = max_rotation
     ctrl_i = np.zeros(S.N_SI, dtype=np.int64)
     ctrl_i[S.SI_MAXIT], ctrl_i[S.SI_CMAXIT] = max_iter, coupling_max_iter
     ctrl_i[S.SI_JAC], ctrl_i[S.SI_JEVERY] = _JAC[jacobian], _JEVERY[jacobian_update]
@@ -308,6 +316,7 @@ def run_small_angle(  # noqa: PLR0913
                 "coupling_max_iter": int(coupling_max_iter), "jacobian": jacobian,
                 "jacobian_update": jacobian_update, "relaxation": float(relaxation),
                 "retry": bool(retry), "shape_every": int(shp_every),
+                "max_rotation_allowed": float(max_rotation),
                 "leg_segments": cl.segments,
                 "force_reference": float(p.fref), "length_reference": float(p.size),
                 "ignored": sorted(ignored)}
@@ -370,6 +379,7 @@ def simulate_small_angle(  # noqa: PLR0913
     retry: bool = True,
     block_seconds: float = 2.0,
     n_segments: int | None = None,
+    max_rotation: float = MAX_ROTATION,
 ) -> CoupledRun:
     """Simulate a moored buoy with the small-angle coupled formulation (thesis 2.4-2.7).
 
@@ -409,6 +419,10 @@ def simulate_small_angle(  # noqa: PLR0913
         Largest Newton step fraction (halved in the retry).
     retry : bool, optional
         Retry non-converged steps with the damped Newton before accepting the best iterate.
+    max_rotation : float, optional
+        Rotation magnitude |theta| [rad] at which the run stops with status runaway and an
+        event ``buoy_runaway`` at that time (default :data:`MAX_ROTATION`, 90 degrees); the
+        steps before it are kept.
     block_seconds : float, optional
         Target wall time of one kernel call [s].
     n_segments : int or None, optional
@@ -432,7 +446,7 @@ def simulate_small_angle(  # noqa: PLR0913
                            shape_interval=shape_interval, initial=initial, on_chunk=keep,
                            block_seconds=block_seconds, jacobian=jacobian,
                            jacobian_update=jacobian_update, relaxation=relaxation,
-                           retry=retry, n_segments=n_segments)
+                           retry=retry, n_segments=n_segments, max_rotation=max_rotation)
     cat = {k: np.concatenate([c[k] for c in chunks]) for k in CHUNK_KEYS}
     for k in ("shape_time", "shape_position", "shape_velocity", "shape_tension"):
         cat[k] = np.concatenate([c[k] for c in chunks])

@@ -66,10 +66,12 @@ from tetherdyn.cable.events import (
     EV_BUOY_NONFINITE,
     EV_COUPLING,
     EV_RETRIED,
+    EV_RUNAWAY,
     EV_SLACK_END,
     EV_SLACK_START,
     ST_NONFINITE,
     ST_OK,
+    ST_RUNAWAY,
     line_event,
     line_step_ok,
 )
@@ -96,6 +98,8 @@ __all__ = ["FD_MAXIT", "FD_REL", "FD_TOL", "JAC_ANALYTIC", "JAC_FD", "attachment
 
 # ctrl_f indices
 SF_DT, SF_ALPHA, SF_TOL, SF_CTOL, SF_FREF, SF_SIZE, SF_LAM = 0, 1, 2, 3, 4, 5, 6
+#: ctrl_f[SF_ROTMAX]: rotation magnitude |theta| [rad] beyond which the run stops (runaway).
+SF_ROTMAX = 7
 N_SF = 8
 # ctrl_i indices
 SI_MAXIT, SI_CMAXIT, SI_JAC, SI_JEVERY, SI_RETRY = 0, 1, 2, 3, 4
@@ -170,6 +174,7 @@ def run_block_small_angle(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f,
     counters, jac = carried.counters, carried.jac
     dt, alpha, tol = ctrl_f[SF_DT], ctrl_f[SF_ALPHA], ctrl_f[SF_TOL]
     ctol, fref, size, lam_max = ctrl_f[SF_CTOL], ctrl_f[SF_FREF], ctrl_f[SF_SIZE], ctrl_f[SF_LAM]
+    rot_max = ctrl_f[SF_ROTMAX]
     max_iter, cmax, jmode = ctrl_i[SI_MAXIT], ctrl_i[SI_CMAXIT], ctrl_i[SI_JAC]
     jevery, allow_retry = ctrl_i[SI_JEVERY], ctrl_i[SI_RETRY] != 0
     attach = bp.attach
@@ -353,4 +358,10 @@ def run_block_small_angle(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f,
         if shp_every > 0 and (step + 1) % shp_every == 0 and srow < shapes.time.shape[0]:
             _store_shapes(srow, t1, legs, n_legs, shapes)
             srow += 1
+        theta = math.sqrt(xs[3] ** 2 + xs[4] ** 2 + xs[5] ** 2)
+        if theta > rot_max:
+            # the linearized rotation has left any range it describes: stop, keep what is done
+            counters[K_STATUS] = ST_RUNAWAY
+            _event(log, counters, t1, -1, EV_RUNAWAY, theta)
+            break
     return row, srow

@@ -16,7 +16,7 @@ from tetherdyn.coupling import (
     run_small_angle,
     simulate_small_angle,
 )
-from tetherdyn.enums import CableFormulation
+from tetherdyn.enums import CableFormulation, StepStatus
 from tetherdyn.errors import InputError
 from tetherdyn.statics import solve_equilibrium
 
@@ -114,3 +114,24 @@ def test_kernel_runs_as_plain_python(child_env):
     res = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
                          timeout=300)
     assert res.returncode == 0, res.stderr[-2000:]
+
+
+def test_rotation_beyond_the_bound_stops_the_run_as_a_runaway():
+    """A rotation past ``max_rotation`` stops the run with status runaway and an event at that
+    time; the steps before it are kept. The sphere starts pitched 0.2 rad, above a bound of
+    0.1 rad, so the first step trips it; with the default bound (90 deg) the same start runs on.
+    """
+    s = tethered_sphere()
+    y0 = solve_equilibrium(s).buoy_state.copy()
+    y0[3:7] = (np.cos(0.1), 0.0, np.sin(0.1), 0.0)  # Euler parameters of 0.2 rad about y
+    run = simulate_small_angle(s, 0.05, 1.0, initial=y0, max_rotation=0.1)
+    assert run.status == int(StepStatus.RUNAWAY)
+    assert "runaway" in run.message
+    stop = [e for e in run.events if e.kind == "buoy_runaway"]
+    assert len(stop) == 1 and stop[0].time == pytest.approx(0.05)
+    # the event carries the rotation that tripped the bound: the last row's, above 0.1 rad
+    theta_last = float(np.linalg.norm(run.rotation_vector[-1]))
+    assert stop[0].value == pytest.approx(theta_last, rel=1e-12) and theta_last > 0.1
+    assert run.time.size == 2  # t = 0 and the step that tripped it
+    free = simulate_small_angle(s, 0.05, 0.5, initial=y0)
+    assert free.status == 0 and free.time.size == 11
