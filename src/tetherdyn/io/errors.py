@@ -11,6 +11,7 @@ is allowed::
 
 from __future__ import annotations
 
+import re
 import types
 import typing
 from typing import Any
@@ -21,14 +22,14 @@ from pydantic.fields import FieldInfo
 from tetherdyn.errors import InputError
 from tetherdyn.model.spec import did_you_mean, show
 
-__all__ = ["CaseError", "did_you_mean", "format_validation_error", "show"]
+__all__ = ["CaseError", "did_you_mean", "format_validation_error", "plain_numbers", "show"]
 
 
 class CaseError(InputError):
     """A case file is invalid; :attr:`messages` lists every problem found (all reported at once)."""
 
     def __init__(self, messages: list[str], source: str | None = None) -> None:
-        self.messages = list(messages)
+        self.messages = [plain_numbers(str(m)) for m in messages]
         self.source = source
         super().__init__(source or "case", "", "; ".join(self.messages))
 
@@ -37,6 +38,21 @@ class CaseError(InputError):
         n = len(self.messages)
         return f"{head}{n} problem{'s' if n != 1 else ''}:\n" + "\n".join(
             f"  {m}" for m in self.messages)
+
+
+_NUMPY_SCALAR = re.compile(r"\b(?:np|numpy)\.(?:float|int|uint|complex)(?:\d+|_)?\(([^()]*)\)")
+_NUMPY_BOOL = re.compile(r"\b(?:np|numpy)\.(True|False)_")
+
+
+def plain_numbers(text: str) -> str:
+    """``text`` with numpy scalar reprs written as plain numbers: ``np.float64(2.5)`` -> ``2.5``.
+
+    Physics and third-party messages (raschii's, an :class:`~tetherdyn.errors.InputError`'s
+    ``repr`` of its value) show numpy scalars so under numpy 2; a case file's user never wrote
+    them. Every :class:`CaseError` message passes through here.
+    """
+    text = _NUMPY_SCALAR.sub(r"\1", text)
+    return _NUMPY_BOOL.sub(lambda m: m.group(1).lower(), text)
 
 
 _MISSING = object()
@@ -51,6 +67,15 @@ def _strip_optional(tp: Any) -> Any:
     if origin is typing.Annotated:
         return _strip_optional(typing.get_args(tp)[0])
     return tp
+
+
+def _discriminator_of(tp: Any) -> str | None:
+    """The discriminator of ``Annotated[A | B, Field(discriminator=...)]`` (else ``None``)."""
+    if typing.get_origin(tp) is typing.Annotated:
+        for meta in typing.get_args(tp)[1:]:
+            if isinstance(meta, FieldInfo) and isinstance(meta.discriminator, str):
+                return meta.discriminator
+    return None
 
 
 def _is_model(tp: Any) -> bool:
@@ -117,9 +142,11 @@ class _Walk:
             self._key(el)
             args = typing.get_args(tp)
             self.tp = args[1] if len(args) == 2 else Any
+            self.disc = _discriminator_of(self.tp)
         elif origin is list and isinstance(el, int):
             self._key(el)
             self.tp = typing.get_args(tp)[0]
+            self.disc = _discriminator_of(self.tp)  # items of a list of tagged unions
         elif origin is tuple and isinstance(el, int):
             self.tuple_parent = (self.path, self.raw, len(typing.get_args(tp)))
             self._key(el)

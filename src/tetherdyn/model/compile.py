@@ -12,6 +12,7 @@ their entry points are re-exported here (:func:`compile_lines`, :func:`compile_b
 
 from __future__ import annotations
 
+import logging
 from dataclasses import dataclass
 from typing import Any
 
@@ -62,9 +63,10 @@ BUOY_SCHEME: dict[str, IntegrationScheme] = {
     "rk4": IntegrationScheme.RK4,
 }
 
-__all__ = ["BuoyAttachedEnd", "CompiledLine", "SolverSettings", "compile_buoy",
-           "compile_current", "compile_environment", "compile_line", "compile_lines",
-           "compile_seabed", "compile_solver", "compile_waves", "initial_attachment_positions"]
+__all__ = ["BuoyAttachedEnd", "CompiledLine", "RECORD_HS_FACTOR", "RECORD_MAX_ELEVATION",
+           "SolverSettings", "compile_buoy", "compile_current", "compile_environment",
+           "compile_line", "compile_lines", "compile_seabed", "compile_solver", "compile_waves",
+           "initial_attachment_positions", "record_problems"]
 
 
 def compile_waves(spec: Any, record: Record | None = None) -> Any:
@@ -145,18 +147,72 @@ def compile_environment(case: Case | EnvironmentSpec, *, record: Record | None =
     tetherdyn.errors.InputError
         From the physics, with ``field`` relative to the environment section
         (``waves.height``); :func:`tetherdyn.io.case.build_environment` prefixes
-        ``environment.``.
+        ``environment.``. The errors of :func:`record_problems`; its warnings go to the logger
+        ``tetherdyn.checks`` (as those of :func:`tetherdyn.model.checks.case_problems`).
     """
     from tetherdyn.waves.environment import make_environment
 
     env = case.environment if isinstance(case, Case) else case
     waves = env.waves
+    if isinstance(waves, RecordedSea) and record is not None:
+        for severity, exc in record_problems(record[0], record[1], env.depth):
+            if severity == "error":
+                raise exc
+            logger.warning("warning: environment.%s: %s (SI): %s", exc.field, f"{exc.value:g}",
+                           exc.allowed)
     stretching = STRETCHING[getattr(waves, "stretching", "wheeler")]
     return make_environment(
         depth=env.depth, rho=env.water_density, g=env.gravity,
         waves=compile_waves(waves, record), current=compile_current(env.current),
         stretching=stretching, ramp_duration=float(getattr(waves, "ramp", 0.0)),
     )
+
+
+#: Where the warnings of :func:`record_problems` go (the logger of
+#: :mod:`tetherdyn.model.checks`).
+logger = logging.getLogger("tetherdyn.checks")
+
+#: A record sample farther from the record's median than this many significant wave heights
+#: is suspect [-].
+RECORD_HS_FACTOR = 100.0
+#: A record sample farther from the record's median than this is suspect [m].
+RECORD_MAX_ELEVATION = 1e3
+
+
+def record_problems(time: np.ndarray, elevation: np.ndarray, depth: float
+                    ) -> list[tuple[str, InputError]]:
+    """The implausible samples of a wave record: ``[(severity, error)]``, field ``waves.file``.
+
+    Elevations are taken from the record's median level. The significant wave height is the
+    robust 4 sigma with sigma = 1.4826 MAD (the median absolute deviation; a spike does not
+    move it). **Error**: a sample farther than the depth from the median (the surface below
+    the seabed, or a crest no breaking limit allows: no result can be right). **Warning**: a
+    sample beyond :data:`RECORD_HS_FACTOR` significant wave heights or
+    :data:`RECORD_MAX_ELEVATION` (a spike or a unit mistake). One message per rule, for the
+    largest sample, which it names with its time.
+    """
+    t = np.asarray(time, dtype=float).ravel()
+    e = np.asarray(elevation, dtype=float).ravel()
+    if e.size == 0 or not np.all(np.isfinite(e)):
+        return []
+    dev = e - float(np.median(e))
+    i = int(np.argmax(np.abs(dev)))
+    big = float(abs(dev[i]))
+    at = f"at t = {float(t[i]):.6g} s" if i < t.size else f"(sample {i + 1})"
+    if big > depth:
+        return [("error", InputError(
+            "waves.file", float(e[i]),
+            f"a record whose samples stay within the depth ({depth:.6g} m) of its median "
+            f"level: the sample {at} is {big:.6g} m from it, a surface below the seabed or a "
+            "crest above any breaking limit; check the record and units.elevation"))]
+    hs = 4.0 * 1.4826 * float(np.median(np.abs(dev)))
+    if big > RECORD_HS_FACTOR * hs or big > RECORD_MAX_ELEVATION:
+        return [("warning", InputError(
+            "waves.file", float(e[i]),
+            f"the sample {at} is {big:.6g} m from the record's median level, more than "
+            f"{RECORD_HS_FACTOR:g} significant wave heights (robust Hs = {hs:.3g} m) or "
+            f"{RECORD_MAX_ELEVATION:g} m: a spike or a unit mistake in the record"))]
+    return []
 
 
 @dataclass(frozen=True)

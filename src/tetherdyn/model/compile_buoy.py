@@ -50,6 +50,30 @@ def compile_shape(spec: Any) -> Shape:
     raise TypeError(f"not a shape spec: {type(spec).__name__}")  # pragma: no cover
 
 
+def hull_dimensions(spec: Any) -> tuple[float, float, float]:
+    """``(volume [m^3], largest radius [m], height [m])`` of a shape spec, in closed form.
+
+    The same solids as :func:`compile_shape` (a profile's cone frustums between its points),
+    without compiling the geometry kernels (the plausibility checks use it on every load).
+    """
+    if isinstance(spec, SphereShape):
+        r = 0.5 * spec.diameter
+        return 4.0 / 3.0 * math.pi * r**3, r, spec.diameter
+    if isinstance(spec, SpheroidShape):
+        a, b = 0.5 * spec.diameter, 0.5 * spec.height
+        return 4.0 / 3.0 * math.pi * a * a * b, a, spec.height
+    if isinstance(spec, CylinderShape):
+        r = 0.5 * spec.diameter
+        return math.pi * r * r * spec.height, r, spec.height
+    if isinstance(spec, ProfileShape):
+        pts = np.array(spec.points, dtype=float)
+        z, r = pts[:, 0], pts[:, 1]
+        dz, r0, r1 = np.diff(z), r[:-1], r[1:]
+        vol = float(np.sum(math.pi * dz * (r0 * r0 + r0 * r1 + r1 * r1) / 3.0))
+        return vol, float(np.max(r)), float(z[-1] - z[0])
+    raise TypeError(f"not a shape spec: {type(spec).__name__}")  # pragma: no cover
+
+
 def orientation_quaternion(section: BuoySection) -> tuple[float, float, float, float]:
     """Euler parameters (e0, e1, e2, e3) of A = R_z(yaw) R_y(pitch) R_x(roll)."""
     from tetherdyn.kinematics.orientation import quaternion_from_tait_bryan

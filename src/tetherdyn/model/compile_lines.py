@@ -29,7 +29,18 @@ from tetherdyn.cable import (
     TabulatedMotion,
 )
 from tetherdyn.errors import InputError
-from tetherdyn.model.compile_buoy import initial_attachment_positions
+from tetherdyn.model.buoy import ConstantLoad, SinusoidalLoad
+from tetherdyn.model.compile_buoy import hull_dimensions, initial_attachment_positions
+from tetherdyn.model.environment import (
+    AiryWaves,
+    JonswapSea,
+    PiecewiseLinearCurrent,
+    PiersonMoskowitzSea,
+    PowerLawCurrent,
+    Stokes5Waves,
+    StreamFunctionWaves,
+    UniformCurrent,
+)
 from tetherdyn.model.lines import (
     AnchorEnd,
     BuoyEnd,
@@ -142,24 +153,211 @@ def compile_end(spec: Any, case: Case, field: str) -> End:
             raise InputError(f"{field}.{key}", tuple(float(v) for v in p),
                              f"{moves}a point below the {what}: positions must have "
                              f"z >= {zb:.6g} m there")
-    if isinstance(spec, AnchorEnd | FixedEndSpec):
-        return FixedEnd(spec.position)
-    if isinstance(spec, SinusoidalEnd):
-        return SinusoidalMotion(spec.center, spec.amplitude, spec.period, phase=spec.phase)
-    if isinstance(spec, TabulatedEnd):
-        t, pos = spec.arrays()
-        return TabulatedMotion(t, pos)
-    if isinstance(spec, ForceEndSpec):
-        return ForceEnd(spec.force)
-    if isinstance(spec, BuoyEnd):
-        return _buoy_end(spec, case, field)
+    try:
+        if isinstance(spec, AnchorEnd | FixedEndSpec):
+            return FixedEnd(spec.position)
+        if isinstance(spec, SinusoidalEnd):
+            return SinusoidalMotion(spec.center, spec.amplitude, spec.period, phase=spec.phase)
+        if isinstance(spec, TabulatedEnd):
+            t, pos = spec.arrays()
+            return TabulatedMotion(t, pos)
+        if isinstance(spec, ForceEndSpec):
+            return ForceEnd(spec.force)
+        if isinstance(spec, BuoyEnd):
+            return _buoy_end(spec, case, field)
+    except InputError as exc:
+        if exc.field.startswith(f"{field}."):
+            raise
+        raise _end_error(exc, spec, field) from None
     raise TypeError(f"not an end spec: {type(spec).__name__}")  # pragma: no cover
 
 
-def _position0(end: End) -> np.ndarray | None:
+def _end_error(exc: InputError, spec: Any, field: str) -> InputError:
+    """A physics end error (``end.position``) with the case key path of the value it names.
+
+    A buoy end's position comes from the buoy section (``buoy.initial_position``); a tabulated
+    end's from its ``table`` or ``file``; the other ends' physics names are their keys.
+    """
+    value = exc.value.tolist() if hasattr(exc.value, "tolist") else exc.value
+    if isinstance(spec, BuoyEnd):
+        return InputError("buoy.initial_position", value,
+                          f"{exc.allowed} (the attachment point '{spec.point}' of "
+                          f"{field} is placed by the buoy's initial pose)")
+    if isinstance(spec, TabulatedEnd):
+        return InputError(f"{field}.{'table' if spec.table is not None else 'file'}", value,
+                          exc.allowed)
+    sub = exc.field.rsplit(".", 1)[-1]
+    if sub not in type(spec).model_fields:
+        sub = next(k for k in ("position", "center", "force") if k in type(spec).model_fields)
+    return InputError(f"{field}.{sub}", value, exc.allowed)
+
+
+def end_position0(end: End) -> np.ndarray | None:
+    """Position of a compiled end at t = 0 [m] (``None`` for a force end)."""
     if isinstance(end, ForceEnd):
         return None
     return np.asarray(end.position_at(0.0), dtype=float)
+
+
+#: A leg pulled by a buoy or a force end cannot carry more than this many times
+#: :func:`pull_scale` at statics: the strain at that tension bounds how far it can stretch.
+REACH_TENSION_FACTOR = 10.0
+
+
+def law_tension(law: ElasticLaw | PolynomialLaw | TableLaw, strain: float) -> float:
+    """Tension of a physics law at ``strain`` [N] (continued linearly past its range)."""
+    if isinstance(law, TableLaw):
+        return float(law.tension_at(strain))
+    return float(law.tension(strain))
+
+
+def strain_at_tension(law: ElasticLaw | PolynomialLaw | TableLaw, tension: float) -> float:
+    """The strain at which ``law`` carries ``tension`` [-] (the laws increase strictly).
+
+    Exact for the elastic law; a bisection to 1e-12 of the strain for the others.
+    """
+    if tension <= 0.0:
+        return 0.0
+    if isinstance(law, ElasticLaw):
+        return tension / law.ea
+    hi = max(law.max_strain, 1e-12)
+    for _ in range(2000):
+        if law_tension(law, hi) >= tension:
+            break
+        hi *= 2.0
+    lo = 0.0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if law_tension(law, mid) < tension:
+            lo = mid
+        else:
+            hi = mid
+        if hi - lo <= 1e-12 * hi:
+            break
+    return hi
+
+
+def submerged_weight_per_length(case: Case, lt: LineType) -> float:
+    """Submerged weight per unit length w [N/m] of a line type in the case's water."""
+    if lt.weight_per_length is not None:
+        return float(lt.weight_per_length)
+    env = case.environment
+    return (lt.mass_per_length - env.water_density * math.pi * lt.diameter**2 / 4.0) * env.gravity
+
+
+def flow_speed_scale(case: Case) -> float:
+    """A generous speed of the water past a body at rest [m/s]: the largest current speed plus
+    the surface orbital velocity pi H / (T tanh kd) of the waves (regular: H and T; spectral:
+    1.86 Hs, the most probable largest of 1000 waves, and Tp; a record: not known here)."""
+    from tetherdyn.waves.dispersion import wave_length
+
+    env = case.environment
+    cur = env.current
+    u = 0.0
+    if isinstance(cur, UniformCurrent | PowerLawCurrent):
+        u = cur.speed
+    elif isinstance(cur, PiecewiseLinearCurrent):
+        u = max(abs(v) for _, v in cur.profile)
+    w = env.waves
+    if isinstance(w, AiryWaves | StreamFunctionWaves | Stokes5Waves):
+        h, t = w.height, w.period
+    elif isinstance(w, JonswapSea | PiersonMoskowitzSea):
+        h, t = 1.86 * w.hs, w.tp
+    else:
+        return u
+    try:
+        with np.errstate(all="ignore"):
+            kd = 2.0 * math.pi * env.depth / float(wave_length(t, env.depth, env.gravity))
+        orbital = math.pi * h / (t * math.tanh(kd))
+    except (ArithmeticError, ValueError):
+        return math.inf
+    return u + orbital if math.isfinite(orbital) else math.inf
+
+
+def buoy_pull_scale(case: Case) -> float:
+    """The largest static pull the buoy can give a leg, generously [N]: its fully submerged
+    buoyancy plus its weight, the largest magnitude of each concentrated and wind load, and the
+    drag of :func:`flow_speed_scale` on its largest projected area (drag coefficient at least 1).
+    """
+    b = case.buoy
+    if b is None:
+        return 0.0
+    env = case.environment
+    rho, g = env.water_density, env.gravity
+    volume, r, h = hull_dimensions(b.shape)
+    f = rho * g * volume + b.mass * g
+    for ld in b.concentrated_loads:
+        if isinstance(ld, ConstantLoad):
+            f += float(np.linalg.norm(ld.force))
+        elif isinstance(ld, SinusoidalLoad):
+            f += float(np.linalg.norm(ld.force)) + float(np.linalg.norm(ld.amplitude))
+        else:
+            f += max(float(np.linalg.norm(row[1:4])) for row in ld.table)
+    for wl in b.wind_loads:
+        f += 0.5 * wl.air_density * wl.drag_coefficient * wl.area * float(
+            np.dot(wl.velocity, wl.velocity))
+    area = max(2.0 * r * h, math.pi * r * r)
+    cd = max(b.drag_axial, b.drag_transverse, 1.0)
+    return f + 0.5 * rho * cd * area * flow_speed_scale(case) ** 2
+
+
+def pull_scale(case: Case, index: int, lt: LineType | None = None) -> float | None:
+    """The largest static tension that can stretch line ``lines[index]``, generously [N].
+
+    Its submerged weight |w| L, plus :func:`buoy_pull_scale` for an end on the buoy and the
+    force of a force end. ``None`` when both ends have prescribed positions (fixed, anchor,
+    prescribed motion): then the ends impose any stretch, whatever the tension.
+    """
+    spec = case.lines[index]
+    ends = (spec.start, spec.end)
+    if not any(isinstance(e, BuoyEnd | ForceEndSpec) for e in ends):
+        return None
+    if lt is None:
+        lt = compile_line_type(case.line_types[spec.line_type], spec.line_type)
+    f = abs(submerged_weight_per_length(case, lt)) * spec.length
+    for e in ends:
+        if isinstance(e, ForceEndSpec):
+            f += float(np.linalg.norm(e.force))
+    if any(isinstance(e, BuoyEnd) for e in ends):
+        f += buoy_pull_scale(case)
+    return f
+
+
+class Reach(NamedTuple):
+    """How a line spans its ends at t = 0 (SI); see :func:`line_reach`."""
+
+    distance: float  #: straight distance between the ends [m]
+    strain: float  #: strain needed to span it, distance / L - 1 [-]
+    tension: float  #: tension of the law at that strain [N]
+    scale: float | None  #: :func:`pull_scale` [N] (``None``: both ends prescribed)
+    strain_limit: float  #: the largest strain the line may take [-]
+    by_law: bool  #: the limit is the law's largest strain (else the strain at 10 ``scale``)
+
+
+def line_reach(case: Case, index: int, lt: LineType, p0: np.ndarray, p1: np.ndarray) -> Reach:
+    """How line ``lines[index]`` of type ``lt`` spans the ends ``p0``, ``p1`` [m] at t = 0.
+
+    The rule (:func:`compile_line`): a line stretched straight between its ends must have
+    ``distance <= L (1 + strain_limit)``, with ``strain_limit`` the smaller of the law's largest
+    strain (the elastic law's :data:`~tetherdyn.cable.properties.ELASTIC_STRAIN_LIMIT`, the
+    polynomial's ``max_strain``, the table's last strain) and, when a buoy or a force end pulls
+    the line, the strain at which it carries :data:`REACH_TENSION_FACTOR` times
+    :func:`pull_scale`. A stretched elastic line is longer than L: only a line that cannot
+    reach even at that strain is refused.
+    """
+    spec = case.lines[index]
+    dist = float(np.linalg.norm(p1 - p0))
+    strain = dist / spec.length - 1.0
+    tension = law_tension(lt.law, strain) if strain > 0.0 and math.isfinite(strain) else 0.0
+    scale = pull_scale(case, index, lt)
+    if scale is not None and not math.isfinite(scale):
+        scale = None  # a pull without bound (waves of no finite length): no cap
+    limit, by_law = float(lt.law.max_strain), True
+    if scale is not None:
+        capped = strain_at_tension(lt.law, REACH_TENSION_FACTOR * scale)
+        if capped < limit:
+            limit, by_law = capped, False
+    return Reach(dist, strain, tension, scale, limit, by_law)
 
 
 def compile_line(case: Case, index: int) -> CompiledLine:
@@ -170,7 +368,8 @@ def compile_line(case: Case, index: int) -> CompiledLine:
     tetherdyn.errors.InputError
         With the case key path: unknown line type (with a suggestion), end below the seabed,
         unknown buoy attachment point, two force ends, or ends farther apart than the line can
-        reach at its law's largest strain.
+        reach (:func:`line_reach`: at its law's largest strain, or at the strain where it
+        carries 10 times the largest static pull of the buoy or force end on it).
     """
     spec = case.lines[index]
     field = f"lines[{index}]"
@@ -183,18 +382,25 @@ def compile_line(case: Case, index: int) -> CompiledLine:
     lt = compile_line_type(case.line_types[spec.line_type], spec.line_type)
     start = compile_end(spec.start, case, f"{field}.start")
     end = compile_end(spec.end, case, f"{field}.end")
-    p0, p1 = _position0(start), _position0(end)
+    p0, p1 = end_position0(start), end_position0(end)
     if p0 is None and p1 is None:
         raise InputError(f"{field}.end.kind", "force", "at least one end with a prescribed "
                          "position (two force ends leave the line free to drift)")
     if p0 is not None and p1 is not None:
-        dist = float(np.linalg.norm(p1 - p0))
-        emax = lt.law.max_strain
-        if dist > spec.length * (1.0 + emax) or not math.isfinite(dist):
+        reach = line_reach(case, index, lt, p0, p1)
+        emax = reach.strain_limit
+        if not math.isfinite(reach.distance) or reach.distance > spec.length * (1.0 + emax):
+            if reach.by_law:
+                why = f"the largest strain of line type '{spec.line_type}'"
+            else:
+                why = (f"the strain at which line type '{spec.line_type}' carries "
+                       f"{REACH_TENSION_FACTOR:g} times the largest static pull on it "
+                       f"({REACH_TENSION_FACTOR * (reach.scale or 0.0):.3g} N: the line's "
+                       "weight, the buoy's buoyancy and weight, its loads and drag)")
             raise InputError(f"{field}.length", spec.length,
-                             f"too short: the ends are {dist:.6g} m apart at t = 0, more than "
-                             f"L (1 + {emax:g}) with the largest strain of line type "
-                             f"'{spec.line_type}'")
+                             f"too short: the ends are {reach.distance:.6g} m apart at t = 0, "
+                             f"more than L (1 + {emax:.3g}) = "
+                             f"{spec.length * (1.0 + emax):.6g} m with {why}")
     return CompiledLine(spec.name, lt, spec.length, start, end, spec.n_points)
 
 

@@ -16,6 +16,7 @@ import math
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
+import numpy as np
 from pydantic import Field, PrivateAttr, ValidationInfo, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
@@ -77,7 +78,11 @@ class AiryWaves(_WaveBase):
 
 
 class StreamFunctionWaves(_WaveBase):
-    """Regular nonlinear wave by Fenton's stream-function method (used for the thesis cases)."""
+    """Regular nonlinear wave by Fenton's stream-function method (used for the thesis cases).
+
+    The height must be at most the breaking limit :func:`breaking_height` (checked with the
+    depth, by :class:`EnvironmentSpec`).
+    """
 
     kind: Literal["stream_function"]
     height: Positive[Length] = Field(description="Wave height, crest to trough.")
@@ -326,6 +331,32 @@ class SeabedSpec(Spec):
         return -depth + x * math.tan(self.slope)
 
 
+def breaking_height(period: float, depth: float, g: float) -> tuple[float, float]:
+    """The breaking limit of a stream-function wave of ``period`` [s] in ``depth`` [m]:
+    ``(H_max, L)`` [m].
+
+    H_max is the height of the highest steady wave of length L (Williams 1981, the Fenton 1990
+    rational fit :func:`tetherdyn.waves.nonlinear.max_wave_height`: H/h = 0.141063 L/h + ...,
+    H/L -> 0.1412 in deep water), with L the linear (Airy) wave length of the period. It agrees
+    with Miche's H/L = 0.142 tanh(kd) within 1 % in deep water; in shallow water Miche's form
+    is higher (10 % at kd = 0.68), Williams's computed waves are not. The wave's own length
+    is longer than the linear one (by up to 9 % for the highest wave in deep water), so the
+    true limit at this period is a little higher; but the stream-function solution starts from
+    the linear length, where a higher wave is beyond breaking, and fails. Up to this bound it
+    converges: waves at 85 % of it (kd = 0.67, 0.68, 1.66, 3.16 and 11.2, depths 1-100 m)
+    and at 97-99 % (kd = 0.68, 1.66, 11.2) were solved.
+
+    J. M. Williams, "Limiting gravity waves in water of finite depth", Phil. Trans. R. Soc. A
+    302 (1981) 139-188; J. D. Fenton, "Nonlinear wave theories", The Sea vol. 9 (1990) 3-25.
+    """
+    from tetherdyn.waves.dispersion import wave_length
+    from tetherdyn.waves.nonlinear import max_wave_height
+
+    with np.errstate(all="ignore"):  # an extreme period gives no finite length: nan, no limit
+        length = float(wave_length(period, depth, g))
+        return float(max_wave_height(length, depth)), length
+
+
 class EnvironmentSpec(Spec):
     """Water depth, fluid properties, waves and current."""
 
@@ -341,6 +372,26 @@ class EnvironmentSpec(Spec):
                           "lines pass through z = -depth unresisted, which is right for lines "
                           "that never reach the bottom (the OSU tethers); give it for lines "
                           "that rest on the seabed (catenary moorings).")
+
+    @model_validator(mode="after")
+    def _below_breaking(self) -> EnvironmentSpec:
+        waves = self.waves
+        if isinstance(waves, StreamFunctionWaves):
+            try:
+                hmax, length = breaking_height(waves.period, self.depth, self.gravity)
+            except (ArithmeticError, ValueError):  # no finite wave length: the physics decides
+                return self
+            if waves.height > hmax:
+                kd = 2.0 * math.pi * self.depth / length
+                raise PydanticCustomError(
+                    "cross_field", "{msg}",
+                    {"path": "waves.height",
+                     "msg": f"{waves.height:g} (SI): a height at most the breaking limit "
+                            f"H_max = {hmax:.4g} m of a {waves.period:g} s wave in "
+                            f"{self.depth:g} m of water (Williams 1981, Fenton 1990 fit, at "
+                            f"the linear wave length L = {length:.4g} m, kd = {kd:.3g}; "
+                            f"H/H_max = {waves.height / hmax:.3g})"})
+        return self
 
     @model_validator(mode="after")
     def _profile_in_water(self) -> EnvironmentSpec:

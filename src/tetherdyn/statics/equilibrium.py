@@ -15,6 +15,10 @@ of freedom without stiffness (the yaw of an axisymmetric buoy on legs through it
 horizontal position of a free-floating buoy) keeps its start value instead of making the
 system singular. The system and the unknowns are scaled by the buoy's buoyancy
 :math:`\\rho g V_{hull}` and size.
+
+Guards that fail fast instead of iterating for minutes: a buoy that sinks (net force down
+fully submerged and no leg to hang from, :func:`check_floats`) is refused before the first
+iteration; an iterate that takes the buoy below the seabed stops the solve.
 """
 
 from __future__ import annotations
@@ -36,9 +40,9 @@ from tetherdyn.cable.statics import solve_line_statics, static_env
 from tetherdyn.errors import ConvergenceError, InputError
 from tetherdyn.kinematics.euler_parameters import multiply, rotation_matrix
 from tetherdyn.kinematics.orientation import quaternion_from_rotation_vector
-from tetherdyn.waves.field import RHO, G, PackedEnv
+from tetherdyn.waves.field import DEPTH, RHO, G, PackedEnv
 
-__all__ = ["SystemEquilibrium", "solve_equilibrium"]
+__all__ = ["SystemEquilibrium", "check_floats", "solve_equilibrium"]
 
 
 @dataclass
@@ -110,6 +114,51 @@ def net_load(system: Any, bp: BuoyParams, env_s: PackedEnv, r: NDArray, q: NDArr
     return np.r_[f, m], legs
 
 
+def _seabed_z(system: Any, env_s: PackedEnv, x: float) -> float:
+    """Height of the seabed (or of the bottom z = -depth without a seabed) at x [m]."""
+    depth = float(env_s.rpar[DEPTH])
+    slope = 0.0 if system.seabed is None else float(system.seabed.slope)
+    return -depth + x * math.tan(slope)
+
+
+def check_floats(system: Any, bp: BuoyParams, env_s: PackedEnv, r0: NDArray, p0: NDArray
+                 ) -> None:
+    """Refuse, at once, a buoy that sinks: no static equilibrium exists.
+
+    The rule: the net vertical static force on the buoy fully submerged (G two hull sizes below
+    the still-water level, at rest, the start orientation, every load but the legs' at t = 0:
+    buoyancy, weight, concentrated loads, current drag) points down, and no leg can hold the
+    buoy up: a leg holds it only when the buoy hanging below its anchor on the unstretched leg
+    stays above the seabed (``z_anchor - L > z_seabed`` there). Newton's method would otherwise
+    step the buoy down for every iteration, solving every leg's statics on the way.
+
+    Raises
+    ------
+    tetherdyn.errors.InputError
+        ``buoy.mass``, with the weight and the net force.
+    """
+    spec = system.buoy
+    size = max(float(spec.shape.height), 2.0 * float(spec.shape.max_radius))
+    deep = np.array([float(r0[0]), float(r0[1]), -2.0 * size])
+    n_att = max(int(bp.attach.shape[0]), 1)
+    f, _ = total_loads(bp, env_s, deep, rotation_matrix(p0), np.zeros(3), np.zeros(3), 0.0,
+                       np.zeros((n_att, 3)))
+    fz = float(f[2])
+    if fz >= 0.0 or not math.isfinite(fz):
+        return
+    for lg in system.legs:
+        a = np.asarray(lg.anchor, dtype=float)
+        if a[2] - float(lg.length) > _seabed_z(system, env_s, float(a[0])):
+            return
+    g = float(env_s.rpar[G])
+    raise InputError(
+        "buoy.mass", float(spec.mass),
+        f"a buoy that floats: fully submerged, its buoyancy and loads leave a net vertical "
+        f"force of {fz:.6g} N (down; its weight is {float(spec.mass) * g:.6g} N) and no leg "
+        "can hold it up (none has its anchor more than its length above the seabed): it sinks, "
+        "and no static equilibrium exists")
+
+
 def axial_draft(spec: Any, r: NDArray, q: NDArray) -> float:
     """Immersion of the keel below the still-water level along the body axis [m]."""
     e = rotation_matrix(q)[:, 2]
@@ -143,6 +192,14 @@ def solve_equilibrium(
     SystemEquilibrium
         Pose, draft, every leg's statics and the remaining residual; ``converged`` False (with
         a message) if Newton did not reach ``tol``.
+
+    Raises
+    ------
+    tetherdyn.errors.InputError
+        Before any iteration, when the buoy sinks (:func:`check_floats`).
+    tetherdyn.errors.ConvergenceError
+        When an iteration takes the centre of gravity more than a hull size below the seabed
+        (no equilibrium is there), or a leg's statics does not converge.
     """
     env = getattr(system.env, "kernel", system.env)
     env_s = static_env(env)
@@ -162,11 +219,12 @@ def solve_equilibrium(
             raise InputError("start", start, "a pose (r (3), p (4), ...)")
         r0, p0 = s[I_R:I_R + 3], s[I_P:I_P + 4]
     p0 = p0 / np.linalg.norm(p0)
+    check_floats(system, bp, env_s, r0, p0)
     x = np.r_[r0, 0.0, 0.0, 0.0]
     res, legs = net_load(system, bp, env_s, *_pose(x, p0))
     converged = False
     it = 0
-    for it in range(1, max_iter + 1):  # noqa: B007 - reported
+    for it in range(1, max_iter + 1):
         fr = res / scale_f
         jac = np.empty((6, 6))
         for j in range(6):
@@ -193,6 +251,13 @@ def solve_equilibrium(
         r_cur, p_cur = _pose(x, p0)
         p0 = p_cur
         x = np.r_[r_cur, 0.0, 0.0, 0.0]
+        zb = _seabed_z(system, env_s, float(r_cur[0]))
+        if r_cur[2] < zb - size:
+            raise ConvergenceError(
+                f"the buoy sank below the seabed in the static solve (G at z = "
+                f"{float(r_cur[2]):.6g} m after {it} iterations, the seabed at {zb:.6g} m): "
+                "its legs do not hold it up; check its mass against its buoyancy and the legs' "
+                "lengths")
         # only the DOFs with stiffness can be balanced (min-norm update leaves the others)
         bal = np.linalg.norm(jac, axis=0) > 1e-9
         rows = np.linalg.norm(jac, axis=1) > 1e-9
