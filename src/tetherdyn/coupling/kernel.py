@@ -65,6 +65,7 @@ from tetherdyn.cable.events import (
 )
 from tetherdyn.cable.rhs import P_TSLACK, copy_history
 from tetherdyn.cable.step import end_stiffness, line_step
+from tetherdyn.coupling.records import K_NBAD, K_NEV, K_STATUS, K_STEP, K_TAKEN
 from tetherdyn.integrate.steps import push_history, relative_change
 from tetherdyn.kinematics.euler_parameters import norm
 from tetherdyn.kinematics.points import point_position
@@ -90,15 +91,14 @@ CI_TANGENT = 7
 #: t_n is re-evaluated with it and multistep buoy schemes restart at every step.
 CI_CONSISTENT = 8
 N_CI = 10
-# counters (carried): steps done, buoy steps taken (ABM4 start), events, unconverged steps,
-# status
-K_STEP, K_TAKEN, K_NEV, K_NBAD, K_STATUS = 0, 1, 2, 3, 4
-N_K = 8
-# run status (counters[K_STATUS]) and event kinds: tetherdyn.cable.events
+# counters (carried): the K_* slots of tetherdyn.coupling.records; run status
+# (counters[K_STATUS]) and event kinds: tetherdyn.cable.events
 
 
 @njit
 def _event(log, counters, t, leg, kind, value):
+    """Log an event (:data:`~tetherdyn.coupling.records.EventArrays`); past the log's capacity
+    it is counted, not stored."""
     i = counters[K_NEV]
     if i < log.time.shape[0]:
         log.time[i], log.leg[i], log.kind[i], log.value[i] = t, leg, kind, value
@@ -106,6 +106,24 @@ def _event(log, counters, t, leg, kind, value):
 
 
 # lint budget: compiled kernel: arrays and scalars passed flat as the inner loop uses them
+@njit
+def log_leg_step(log, counters, t, legs, i, status, residual, slack):
+    """Log leg i's accepted step at t: its line event (:func:`tetherdyn.cable.events.
+    line_event`) and the start or end of slack, with hysteresis (slack below the leg's slack
+    threshold, taut again above twice it); ``slack`` (L,) the flags, updated in place."""
+    kind = line_event(status)
+    if kind != 0:
+        _event(log, counters, t, i, kind, residual)
+    tmin = _min_tension(legs[i].state.ynode)
+    tsl = legs[i].props.rp[P_TSLACK]
+    if slack[i] == 0 and tmin < tsl:
+        slack[i] = 1
+        _event(log, counters, t, i, EV_SLACK_START, tmin)
+    elif slack[i] == 1 and tmin > 2.0 * tsl:
+        slack[i] = 0
+        _event(log, counters, t, i, EV_SLACK_END, tmin)
+
+
 @njit
 def solve_legs(legs, n_legs, leg_att, anchors, env, attach, rx, p, t_new, dt, alpha, tol,  # noqa: PLR0913
                max_iter, first, force, lit, lres, lst, val0, val1, kleg, want_k):
@@ -535,17 +553,7 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
                 fbuoy[0, i, c] = fbuoy[1, i, c]
                 fbuoy[1, i, c] = fprev[i, c]
                 fbuoy[2, i, c] = fprev[i, c]
-            kind = line_event(lst[i])
-            if kind != 0:
-                _event(log, counters, t1, i, kind, lres[i])
-            tmin = _min_tension(state.ynode)
-            tsl = legs[i].props.rp[P_TSLACK]
-            if slack[i] == 0 and tmin < tsl:
-                slack[i] = 1
-                _event(log, counters, t1, i, EV_SLACK_START, tmin)
-            elif slack[i] == 1 and tmin > 2.0 * tsl:
-                slack[i] = 0
-                _event(log, counters, t1, i, EV_SLACK_END, tmin)
+            log_leg_step(log, counters, t1, legs, i, lst[i], lres[i], slack)
         # derivative and accelerations at t1 with the accepted forces
         ws.control[2] = 0.0  # the accepted forces at t1, no correction
         tt1[0] = t1

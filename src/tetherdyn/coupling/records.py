@@ -11,6 +11,13 @@ from collections import namedtuple
 
 import numpy as np
 
+#: Slots of the ``counters`` (N_K,) int array both coupled kernels carry: steps done, buoy
+#: steps taken (the large-angle ABM4 start), events logged (may exceed the log's capacity),
+#: steps accepted without convergence, status (:class:`tetherdyn.enums.StepStatus`), retried
+#: steps and the Jacobian-reuse flag (small angle).
+K_STEP, K_TAKEN, K_NEV, K_NBAD, K_STATUS, K_NRETRY, K_JACOK = 0, 1, 2, 3, 4, 5, 6
+N_K = 8
+
 __all__ = ["CoupledRows", "CoupledState", "EventArrays", "ShapeRows", "SmallAngleRows",
            "SmallAngleState"]
 

@@ -40,7 +40,17 @@ from tetherdyn.buoy.params import (
 )
 from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W, N_STATE
 from tetherdyn.coupling import kernel as K
-from tetherdyn.coupling.records import CoupledRows, CoupledState, ShapeRows, coupled_rows
+from tetherdyn.coupling.records import (
+    K_NBAD,
+    K_NEV,
+    K_STATUS,
+    K_STEP,
+    N_K,
+    CoupledRows,
+    CoupledState,
+    ShapeRows,
+    coupled_rows,
+)
 from tetherdyn.coupling.results import (
     CHUNK_KEYS,
     CoupledEvent,
@@ -259,7 +269,7 @@ def run_coupled(  # noqa: PLR0913
     ctrl_f[K.CF_WEIGHTS:K.CF_WEIGHTS + 4] = (K.consistent_weights(line_scheme, alpha)
                                              if force_interpolation == "consistent"
                                              else K.LINEAR_WEIGHTS)
-    counters = np.zeros(K.N_K, dtype=np.int64)
+    counters = np.zeros(N_K, dtype=np.int64)
     log = EventLog.empty()
     n_total = int(round(duration / dt))
     shp_every = 1 if shape_interval is None else max(1, int(round(shape_interval / dt)))
@@ -287,18 +297,18 @@ def run_coupled(  # noqa: PLR0913
         m = int(nrow)
         return m, int(nsrow), _chunk(rows, m, n_legs)
 
-    done = run_blocks(step, n_total=n_total, counters=counters, k_step=K.K_STEP,
-                      k_nev=K.K_NEV, k_status=K.K_STATUS, log=log, legs=cl,
+    done = run_blocks(step, n_total=n_total, counters=counters, k_step=K_STEP,
+                      k_nev=K_NEV, k_status=K_STATUS, log=log, legs=cl,
                       names=system.leg_names, shape_every=shp_every,
                       block_seconds=block_seconds, on_chunk=on_chunk)
-    status = int(counters[K.K_STATUS])
-    n_events = int(counters[K.K_NEV])
+    status = int(counters[K_STATUS])
+    n_events = int(counters[K_NEV])
     all_events = log.events(0, n_events, system.leg_names)
-    n_bad = int(counters[K.K_NBAD])
+    n_bad = int(counters[K_NBAD])
     msg = summary_message(status, done, dt, n_bad, all_events, n_events,
                           "buoy-line iteration")
     return CoupledSummary(
-        n_steps=done, events=all_events, n_events=int(counters[K.K_NEV]), n_unconverged=n_bad,
+        n_steps=done, events=all_events, n_events=int(counters[K_NEV]), n_unconverged=n_bad,
         status=status, message=msg, initial_residual=initial_residual, shape_s=cl.shape_s,
         shape_n_points=cl.n_points, leg_names=system.leg_names, settings=settings,
         wall_time=_time.perf_counter() - wall0)

@@ -47,7 +47,18 @@ from tetherdyn.buoy.params import (
 )
 from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W
 from tetherdyn.coupling import small_angle_kernel as S
-from tetherdyn.coupling.records import ShapeRows, SmallAngleRows, SmallAngleState, small_angle_rows
+from tetherdyn.coupling.records import (
+    K_NBAD,
+    K_NEV,
+    K_NRETRY,
+    K_STATUS,
+    K_STEP,
+    N_K,
+    ShapeRows,
+    SmallAngleRows,
+    SmallAngleState,
+    small_angle_rows,
+)
 from tetherdyn.coupling.results import (
     CHUNK_KEYS,
     CoupledRun,
@@ -303,7 +314,7 @@ def run_small_angle(  # noqa: PLR0913
     ctrl_i[S.SI_MAXIT], ctrl_i[S.SI_CMAXIT] = max_iter, coupling_max_iter
     ctrl_i[S.SI_JAC], ctrl_i[S.SI_JEVERY] = _JAC[jacobian], _JEVERY[jacobian_update]
     ctrl_i[S.SI_RETRY] = 1 if retry else 0
-    counters = np.zeros(S.N_K, dtype=np.int64)
+    counters = np.zeros(N_K, dtype=np.int64)
     jac = np.zeros((6, 6))
     log = EventLog.empty()
     n_total = int(round(duration / dt))
@@ -336,15 +347,15 @@ def run_small_angle(  # noqa: PLR0913
             theta_max = max(theta_max, float(np.max(np.linalg.norm(rows.x[:m, 3:6], axis=1))))
         return m, int(nsrow), _to_chunk(rows, m, n_legs)
 
-    done = run_blocks(step, n_total=n_total, counters=counters, k_step=S.K_STEP,
-                      k_nev=S.K_NEV, k_status=S.K_STATUS, log=log, legs=cl,
+    done = run_blocks(step, n_total=n_total, counters=counters, k_step=K_STEP,
+                      k_nev=K_NEV, k_status=K_STATUS, log=log, legs=cl,
                       names=system.leg_names, shape_every=shp_every,
                       block_seconds=block_seconds, on_chunk=on_chunk)
-    status = int(counters[S.K_STATUS])
-    n_events = int(counters[S.K_NEV])
+    status = int(counters[K_STATUS])
+    n_events = int(counters[K_NEV])
     all_events = log.events(0, n_events, system.leg_names)
-    n_bad = int(counters[S.K_NBAD])
-    n_retry = int(counters[S.K_NRETRY])
+    n_bad = int(counters[K_NBAD])
+    n_retry = int(counters[K_NRETRY])
     msg = summary_message(status, done, dt, n_bad, all_events, n_events,
                           "buoy Newton iteration", n_retry)
     if theta_max > SMALL_ANGLE_LIMIT:
@@ -353,7 +364,7 @@ def run_small_angle(  # noqa: PLR0913
     settings["n_retried"] = n_retry
     settings["max_rotation"] = theta_max
     return CoupledSummary(
-        n_steps=done, events=all_events, n_events=int(counters[S.K_NEV]), n_unconverged=n_bad,
+        n_steps=done, events=all_events, n_events=int(counters[K_NEV]), n_unconverged=n_bad,
         n_retried=n_retry, status=status, message=msg, initial_residual=p.initial_residual,
         shape_s=cl.shape_s, shape_n_points=cl.n_points, leg_names=system.leg_names,
         settings=settings, wall_time=_time.perf_counter() - wall0)

@@ -67,16 +67,15 @@ from tetherdyn.cable.events import (
     EV_COUPLING,
     EV_RETRIED,
     EV_RUNAWAY,
-    EV_SLACK_END,
     EV_SLACK_START,
     ST_NONFINITE,
     ST_OK,
     ST_RUNAWAY,
-    line_event,
     line_step_ok,
 )
-from tetherdyn.cable.rhs import P_TSLACK, copy_history
-from tetherdyn.coupling.kernel import _min_tension, _store_shapes
+from tetherdyn.cable.rhs import copy_history
+from tetherdyn.coupling.kernel import _event, _min_tension, _store_shapes, log_leg_step
+from tetherdyn.coupling.records import K_JACOK, K_NBAD, K_NRETRY, K_STATUS, K_STEP
 from tetherdyn.coupling.small_angle_equations import (
     FD_MAXIT,
     FD_REL,
@@ -104,22 +103,12 @@ N_SF = 8
 # ctrl_i indices
 SI_MAXIT, SI_CMAXIT, SI_JAC, SI_JEVERY, SI_RETRY = 0, 1, 2, 3, 4
 N_SI = 8
-# counters: steps done, events, unconverged steps, status, retried steps
-K_STEP, K_NEV, K_NBAD, K_STATUS, K_NRETRY, K_JACOK = 0, 1, 2, 3, 4, 5
-N_K = 8
-# run status (counters[K_STATUS]) and event kinds: tetherdyn.cable.events
+# counters (carried): the K_* slots of tetherdyn.coupling.records; run status
+# (counters[K_STATUS]) and event kinds: tetherdyn.cable.events
 #: Step halvings of the Newton line search.
 MAX_HALVINGS = 4
 #: Iterations of a step up to which a reused Jacobian is kept for the next step.
 REUSE_MAX_ITER = 2
-
-
-@njit
-def _event(log, counters, t, leg, kind, value):
-    i = counters[K_NEV]
-    if i < log.time.shape[0]:
-        log.time[i], log.leg[i], log.kind[i], log.value[i] = t, leg, kind, value
-    counters[K_NEV] = i + 1
 
 
 @njit
@@ -331,17 +320,7 @@ def run_block_small_angle(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f,
         for i in range(n_legs):
             state, bk = legs[i].state, legs[i].backup
             state.yprev[:, :] = bk.ynode
-            kind = line_event(lst[i])
-            if kind != 0:
-                _event(log, counters, t1, i, kind, lres[i])
-            tmin = _min_tension(state.ynode)
-            tsl = legs[i].props.rp[P_TSLACK]
-            if slack[i] == 0 and tmin < tsl:
-                slack[i] = 1
-                _event(log, counters, t1, i, EV_SLACK_START, tmin)
-            elif slack[i] == 1 and tmin > 2.0 * tsl:
-                slack[i] = 0
-                _event(log, counters, t1, i, EV_SLACK_END, tmin)
+            log_leg_step(log, counters, t1, legs, i, lst[i], lres[i], slack)
         counters[K_JACOK] = 1 if (jevery == 2 and conv and retried == 0
                                   and k_tot <= REUSE_MAX_ITER) else 0
         counters[K_STEP] = step + 1
