@@ -106,6 +106,8 @@ def test_us_polynomial_and_tabulated_end_from_csv(tmp_path: Path):
     (tmp_path / "motion.csv").write_text("t,x,y,z\n0,1,0,-2\n1,2,0,-2\n")
     data = copy.deepcopy(BASE)
     data["units"] = "US"
+    # 2 slug: the base case's 500 (kg) read as slug would sink the buoy, a case error
+    data["buoy"]["mass"] = 2.0
     data["environment"]["depth"] = 100.0
     data["line_types"]["rope"]["law"] = {"kind": "polynomial", "coefficients": [100, 10, 1]}
     data["lines"][0]["end"] = {"kind": "tabulated", "file": "motion.csv",
