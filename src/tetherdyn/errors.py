@@ -18,7 +18,18 @@ class InputError(TetherdynError, ValueError):
         self.field = field
         self.value = value
         self.allowed = allowed
-        super().__init__(f"{field}: {value!r}: {allowed}")
+        super().__init__(f"{field}: {plain(value)}: {allowed}")
+
+
+def plain(value: object) -> str:
+    """``value`` as a user reads it: numbers as ``2.01`` (not ``np.float64(2.01)``), arrays as
+    lists, strings quoted; floats keep all their digits."""
+    tolist = getattr(value, "tolist", None)
+    if callable(tolist):  # a NumPy scalar or array
+        value = tolist()
+    if isinstance(value, list | tuple):
+        return "[" + ", ".join(plain(v) for v in value) + "]"
+    return repr(value)
 
 
 class ConvergenceError(TetherdynError, RuntimeError):
