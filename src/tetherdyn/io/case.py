@@ -1,6 +1,7 @@
 """Loading case files: YAML -> validated :class:`~tetherdyn.model.case.Case`, errors in user terms.
 
-* :func:`load_case` reads a file (``yaml.safe_load``), or the bundled example of that name,
+* :func:`load_case` reads a file (YAML 1.2, strictly and within limits:
+  :mod:`tetherdyn.io.yaml_strict`), or the bundled example of that name,
   validates it strictly and raises one :class:`CaseError` listing **every** problem (key path,
   value, what is allowed); checks that compile parts of the case (:mod:`tetherdyn.model.checks`)
   run once the schema is satisfied, the buoy's physics checks once its own section is.
@@ -16,12 +17,12 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-import yaml
 from pydantic import ValidationError
 
 from tetherdyn.errors import InputError
 from tetherdyn.io.errors import CaseError, did_you_mean, format_validation_error, show
 from tetherdyn.io.record import read_record
+from tetherdyn.io.yaml_strict import LIMITS, parse_case_text
 from tetherdyn.model.case import Case
 from tetherdyn.model.checks import case_problems, with_section_problems
 from tetherdyn.model.compile import compile_environment
@@ -32,25 +33,22 @@ __all__ = ["CaseError", "load_case", "validate_case", "build_environment", "read
 
 
 def read_case_data(path: str | Path) -> Any:
-    """The parsed YAML of ``path``; missing files and syntax errors raise :class:`CaseError`."""
+    """The parsed YAML of ``path`` (:func:`~tetherdyn.io.yaml_strict.parse_case_text`: YAML 1.2,
+    no duplicate keys, within :data:`~tetherdyn.io.yaml_strict.LIMITS`); missing files, syntax
+    errors and files beyond the limits raise :class:`CaseError`."""
     p = Path(path)
     if not p.is_file():
         what = "is a directory, not a case file" if p.is_dir() else "file not found"
         raise CaseError([f"{p}: {what}"], source=str(p))
     try:
+        size = p.stat().st_size
+        if size > LIMITS.max_bytes:
+            raise CaseError([f"{p}: {size} bytes; a case file may have at most "
+                             f"{LIMITS.max_bytes} bytes"], source=str(p))
         text = p.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as exc:
         raise CaseError([f"{p}: cannot read: {exc}"], source=str(p)) from None
-    try:
-        return yaml.safe_load(text)
-    except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "unknown place"
-        problem = exc.problem or exc.context or "invalid YAML"
-        raise CaseError([f"{p}: YAML syntax error at {where}: {problem}"],
-                        source=str(p)) from None
-    except yaml.YAMLError as exc:
-        raise CaseError([f"{p}: YAML error: {exc}"], source=str(p)) from None
+    return parse_case_text(text, source=str(p))
 
 
 def validate_case(data: Any, base_dir: str | Path | None = None,
@@ -76,14 +74,34 @@ def validate_case(data: Any, base_dir: str | Path | None = None,
                          "least an 'environment' section"], source=source)
     ctx = {"base_dir": Path(base_dir) if base_dir is not None else Path.cwd()}
     try:
-        case = Case.model_validate(data, context=ctx)
-    except ValidationError as exc:
-        problems = with_section_problems(format_validation_error(exc, Case, data), data, ctx)
-        raise CaseError(problems, source=source) from None
-    problems = case_problems(case)
+        try:
+            case = Case.model_validate(data, context=ctx)
+        except ValidationError as exc:
+            problems = with_section_problems(format_validation_error(exc, Case, data), data,
+                                             ctx)
+            raise CaseError(problems, source=source) from None
+        problems = case_problems(case)
+    except OSError as exc:  # a file name the system refuses (too long, ...): still bad input
+        raise CaseError([_file_problem(data, exc)], source=source) from None
     if problems:
         raise CaseError(problems, source=source)
     return case
+
+
+def _file_problem(data: Any, exc: OSError) -> str:
+    """``key.path: 'name': cannot use this file: reason`` for the value naming ``exc``'s file."""
+    target = str(exc.filename or "")
+    reason = exc.strerror or str(exc)
+    stack: list[tuple[str, Any]] = [("", data)]
+    while stack:
+        path, node = stack.pop()
+        if isinstance(node, dict):
+            stack.extend((f"{path}.{k}" if path else str(k), v) for k, v in node.items())
+        elif isinstance(node, list):
+            stack.extend((f"{path}[{i}]", v) for i, v in enumerate(node))
+        elif isinstance(node, str) and node and target.endswith(node):
+            return f"{path}: {show(node[:60])}: cannot use this file: {reason}"
+    return f"(a file name): cannot use the file {show(target[-60:])}: {reason}"
 
 
 def load_case(path: str | Path) -> Case:

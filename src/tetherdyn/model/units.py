@@ -8,6 +8,13 @@ frequencies are Hz in both. Every value is converted to an SI ``float`` at valid
 (angles to radians), so the specs that :mod:`tetherdyn.model.compile` hands to the physics hold
 SI floats only.
 
+Strings are read by a strict grammar before pint sees them (:func:`parse_quantity`,
+:func:`parse_unit`): an optional ASCII sign, a decimal number or fraction, then an optional
+unit of names joined by ``*`` and ``/`` with small integer powers. Nothing is dropped or
+guessed: ``"−10.3 ft"`` (U+2212), ``"343 ㎜"``, ``"1 2 m"`` and ``"9**9**9"`` are errors that
+say why, and the registry (:func:`ureg`) applies the same grammar to every string it parses.
+Values are finite: inf and nan are errors.
+
 How to declare a field
 ----------------------
 Use the ready-made ``Annotated`` types with a range wrapper; pydantic does the rest::
@@ -37,14 +44,15 @@ Use the ready-made ``Annotated`` types with a range wrapper; pydantic does the r
   :meth:`tetherdyn.model.case.Case.model_validate` sets it from the file's ``units:`` key, so
   a sub-model validated on its own is read in SI unless a context is given.
 
-Errors are pydantic errors of type ``unit_dimension`` / ``unit_parse`` / ``out_of_range``;
-:mod:`tetherdyn.io.errors` turns them into ``environment.depth: '3 s': expected a length
-(e.g. '10 m', '32 ft')``.
+Errors are pydantic errors of type ``unit_dimension`` / ``unit_parse`` / ``not_finite`` /
+``out_of_range``; :mod:`tetherdyn.io.errors` turns them into ``environment.depth: '3 s':
+expected a length (e.g. '10 m', '32 ft')``.
 """
 
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 from functools import lru_cache
 from typing import TYPE_CHECKING, Annotated, Any, Literal, TypeVar
@@ -63,12 +71,360 @@ _ANGLE_UNITS = frozenset({"degree", "radian", "arcminute", "arcsecond", "turn", 
                           "grade", "gon", "milliradian", "revolutions_per_minute"})
 
 
+# -- the grammar of quantity strings ----------------------------------------------------------
+
+#: Longest quantity or unit string accepted (characters, after stripping outer whitespace).
+MAX_QUANTITY_CHARS = 200
+#: Most digits in the number of a quantity (mantissa and exponent together).
+MAX_DIGITS = 100
+#: Largest power of a unit (``m^3``; ``s^-2``): a whole number from -9 to 9.
+MAX_UNIT_POWER = 9
+#: Deepest nesting of parentheses in a unit (``kg/(m*s^2)`` is 1 deep).
+MAX_PAREN_DEPTH = 3
+
+#: What a quantity string may be, for messages.
+GRAMMAR_TEXT = "write a number, then an optional unit"
+
+_NUMBER_RE = re.compile(r"(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]+)?")
+_FRACTION_RE = re.compile(r"\s*/\s*((?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]+)?)")
+_NAME_RE = re.compile(r"[A-Za-z_\u00b5\u03bc][A-Za-z0-9_]*")
+_SYMBOL_NAMES = {"%": "percent", "\u00b0": "degree"}
+_SUPERSCRIPTS = {c: i for i, c in enumerate("\u2070\u00b9\u00b2\u00b3\u2074\u2075\u2076\u2077"
+                                               "\u2078\u2079")}
+_SUPERSCRIPT_MINUS = "\u207b"
+#: Characters that look like a minus sign and are not ASCII '-'.
+_DASHES = frozenset("\u2212\u2010\u2011\u2012\u2013\u2014\u2015\ufe58\ufe63\uff0d\u02d7\u2796")
+
+
+class QuantitySyntaxError(ValueError):
+    """A quantity or unit string outside the grammar; ``reason`` says what is wrong and where."""
+
+    def __init__(self, reason: str) -> None:
+        self.reason = reason
+        super().__init__(reason)
+
+
+def _char(c: str) -> str:
+    """``'−' (U+2212 MINUS SIGN)``: a character as a message names it."""
+    import unicodedata
+
+    name = unicodedata.name(c, "")
+    return f"{c!r} (U+{ord(c):04X}{' ' + name if name else ''})"
+
+
+def _bad_char(c: str) -> QuantitySyntaxError:
+    if c in _DASHES:
+        return QuantitySyntaxError(f"{_char(c)} is not the ASCII minus sign: write '-'")
+    return QuantitySyntaxError(
+        f"character {_char(c)} is not allowed; units are names of ASCII letters (or µ, °, %)")
+
+
+@dataclass(frozen=True)
+class _Token:
+    kind: str  # name, num, mul, div, pow, sup, sign, lp, rp
+    text: str
+    value: int = 0
+
+
+def _tokens(text: str) -> list[_Token]:
+    out: list[_Token] = []
+    i, n = 0, len(text)
+    while i < n:
+        c = text[i]
+        if c.isspace():
+            i += 1
+            continue
+        m = _NAME_RE.match(text, i)
+        if m:
+            out.append(_Token("name", m.group()))
+            i = m.end()
+            continue
+        if c in _SYMBOL_NAMES:
+            out.append(_Token("name", _SYMBOL_NAMES[c]))
+            i += 1
+            continue
+        m = _NUMBER_RE.match(text, i)
+        if m:
+            out.append(_Token("num", m.group()))
+            i = m.end()
+            continue
+        if text.startswith("**", i):
+            out.append(_Token("pow", "**"))
+            i += 2
+            continue
+        if c == "^":
+            out.append(_Token("pow", "^"))
+        elif c == "*":
+            out.append(_Token("mul", c))
+        elif c == "/":
+            out.append(_Token("div", c))
+        elif c in "+-":
+            out.append(_Token("sign", c))
+        elif c == "(":
+            out.append(_Token("lp", c))
+        elif c == ")":
+            out.append(_Token("rp", c))
+        elif c in _SUPERSCRIPTS or c == _SUPERSCRIPT_MINUS:
+            j = i + 1 if c == _SUPERSCRIPT_MINUS else i
+            k = j
+            while k < n and text[k] in _SUPERSCRIPTS:
+                k += 1
+            if k == j:
+                raise QuantitySyntaxError(f"{_char(c)} is not followed by a superscript digit")
+            digits = "".join(str(_SUPERSCRIPTS[d]) for d in text[j:k])
+            value = int(digits) if len(digits) <= 2 else MAX_UNIT_POWER + 1
+            out.append(_Token("sup", text[i:k], -value if j > i else value))
+            i = k
+            continue
+        else:
+            raise _bad_char(c)
+        i += 1
+    return out
+
+
+class _UnitParser:
+    """Recursive descent over the tokens of a unit; the result maps unit names to powers."""
+
+    def __init__(self, tokens: list[_Token], after_number: bool) -> None:
+        self.t = tokens
+        self.i = 0
+        self.after_number = after_number
+
+    def peek(self) -> _Token | None:
+        return self.t[self.i] if self.i < len(self.t) else None
+
+    def next(self) -> _Token:
+        tok = self.t[self.i]
+        self.i += 1
+        return tok
+
+    def parse(self) -> dict[str, int]:
+        powers = self.product(0)
+        tok = self.peek()
+        if tok is not None:
+            if tok.kind == "rp":
+                raise QuantitySyntaxError("a ')' without its '('")
+            raise QuantitySyntaxError(f"unexpected {tok.text!r} in the unit")
+        return powers
+
+    def product(self, depth: int) -> dict[str, int]:
+        powers = self.factor(depth)
+        while True:
+            tok = self.peek()
+            if tok is None or tok.kind == "rp":
+                return powers
+            if tok.kind not in ("mul", "div"):
+                prev = self.t[self.i - 1].text
+                raise QuantitySyntaxError(
+                    f"{prev!r} and {tok.text!r} must be joined by '*' or '/'"
+                    if tok.kind in ("name", "num", "lp") else
+                    f"unexpected {tok.text!r} after {prev!r}")
+            self.next()
+            sign = -1 if tok.kind == "div" else 1
+            for name, p in self.factor(depth).items():
+                powers[name] = powers.get(name, 0) + sign * p
+        return powers  # pragma: no cover
+
+    def factor(self, depth: int) -> dict[str, int]:
+        tok = self.peek()
+        if tok is None:
+            prev = self.t[self.i - 1].text if self.i else ""
+            raise QuantitySyntaxError(f"a unit is missing after {prev!r}" if prev
+                                      else "a unit is missing")
+        self.next()
+        if tok.kind == "name":
+            powers = {tok.text: 1}
+        elif tok.kind == "lp":
+            if depth + 1 > MAX_PAREN_DEPTH:
+                raise QuantitySyntaxError(
+                    f"parentheses nested more than {MAX_PAREN_DEPTH} deep")
+            powers = self.product(depth + 1)
+            close = self.peek()
+            if close is None or close.kind != "rp":
+                raise QuantitySyntaxError("a '(' without its ')'")
+            self.next()
+        elif tok.kind == "num" and tok.text == "1" and (
+                (nxt := self.peek()) is not None and nxt.kind == "div"):
+            powers = {}  # the 1 of "1/s"
+        elif tok.kind == "num" and self.after_number and self.i == 1:
+            raise QuantitySyntaxError(
+                f"a second number {tok.text!r}: write one number, then the unit")
+        elif tok.kind == "num":
+            raise QuantitySyntaxError(f"a number {tok.text!r} where a unit name is expected")
+        else:
+            raise QuantitySyntaxError(f"expected a unit name, found {tok.text!r}")
+        n = self.power()
+        return {name: p * n for name, p in powers.items()}
+
+    def power(self) -> int:
+        tok = self.peek()
+        if tok is None or tok.kind not in ("pow", "sup"):
+            return 1
+        self.next()
+        if tok.kind == "sup":
+            value = tok.value
+        else:
+            parens = (p := self.peek()) is not None and p.kind == "lp"
+            if parens:
+                self.next()
+            sign = 1
+            s = self.peek()
+            if s is not None and s.kind == "sign":
+                self.next()
+                sign = -1 if s.text == "-" else 1
+            num = self.peek()
+            if num is None or num.kind != "num" or not num.text.isdigit():
+                raise QuantitySyntaxError(
+                    f"the power after {tok.text!r} must be a whole number from "
+                    f"-{MAX_UNIT_POWER} to {MAX_UNIT_POWER}")
+            self.next()
+            value = sign * int(num.text) if len(num.text) <= 2 else MAX_UNIT_POWER + 1
+            if parens:
+                close = self.peek()
+                if close is None or close.kind != "rp":
+                    raise QuantitySyntaxError("a '(' without its ')'")
+                self.next()
+        if abs(value) > MAX_UNIT_POWER:
+            raise QuantitySyntaxError(
+                f"the power of a unit must be a whole number from -{MAX_UNIT_POWER} to "
+                f"{MAX_UNIT_POWER}")
+        nxt = self.peek()
+        if nxt is not None and nxt.kind in ("pow", "sup"):
+            raise QuantitySyntaxError("a power of a power: write one power per unit")
+        return value
+
+
+def parse_unit(text: str, *, after_number: bool = False) -> dict[str, int]:
+    """The unit names of ``text`` (``"kg/m^3"``) with their powers (``{"kg": 1, "m": -3}``).
+
+    The grammar: unit names (ASCII letters, digits and ``_``, not starting with a digit; ``µ``
+    as a prefix; ``%`` and ``°``) joined by ``*`` or ``/`` (left to right), each with an
+    optional power ``^n``, ``**n``, ``^(-n)`` or a superscript (``m²``), ``n`` a whole number
+    from -9 to 9; parentheses at most :data:`MAX_PAREN_DEPTH` deep; ``1/s`` for a reciprocal.
+    Whitespace may surround the operators; two names side by side are an error. The empty
+    string is no unit (``{}``). The names are not looked up here. ``after_number`` says that
+    the unit follows the number of a quantity (for the message about a second number).
+
+    Raises
+    ------
+    QuantitySyntaxError
+        For anything else, with the reason.
+    """
+    s = text.strip()
+    if len(s) > MAX_QUANTITY_CHARS:
+        raise QuantitySyntaxError(f"longer than {MAX_QUANTITY_CHARS} characters")
+    if not s:
+        return {}
+    return _UnitParser(_tokens(s), after_number).parse()
+
+
+@dataclass(frozen=True)
+class ParsedQuantity:
+    """A quantity string read by :func:`parse_quantity`: the number and the unit as written."""
+
+    magnitude: float
+    unit: str
+    powers: dict[str, int]
+
+
+def parse_quantity(text: str) -> ParsedQuantity:
+    """Read ``text`` (``"-10.3 ft"``, ``"1e-3 m/s"``, ``"5"``) by the grammar of quantities.
+
+    An optional ASCII sign, a decimal number (digits with an optional ``.`` and exponent) or a
+    fraction of two (``5/16``, ``1/7``), at most :data:`MAX_DIGITS` digits, optional
+    whitespace, then an optional unit (:func:`parse_unit`; ``5/s`` is 5 per second). Nothing is
+    dropped: any other character is an error. A typographic minus (U+2212) or dash is rejected
+    with a message that says to write ``-``.
+
+    Raises
+    ------
+    QuantitySyntaxError
+        With the reason.
+    """
+    s = text.strip()
+    if not s:
+        raise QuantitySyntaxError("empty: expected a number with an optional unit")
+    if len(s) > MAX_QUANTITY_CHARS:
+        raise QuantitySyntaxError(f"longer than {MAX_QUANTITY_CHARS} characters")
+    i = 1 if s[0] in "+-" else 0
+    m = _NUMBER_RE.match(s, i)
+    if m is None:
+        c = s[i] if i < len(s) else ""
+        if i and c.isspace():
+            raise QuantitySyntaxError("a space between the sign and the number")
+        if c and (c in _DASHES or not (c.isascii() or c in _SYMBOL_NAMES)):
+            raise _bad_char(c)
+        raise QuantitySyntaxError(
+            "a quantity starts with a number" + (f", not {c!r}" if c else ""))
+    number = m.group()
+    j = m.end()
+    denominator = 1.0
+    fraction = _FRACTION_RE.match(s, j)  # "5/16 in", "1/7"
+    if fraction is not None:
+        number += "/" + fraction.group(1)
+        j = fraction.end()
+    digits = sum(ch.isdigit() for ch in number)
+    if digits > MAX_DIGITS:
+        raise QuantitySyntaxError(
+            f"a number of {digits} digits; at most {MAX_DIGITS} digits are accepted")
+    if fraction is not None:
+        denominator = float(fraction.group(1))
+        if denominator == 0.0:
+            raise QuantitySyntaxError(f"{number!r}: a division by zero")
+    rest = s[j:]
+    if number == "0" and rest[:1] in ("x", "X", "o", "O", "b", "B"):
+        raise QuantitySyntaxError("hexadecimal, octal and binary numbers are not accepted: "
+                                  "write the number in decimal")
+    if rest[:1] == ":" and rest[1:2].isdigit():
+        raise QuantitySyntaxError("numbers in base 60 (like 190:20:30) are not accepted: "
+                                  "write the number in decimal")
+    if rest[:1] == "_" and rest[1:2].isdigit():
+        raise QuantitySyntaxError("'_' is not accepted inside a number: write 1000, not 1_000")
+    if rest[:1] in (".", ","):
+        raise QuantitySyntaxError(f"{rest[0]!r} after the number {number!r}")
+    if rest.lstrip().startswith("/"):  # "5/s": the number per the unit
+        rest = "1" + rest.lstrip()
+    powers = parse_unit(rest, after_number=True)
+    magnitude = float(s[:m.end()]) / denominator  # finite or +-inf: never raises here
+    return ParsedQuantity(magnitude, rest.strip(), powers)
+
+
 @lru_cache(maxsize=1)
 def ureg() -> pint.UnitRegistry:
-    """The single, lazily created pint registry of tetherdyn."""
+    """The single, lazily created pint registry of tetherdyn.
+
+    Its string parsers (``parse_units``, ``parse_expression``, and so ``Quantity(1, "ft")``,
+    ``Unit("ft")`` and ``q.to("m/s")``) first check the string against the grammar of
+    :func:`parse_unit` / :func:`parse_quantity` and raise :class:`QuantitySyntaxError` (a
+    ``ValueError``) for anything else: pint never sees a string it would read partly
+    (``"㎜"`` as nothing), evaluate (``"9**9**9"``) or recurse into (deep parentheses).
+    """
+    return _strict_registry()
+
+
+def _strict_registry() -> Any:
     import pint
 
-    return pint.UnitRegistry()
+    class StrictUnitRegistry(pint.UnitRegistry):
+        """A pint registry whose string parsers accept only the grammar of case files."""
+
+        _strict = False
+
+        def parse_units_as_container(self, input_string: Any, as_delta: Any = None,
+                                     case_sensitive: Any = None) -> Any:
+            if self._strict and isinstance(input_string, str):
+                parse_unit(input_string)
+            return super().parse_units_as_container(input_string, as_delta, case_sensitive)
+
+        def parse_expression(self, input_string: Any, case_sensitive: Any = None,
+                             **values: Any) -> Any:
+            if self._strict and isinstance(input_string, str):
+                parse_quantity(input_string)
+            return super().parse_expression(input_string, case_sensitive, **values)
+
+    reg = StrictUnitRegistry()
+    reg._strict = True  # after the definitions are read
+    return reg
 
 
 @dataclass(frozen=True)
@@ -151,13 +507,42 @@ def _system(info: ValidationInfo | None) -> str:
     return "SI"
 
 
+def _unit_error(dim: Dimension, reason: str) -> PydanticCustomError:
+    return PydanticCustomError(
+        "unit_parse", "cannot read a{n} {dimension}: {reason} ({grammar}, e.g. {examples})",
+        {"n": "n" if dim.name[0] in "aeiou" else "", "dimension": dim.name, "reason": reason,
+         "grammar": GRAMMAR_TEXT, "examples": dim.examples})
+
+
+def _finite(x: float, dim: Dimension) -> float:
+    if not math.isfinite(x):
+        raise PydanticCustomError(
+            "not_finite", "not a finite {dimension} (inf and nan are not accepted, nor values "
+            "too large for a float once in SI)", {"dimension": dim.name})
+    return x
+
+
+@lru_cache(maxsize=512)
+def _unit(powers: tuple[tuple[str, int], ...]) -> Any:
+    """The pint unit of ``powers`` (names as written): every name looked up, then combined."""
+    reg = ureg()
+    unit = reg.Unit("dimensionless")
+    for name, p in powers:
+        u = reg.Unit(name)  # UndefinedUnitError for an unknown name
+        if p:
+            unit = unit * u**p
+    return unit
+
+
 def to_si(value: object, dim: Dimension, system: str = "SI") -> float:
     """Convert a case-file value (number or unit string) of dimension ``dim`` to SI.
 
     Parameters
     ----------
     value : float or str
-        Bare number (read in ``system``) or string with units.
+        Bare number (read in ``system``) or string with units, read by the grammar of
+        :func:`parse_quantity` (nothing is dropped or guessed: ``"−10.3 ft"`` with a
+        typographic minus, ``"343 ㎜"``, ``"1 2 m"`` and ``"9**9**9"`` are errors).
     dim : Dimension
         Expected dimension.
     system : {"SI", "US"}
@@ -166,18 +551,24 @@ def to_si(value: object, dim: Dimension, system: str = "SI") -> float:
     Returns
     -------
     float
-        Value in the SI unit of ``dim`` (radians for angles, Hz for frequencies).
+        Value in the SI unit of ``dim`` (radians for angles, Hz for frequencies); always finite.
 
     Raises
     ------
     pydantic_core.PydanticCustomError
-        ``unit_type``, ``unit_parse`` or ``unit_dimension``.
+        ``unit_type``, ``unit_parse``, ``unit_dimension`` or ``not_finite``.
     """
     reg = ureg()
     bare = _BARE_OVERRIDE.get(dim.name, dim.bare_unit(system))
     if _is_number(value):
-        mag = float(value)  # type: ignore[arg-type]
-        return float(reg.Quantity(mag, bare).to(dim.si).magnitude) if bare != dim.si else mag
+        try:
+            mag = float(value)  # type: ignore[arg-type]
+        except OverflowError:
+            raise PydanticCustomError(
+                "not_finite", "a number too large for a float", {}) from None
+        _finite(mag, dim)
+        return _finite(float(reg.Quantity(mag, bare).to(dim.si).magnitude)
+                       if bare != dim.si else mag, dim)
     if not isinstance(value, str):
         raise PydanticCustomError(
             "unit_type", "expected a number or a string with units (e.g. {examples})",
@@ -185,18 +576,21 @@ def to_si(value: object, dim: Dimension, system: str = "SI") -> float:
     import pint
 
     try:
-        q: Any = reg.Quantity(value.strip())
-    except (pint.PintError, AssertionError, ValueError, TypeError, SyntaxError, AttributeError):
-        raise PydanticCustomError(
-            "unit_parse", "cannot read a {dimension} from this (e.g. {examples})",
-            {"dimension": dim.name, "examples": dim.examples}) from None
-    if not isinstance(q, pint.Quantity) or not _is_number(q.magnitude):
-        raise PydanticCustomError(
-            "unit_parse", "cannot read a {dimension} from this (e.g. {examples})",
-            {"dimension": dim.name, "examples": dim.examples})
+        parsed = parse_quantity(value)
+    except QuantitySyntaxError as exc:
+        raise _unit_error(dim, exc.reason) from None
+    if not parsed.unit:  # a number written as a string: same as a bare number
+        return to_si(parsed.magnitude, dim, system)
+    try:
+        q: Any = reg.Quantity(parsed.magnitude, _unit(tuple(parsed.powers.items())))
+    except QuantitySyntaxError as exc:
+        raise _unit_error(dim, exc.reason) from None
+    except pint.UndefinedUnitError as exc:
+        unknown = ", ".join(repr(n) for n in getattr(exc, "unit_names", ()) or ())
+        raise _unit_error(dim, f"unknown unit {unknown or repr(parsed.unit)}") from None
+    except (pint.PintError, ValueError, TypeError, AttributeError):
+        raise _unit_error(dim, f"cannot read the unit {parsed.unit!r}") from None
     names = {name for name, _ in q.unit_items()}
-    if not names:  # a number written as a string: same as a bare number
-        return to_si(float(q.magnitude), dim, system)
     has_angle = bool(names & _ANGLE_UNITS)
     if dim is ANGLE and not has_angle or dim is not ANGLE and has_angle:
         raise PydanticCustomError(
@@ -204,8 +598,8 @@ def to_si(value: object, dim: Dimension, system: str = "SI") -> float:
             {"n": "n" if dim.name[0] in "aeiou" else "", "dimension": dim.name,
              "examples": dim.examples})
     try:
-        return float(q.to(dim.si if dim.si else "dimensionless").magnitude)
-    except pint.DimensionalityError:
+        return _finite(float(q.to(dim.si if dim.si else "dimensionless").magnitude), dim)
+    except (pint.DimensionalityError, pint.OffsetUnitCalculusError):
         raise PydanticCustomError(
             "unit_dimension", "expected a{n} {dimension} (e.g. {examples})",
             {"n": "n" if dim.name[0] in "aeiou" else "", "dimension": dim.name,
