@@ -4,7 +4,9 @@ One module per command (group) in :mod:`tetherdyn.cli`, each with a ``register(a
 to add a command (``run``, ``statics``, ``plot``, ``sweep``), write ``cli/<name>.py`` with its
 function and ``register``, and add the module to :data:`COMMANDS`. Input errors
 (:class:`tetherdyn.errors.InputError`, including :class:`~tetherdyn.io.errors.CaseError`) are
-printed to stderr without a traceback and give exit code 2.
+printed to stderr without a traceback and give exit code 2. SIGINT (Ctrl-C) and SIGTERM stop
+any command with a message and exit code 128 + the signal's number (130, 143), never a
+traceback (:mod:`tetherdyn.io.signals`; ``tetherdyn run`` closes its file first).
 """
 
 from __future__ import annotations
@@ -50,6 +52,20 @@ def make_app() -> typer.Typer:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line with ``argv`` (default: ``sys.argv[1:]``); return the exit code."""
+    from tetherdyn.io.signals import StopRequested, exit_code, signal_label, stop_signals
+
+    try:
+        with stop_signals():
+            return _main(argv)
+    except StopRequested as exc:
+        echo_err(f"tetherdyn: stopped by {signal_label(exc.signum)}")
+        return exc.exit_code
+    except KeyboardInterrupt:
+        echo_err("tetherdyn: stopped by SIGINT (Ctrl-C)")
+        return exit_code(None)
+
+
+def _main(argv: Sequence[str] | None) -> int:
     app = make_app()
     try:
         # Standalone mode: typer prints usage errors itself and leaves through SystemExit.

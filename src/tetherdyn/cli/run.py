@@ -1,4 +1,4 @@
-"""``tetherdyn run CASE -o out.nc [--csv out.csv]``: a coupled time-domain run.
+"""``tetherdyn run CASE -o out.nc [--csv out.csv] [--force]``: a coupled time-domain run.
 
 The run is :func:`tetherdyn.io.runner.run` (``tetherdyn.run`` in Python): the case is compiled
 (:func:`tetherdyn.model.system.compile_system`), the coupled loop
@@ -8,9 +8,15 @@ keeps what it computed. A progress bar on stderr shows the simulated time, steps
 and the time left; at the end a summary table gives the statistics of the motions and
 tensions and the solver's health.
 
-Exit codes: 0 complete; 1 the run stopped on a numerical failure (the file holds the steps up
-to it, status ``failed``); 2 invalid input; 130 interrupted by Ctrl-C (status
-``interrupted``).
+Outputs (``-o``, ``--csv``) are checked before the start-up: an existing file is replaced only
+with ``--force``, the case file (or its wave record) never; the NetCDF file is locked while the
+run writes it (``<out>.lock``), so a second run on it stops at once.
+
+Exit codes (:data:`EXIT_CODES`): 0 complete, every step converged; 1 the run failed (a
+numerical failure: the file holds the steps up to it, status ``failed``; or the output is
+being written by another run); 2 invalid input (case file, options, an output that exists or
+cannot be written); 3 complete with unconverged steps (status ``complete_unconverged``); 130
+SIGINT (Ctrl-C) and 143 SIGTERM (status ``interrupted``, the steps up to then kept).
 """
 
 from __future__ import annotations
@@ -21,21 +27,38 @@ from typing import Annotated, Any
 
 import typer
 
-from tetherdyn.cli._common import CASE_HELP, ensure_parent, load, quantity_option
+from tetherdyn.cli._common import CASE_HELP, EXIT_INPUT, echo_err, load, quantity_option
 from tetherdyn.model.case import Case
 from tetherdyn.model.units import TIME
 
-EXIT_FAILED, EXIT_INTERRUPTED = 1, 130
+EXIT_OK, EXIT_FAILED, EXIT_UNCONVERGED = 0, 1, 3
+#: SIGINT (Ctrl-C); SIGTERM gives 143 (128 + the signal's number).
+EXIT_INTERRUPTED = 130
+#: Exit code -> meaning, as ``docs/outputs.md`` gives them.
+EXIT_CODES = {
+    EXIT_OK: "complete: the run reached its end and every step converged",
+    EXIT_FAILED: "the run failed (the reason is printed; the file holds the steps before it), "
+                 "or another run is writing the output",
+    EXIT_INPUT: "invalid input: the case file, an option, or an output that exists (without "
+                "--force), is an input or cannot be written",
+    EXIT_UNCONVERGED: "complete, with steps accepted without convergence (status "
+                      "complete_unconverged)",
+    EXIT_INTERRUPTED: "interrupted by SIGINT (Ctrl-C); status interrupted, steps kept",
+    143: "interrupted by SIGTERM; status interrupted, steps kept",
+}
 
 
 def default_output(case: Case, case_arg: str) -> Path:
-    """``output.file`` of the case (relative to the case file), else ``<case name>.nc`` here."""
+    """``output.file`` of the case (relative to the case file), else ``<case name>.nc`` in the
+    current folder (the name made a plain file name: ``name: ../x`` gives ``x.nc``)."""
+    from tetherdyn.io.outputs import default_output_name
+
     out = getattr(case.output, "file", None) if case.output is not None else None
     if out:
         p = Path(out)
         return p if p.is_absolute() or case.base_dir is None else case.base_dir / p
-    stem = case.name or (case.source.stem if case.source else Path(case_arg).stem)
-    return Path(f"{stem}.nc")
+    fallback = case.source.stem if case.source else Path(case_arg).stem
+    return Path(default_output_name(case.name, fallback=fallback))
 
 
 class _Progress:
@@ -124,40 +147,136 @@ def run(
     csv_out: Annotated[Path | None, typer.Option(
         "--csv", help="Also write the time series as CSV (units in the header).")] = None,
     duration: Annotated[str | None, typer.Option(
-        help="Simulated time, overriding solver.duration (case units or '10 s').")] = None,
+        help="Simulated time, overriding solver.duration (case units or '10 s'); a whole "
+             "number of time steps (within 1 %, rounded to one, with a note).")] = None,
     dt: Annotated[str | None, typer.Option(
         "--dt", help="Time step, overriding solver.time_step.")] = None,
+    force: Annotated[bool, typer.Option(
+        "--force", help="Replace existing output files (never the case file).")] = False,
     progress: Annotated[bool, typer.Option(help="Show the progress bar (stderr).")] = True,
     summary: Annotated[bool, typer.Option(help="Print the summary tables at the end.")] = True,
 ) -> None:
     """Run the coupled buoy-mooring simulation of CASE, writing results as it goes."""
+    from tetherdyn.errors import InputError
+    from tetherdyn.io.outputs import OutputBusyError
+    from tetherdyn.io.signals import StopRequested, signal_label, stop_signals
+
+    state: dict[str, Any] = {"out": None, "chunks": 0, "result": None}
+    with stop_signals():
+        try:
+            code = _run(case, output, csv_out, duration, dt, force, progress, summary, state)
+        except StopRequested as exc:
+            echo_err(f"tetherdyn run: stopped by {signal_label(exc.signum)} "
+                     + _stopped_where(state))
+            code = exc.exit_code
+        except InputError:
+            raise  # exit code 2, printed by tetherdyn.cli.main
+        except OutputBusyError as exc:
+            echo_err(f"error: the run did not start: {exc}")
+            code = EXIT_FAILED
+        except Exception as exc:
+            echo_err(f"error: the run failed: {type(exc).__name__}: {exc}"
+                     + (f" ({state['out']}: the steps written so far are kept)"
+                        if state["chunks"] else ""))
+            code = EXIT_FAILED
+    if code:
+        raise typer.Exit(code)
+
+
+def _stopped_where(state: dict[str, Any]) -> str:
+    """Where a stop signal caught the command, for its message."""
+    out, result = state["out"], state["result"]
+    if result is not None:
+        return (f"after the run: {out}: {result.status}, {result.n_steps} steps (the CSV and "
+                "the summary may be missing)")
+    if state["chunks"]:
+        return f"as the run ended: {out} is closed with the steps written"
+    return "during start-up: no result written" + (
+        f" ({out} untouched)" if out is not None and Path(out).exists() else "")
+
+
+def _run(case: str, output: Path | None, csv_out: Path | None, duration: str | None,
+         dt: str | None, force: bool, progress: bool, summary: bool,
+         state: dict[str, Any]) -> int:
+    """The ``run`` command; returns its exit code."""
+    import contextlib
+
+    from tetherdyn.io.csv_export import to_csv
+    from tetherdyn.io.errors import CaseError
+    from tetherdyn.io.netcdf import COMPLETE_UNCONVERGED
+    from tetherdyn.io.outputs import (
+        OutputLock,
+        check_output,
+        check_writable,
+        prepare_folder,
+        same_file,
+    )
+    from tetherdyn.io.runner import case_inputs, plan_time
     from tetherdyn.io.runner import run as run_case
-    from tetherdyn.io.runner import time_window
-    from tetherdyn.model.result import FAILED, INTERRUPTED
+    from tetherdyn.io.signals import exit_code, signal_label
+    from tetherdyn.model.result import COMPLETE, FAILED, INTERRUPTED
 
     c = load(case)
     step = quantity_option(dt, TIME, c.units, "--dt") if dt is not None else None
     t_end = (quantity_option(duration, TIME, c.units, "--duration") if duration is not None
              else None)
-    step, t_end = time_window(c, step, t_end, names=("--dt", "--duration"),
-                              by="`tetherdyn run`")
-    out = ensure_parent(output if output is not None else default_output(c, case))
-    with _Progress(t_end, progress) as bar:
-        result = run_case(c, duration=t_end, time_step=step, output=out, on_chunk=bar.update)
-    typer.echo(f"{out}: {result.status}, {result.n_steps} steps. {result.message}".rstrip(),
-               err=True)
-    ds = result.dataset
-    if csv_out is not None:
-        from tetherdyn.io.csv_export import to_csv
+    window = plan_time(c, step, t_end, names=("--dt", "--duration"), by="`tetherdyn run`")
+    out = output if output is not None else default_output(c, case)
+    inputs = case_inputs(c)
+    check_output(out, option="-o", overwrite=force, hint="--force", inputs=inputs)
+    prepare_folder(out, "-o")
+    check_writable(out, "-o")
+    with contextlib.ExitStack() as stack:
+        if csv_out is not None:
+            if same_file(csv_out, out):
+                raise CaseError([f"--csv: {csv_out}: the same file as -o; give another name"])
+            check_output(csv_out, option="--csv", overwrite=force, hint="--force",
+                         inputs=inputs)
+            prepare_folder(csv_out, "--csv")
+            stack.enter_context(OutputLock(csv_out, "--csv"))
+            check_output(csv_out, option="--csv", overwrite=force, hint="--force")
+        if window.note:
+            echo_err(f"note: {window.note}")
+        state["out"] = out
 
-        to_csv(ds, ensure_parent(csv_out))
-        typer.echo(f"wrote {csv_out}", err=True)
-    if summary:
+        def chunk(ch: dict[str, Any]) -> None:
+            state["chunks"] += 1
+            bar.update(ch)
+
+        with _Progress(window.duration, progress) as bar:
+            result = run_case(c, duration=window.duration, time_step=window.time_step,
+                              output=out, on_chunk=chunk, overwrite=force)
+        state["result"] = result
+        typer.echo(f"{out}: {result.status}, {result.n_steps} steps. {result.message}"
+                   .rstrip(), err=True)
+        ds = result.dataset
+        if result.status == INTERRUPTED:
+            t = float(ds["time"][-1]) if "time" in ds and ds.sizes.get("time", 0) else 0.0
+            code = exit_code(result.stop_signal)
+            echo_err(f"{out}: interrupted by {signal_label(code - 128)}: the {result.n_steps} "
+                     f"steps up to t = {t:.6g} s are kept (status interrupted)"
+                     + ("; the CSV was not written" if csv_out is not None else ""))
+            return code
+        if csv_out is not None:
+            try:
+                to_csv(ds, csv_out, overwrite=force)
+            except OSError as exc:
+                echo_err(f"error: --csv: {csv_out}: cannot be written: {exc.strerror or exc} "
+                         f"(the results are in {out})")
+                return EXIT_FAILED
+            echo_err(f"wrote {csv_out}")
+    if summary and result.n_steps:
         print_summary(ds)
-    if result.status == INTERRUPTED:
-        raise typer.Exit(EXIT_INTERRUPTED)
     if result.status == FAILED:
-        raise typer.Exit(EXIT_FAILED)
+        echo_err(f"error: the run failed: {result.message} ({out} holds the "
+                 f"{result.n_steps} steps before it; status failed)")
+        return EXIT_FAILED
+    if result.status == COMPLETE_UNCONVERGED:
+        echo_err(f"warning: {out}: {result.n_unconverged} steps were accepted without "
+                 "convergence (status complete_unconverged, exit code 3): the results at those "
+                 "steps are not within the solver's tolerance; see the events in the file")
+        return EXIT_UNCONVERGED
+    return EXIT_OK if result.status == COMPLETE else EXIT_FAILED
 
 
 def register(app: typer.Typer) -> None:

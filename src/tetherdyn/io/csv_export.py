@@ -4,12 +4,15 @@ The header row names each column ``name (units)`` for scalar series (``heave (m)
 ``name[label,...] (units)`` for the components of array series
 (``tension[tether,terminal] (N)``, ``position[z] (m)``); the first column is ``time (s)``.
 Only variables along ``time`` are exported (line shapes and events stay in the NetCDF file).
-Numbers are written with 12 significant digits, comma-separated.
+Numbers are written with 12 significant digits, comma-separated. The file is written under a
+temporary name beside it and renamed when complete, so an interrupted export leaves no
+truncated table.
 """
 
 from __future__ import annotations
 
 import itertools
+import os
 from pathlib import Path
 from typing import Any
 
@@ -50,14 +53,25 @@ def _fmt(v: Any) -> str:
     return f"{float(v):.12g}"
 
 
-def to_csv(ds: Any, path: str | Path) -> Path:
-    """Write the time series of a result Dataset to ``path`` (CSV with a header row)."""
+def to_csv(ds: Any, path: str | Path, *, overwrite: bool = True) -> Path:
+    """Write the time series of a result Dataset to ``path`` (CSV with a header row).
+
+    ``overwrite=False``: ``FileExistsError`` if ``path`` exists (``tetherdyn run --csv``
+    without ``--force``).
+    """
     p = Path(path)
+    if not overwrite and (p.exists() or p.is_symlink()):
+        raise FileExistsError(f"{p}: the file exists")
     cols = series_columns(ds)
     names = [h for h, _ in cols]
     arrays = [a for _, a in cols]
-    with p.open("w", encoding="utf-8", newline="\n") as f:
-        f.write(",".join(f'"{h}"' if "," in h else h for h in names) + "\n")
-        for i in range(len(arrays[0])):
-            f.write(",".join(_fmt(a[i]) for a in arrays) + "\n")
+    part = p.with_name(f".{p.name}.{os.getpid()}.partial")
+    try:
+        with part.open("w", encoding="utf-8", newline="\n") as f:
+            f.write(",".join(f'"{h}"' if "," in h else h for h in names) + "\n")
+            for i in range(len(arrays[0])):
+                f.write(",".join(_fmt(a[i]) for a in arrays) + "\n")
+        os.replace(part, p)
+    finally:
+        part.unlink(missing_ok=True)
     return p

@@ -3,8 +3,10 @@
 :class:`ResultWriter` creates the file with unlimited ``time``, ``shape_time`` and ``event``
 dimensions, writes every chunk of the coupled loop as it arrives and calls ``sync()`` (HDF5
 flush) after it, so a run that is killed keeps every chunk written before. The global attribute
-``status`` is ``"running"`` until :meth:`ResultWriter.close` sets ``"complete"`` (or
-``"interrupted"`` / ``"failed"``). The attributes ``n_steps``, ``n_shapes`` and ``n_events``
+``status`` is ``"running"`` until :meth:`ResultWriter.close` sets ``"complete"``,
+``"complete_unconverged"`` (the run reached its end with steps accepted without convergence,
+counted in the attribute ``n_unconverged``), ``"interrupted"`` or ``"failed"``
+(:data:`STATUSES`). The attributes ``n_steps``, ``n_shapes`` and ``n_events``
 count the records *committed*: they are updated after all variables of a chunk are written, so
 a chunk cut in the middle by a kill is ignored by :func:`open_result`.
 
@@ -44,7 +46,13 @@ from tetherdyn.model.result import (
     reference_of,
 )
 
-__all__ = ["ResultWriter", "InterruptedResultWarning", "open_result", "write_dataset"]
+__all__ = ["COMPLETE_UNCONVERGED", "STATUSES", "ResultWriter", "InterruptedResultWarning",
+           "open_result", "write_dataset"]
+
+#: Status of a run that reached its end with steps accepted without convergence.
+COMPLETE_UNCONVERGED = "complete_unconverged"
+#: Every value of the global attribute ``status``.
+STATUSES = (RUNNING, COMPLETE, COMPLETE_UNCONVERGED, INTERRUPTED, FAILED)
 
 #: Records per HDF5 chunk along the growing dimensions.
 TIME_CHUNK, SHAPE_CHUNK, EVENT_CHUNK = 512, 8, 64
@@ -66,7 +74,7 @@ class ResultWriter:
     Parameters
     ----------
     path : path
-        Output file (overwritten).
+        Output file (replaced if it exists, unless ``overwrite`` is false).
     layout : ResultLayout
         Legs, ends and output points of the run.
     attrs : mapping, optional
@@ -75,6 +83,8 @@ class ResultWriter:
     sync_interval : float
         Smallest wall time between two ``sync()`` calls [s]; 0 (default) syncs after every chunk.
         The data of every chunk is written when it arrives either way.
+    overwrite : bool
+        Replace an existing file (default); false: ``FileExistsError`` if ``path`` exists.
 
     Examples
     --------
@@ -83,7 +93,8 @@ class ResultWriter:
     """
 
     def __init__(self, path: str | Path, layout: ResultLayout,
-                 attrs: Mapping[str, Any] | None = None, *, sync_interval: float = 0.0) -> None:
+                 attrs: Mapping[str, Any] | None = None, *, sync_interval: float = 0.0,
+                 overwrite: bool = True) -> None:
         import netCDF4
 
         self.path = Path(path)
@@ -93,7 +104,9 @@ class ResultWriter:
         self._counts = {"time": 0, "shape_time": 0, "event": 0}
         self._last_sync = -np.inf
         self.status = RUNNING
-        nc = netCDF4.Dataset(self.path, "w", format="NETCDF4")
+        if not overwrite and (self.path.exists() or self.path.is_symlink()):
+            raise FileExistsError(f"{self.path}: the file exists")
+        nc = netCDF4.Dataset(self.path, "w", clobber=overwrite, format="NETCDF4")
         self._nc: Any = nc
         a = dict(attrs) if attrs is not None else global_attributes()
         a["status"] = RUNNING
@@ -186,12 +199,15 @@ class ResultWriter:
         self._write("event", derive_events(chunk, self.layout), (*EVENTS[1:], EVENTS[0]))
         self._sync()
 
-    def close(self, status: str = COMPLETE) -> None:
-        """Set the final ``status`` (complete / interrupted / failed) and close the file."""
+    def close(self, status: str = COMPLETE, attrs: Mapping[str, Any] | None = None) -> None:
+        """Set the final ``status`` (one of :data:`STATUSES` but ``running``) and the global
+        attributes ``attrs`` (e.g. ``n_unconverged``), and close the file."""
         if self._nc is None:
             return
         if not self._defined:  # no chunk came: still a well-formed (empty) result
             self._define({})
+        if attrs:
+            self._nc.setncatts(dict(attrs))
         self._nc.setncattr("status", status)
         self.status = status
         self._nc.sync()
@@ -237,7 +253,7 @@ def open_result(path: str | Path) -> Any:
         warnings.warn(f"{p}: the run did not complete (status {status!r}): {n} steps "
                       f"available, up to t = {t_end:g} s", InterruptedResultWarning,
                       stacklevel=2)
-    for key in COUNTS.values():
+    for key in (*COUNTS.values(), "n_unconverged", "n_fallback"):
         if key in out.attrs:
             out.attrs[key] = int(out.attrs[key])
     return out

@@ -1,0 +1,157 @@
+"""SIGINT (Ctrl-C) and SIGTERM as a clean stop: :func:`stop_signals`.
+
+Inside ``with stop_signals() as stop:`` both signals raise :class:`StopRequested` where the
+program is, like Ctrl-C raises ``KeyboardInterrupt``, except inside ``with stop.deferred():``
+blocks (writing a block of results, closing the file, removing the lock), where the signal is
+held and raised when the block ends, so a file is never left half-closed. The result writer of
+:func:`tetherdyn.io.runner.run` defers; the coupled loop is interruptible between its blocks
+(a compiled block runs to its end, about 2 s of wall time).
+
+:class:`StopRequested` derives from ``BaseException``, not ``KeyboardInterrupt``: the command
+line framework (click) turns a ``KeyboardInterrupt`` into "Aborted!" and exit code 1, while
+``tetherdyn run`` answers with the file's status and exit code 128 + the signal's number (130
+for SIGINT, 143 for SIGTERM).
+
+The handlers are installed only in the main thread and only over the default ones (a program
+that set its own SIGTERM handler keeps it); they are restored when the outermost ``with`` ends.
+Nested ``stop_signals()`` share the outer guard.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import signal
+import threading
+from collections.abc import Iterator
+from types import FrameType
+from typing import Any
+
+__all__ = ["StopRequested", "StopSignals", "exit_code", "signal_label", "stop_signals"]
+
+#: The signals that stop a run.
+STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
+
+
+def signal_label(signum: int) -> str:
+    """``"SIGINT (Ctrl-C)"``, ``"SIGTERM"``, ..."""
+    try:
+        name = signal.Signals(signum).name
+    except ValueError:
+        name = f"signal {signum}"
+    return f"{name} (Ctrl-C)" if signum == signal.SIGINT else name
+
+
+def exit_code(signum: int | None) -> int:
+    """The shell's exit code of a process stopped by ``signum`` (SIGINT when unknown): 128 + n."""
+    return 128 + int(signal.SIGINT if signum is None else signum)
+
+
+class StopRequested(BaseException):
+    """SIGINT or SIGTERM arrived: stop, keep what is written.
+
+    Attributes
+    ----------
+    signum : int
+        The signal's number.
+    """
+
+    def __init__(self, signum: int) -> None:
+        self.signum = int(signum)
+        super().__init__(f"stopped by {signal_label(self.signum)}")
+
+    @property
+    def exit_code(self) -> int:
+        """128 + the signal's number."""
+        return exit_code(self.signum)
+
+
+class StopSignals:
+    """The handler state of :func:`stop_signals` (use that function).
+
+    Attributes
+    ----------
+    signum : int or None
+        The first stop signal received, if any.
+    """
+
+    def __init__(self) -> None:
+        self.signum: int | None = None
+        self._armed = True
+        self._pending = False
+        self._saved: dict[int, Any] = {}
+
+    # -- handlers -----------------------------------------------------------------------
+
+    def _handler(self, signum: int, frame: FrameType | None) -> None:
+        if self.signum is None:
+            self.signum = signum
+        if self._armed:
+            self._pending = False
+            raise StopRequested(signum)
+        self._pending = True
+
+    def install(self) -> None:
+        """Install the handlers over the default ones (main thread only)."""
+        if threading.current_thread() is not threading.main_thread():
+            return
+        defaults = {signal.SIGINT: signal.default_int_handler, signal.SIGTERM: signal.SIG_DFL}
+        for sig in STOP_SIGNALS:
+            current = signal.getsignal(sig)
+            if current is defaults[sig] or current is None:
+                self._saved[sig] = current
+                signal.signal(sig, self._handler)
+
+    def uninstall(self) -> None:
+        """Restore the handlers found by :meth:`install`."""
+        for sig, old in self._saved.items():
+            signal.signal(sig, old if old is not None else signal.SIG_DFL)
+        self._saved.clear()
+
+    # -- regions --------------------------------------------------------------------------
+
+    def raise_pending(self) -> None:
+        """Raise :class:`StopRequested` if a signal came while deferred and was not raised."""
+        if self._pending and self.signum is not None:
+            self._pending = False
+            raise StopRequested(self.signum)
+
+    @contextlib.contextmanager
+    def deferred(self) -> Iterator[None]:
+        """Hold stop signals inside the block; raise a held one when it ends (if the
+        surrounding code is interruptible)."""
+        prev, self._armed = self._armed, False
+        try:
+            yield
+        finally:
+            self._armed = prev
+            if prev:
+                self.raise_pending()
+
+    @contextlib.contextmanager
+    def interruptible(self) -> Iterator[None]:
+        """Let stop signals raise inside the block (a held one at once)."""
+        prev, self._armed = self._armed, True
+        try:
+            self.raise_pending()
+            yield
+        finally:
+            self._armed = prev
+
+
+_ACTIVE: list[StopSignals] = []
+
+
+@contextlib.contextmanager
+def stop_signals() -> Iterator[StopSignals]:
+    """SIGINT and SIGTERM raise :class:`StopRequested` inside the block (see the module notes)."""
+    if _ACTIVE:
+        yield _ACTIVE[-1]
+        return
+    guard = StopSignals()
+    guard.install()
+    _ACTIVE.append(guard)
+    try:
+        yield guard
+    finally:
+        _ACTIVE.pop()
+        guard.uninstall()
