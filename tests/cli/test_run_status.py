@@ -9,6 +9,7 @@ error end in exit code 2 / 1 with the reason, never a traceback.
 
 from __future__ import annotations
 
+import json
 import warnings
 from pathlib import Path
 from types import SimpleNamespace
@@ -153,11 +154,17 @@ def _variant(tmp_path: Path, old: str, new: str) -> Path:
 
 
 def test_a_converged_run_is_complete_and_exits_0(tmp_path: Path, capsys) -> None:
+    # 6.61 s is 100.15 steps of 0.066 s: 100 steps, said on stderr and kept in the file
     out = tmp_path / "ok.nc"
-    assert main(["run", CASE, "-o", str(out), "--duration", "0.198 s", *QUIET]) == 0
+    assert main(["run", CASE, "-o", str(out), "--duration", "6.61 s", *QUIET]) == 0
+    err = capsys.readouterr().err
+    assert "note: --duration: 6.61 s is not a whole number of time steps of 0.066 s: " \
+           "simulating 100 steps, 6.6 s" in err and "all 100 steps converged" in err
     ds = open_result(out)
     assert ds.attrs["status"] == "complete" and ds.attrs["n_unconverged"] == 0
-    assert ds.sizes["time"] == 4 and "all 3 steps converged" in capsys.readouterr().err
+    assert ds.sizes["time"] == 101 and float(ds["time"][-1]) == pytest.approx(6.6)
+    assert json.loads(ds.attrs["settings"])["duration_requested"] == 6.61
+    assert "simulating 100 steps" in ds.attrs["status_message"]
 
 
 def test_an_unconverged_run_says_so_and_exits_3(tmp_path: Path, capsys) -> None:

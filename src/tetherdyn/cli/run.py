@@ -200,6 +200,7 @@ def _run(case: str, output: Path | None, csv_out: Path | None, duration: str | N
          state: dict[str, Any]) -> int:
     """The ``run`` command; returns its exit code."""
     import contextlib
+    import warnings
 
     from tetherdyn.io.csv_export import to_csv
     from tetherdyn.io.errors import CaseError
@@ -211,7 +212,7 @@ def _run(case: str, output: Path | None, csv_out: Path | None, duration: str | N
         prepare_folder,
         same_file,
     )
-    from tetherdyn.io.runner import case_inputs, plan_time
+    from tetherdyn.io.runner import DurationRoundedWarning, case_inputs, plan_time
     from tetherdyn.io.runner import run as run_case
     from tetherdyn.io.signals import exit_code, signal_label
     from tetherdyn.model.result import COMPLETE, FAILED, INTERRUPTED
@@ -243,8 +244,10 @@ def _run(case: str, output: Path | None, csv_out: Path | None, duration: str | N
             state["chunks"] += 1
             bar.update(ch)
 
-        with _Progress(window.duration, progress) as bar:
-            result = run_case(c, duration=window.duration, time_step=window.time_step,
+        with _Progress(window.duration, progress) as bar, warnings.catch_warnings():
+            # the note is printed above; the run records it (status_message, settings)
+            warnings.simplefilter("ignore", DurationRoundedWarning)
+            result = run_case(c, duration=window.requested, time_step=window.time_step,
                               output=out, on_chunk=chunk, overwrite=force)
         state["result"] = result
         typer.echo(f"{out}: {result.status}, {result.n_steps} steps. {result.message}"

@@ -43,8 +43,8 @@ from tetherdyn.model.case import Case
 from tetherdyn.model.result import COMPLETE, FAILED, INTERRUPTED, global_attributes
 from tetherdyn.model.units import TIME, to_si
 
-__all__ = ["DEFAULT_SNAPSHOTS", "DURATION_ROUNDING", "CaseRun", "TimeWindow", "case_inputs",
-           "case_text", "plan_time", "run", "time_window"]
+__all__ = ["DEFAULT_SNAPSHOTS", "DURATION_ROUNDING", "CaseRun", "DurationRoundedWarning",
+           "TimeWindow", "case_inputs", "case_text", "plan_time", "run", "time_window"]
 
 #: Line shapes stored over a run when the case gives no output interval.
 DEFAULT_SNAPSHOTS = 100
@@ -53,6 +53,10 @@ DEFAULT_SNAPSHOTS = 100
 DURATION_ROUNDING = 0.01
 #: A duration within this fraction of a step of a whole number of steps is that number.
 _WHOLE = 1e-6
+
+
+class DurationRoundedWarning(UserWarning):
+    """The duration asked for was rounded to a whole number of time steps."""
 
 
 @dataclass(frozen=True)
@@ -288,7 +292,7 @@ def run(
         window = plan_time(c, _seconds(time_step, "time_step", c),
                            _seconds(duration, "duration", c))
         if window.note:
-            warnings.warn(window.note, UserWarning, stacklevel=2)
+            warnings.warn(window.note, DurationRoundedWarning, stacklevel=3)
         if output is None:
             folder = stack.enter_context(tempfile.TemporaryDirectory(prefix="tetherdyn-"))
             out = Path(folder) / "run.nc"
