@@ -205,8 +205,8 @@ def plan_time(case: Case, time_step: float | None = None, duration: float | None
         lo, hi = math.floor(ratio), math.ceil(ratio)
         raise CaseError([f"{dur_name}: {t_end:g} s: not a whole number of time steps of "
                          f"{step:g} s ({dt_name}): {ratio:.6g} steps; give {lo * step:.6g} s "
-                         f"({lo} steps) or {hi * step:.6g} s ({hi} steps), or another time "
-                         "step"])
+                         f"({lo} step{'s' if lo != 1 else ''}) or {hi * step:.6g} s ({hi} "
+                         "steps), or another time step"])
     note = (f"{dur_name}: {t_end:g} s is not a whole number of time steps of {step:g} s: "
             f"simulating {n} steps, {simulated:.6g} s")
     return TimeWindow(step, n, simulated, t_end, note)
