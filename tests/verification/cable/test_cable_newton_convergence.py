@@ -31,7 +31,10 @@ TOL = 1e-3  # the thesis's Newton tolerance, the default
 
 
 def _copy(x):
-    return tuple(_copy(v) for v in x) if isinstance(x, tuple) else x.copy()
+    if isinstance(x, tuple):  # a named tuple of the kernels keeps its type
+        items = [_copy(v) for v in x]
+        return x._make(items) if hasattr(x, "_make") else tuple(items)
+    return x.copy()
 
 
 def test_converged_step_accelerations_are_within_the_tolerance():
@@ -52,8 +55,8 @@ def test_converged_step_accelerations_are_within_the_tolerance():
         st2, _, _ = line_step(props, envk, tight, tight_work, t, DT, 0.5, 0, anchor, 0, fair,
                               1e-10, 200)
         assert st == 0 and st2 == 0, t
-        worst_a = max(worst_a, float(np.max(np.abs(state.hist[:, 6:9] - tight[0][:, 6:9]))))
-        worst_t = max(worst_t, float(np.max(np.abs(state.ynode[:, 3:6] - tight[1][:, 3:6]))))
+        worst_a = max(worst_a, float(np.max(np.abs(state.hist[:, 6:9] - tight.hist[:, 6:9]))))
+        worst_t = max(worst_t, float(np.max(np.abs(state.ynode[:, 3:6] - tight.ynode[:, 3:6]))))
         state, work = tight, tight_work  # go on from the tightly converged step
     # the stopping rule bounds the last Newton change to tol ACCEL_REF in acceleration (9.8e-3
     # m/s^2); the error left after it is smaller still (measured 8e-4 m/s^2; 0.12 with position
