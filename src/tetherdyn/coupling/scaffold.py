@@ -57,6 +57,9 @@ class CompiledLegs:
     ----------
     legs : numba typed List of :class:`tetherdyn.cable.state.CompiledLeg`
         What the kernels take (one placeholder leg, never read, for a system without legs).
+    items : list of CompiledLeg
+        The same legs (same arrays) as a Python list, for reading them from Python: indexing
+        the typed List from Python compiles its accessor, about 10 s per process.
     n_legs : int
     attachment : (max(n_legs, 1),) int
         Buoy attachment point of each leg.
@@ -73,6 +76,7 @@ class CompiledLegs:
     """
 
     legs: Any
+    items: list[CompiledLeg]
     n_legs: int
     attachment: NDArray[np.int64]
     anchors: NDArray[np.float64]
@@ -85,14 +89,14 @@ class CompiledLegs:
         """Force of each leg on the buoy, -T(L), at the compiled state [N], (max(n, 1), 3)."""
         f = np.zeros((max(self.n_legs, 1), 3))
         for i in range(self.n_legs):
-            f[i] = -self.legs[i].state.ynode[-1, 3:6]
+            f[i] = -self.items[i].state.ynode[-1, 3:6]
         return f
 
     def slack_flags(self) -> NDArray[np.int64]:
         """1 for each leg whose least node tension is below its slack threshold, else 0."""
         slack = np.zeros(max(self.n_legs, 1), dtype=np.int64)
         for i in range(self.n_legs):
-            leg = self.legs[i]
+            leg = self.items[i]
             tmin = np.min(np.linalg.norm(leg.state.ynode[:, 3:6], axis=1))
             slack[i] = 1 if tmin < leg.props.rp[P_TSLACK] else 0
         return slack
@@ -139,7 +143,7 @@ def compile_legs(system: CoupledSystem, env: PackedEnv, points: NDArray[np.float
     for i, leg in enumerate(items):
         shape_s[i, :n_points[i]] = leg.props.sub_s[leg.props.outn]
     return CompiledLegs(
-        legs=_typed_list(items if items else [_placeholder_leg()]), n_legs=n_legs,
+        legs=_typed_list(items if items else [_placeholder_leg()]), items=items, n_legs=n_legs,
         attachment=np.array([lg.attachment for lg in system.legs] or [0], dtype=np.int64),
         anchors=np.array([lg.anchor for lg in system.legs] or [[0.0, 0.0, 0.0]],
                          dtype=np.float64).reshape(-1, 3),

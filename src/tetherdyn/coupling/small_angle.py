@@ -191,7 +191,7 @@ def small_angle_jacobians(system: CoupledSystem, dt: float, *, alpha: float = 0.
     cl = p.legs
     n = max(cl.n_legs, 1)
     for i in range(cl.n_legs):
-        st, bk = cl.legs[i].state, cl.legs[i].backup
+        st, bk = cl.items[i].state, cl.items[i].backup
         bk.hist[:, :] = st.hist
         bk.ynode[:, :] = st.ynode
         bk.yprev[:, :] = st.yprev
