@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 
 from tetherdyn.buoy import time_loop as tl
-from tetherdyn.buoy.params import R_IXX, R_IXY, R_IXZ, R_IYY, R_IYZ, R_IZZ, R_MASS, BuoyParams
+from tetherdyn.buoy.params import BuoyParams
 from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W, N_STATE
 from tetherdyn.errors import InputError
 from tetherdyn.integrate.schemes import scheme_code
@@ -170,13 +170,7 @@ def _resolve(body: Any, env: Any) -> tuple[int, np.ndarray, Any, Any, np.ndarray
     if env is None:
         raise InputError("env", env, "an environment tuple (tetherdyn.waves.field) for a buoy")
     bp = packed_buoy(body)
-    arr = np.zeros(tl.N_BODY)
-    rpar = bp.rpar
-    arr[tl.B_MASS] = rpar[R_MASS]
-    ixx, iyy, izz = rpar[R_IXX], rpar[R_IYY], rpar[R_IZZ]
-    ixy, ixz, iyz = rpar[R_IXY], rpar[R_IXZ], rpar[R_IYZ]
-    arr[tl.B_INERTIA : tl.B_INERTIA + 9] = [ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz]
-    return tl.HYDRO, arr, bp, env, np.ascontiguousarray(bp.attach, dtype=np.float64)
+    return tl.HYDRO, tl.body_array(bp), bp, env, np.ascontiguousarray(bp.attach, dtype=np.float64)
 
 
 @functools.cache

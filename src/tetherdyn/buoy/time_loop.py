@@ -28,6 +28,7 @@ import numpy as np
 from tetherdyn._jit import njit
 from tetherdyn.buoy.added_mass import added_mass_body
 from tetherdyn.buoy.loads import total_loads_into
+from tetherdyn.buoy.params import R_IXX, R_IXY, R_IXZ, R_IYY, R_IYZ, R_IZZ, R_MASS
 from tetherdyn.buoy.rigid_body import (
     I_P,
     I_R,
@@ -58,6 +59,19 @@ FREE, LINEAR, HYDRO = 0, 1, 2
 HEUN, ABM4, RK4 = (int(k) for k in IntegrationScheme)
 
 B_MASS, B_INERTIA, B_ADDED, B_K, B_C, B_X0, N_BODY = 0, 1, 10, 46, 82, 118, 124
+
+
+def body_array(bp):
+    """The body array (N_BODY,) of a packed buoy: mass [kg] at ``B_MASS`` and the inertia
+    tensor about G in body axes [kg m^2], row-major, at ``B_INERTIA``; the rest zero. Its first
+    ``B_ADDED`` entries are the ``[M, I_G]`` the small-angle kernels read."""
+    arr = np.zeros(N_BODY)
+    r = bp.rpar
+    ixx, iyy, izz = r[R_IXX], r[R_IYY], r[R_IZZ]
+    ixy, ixz, iyz = r[R_IXY], r[R_IXZ], r[R_IYZ]
+    arr[B_MASS] = r[R_MASS]
+    arr[B_INERTIA:B_INERTIA + 9] = [ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz]
+    return arr
 
 #: Run status codes (:class:`tetherdyn.enums.StepStatus`).
 OK, NONFINITE, SINGULAR = int(StepStatus.OK), int(StepStatus.NON_FINITE), int(StepStatus.SINGULAR)

@@ -28,14 +28,7 @@ from numpy.typing import NDArray
 
 from tetherdyn.buoy import time_loop as tl
 from tetherdyn.buoy.params import (
-    R_IXX,
-    R_IXY,
-    R_IXZ,
-    R_IYY,
-    R_IYZ,
-    R_IZZ,
     R_MASS,
-    BuoyParams,
     pack_buoy,
 )
 from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W, N_STATE
@@ -143,16 +136,6 @@ def resolve_force_interpolation(name: str, system: CoupledSystem, rho: float) ->
     return "consistent" if legs_mass_ratio(system, rho) > HEAVY_LEGS_RATIO else "tangent"
 
 
-def _body_array(bp: BuoyParams) -> NDArray[np.float64]:
-    arr = np.zeros(tl.N_BODY)
-    rpar = bp.rpar
-    arr[tl.B_MASS] = rpar[R_MASS]
-    ixx, iyy, izz = rpar[R_IXX], rpar[R_IYY], rpar[R_IZZ]
-    ixy, ixz, iyz = rpar[R_IXY], rpar[R_IXZ], rpar[R_IYZ]
-    arr[tl.B_INERTIA:tl.B_INERTIA + 9] = [ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz]
-    return arr
-
-
 def _initial_buoy_state(system: CoupledSystem, initial: Any) -> NDArray[np.float64]:
     y0 = np.zeros(N_STATE)
     if initial is None:
@@ -220,7 +203,7 @@ def run_coupled(  # noqa: PLR0913
     requested = force_interpolation
     force_interpolation = resolve_force_interpolation(requested, system, float(env.rpar[RHO]))
     bp = pack_buoy(system.buoy).bp
-    body = _body_array(bp)
+    body = tl.body_array(bp)
     attach = np.ascontiguousarray(bp.attach, dtype=np.float64)
     n_att = attach.shape[0]
     y = _initial_buoy_state(system, initial)

@@ -35,17 +35,12 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from tetherdyn.buoy.params import (
-    R_IXX,
-    R_IXY,
-    R_IXZ,
-    R_IYY,
-    R_IYZ,
-    R_IZZ,
     R_MASS,
     BuoyParams,
     pack_buoy,
 )
 from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W
+from tetherdyn.buoy.time_loop import B_ADDED, body_array
 from tetherdyn.coupling import small_angle_kernel as S
 from tetherdyn.coupling.records import (
     K_NBAD,
@@ -114,19 +109,12 @@ class _Prepared:
     size: float
 
 
-def _body(bp: BuoyParams) -> NDArray[np.float64]:
-    r = bp.rpar
-    ixx, iyy, izz, ixy, ixz, iyz = (r[R_IXX], r[R_IYY], r[R_IZZ], r[R_IXY], r[R_IXZ],
-                                    r[R_IYZ])
-    return np.array([r[R_MASS], ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz])
-
-
 def _prepare(system: CoupledSystem, dt: float, alpha: float, initial: Any,
              n_segments: int | None = None) -> _Prepared:
     """Pack the buoy, compile the legs at the initial pose, initial X, X', X''."""
     env = system.kernel_env
     bp = pack_buoy(system.buoy).bp
-    body = _body(bp)
+    body = body_array(bp)[:B_ADDED].copy()
     attach = np.ascontiguousarray(bp.attach, dtype=np.float64)
     y = _initial_buoy_state(system, initial)
     x0 = np.zeros(6)
