@@ -156,6 +156,21 @@ def _f(value: float) -> str:
     return repr(float(value))
 
 
+def moordyn_deck_head(ln: LineSpec) -> list[str]:
+    """The LINE TYPES section of a MoorDyn v2 deck for one line type ``line``, and the POINTS
+    section's header."""
+    return [
+        "---------------------- LINE TYPES -----------------------------------",
+        "TypeName  Diam  Mass/m  EA  BA/-zeta  EI  Cd  Ca  CdAx  CaAx",
+        "(name)  (m)  (kg/m)  (N)  (N-s)  (N-m^2)  (-)  (-)  (-)  (-)",
+        f"line  {_f(ln.diameter)}  {_f(ln.mass_per_length)}  {_f(ln.ea)}  {_f(ln.ba)}  0.0  "
+        f"{_f(ln.cdn)}  {_f(ln.can)}  {_f(ln.cdt)}  {_f(ln.cat)}",
+        "---------------------- POINTS ---------------------------------------",
+        "ID  Attachment  X  Y  Z  Mass  Volume  CdA  Ca",
+        "(#)  (-)  (m)  (m)  (m)  (kg)  (m^3)  (m^2)  (-)",
+    ]
+
+
 def write_moordyn_input(path: Path, case: Case, n_segments: int, dt: float,
                         scheme: str = "RK2", thresh_ic: float = 1e-5,
                         tmax_ic: float = 300.0) -> Path:
@@ -165,14 +180,7 @@ def write_moordyn_input(path: Path, case: Case, n_segments: int, dt: float,
     n = len(case.anchors)
     rows = [
         "tetherdyn side-by-side case " + case.name,
-        "---------------------- LINE TYPES -----------------------------------",
-        "TypeName  Diam  Mass/m  EA  BA/-zeta  EI  Cd  Ca  CdAx  CaAx",
-        "(name)  (m)  (kg/m)  (N)  (N-s)  (N-m^2)  (-)  (-)  (-)  (-)",
-        f"line  {_f(ln.diameter)}  {_f(ln.mass_per_length)}  {_f(ln.ea)}  {_f(ln.ba)}  0.0  "
-        f"{_f(ln.cdn)}  {_f(ln.can)}  {_f(ln.cdt)}  {_f(ln.cat)}",
-        "---------------------- POINTS ---------------------------------------",
-        "ID  Attachment  X  Y  Z  Mass  Volume  CdA  Ca",
-        "(#)  (-)  (m)  (m)  (m)  (kg)  (m^3)  (m^2)  (-)",
+        *moordyn_deck_head(ln),
     ]
     x0 = case.fairlead(0.0)
     for i in range(n):

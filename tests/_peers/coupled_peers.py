@@ -47,7 +47,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from .cable_peers import RHO, G, LineSpec, _f, _quiet, tetherdyn_line
+from .cable_peers import RHO, G, LineSpec, _f, _quiet, moordyn_deck_head, tetherdyn_line
 from .coupling_cases import submerged_sphere
 
 
@@ -191,14 +191,7 @@ def write_moordyn(folder: Path, case: BuoyCase, start: NDArray[np.float64], n_se
     cda = case.cd * math.pi * case.radius**2
     rows = [
         "tetherdyn coupled side-by-side: submerged sphere in current",
-        "---------------------- LINE TYPES -----------------------------------",
-        "TypeName  Diam  Mass/m  EA  BA/-zeta  EI  Cd  Ca  CdAx  CaAx",
-        "(name)  (m)  (kg/m)  (N)  (N-s)  (N-m^2)  (-)  (-)  (-)  (-)",
-        f"line  {_f(ln.diameter)}  {_f(ln.mass_per_length)}  {_f(ln.ea)}  {_f(ln.ba)}  0.0  "
-        f"{_f(ln.cdn)}  {_f(ln.can)}  {_f(ln.cdt)}  {_f(ln.cat)}",
-        "---------------------- POINTS ---------------------------------------",
-        "ID  Attachment  X  Y  Z  Mass  Volume  CdA  Ca",
-        "(#)  (-)  (m)  (m)  (m)  (kg)  (m^3)  (m^2)  (-)",
+        *moordyn_deck_head(ln),
         f"1  Fixed  {_f(a[0])}  {_f(a[1])}  {_f(a[2])}  0  0  0  0",
         (f"2  Coupled  {_f(start[0])}  {_f(start[1])}  {_f(start[2])}  0  0  0  0"
          if coupled else

@@ -25,12 +25,10 @@ import json
 import math
 import os
 import re
-import signal
 import time
 import unicodedata
 from collections import Counter
 from collections.abc import Iterator
-from contextlib import contextmanager
 from dataclasses import dataclass
 from datetime import timedelta
 from pathlib import Path
@@ -40,6 +38,7 @@ import pytest
 import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from tests._peers.time_limit import Hang, time_limit
 
 from tetherdyn.errors import InputError
 from tetherdyn.io.case import example_names, example_path, load_case
@@ -254,24 +253,6 @@ def mutations(draw: Any) -> Mutation:
     return Mutation(name, "key", _splice(text, span, new), new, "same")
 
 
-class _Hang(Exception):
-    """A case ran past :data:`HARD_LIMIT`."""
-
-
-@contextmanager
-def _alarm(seconds: float) -> Iterator[None]:
-    def fire(signum: int, frame: Any) -> None:
-        raise _Hang(f"still running after {seconds} s")
-
-    old = signal.signal(signal.SIGALRM, fire)
-    signal.setitimer(signal.ITIMER_REAL, seconds)
-    try:
-        yield
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, old)
-
-
 def _load(folder: Path, example: str, text: str) -> Any:
     """Load ``text`` as the file ``<example>.yaml`` in ``folder`` (so a record file resolves)."""
     path = folder / f"{example}.yaml"
@@ -296,11 +277,11 @@ def classify(m: Mutation, folder: Path) -> tuple[str, float, str]:
     """
     t0 = time.perf_counter()
     try:
-        with _alarm(HARD_LIMIT):
+        with time_limit(HARD_LIMIT):
             case = _load(folder, m.example, m.text)
     except InputError:
         kind, detail, case = "clean_error", "", None
-    except _Hang as exc:
+    except Hang as exc:
         return "hang", time.perf_counter() - t0, str(exc)
     except Exception as exc:  # what the test looks for
         return "traceback", time.perf_counter() - t0, f"{type(exc).__name__}: {exc}"[:300]
@@ -313,7 +294,7 @@ def classify(m: Mutation, folder: Path) -> tuple[str, float, str]:
         if m.equivalent is None:
             return "silent_change", elapsed, f"accepted {m.value!r} ({m.family})"
         try:
-            with _alarm(HARD_LIMIT):
+            with time_limit(HARD_LIMIT):
                 ref = _load(folder, m.example, m.equivalent)
         except InputError:
             return "silent_change", elapsed, f"{m.value!r} accepted, its ASCII form is not"

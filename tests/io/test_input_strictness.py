@@ -10,15 +10,14 @@ example, common unit strings, and the YAML 1.2 reading of numbers (``017`` is 17
 from __future__ import annotations
 
 import math
-import signal
 import time
-from collections.abc import Callable, Iterator
-from contextlib import contextmanager
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
 from pydantic_core import PydanticCustomError
+from tests._peers.time_limit import time_limit
 
 from tetherdyn.cli.main import main
 from tetherdyn.io.case import CaseError, example_names, example_path, load_case
@@ -55,26 +54,6 @@ def line_of(start: str, text: str = BASE) -> int:
 ENV_LINE, DEPTH_LINE = line_of("environment:"), line_of("  depth:")
 END_LINE = BASE.count("\n") + 1
 POSITION_LINE = line_of("      position: [0, 0, -10.3]")
-
-
-class _Hang(Exception):
-    """The code under test ran past the time bound."""
-
-
-@contextmanager
-def time_limit(seconds: float) -> Iterator[None]:
-    """Raise :class:`_Hang` in the code under test after ``seconds`` (a hang fails, not blocks)."""
-
-    def _alarm(signum, frame):
-        raise _Hang(f"still running after {seconds} s")
-
-    old = signal.signal(signal.SIGALRM, _alarm)
-    signal.setitimer(signal.ITIMER_REAL, seconds)
-    try:
-        yield
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, old)
 
 
 def sub(old: str, new: str, text: str = BASE) -> str:
