@@ -1,14 +1,19 @@
-"""Helpers shared by the command modules: loading a case given as a path or example name."""
+"""Helpers shared by the command modules: loading a case given as a path or example name.
+
+Like the command modules, this one imports the case machinery (pydantic, pint, the physics) in
+the functions that use it, so that ``tetherdyn --help`` loads none of it.
+"""
 
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import typer
 
-from tetherdyn.io.case import load_case, resolve_case_path
-from tetherdyn.model.case import Case
-from tetherdyn.model.units import Dimension, to_si
+if TYPE_CHECKING:  # pragma: no cover
+    from tetherdyn.model.case import Case
+    from tetherdyn.model.units import Dimension
 
 #: Exit code for invalid input (case file, options).
 EXIT_INPUT = 2
@@ -18,6 +23,8 @@ CASE_HELP = "Case file (YAML), or the name of a bundled example (see `tetherdyn 
 
 def load(case: str) -> Case:
     """Load ``case`` (a path, or a bundled example's name); errors raise ``CaseError``."""
+    from tetherdyn.io.case import load_case, resolve_case_path
+
     return load_case(resolve_case_path(case))
 
 
@@ -26,6 +33,7 @@ def quantity_option(text: str, dim: Dimension, system: str, option: str) -> floa
     from pydantic_core import PydanticCustomError
 
     from tetherdyn.io.errors import CaseError
+    from tetherdyn.model.units import to_si
 
     try:
         value: float | str = float(text)

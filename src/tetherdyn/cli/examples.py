@@ -8,10 +8,10 @@ from typing import Annotated
 
 import typer
 
-from tetherdyn.io.case import example_names, example_path, read_case_data
-
 
 def _describe(name: str) -> str:
+    from tetherdyn.io.case import example_path, read_case_data
+
     data = read_case_data(example_path(name))
     text = data.get("description", "") if isinstance(data, dict) else ""
     return " ".join(str(text).split())[:90]
@@ -25,6 +25,8 @@ def example(
     = False,
 ) -> None:
     """List the bundled example cases, or copy one (or all) into DIRECTORY."""
+    from tetherdyn.io.case import example_names, example_path, read_case_data
+
     if name == "list":
         for n in example_names():
             typer.echo(f"{n:34s} {_describe(n)}")

@@ -2,39 +2,103 @@
 
 One module per command (group) in :mod:`tetherdyn.cli`, each with a ``register(app)`` function;
 to add a command (``run``, ``statics``, ``plot``, ``sweep``), write ``cli/<name>.py`` with its
-function and ``register``, and add the module to :data:`COMMANDS`. Input errors
+function and ``register``, and add it to :data:`COMMANDS` with the first paragraph of its
+docstring (a test checks that the two agree). Input errors
 (:class:`tetherdyn.errors.InputError`, including :class:`~tetherdyn.io.errors.CaseError`) are
 printed to stderr without a traceback and give exit code 2. SIGINT (Ctrl-C) and SIGTERM stop
 any command with a message and exit code 128 + the signal's number (130, 143), never a
 traceback (:mod:`tetherdyn.io.signals`; ``tetherdyn run`` closes its file first).
+
+Start-up is kept short: a command's module is imported only when that command runs (or its
+``--help`` is asked for), and the command modules import NumPy, pydantic, Numba and the physics
+inside their functions, so ``tetherdyn --help`` and ``tetherdyn --version`` load none of them.
 """
 
 from __future__ import annotations
 
 import importlib
 from collections.abc import Sequence
-from typing import Annotated
+from typing import Annotated, Any
 
 import typer
+from typer.core import TyperGroup
 
-from tetherdyn import __version__
 from tetherdyn.cli._common import EXIT_INPUT, echo_err
 from tetherdyn.errors import InputError
 
-#: Command modules, each with ``register(app)``; order = order in ``--help``.
-COMMANDS: tuple[str, ...] = ("check", "statics", "run", "plot", "waves", "schema", "examples")
+#: Command name -> (its module in :mod:`tetherdyn.cli`, the first paragraph of its docstring,
+#: which ``tetherdyn --help`` shortens into the command list); order = order in ``--help``.
+COMMANDS: dict[str, tuple[str, str]] = {
+    "check": ("check", "Validate CASE (schema, units, ranges, wave model) and print it resolved "
+                       "in SI."),
+    "statics": ("statics", "Static equilibrium of each line: end forces, touchdown, shape (buoy "
+                           "held at its initial position)."),
+    "run": ("run", "Run the coupled buoy-mooring simulation of CASE, writing results as it "
+                   "goes."),
+    "plot": ("plot", "Write time histories, line-shape snapshots and response spectra of RESULT "
+                     "(PNG)."),
+    "waves": ("waves", "Elevation, fluid velocity and acceleration at a point, and the "
+                       "elevation spectrum."),
+    "schema": ("schema", "Print the JSON Schema of case files (for editors and validators)."),
+    "example": ("examples", "List the bundled example cases, or copy one (or all) into "
+                            "DIRECTORY."),
+}
+
+
+def load_command(name: str) -> typer.core.TyperCommand:
+    """The click command ``name``, built by importing its module and calling ``register``."""
+    module, _ = COMMANDS[name]
+    sub = typer.Typer(add_completion=False, pretty_exceptions_enable=False,
+                      rich_markup_mode=None)
+    importlib.import_module(f"tetherdyn.cli.{module}").register(sub)
+    cmd = typer.main.get_command(sub)
+    assert isinstance(cmd, typer.core.TyperCommand)
+    return cmd
+
+
+class _Listed(typer.core.TyperCommand):
+    """A command's place in ``tetherdyn --help`` before its module is imported."""
+
+    def __init__(self, name: str) -> None:
+        super().__init__(name=name, help=COMMANDS[name][1], callback=None)
+
+
+class _LazyGroup(TyperGroup):
+    """The top-level group: each command is imported when it is looked up to run."""
+
+    def __init__(self, **attrs: Any) -> None:
+        super().__init__(**attrs)
+        for name in COMMANDS:
+            self.commands.setdefault(name, _Listed(name))
+        self._listing = False
+
+    def get_command(self, ctx: Any, cmd_name: str) -> Any:
+        cmd = self.commands.get(cmd_name)
+        if isinstance(cmd, _Listed) and not self._listing:
+            cmd = self.commands[cmd_name] = load_command(cmd_name)
+        return cmd
+
+    def format_commands(self, ctx: Any, formatter: Any) -> None:
+        self._listing = True  # the list shows the help in COMMANDS: no module imported
+        try:
+            super().format_commands(ctx, formatter)
+        finally:
+            self._listing = False
 
 
 def _version(value: bool) -> None:
     if value:
+        from tetherdyn import __version__
+
         typer.echo(f"tetherdyn {__version__}")
         raise typer.Exit(0)
 
 
 def make_app() -> typer.Typer:
-    """The typer application with every command registered."""
-    app = typer.Typer(name="tetherdyn", no_args_is_help=True, add_completion=False,
-                      pretty_exceptions_enable=False, rich_markup_mode=None,
+    """The typer application; its commands are imported when they run."""
+    app = typer.Typer(name="tetherdyn", cls=_LazyGroup, no_args_is_help=True,
+                      add_completion=False, pretty_exceptions_enable=False,
+                      rich_markup_mode=None,
                       help="Coupled dynamics of tethered buoys and mooring lines in waves and "
                            "currents.")
 
@@ -45,8 +109,6 @@ def make_app() -> typer.Typer:
     ) -> None:
         """tetherdyn: tethered buoys and mooring lines in waves and currents."""
 
-    for name in COMMANDS:
-        importlib.import_module(f"tetherdyn.cli.{name}").register(app)
     return app
 
 

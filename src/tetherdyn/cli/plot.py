@@ -15,7 +15,6 @@ from typing import Annotated
 import typer
 
 from tetherdyn.cli._common import echo_err
-from tetherdyn.io.errors import CaseError
 
 
 def plot(
@@ -25,6 +24,7 @@ def plot(
     = None,
 ) -> None:
     """Write time histories, line-shape snapshots and response spectra of RESULT (PNG)."""
+    from tetherdyn.io.errors import CaseError
     from tetherdyn.io.netcdf import InterruptedResultWarning, open_result
     from tetherdyn.plotting.results import save_result_figures
 

@@ -23,13 +23,14 @@ from __future__ import annotations
 
 import time
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
 from tetherdyn.cli._common import CASE_HELP, EXIT_INPUT, echo_err, load, quantity_option
-from tetherdyn.model.case import Case
-from tetherdyn.model.units import TIME
+
+if TYPE_CHECKING:  # pragma: no cover
+    from tetherdyn.model.case import Case
 
 EXIT_OK, EXIT_FAILED, EXIT_UNCONVERGED = 0, 1, 3
 #: SIGINT (Ctrl-C); SIGTERM gives 143 (128 + the signal's number).
@@ -216,6 +217,7 @@ def _run(case: str, output: Path | None, csv_out: Path | None, duration: str | N
     from tetherdyn.io.runner import run as run_case
     from tetherdyn.io.signals import exit_code, signal_label
     from tetherdyn.model.result import COMPLETE, FAILED, INTERRUPTED
+    from tetherdyn.model.units import TIME
 
     c = load(case)
     step = quantity_option(dt, TIME, c.units, "--dt") if dt is not None else None

@@ -9,7 +9,6 @@ from typing import Annotated
 import typer
 
 from tetherdyn.cli._common import ensure_parent
-from tetherdyn.io.schema import case_json_schema
 
 
 def schema(
@@ -17,6 +16,8 @@ def schema(
                                                 help="Write to FILE instead of stdout.")] = None,
 ) -> None:
     """Print the JSON Schema of case files (for editors and validators)."""
+    from tetherdyn.io.schema import case_json_schema
+
     text = json.dumps(case_json_schema(), indent=2) + "\n"
     if output is None:
         typer.echo(text, nl=False)

@@ -17,20 +17,18 @@ import csv
 import math
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
-import numpy as np
 import typer
 
-from tetherdyn.cable import LineStatics, solve_line_statics
 from tetherdyn.cli._common import CASE_HELP, echo_err, ensure_parent, load
-from tetherdyn.errors import InputError
-from tetherdyn.io.case import build_environment
-from tetherdyn.io.errors import CaseError
-from tetherdyn.model.case import Case
-from tetherdyn.model.checks import format_input_error
-from tetherdyn.model.compile import CompiledLine, compile_lines, compile_seabed, compile_solver
-from tetherdyn.model.units import FORCE, LENGTH, to_si
+
+if TYPE_CHECKING:  # pragma: no cover
+    import numpy as np
+
+    from tetherdyn.cable import LineStatics
+    from tetherdyn.model.case import Case
+    from tetherdyn.model.compile import CompiledLine
 
 #: Exit code when a line's statics does not converge.
 EXIT_NOT_CONVERGED = 1
@@ -63,6 +61,13 @@ def solve_statics(case: Case) -> list[LineResult]:
     CaseError
         A physics input error, with the line's key path (``lines[0].length: ...``).
     """
+    from tetherdyn.cable import solve_line_statics
+    from tetherdyn.errors import InputError
+    from tetherdyn.io.case import build_environment
+    from tetherdyn.io.errors import CaseError
+    from tetherdyn.model.checks import format_input_error
+    from tetherdyn.model.compile import compile_lines, compile_seabed, compile_solver
+
     env = build_environment(case)
     seabed = compile_seabed(case)
     settings = compile_solver(case)
@@ -104,6 +109,8 @@ def _end_lines(label: str, f: np.ndarray, t: float, us: bool, n_per_lbf: float) 
 
 def touchdown_point(st: LineStatics) -> np.ndarray | None:
     """Position [m] at the touchdown arc length (``None`` if the line does not touch down)."""
+    import numpy as np
+
     if not math.isfinite(st.touchdown_s):
         return None
     s = st.node_s if st.node_s.size else st.s
@@ -113,6 +120,10 @@ def touchdown_point(st: LineStatics) -> np.ndarray | None:
 
 def report(case: Case, results: list[LineResult]) -> str:
     """The text ``tetherdyn statics`` prints."""
+    import numpy as np
+
+    from tetherdyn.model.units import FORCE, LENGTH, to_si
+
     us = case.units == "US"
     n_per_lbf, m_per_ft = to_si(1.0, FORCE, "US"), to_si(1.0, LENGTH, "US")
     out = [f"case: {case.name or (case.source.stem if case.source else '')}  "
@@ -165,6 +176,8 @@ def statics(
 ) -> None:
     """Static equilibrium of each line: end forces, touchdown, shape (buoy held at its initial
     position)."""
+    from tetherdyn.io.errors import CaseError
+
     c = load(case)
     if not c.lines:
         raise CaseError(["lines: []: the case has no lines to solve"],

@@ -4,31 +4,30 @@ from __future__ import annotations
 
 import csv
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
-import numpy as np
 import typer
 
-from tetherdyn.analysis.spectra import Spectrum
-from tetherdyn.analysis.wave_point import WavePointSeries, elevation_spectrum, sample_point
 from tetherdyn.cli._common import CASE_HELP, ensure_parent, load, quantity_option
-from tetherdyn.io.case import build_environment
-from tetherdyn.io.errors import CaseError
-from tetherdyn.model.case import Case
-from tetherdyn.model.environment import (
-    AiryWaves,
-    JonswapSea,
-    PiersonMoskowitzSea,
-    Stokes5Waves,
-    StreamFunctionWaves,
-)
-from tetherdyn.model.units import LENGTH, TIME
+
+if TYPE_CHECKING:  # pragma: no cover
+    from tetherdyn.analysis.spectra import Spectrum
+    from tetherdyn.analysis.wave_point import WavePointSeries
+    from tetherdyn.model.case import Case
 
 #: Samples per characteristic wave period for the default time step.
 SAMPLES_PER_PERIOD = 40
 
 
 def _period(case: Case) -> float | None:
+    from tetherdyn.model.environment import (
+        AiryWaves,
+        JonswapSea,
+        PiersonMoskowitzSea,
+        Stokes5Waves,
+        StreamFunctionWaves,
+    )
+
     w = case.environment.waves
     if isinstance(w, AiryWaves | StreamFunctionWaves | Stokes5Waves):
         return w.period
@@ -38,6 +37,9 @@ def _period(case: Case) -> float | None:
 
 
 def _point(text: str, system: str) -> tuple[float, float, float]:
+    from tetherdyn.io.errors import CaseError
+    from tetherdyn.model.units import LENGTH
+
     parts = [p.strip() for p in text.split(",")]
     if len(parts) != 3:
         raise CaseError([f"--at: {text!r}: expected three comma-separated coordinates X,Y,Z "
@@ -60,6 +62,8 @@ def write_csv(path: Path, s: WavePointSeries) -> None:
 
 def summary(case: Case, s: WavePointSeries, spec: Spectrum | None, start: float) -> str:
     """A few lines: Hs from m0, Tp, max/min elevation after ``start``."""
+    import numpy as np
+
     keep = s.time >= start
     eta = s.elevation[keep] if np.any(keep) else s.elevation
     speed = np.linalg.norm(s.velocity[keep] if np.any(keep) else s.velocity, axis=1)
@@ -87,6 +91,13 @@ def waves(
     = None,
 ) -> None:
     """Elevation, fluid velocity and acceleration at a point, and the elevation spectrum."""
+    import numpy as np
+
+    from tetherdyn.analysis.wave_point import elevation_spectrum, sample_point
+    from tetherdyn.io.case import build_environment
+    from tetherdyn.io.errors import CaseError
+    from tetherdyn.model.units import TIME
+
     c = load(case)
     env = build_environment(c)
     point = _point(at, c.units)
