@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import jsonschema
 
 from tetherdyn.io.docgen import input_reference
-from tetherdyn.io.schema import case_json_schema
+from tetherdyn.io.schema import case_json_schema, model_schema, packaged_model_schema
 from tetherdyn.model.environment import CURRENT_KINDS, WAVE_KINDS
 
 DOCS = Path(__file__).resolve().parents[2] / "docs" / "input-reference.md"
@@ -19,6 +20,12 @@ def test_schema_is_draft_2020_12_and_lists_every_kind():
     text = str(schema)
     for kind in WAVE_KINDS + CURRENT_KINDS:
         assert f"'{kind}'" in text
+
+
+def test_packaged_schema_is_the_models_schema():
+    # src/tetherdyn/io/case.schema.json is the output of `python -m tetherdyn.io.schema`;
+    # regenerate it when the models change.
+    assert json.dumps(packaged_model_schema()) == json.dumps(model_schema())  # keys in order
 
 
 def test_schema_accepts_unit_strings_and_numbers():
