@@ -422,9 +422,40 @@ def _strict_registry() -> Any:
                 parse_quantity(input_string)
             return super().parse_expression(input_string, case_sensitive, **values)
 
-    reg = StrictUnitRegistry()
+    folder = registry_cache_folder()
+    reg = None
+    if folder is not None:
+        try:
+            reg = StrictUnitRegistry(cache_folder=folder)
+        except Exception:  # a cache file half written by a process beside this one, or damaged
+            import shutil
+
+            shutil.rmtree(folder, ignore_errors=True)  # written anew by the next process
+    if reg is None:
+        reg = StrictUnitRegistry()
     reg._strict = True  # after the definitions are read
     return reg
+
+
+def registry_cache_folder() -> Any:
+    """Where pint keeps its parsed unit definitions for the next process, or ``None``.
+
+    Reading pint's definition files takes about 0.35 s; the parsed definitions, pickled in
+    ``<user cache>/tetherdyn/pint`` (``$XDG_CACHE_HOME/tetherdyn/pint``, by default
+    ``~/.cache/tetherdyn/pint`` on Linux), load in 0.03 s. pint names each file by a hash of
+    the definitions and its own version, so an upgrade writes new ones. ``None`` (no cache) when
+    the folder cannot be created or written.
+    """
+    import os
+
+    import platformdirs
+
+    folder = platformdirs.user_cache_path("tetherdyn", appauthor=False) / "pint"
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError:
+        return None
+    return folder if os.access(folder, os.W_OK) else None
 
 
 @dataclass(frozen=True)
