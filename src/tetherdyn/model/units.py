@@ -444,12 +444,14 @@ def registry_cache_folder() -> Any:
     ``<user cache>/tetherdyn/pint`` (``$XDG_CACHE_HOME/tetherdyn/pint``, by default
     ``~/.cache/tetherdyn/pint`` on Linux), load in 0.03 s. pint names each file by a hash of
     the definitions and its own version, so an upgrade writes new ones. ``None`` (no cache) when
-    the folder cannot be created or written.
+    the folder cannot be created or written, or without ``platformdirs``.
     """
     import os
 
-    import platformdirs
-
+    try:
+        import platformdirs  # a dependency of pint since 0.24
+    except ImportError:  # pragma: no cover
+        return None
     folder = platformdirs.user_cache_path("tetherdyn", appauthor=False) / "pint"
     try:
         folder.mkdir(parents=True, exist_ok=True)
