@@ -1,0 +1,91 @@
+"""Start-up time of the command line. Run ``python benchmarks/bench_cli.py``.
+
+Each command runs as a whole process (``python -m tetherdyn.cli.main ...``, what the
+``tetherdyn`` script runs; output thrown away), once to warm the disk caches and the caches of
+compiled kernels and unit definitions, then ``--runs`` times; the table gives the median,
+minimum and maximum wall time [s] and which of Numba, SciPy, pint, pydantic and NumPy the
+process imported (read from ``sys.modules`` at exit, in one more run). ``--src DIR`` runs the commands
+against another source tree (``DIR`` first on ``PYTHONPATH``, e.g. an export of an older
+commit: ``git archive <commit> src | tar -x -C /tmp/old``), for a before/after comparison.
+
+The commands are those a user types before any simulation: ``--help``, ``--version``,
+``schema`` and ``check`` of two bundled cases (a stream-function wave, whose check solves the
+wave, and the three-leg buoy in a JONSWAP sea).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import subprocess
+import sys
+import time
+
+#: (label, arguments of ``tetherdyn``).
+COMMANDS: list[tuple[str, list[str]]] = [
+    ("tetherdyn --help", ["--help"]),
+    ("tetherdyn --version", ["--version"]),
+    ("tetherdyn schema", ["schema"]),
+    ("tetherdyn check osu_sphere_test5", ["check", "osu_sphere_test5"]),
+    ("tetherdyn check three_leg_buoy_jonswap_current",
+     ["check", "three_leg_buoy_jonswap_current"]),
+]
+
+#: Runs ``tetherdyn`` in-process, then says which heavy libraries it loaded (stderr, last line).
+_PROBE = ("import sys\n"
+          "from tetherdyn.cli.main import main\n"
+          "code = main(sys.argv[1:])\n"
+          "heavy = [m for m in ('numba', 'scipy', 'pint', 'pydantic', 'numpy') "
+          "if m in sys.modules]\n"
+          "print('loaded: ' + (' '.join(heavy) or '-'), file=sys.stderr)\n"
+          "raise SystemExit(code)\n")
+
+
+def _env(src: str | None) -> dict[str, str]:
+    env = dict(os.environ)
+    if src:
+        env["PYTHONPATH"] = os.pathsep.join([src, *filter(None, [env.get("PYTHONPATH")])])
+    return env
+
+
+def wall_times(args: list[str], runs: int, src: str | None) -> list[float]:
+    """Wall times [s] of ``runs`` runs of ``tetherdyn ARGS`` after one warm-up."""
+    cmd = [sys.executable, "-m", "tetherdyn.cli.main", *args]
+    env = _env(src)
+    out = []
+    for i in range(runs + 1):
+        t0 = time.perf_counter()
+        subprocess.run(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                       check=False)
+        if i:
+            out.append(time.perf_counter() - t0)
+    return out
+
+
+def loaded(args: list[str], src: str | None) -> str:
+    """The heavy libraries the command imports."""
+    p = subprocess.run([sys.executable, "-c", _PROBE, *args], env=_env(src),
+                       capture_output=True, text=True, check=False)
+    last = p.stderr.strip().splitlines()[-1:] or [""]
+    return last[0].removeprefix("loaded: ")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--runs", type=int, default=7, help="timed runs of each command (7)")
+    ap.add_argument("--src", help="source tree to run instead of the installed one")
+    ns = ap.parse_args()
+    print(f"python {sys.version.split()[0]}, {os.cpu_count()} CPUs; "
+          f"{ns.runs} runs after a warm-up; wall seconds"
+          + (f"; sources: {ns.src}" if ns.src else ""))
+    print(f"| {'command':48s} | median |   min |   max | imports |")
+    print(f"|{'-' * 50}|-------:|------:|------:|---------|")
+    for label, args in COMMANDS:
+        t = wall_times(args, ns.runs, ns.src)
+        print(f"| {label:48s} | {statistics.median(t):6.3f} | {min(t):5.3f} | {max(t):5.3f} "
+              f"| {loaded(args, ns.src)} |", flush=True)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,68 @@
+"""The command line starts without the physics: what each command imports, not how long it takes.
+
+``tetherdyn --help`` and ``--version`` must not load NumPy, Numba, SciPy, pint or pydantic, and
+a command's module is imported only when that command runs (``benchmarks/bench_cli.py`` times
+the start-up).
+"""
+
+from __future__ import annotations
+
+import inspect
+import json
+import subprocess
+import sys
+
+import pytest
+
+from tetherdyn.cli.main import COMMANDS, _Listed, load_command
+
+#: Runs ``tetherdyn ARGS`` in a fresh interpreter and prints the modules it imported (JSON).
+_PROBE = """\
+import json, sys
+from tetherdyn.cli.main import main
+code = main(sys.argv[1:])
+print(json.dumps(sorted(sys.modules)), file=sys.stderr)
+"""
+
+HEAVY = ("numpy", "numba", "scipy", "pint", "pydantic", "yaml", "rich", "xarray", "matplotlib")
+
+
+def _modules(*args: str) -> set[str]:
+    p = subprocess.run([sys.executable, "-c", _PROBE, *args], capture_output=True, text=True,
+                       timeout=120, check=False)
+    return set(json.loads(p.stderr.strip().splitlines()[-1]))
+
+
+def _top(modules: set[str]) -> set[str]:
+    return {m.split(".")[0] for m in modules}
+
+
+@pytest.mark.parametrize("args", [["--help"], ["--version"], []])
+def test_help_and_version_load_no_physics(args: list[str]):
+    mods = _modules(*args)
+    assert not _top(mods) & set(HEAVY)
+    assert not {m for m in mods if m.startswith("tetherdyn.")} - {
+        "tetherdyn.cli", "tetherdyn.cli.main", "tetherdyn.cli._common", "tetherdyn.errors",
+        "tetherdyn.io", "tetherdyn.io.signals"}
+
+
+def test_a_command_imports_its_own_module_only():
+    mods = _modules("schema", "-o", "/dev/null")
+    assert "tetherdyn.cli.schema" in mods
+    others = {f"tetherdyn.cli.{m}" for m, _ in COMMANDS.values()} - {"tetherdyn.cli.schema"}
+    assert mods.isdisjoint(others)
+    assert not _top(mods) & {"numpy", "numba", "scipy", "pint"}  # the schema ships as data
+
+
+@pytest.mark.parametrize("name", list(COMMANDS))
+def test_listed_help_is_the_commands_docstring(name: str):
+    # `tetherdyn --help` lists COMMANDS' text without importing the modules: it must be the
+    # first paragraph of the command's docstring, at any width
+    cmd = load_command(name)
+    assert cmd.name == name
+    assert cmd.callback is not None
+    doc = inspect.cleandoc(cmd.callback.__doc__ or "").split("\n\n")[0]
+    assert " ".join(COMMANDS[name][1].split()) == " ".join(doc.split())
+    listed = _Listed(name)
+    for limit in (30, 45, 80, 200):
+        assert listed.get_short_help_str(limit) == cmd.get_short_help_str(limit)
