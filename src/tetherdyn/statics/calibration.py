@@ -16,13 +16,13 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass
-from typing import Any
 
 from scipy.optimize import brentq
 
 from tetherdyn.cable.properties import ElasticLaw, LineType, PolynomialLaw
 from tetherdyn.errors import ConvergenceError, InputError
 from tetherdyn.statics.equilibrium import SystemEquilibrium, solve_equilibrium
+from tetherdyn.statics.protocols import MooredBuoy
 
 __all__ = ["Calibration", "calibrate"]
 
@@ -45,7 +45,7 @@ class Calibration:
     warnings : list of str
     """
 
-    system: Any
+    system: MooredBuoy
     equilibrium: SystemEquilibrium
     leg: int
     parameter: str
@@ -72,7 +72,7 @@ def _with_stiffness(line_type: LineType, value: float) -> LineType:
 
 
 def calibrate(
-    system: Any,
+    system: MooredBuoy,
     *,
     pretension: float | None = None,
     draft: float | None = None,
@@ -84,8 +84,9 @@ def calibrate(
 
     Parameters
     ----------
-    system : CoupledSystem
-        The moored buoy (:class:`tetherdyn.coupling.CoupledSystem`).
+    system : MooredBuoy
+        The moored buoy: a :class:`tetherdyn.coupling.CoupledSystem`
+        (:class:`~tetherdyn.statics.protocols.MooredBuoy` names what is read).
     pretension : float or None
         Target tension magnitude at the buoy end of leg ``leg`` [N].
     draft : float or None
@@ -122,7 +123,7 @@ def calibrate(
         raise InputError(f"legs[{leg}].line_type.law", type(lt.law).__name__,
                          "an ElasticLaw or PolynomialLaw (c1 / EA is calibrated)")
 
-    def build(f: float) -> Any:
+    def build(f: float) -> MooredBuoy:
         legs = list(system.legs)
         legs[leg] = dataclasses.replace(legs[leg], line_type=_with_stiffness(lt, f * orig))
         return dataclasses.replace(system, legs=legs)

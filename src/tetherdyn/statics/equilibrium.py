@@ -25,7 +25,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -34,12 +33,14 @@ from tetherdyn.buoy.geometry import wetted_volume
 from tetherdyn.buoy.loads import total_loads
 from tetherdyn.buoy.params import BuoyParams, pack_buoy
 from tetherdyn.buoy.rigid_body import I_P, I_R, N_STATE
+from tetherdyn.buoy.spec import BuoySpec
 from tetherdyn.cable.ends import FixedEnd
 from tetherdyn.cable.results import LineStatics
 from tetherdyn.cable.statics import solve_line_statics, static_env
 from tetherdyn.errors import ConvergenceError, InputError
 from tetherdyn.kinematics.euler_parameters import multiply, rotation_matrix
 from tetherdyn.kinematics.orientation import quaternion_from_rotation_vector
+from tetherdyn.statics.protocols import MooredBuoy
 from tetherdyn.waves.field import DEPTH, RHO, G, PackedEnv
 
 __all__ = ["SystemEquilibrium", "check_floats", "solve_equilibrium"]
@@ -85,7 +86,8 @@ def _pose(x: NDArray[np.float64], p0: NDArray[np.float64]) -> tuple[NDArray, NDA
     return x[0:3].copy(), q / np.linalg.norm(q)
 
 
-def leg_statics(system: Any, r: NDArray, q: NDArray, tol: float = 1e-10) -> list[LineStatics]:
+def leg_statics(system: MooredBuoy, r: NDArray, q: NDArray, tol: float = 1e-10
+                ) -> list[LineStatics]:
     """Statics of every leg of ``system`` for the buoy pose (r [m], q [-])."""
     from tetherdyn.cable.ends import ExternalEnd
 
@@ -102,7 +104,7 @@ def leg_statics(system: Any, r: NDArray, q: NDArray, tol: float = 1e-10) -> list
     return out
 
 
-def net_load(system: Any, bp: BuoyParams, env_s: PackedEnv, r: NDArray, q: NDArray
+def net_load(system: MooredBuoy, bp: BuoyParams, env_s: PackedEnv, r: NDArray, q: NDArray
              ) -> tuple[NDArray[np.float64], list[LineStatics]]:
     """Net static load on the buoy (6,) [N, N m] and the legs' statics at pose (r, q)."""
     legs = leg_statics(system, r, q)
@@ -114,14 +116,14 @@ def net_load(system: Any, bp: BuoyParams, env_s: PackedEnv, r: NDArray, q: NDArr
     return np.r_[f, m], legs
 
 
-def _seabed_z(system: Any, env_s: PackedEnv, x: float) -> float:
+def _seabed_z(system: MooredBuoy, env_s: PackedEnv, x: float) -> float:
     """Height of the seabed (or of the bottom z = -depth without a seabed) at x [m]."""
     depth = float(env_s.rpar[DEPTH])
     slope = 0.0 if system.seabed is None else float(system.seabed.slope)
     return -depth + x * math.tan(slope)
 
 
-def check_floats(system: Any, bp: BuoyParams, env_s: PackedEnv, r0: NDArray, p0: NDArray
+def check_floats(system: MooredBuoy, bp: BuoyParams, env_s: PackedEnv, r0: NDArray, p0: NDArray
                  ) -> None:
     """Refuse, at once, a buoy that sinks: no static equilibrium exists.
 
@@ -159,7 +161,7 @@ def check_floats(system: Any, bp: BuoyParams, env_s: PackedEnv, r0: NDArray, p0:
         "and no static equilibrium exists")
 
 
-def axial_draft(spec: Any, r: NDArray, q: NDArray) -> float:
+def axial_draft(spec: BuoySpec, r: NDArray, q: NDArray) -> float:
     """Immersion of the keel below the still-water level along the body axis [m]."""
     e = rotation_matrix(q)[:, 2]
     zk = r[2] + spec.keel_z * e[2]
@@ -167,7 +169,7 @@ def axial_draft(spec: Any, r: NDArray, q: NDArray) -> float:
 
 
 def solve_equilibrium(
-    system: Any,
+    system: MooredBuoy,
     *,
     tol: float = 1e-9,
     max_iter: int = 40,
@@ -177,9 +179,10 @@ def solve_equilibrium(
 
     Parameters
     ----------
-    system : CoupledSystem
-        Buoy, legs, environment (waves ignored, current kept), seabed
-        (:class:`tetherdyn.coupling.CoupledSystem`).
+    system : MooredBuoy
+        Buoy, legs, environment (waves ignored, current kept), seabed: a
+        :class:`tetherdyn.coupling.CoupledSystem` (:class:`~tetherdyn.statics.protocols.
+        MooredBuoy` names what is read).
     tol : float, optional
         Convergence tolerance on the scaled residual and on the scaled update [-].
     max_iter : int, optional
@@ -201,7 +204,7 @@ def solve_equilibrium(
         When an iteration takes the centre of gravity more than a hull size below the seabed
         (no equilibrium is there), or a leg's statics does not converge.
     """
-    env = getattr(system.env, "kernel", system.env)
+    env = system.kernel_env
     env_s = static_env(env)
     spec = system.buoy
     bp = pack_buoy(spec).bp
