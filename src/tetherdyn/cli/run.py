@@ -4,9 +4,11 @@ The run is :func:`tetherdyn.io.runner.run` (``tetherdyn.run`` in Python): the ca
 (:func:`tetherdyn.model.system.compile_system`), the coupled loop
 (:func:`tetherdyn.coupling.run_coupled`) runs block by block and every block is appended to the
 NetCDF file as it comes (:class:`tetherdyn.io.netcdf.ResultWriter`): a run that is stopped
-keeps what it computed. A progress bar on stderr shows the simulated time, steps per second
-and the time left; at the end a summary table gives the statistics of the motions and
-tensions and the solver's health.
+keeps what it computed. A run whose Numba cache is cold says so before it compiles
+(:mod:`tetherdyn.cli.compile_notice`). A progress bar on stderr shows the simulated time and
+:class:`RunClock`: the start-up (compiling, initial statics) apart, then the simulation's own
+steps per second, elapsed time and time left; at the end a summary table gives the statistics
+of the motions and tensions and the solver's health.
 
 Outputs (``-o``, ``--csv``) are checked before the start-up: an existing file is replaced only
 with ``--force``, the case file (or its wave record) never; the NetCDF file is locked while the
@@ -62,29 +64,103 @@ def default_output(case: Case, case_arg: str) -> Path:
     return Path(default_output_name(case.name, fallback=fallback))
 
 
+def _clock(seconds: float) -> str:
+    """``4:05``, ``1:04:05``: a duration as minutes and seconds, with hours from one hour."""
+    h, rest = divmod(max(0, round(seconds)), 3600)
+    m, s = divmod(rest, 60)
+    return f"{h}:{m:02d}:{s:02d}" if h else f"{m}:{s:02d}"
+
+
+class RunClock:
+    """The wall-clock account of a run that the progress line shows, simulation apart.
+
+    Start-up (reading the case, compiling the kernels, the initial statics) lasts until the
+    first block of steps arrives; that block also carries the first call of the compiled time
+    loop, so the simulation's own clock starts when it arrives. Elapsed time, steps per second
+    and the time left count the blocks after it only.
+
+    Parameters
+    ----------
+    duration : float
+        Simulated time of the run [s].
+    time_step : float
+        Its time step [s].
+    start : float
+        ``time.perf_counter()`` at the command's start [s].
+    """
+
+    def __init__(self, duration: float, time_step: float, start: float) -> None:
+        self.duration, self.time_step, self.start = duration, time_step, start
+        self.compiling = False
+        self.first: float | None = None  # wall time of the first block's arrival
+        self.last = 0.0  # ... of the latest block's
+        self.t_first = self.t_last = 0.0  # simulated time at those blocks [s]
+
+    def chunk(self, t_end: float, now: float) -> None:
+        """A block of steps up to simulated time ``t_end`` [s] arrived at wall time ``now``."""
+        if self.first is None:
+            self.first, self.t_first = now, t_end
+        self.last, self.t_last = now, t_end
+
+    @property
+    def steps(self) -> int:
+        """Time steps done."""
+        return round(self.t_last / self.time_step)
+
+    def startup(self, now: float) -> float:
+        """Wall time before the first block [s]."""
+        return (self.first if self.first is not None else now) - self.start
+
+    def elapsed(self, now: float) -> float:
+        """Wall time since the first block [s] (0 before it)."""
+        return 0.0 if self.first is None else now - self.first
+
+    def rate(self) -> float | None:
+        """Time steps per wall second over the blocks after the first; ``None`` before two."""
+        if self.first is None or self.last <= self.first:
+            return None
+        return (self.t_last - self.t_first) / self.time_step / (self.last - self.first)
+
+    def remaining(self, now: float) -> float | None:
+        """Wall time left [s] at the simulation's rate; ``None`` while the rate is unknown."""
+        rate = self.rate()
+        if rate is None or rate <= 0.0:
+            return None
+        left = (self.duration - self.t_last) / self.time_step / rate
+        return max(0.0, left - (now - self.last))
+
+    def describe(self, now: float) -> str:
+        """The clock part of the progress line: the start-up until the first block, then the
+        simulation's rate, elapsed time and time left."""
+        if self.first is None:
+            what = "compiling the solver" if self.compiling else "starting up"
+            return f"{what} {_clock(now - self.start)}"
+        rate, left = self.rate(), self.remaining(now)
+        return (f"{f'{rate:.0f}' if rate is not None else '-'} steps/s  "
+                f"{_clock(self.elapsed(now))} elapsed  "
+                f"{_clock(left) if left is not None else '-:--'} left")
+
+
 class _Progress:
     """A rich progress bar over simulated time (stderr), fed by the chunks."""
 
-    def __init__(self, duration: float, enabled: bool) -> None:
+    def __init__(self, clock: RunClock, enabled: bool) -> None:
         from rich.console import Console
-        from rich.progress import (
-            BarColumn,
-            Progress,
-            TextColumn,
-            TimeElapsedColumn,
-            TimeRemainingColumn,
-        )
+        from rich.progress import BarColumn, Progress, ProgressColumn, TextColumn
+        from rich.text import Text
 
-        self.duration = duration
-        self.steps = 0
-        self.t0 = time.perf_counter()
+        class ClockColumn(ProgressColumn):
+            """The run's clock (:meth:`RunClock.describe`), read at every refresh."""
+
+            def render(self, task: Any) -> Text:
+                return Text(clock.describe(time.perf_counter()))
+
+        self.clock, self.enabled = clock, enabled
         self.progress = Progress(
-            TextColumn("[bold]run"), BarColumn(),
-            TextColumn("t = {task.completed:.4g} / {task.total:.4g} s"),
-            TextColumn("{task.fields[rate]}"), TimeElapsedColumn(), TextColumn("left"),
-            TimeRemainingColumn(), console=Console(stderr=True), disable=not enabled,
-            transient=False)
-        self.task = self.progress.add_task("run", total=duration, rate="")
+            TextColumn("[bold]run"), BarColumn(bar_width=16),
+            TextColumn("t = {task.completed:.4g} / {task.total:.4g} s"), ClockColumn(),
+            console=Console(stderr=True), disable=not enabled, transient=False)
+        self.task = self.progress.add_task("run", total=clock.duration)
 
     def __enter__(self) -> _Progress:
         self.progress.start()
@@ -97,10 +173,12 @@ class _Progress:
         t = chunk["time"]
         if len(t) == 0:
             return
-        self.steps += len(t)
-        wall = max(time.perf_counter() - self.t0, 1e-9)
-        self.progress.update(self.task, completed=min(float(t[-1]), self.duration),
-                             rate=f"{self.steps / wall:.0f} steps/s")
+        now = time.perf_counter()
+        if self.clock.first is None and self.clock.compiling and self.enabled:
+            self.progress.console.print(f"compiled; the run started after "
+                                        f"{_clock(now - self.clock.start)}", highlight=False)
+        self.clock.chunk(float(t[-1]), now)
+        self.progress.update(self.task, completed=min(float(t[-1]), self.clock.duration))
 
 
 def print_summary(ds: Any, *, start: float | None = None) -> None:
@@ -203,6 +281,7 @@ def _run(case: str, output: Path | None, csv_out: Path | None, duration: str | N
     import contextlib
     import warnings
 
+    from tetherdyn.cli.compile_notice import compile_notice
     from tetherdyn.io.csv_export import to_csv
     from tetherdyn.io.errors import CaseError
     from tetherdyn.io.netcdf import COMPLETE_UNCONVERGED
@@ -219,6 +298,7 @@ def _run(case: str, output: Path | None, csv_out: Path | None, duration: str | N
     from tetherdyn.model.result import COMPLETE, FAILED, INTERRUPTED
     from tetherdyn.model.units import TIME
 
+    started = time.perf_counter()
     c = load(case)
     step = quantity_option(dt, TIME, c.units, "--dt") if dt is not None else None
     t_end = (quantity_option(duration, TIME, c.units, "--duration") if duration is not None
@@ -241,12 +321,17 @@ def _run(case: str, output: Path | None, csv_out: Path | None, duration: str | N
         if window.note:
             echo_err(f"note: {window.note}")
         state["out"] = out
+        clock = RunClock(window.duration, window.time_step, started)
+        notice = compile_notice(c.solver.formulation)
+        if notice is not None:
+            echo_err(notice)
+            clock.compiling = True
 
         def chunk(ch: dict[str, Any]) -> None:
             state["chunks"] += 1
             bar.update(ch)
 
-        with _Progress(window.duration, progress) as bar, warnings.catch_warnings():
+        with _Progress(clock, progress) as bar, warnings.catch_warnings():
             # the note is printed above; the run records it (status_message, settings)
             warnings.simplefilter("ignore", DurationRoundedWarning)
             result = run_case(c, duration=window.requested, time_step=window.time_step,
