@@ -29,7 +29,7 @@ import _root  # noqa: F401  (the repository root on sys.path, for tests._peers)
 # isort: split
 from tests._peers.coupling_cases import thesis_sphere, two_leg_disc
 
-from tetherdyn.coupling import Leg, simulate_coupled
+from tetherdyn.coupling import CoupledOptions, Leg, simulate_coupled
 from tetherdyn.io.case import example_path, load_case
 from tetherdyn.model.simulation import prepare_run
 from tetherdyn.statics import solve_equilibrium
@@ -37,12 +37,11 @@ from tetherdyn.statics import solve_equilibrium
 INTERPOLATIONS = ("consistent", "tangent", "linear")
 
 
-def timed(system, dt, n, sub, eq, interp="tangent", **kw):
-    simulate_coupled(system, dt, 2 * dt, substeps=sub, initial=eq,
-                     force_interpolation=interp, **kw)  # warm-up
+def timed(system, dt, n, eq, options):
+    simulate_coupled(system, dt, 2 * dt, options, initial=eq)  # warm-up
     t = time.perf_counter()
-    run = simulate_coupled(system, dt, n * dt, substeps=sub, initial=eq, shape_interval=10 * dt,
-                           force_interpolation=interp, **kw)
+    run = simulate_coupled(system, dt, n * dt, replace(options, shape_interval=10 * dt),
+                           initial=eq)
     return time.perf_counter() - t, run
 
 
@@ -51,14 +50,14 @@ def main(quick: bool) -> None:
     eq = solve_equilibrium(s)
     n = 150 if quick else 1500
     for interp in INTERPOLATIONS:
-        w, run = timed(s, 0.066, n, 50, eq, interp)
+        w, run = timed(s, 0.066, n, eq, CoupledOptions(substeps=50, force_interpolation=interp))
         print(f"sphere ({interp}), {n} steps x 50 sub-steps: {w:.2f} s "
               f"({1e3 * w / n:.2f} ms/step), {run.message}, mean coupling iterations "
               f"{run.coupling_iterations[1:].mean():.2f}")
     s2 = two_leg_disc(height=0.4, ramp=3.0)
     eq2 = solve_equilibrium(s2)
     for interp in INTERPOLATIONS:
-        w, run = timed(s2, 0.2, 20, 20, eq2, interp)
+        w, run = timed(s2, 0.2, 20, eq2, CoupledOptions(substeps=20, force_interpolation=interp))
         print(f"two-leg disc ({interp}), 20 steps x 20 sub-steps: {w:.2f} s "
               f"({1e3 * w / 20:.1f} ms/step), {run.message}, mean coupling iterations "
               f"{run.coupling_iterations[1:].mean():.2f}")
@@ -71,7 +70,7 @@ def main(quick: bool) -> None:
             legs.append(Leg(lt, 80.0, (60 * math.cos(a), 60 * math.sin(a), -40.0), j, 21))
         sk = replace(s2, buoy=replace(s2.buoy, attachment_points=pts), legs=legs)
         eqk = solve_equilibrium(sk)
-        w, run = timed(sk, 0.2, 10, 20, eqk)
+        w, run = timed(sk, 0.2, 10, eqk, CoupledOptions(substeps=20, force_interpolation="tangent"))
         print(f"{k} legs: {1e3 * w / 10:.1f} ms/step ({run.message})")
     chapter5(10 if quick else 40)
     three_leg_sea(50 if quick else 150)
@@ -80,12 +79,11 @@ def main(quick: bool) -> None:
 def chapter5(n: int) -> None:
     """The shipped 45-degree two-leg case, n steps of 0.5 s."""
     prep = prepare_run(load_case(example_path("two_leg_disc_45deg")))
-    kw = dict(prep.coupling)
-    kw.pop("force_interpolation", None)
-    sub = kw.pop("substeps")
+    sub = prep.options.substeps
     dt = prep.settings.time_step
     for interp in INTERPOLATIONS:
-        w, run = timed(prep.system, dt, n, sub, prep.initial, interp, **kw)
+        w, run = timed(prep.system, dt, n, prep.initial,
+                       replace(prep.options, force_interpolation=interp))
         print(f"chapter-5 45 deg ({interp}), {n} steps x {sub} sub-steps: {w:.2f} s "
               f"({1e3 * w / n:.1f} ms/step), {run.message}, mean coupling iterations "
               f"{run.coupling_iterations[1:].mean():.2f}")
@@ -96,9 +94,7 @@ def three_leg_sea(n: int) -> None:
     from tetherdyn.waves.field import DEPTH, RHO, X_RADIUS, G, empty_env
 
     prep = prepare_run(load_case(example_path("three_leg_buoy_jonswap_current")))
-    kw = dict(prep.coupling)
-    interp = kw.pop("force_interpolation", "auto")
-    sub = kw.pop("substeps")
+    sub = prep.options.substeps
     dt = prep.settings.time_step
     k = prep.system.kernel_env
     exact = k._replace(rpar=k.rpar.copy())
@@ -106,7 +102,7 @@ def three_leg_sea(n: int) -> None:
     calm = empty_env(k.rpar[DEPTH], k.rpar[RHO], k.rpar[G])
     walls = {}
     for name, env in (("expanded", k), ("exact", exact), ("still water", calm)):
-        w, run = timed(replace(prep.system, env=env), dt, n, sub, prep.initial, interp, **kw)
+        w, run = timed(replace(prep.system, env=env), dt, n, prep.initial, prep.options)
         walls[name] = w
         print(f"three-leg example, sea {name}, {n} steps x {sub} sub-steps: {w:.2f} s "
               f"({1e3 * w / n:.1f} ms/step), {run.message}, mean coupling iterations "

@@ -14,20 +14,26 @@ ms per step, mean coupling iterations, line Newton iterations per step, run mess
 
 import sys
 import time
+from dataclasses import replace
 
 import _root  # noqa: F401  (the repository root on sys.path, for tests._peers)
 
 # isort: split
 from tests._peers.coupling_cases import thesis_sphere, two_leg_disc
 
-from tetherdyn.coupling import simulate_coupled, simulate_small_angle
+from tetherdyn.coupling import (
+    CoupledOptions,
+    SmallAngleOptions,
+    simulate_coupled,
+    simulate_small_angle,
+)
 from tetherdyn.statics import solve_equilibrium
 
 
-def timed(fn, system, dt, n, eq, **kw):
-    fn(system, dt, 2 * dt, initial=eq, **kw)  # warm-up
+def timed(fn, system, dt, n, eq, options):
+    fn(system, dt, 2 * dt, options, initial=eq)  # warm-up
     t = time.perf_counter()
-    run = fn(system, dt, n * dt, initial=eq, shape_interval=10 * dt, **kw)
+    run = fn(system, dt, n * dt, replace(options, shape_interval=10 * dt), initial=eq)
     return time.perf_counter() - t, run
 
 
@@ -45,19 +51,20 @@ def main(quick: bool) -> None:
     eq = solve_equilibrium(s)
     n = 150 if quick else 1500
     for sub in (20, 50):
-        w, run = timed(simulate_coupled, s, 0.066, n, eq, substeps=sub)
+        w, run = timed(simulate_coupled, s, 0.066, n, eq, CoupledOptions(substeps=sub))
         report(f"sphere {n} steps, large angle, {sub} sub-steps", w, n, run)
     for jac, upd in (("analytic", "step"), ("analytic", "reuse"),
                      ("finite_difference", "step"), ("analytic", "iteration")):
-        w, run = timed(simulate_small_angle, s, 0.066, n, eq, jacobian=jac,
-                       jacobian_update=upd)
+        w, run = timed(simulate_small_angle, s, 0.066, n, eq,
+                       SmallAngleOptions(jacobian=jac, jacobian_update=upd))
         report(f"sphere {n} steps, small angle, {jac} Jacobian per {upd}", w, n, run)
     s2 = two_leg_disc(height=0.4, ramp=3.0)
     eq2 = solve_equilibrium(s2)
-    w, run = timed(simulate_coupled, s2, 0.2, 20, eq2, substeps=20)
+    w, run = timed(simulate_coupled, s2, 0.2, 20, eq2, CoupledOptions(substeps=20))
     report("two-leg disc 20 steps, large angle, 20 sub-steps", w, 20, run)
     for upd in ("step", "reuse"):
-        w, run = timed(simulate_small_angle, s2, 0.2, 20, eq2, jacobian_update=upd)
+        w, run = timed(simulate_small_angle, s2, 0.2, 20, eq2,
+                       SmallAngleOptions(jacobian_update=upd))
         report(f"two-leg disc 20 steps, small angle, analytic Jacobian per {upd}", w, 20, run)
 
 

@@ -25,7 +25,12 @@ from _root import ROOT  # the repository root, put on sys.path for tests._peers
 # isort: split
 from tests._peers.coupling_cases import thesis_sphere
 
-from tetherdyn.coupling import simulate_coupled, simulate_small_angle
+from tetherdyn.coupling import (
+    CoupledOptions,
+    SmallAngleOptions,
+    simulate_coupled,
+    simulate_small_angle,
+)
 from tetherdyn.statics import solve_equilibrium
 from tetherdyn.waves.dispersion import wave_number
 
@@ -40,9 +45,9 @@ def main(quick: bool) -> None:
     for h in heights:
         s = thesis_sphere(height=h, period=4.0, ramp=3.0)
         eq = solve_equilibrium(s)
-        kw = {"tol": 1e-5, "coupling_tol": 1e-5, "shape_interval": 4.0, "initial": eq}
-        sa = simulate_small_angle(s, 0.066, dur, **kw)
-        la = simulate_coupled(s, 0.066, dur, substeps=40, **kw)
+        kw = {"tol": 1e-5, "coupling_tol": 1e-5, "shape_interval": 4.0}
+        sa = simulate_small_angle(s, 0.066, dur, SmallAngleOptions(**kw), initial=eq)
+        la = simulate_coupled(s, 0.066, dur, CoupledOptions(substeps=40, **kw), initial=eq)
         n = len(sa.time) // 2
         amp = [0.5 * np.degrees(np.ptp(r.rotation_vector[n:, 1])) for r in (sa, la)]
         diff = {}

@@ -9,11 +9,13 @@ Public API (``docs/user-guide.md``, section "Python API")
 Cases: :func:`load_case` (a case file or a bundled example's name -> :class:`Case`),
 :func:`run` (the coupled run ``tetherdyn run`` makes -> :class:`CaseRun`, results as an
 :class:`xarray.Dataset`), :func:`open_result` (a results file), :func:`example_names`.
-One line: :func:`simulate_line` -> :class:`LineRun`, :func:`solve_line_statics` ->
-:class:`LineStatics`, with :class:`LineType`, the laws, the ends, :class:`Seabed` and
-:func:`empty_env` (still water). One buoy: :func:`simulate_buoy` -> :class:`BuoyRun`
-(:class:`BuoySpec`). Buoy and lines: :func:`simulate_coupled` -> :class:`CoupledRun`
-(:class:`CoupledSystem`, :class:`Leg`). Errors: :class:`InputError`, :class:`CaseError`,
+One line: :func:`simulate_line` -> :class:`LineRun` (controls: :class:`LineRunOptions`),
+:func:`solve_line_statics` -> :class:`LineStatics`, with :class:`LineType`, the laws, the ends,
+:class:`Seabed` and :func:`empty_env` (still water). One buoy: :func:`simulate_buoy` ->
+:class:`BuoyRun` (:class:`BuoySpec`). Buoy and lines: :func:`simulate_coupled` ->
+:class:`CoupledRun` (:class:`CoupledSystem`, :class:`Leg`; controls: :class:`CoupledOptions`,
+or :class:`SmallAngleOptions` for the small-angle loop; the legs' step:
+:class:`LineSolverOptions`). Errors: :class:`InputError`, :class:`CaseError`,
 :class:`ConvergenceError`.
 
 The names are imported on first use (PEP 562), so ``import tetherdyn`` loads neither Numba nor
@@ -47,6 +49,8 @@ _EXPORTS: dict[str, str] = {
     "FixedEnd": "tetherdyn.cable",
     "ForceEnd": "tetherdyn.cable",
     "LineRun": "tetherdyn.cable",
+    "LineRunOptions": "tetherdyn.cable",
+    "LineSolverOptions": "tetherdyn.cable",
     "LineStatics": "tetherdyn.cable",
     "LineType": "tetherdyn.cable",
     "PolynomialLaw": "tetherdyn.cable",
@@ -62,17 +66,20 @@ _EXPORTS: dict[str, str] = {
     "BuoySpec": "tetherdyn.buoy",
     "simulate_buoy": "tetherdyn.buoy.simulate",
     # buoy and lines
+    "CoupledOptions": "tetherdyn.coupling",
     "CoupledRun": "tetherdyn.coupling",
     "CoupledSystem": "tetherdyn.coupling",
     "Leg": "tetherdyn.coupling",
+    "SmallAngleOptions": "tetherdyn.coupling",
     "simulate_coupled": "tetherdyn.coupling",
 }
 
 __all__ = [
     "__version__",
-    "BuoyRun", "BuoySpec", "Case", "CaseError", "CaseRun", "ConvergenceError", "CoupledRun",
-    "CoupledSystem", "ElasticLaw", "FixedEnd", "ForceEnd", "InputError", "Leg", "LineRun",
-    "LineStatics", "LineType", "PolynomialLaw", "Seabed", "SinusoidalMotion", "TableLaw",
+    "BuoyRun", "BuoySpec", "Case", "CaseError", "CaseRun", "ConvergenceError", "CoupledOptions",
+    "CoupledRun", "CoupledSystem", "ElasticLaw", "FixedEnd", "ForceEnd", "InputError", "Leg",
+    "LineRun", "LineRunOptions", "LineSolverOptions", "LineStatics", "LineType",
+    "PolynomialLaw", "Seabed", "SinusoidalMotion", "SmallAngleOptions", "TableLaw",
     "TabulatedMotion", "empty_env", "example_names", "load_case", "open_result", "run",
     "simulate_buoy", "simulate_coupled", "simulate_line", "solve_line_statics",
 ]
@@ -85,6 +92,8 @@ if TYPE_CHECKING:  # pragma: no cover
         FixedEnd,
         ForceEnd,
         LineRun,
+        LineRunOptions,
+        LineSolverOptions,
         LineStatics,
         LineType,
         PolynomialLaw,
@@ -95,7 +104,14 @@ if TYPE_CHECKING:  # pragma: no cover
         simulate_line,
         solve_line_statics,
     )
-    from tetherdyn.coupling import CoupledRun, CoupledSystem, Leg, simulate_coupled
+    from tetherdyn.coupling import (
+        CoupledOptions,
+        CoupledRun,
+        CoupledSystem,
+        Leg,
+        SmallAngleOptions,
+        simulate_coupled,
+    )
     from tetherdyn.errors import ConvergenceError, InputError
     from tetherdyn.io.case import example_names, load_case
     from tetherdyn.io.errors import CaseError

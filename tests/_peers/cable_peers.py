@@ -350,11 +350,14 @@ def run_tetherdyn(case: Case, n_points: int, dt: float, duration: float,
     independent because the fairleads are prescribed); same outputs as :func:`run_moordyn`.
 
     ``wall_time`` includes each line's initial statics (``wall_time_init`` is not separated and
-    is reported as nan). Extra keyword arguments go to ``simulate_line``.
+    is reported as nan). Extra keyword arguments go to ``simulate_line``'s options
+    (``LineRunOptions``).
     """
-    from tetherdyn.cable import FixedEnd, SinusoidalMotion, simulate_line
+    from tetherdyn.cable import FixedEnd, LineRunOptions, SinusoidalMotion, simulate_line
 
     lt, bed, env = tetherdyn_line(case)
+    options = LineRunOptions(n_points=n_points,
+                             output_interval=duration if duration > 0 else None, **kwargs)
     n = len(case.anchors)
     every = 1 if output_interval is None else max(1, round(output_interval / dt))
     f_fair, f_anc, info = [], [], {"runs": []}
@@ -363,8 +366,7 @@ def run_tetherdyn(case: Case, n_points: int, dt: float, duration: float,
         run = simulate_line(lt, case.line.length, env, FixedEnd(case.anchors[i]),
                             SinusoidalMotion(case.centers[i], case.amplitude, case.period,
                                              case.phase, case.ramp),
-                            dt=dt, duration=duration, n_points=n_points, seabed=bed,
-                            output_interval=duration if duration > 0 else None, **kwargs)
+                            dt=dt, duration=duration, seabed=bed, options=options)
         f_fair.append(run.end_force_end[::every])
         f_anc.append(run.end_force_start[::every])
         times = run.time[::every]

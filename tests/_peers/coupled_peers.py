@@ -164,15 +164,16 @@ def run_tetherdyn(case: BuoyCase, n_points: int, dt: float, duration: float,
                   substeps: int = 20, wave: WaveCase | None = None) -> BuoyRun:
     """Equilibrium in the current (``solve_equilibrium``), then the run from the offset (free
     decay; with ``wave``: the ramped waves' forced motion)."""
-    from tetherdyn.coupling import simulate_coupled
+    from tetherdyn.coupling import CoupledOptions, simulate_coupled
     from tetherdyn.statics import solve_equilibrium
 
     system = tetherdyn_system(case, n_points, wave)
     eq = solve_equilibrium(system)
     y0 = np.array(eq.buoy_state, dtype=float)
     y0[:3] += np.asarray(case.offset)
-    run = simulate_coupled(system, dt=dt, duration=duration, substeps=substeps, scheme="rk4",
-                           initial=y0, shape_interval=duration)
+    run = simulate_coupled(system, dt=dt, duration=duration, initial=y0,
+                           options=CoupledOptions(substeps=substeps, scheme="rk4",
+                                                  shape_interval=duration))
     ten = np.linalg.norm(run.tension[:, 0, 1, :], axis=-1)
     return BuoyRun(run.time, run.position, ten,
                    {"equilibrium": eq, "events": run.events, "status": run.status})

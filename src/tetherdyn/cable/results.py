@@ -118,7 +118,7 @@ class LineRun:
     n_nodes, n_segments : int
         Substep nodes and shooting segments of the layout used.
     error_estimate : float
-        With ``simulate_line(error_estimate=True)``: the largest difference of either end's
+        With ``LineRunOptions(error_estimate=True)``: the largest difference of either end's
         tension magnitude from a companion run at twice the time step, at their common times
         [N] (nan without). For a discretization that converges monotonically with order >= 1
         it bounds this run's own error (its error is the difference times 1/(2^p - 1) <= 1).

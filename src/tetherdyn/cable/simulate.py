@@ -11,17 +11,20 @@ damps, first order at alpha = 1), or ``scheme="bdf2"``: the second-order backwar
 which damps the modes the step does not resolve (:func:`tetherdyn.cable.rhs.set_predictors`).
 Each step is a nonlinear BVP in s solved by multiple shooting
 (:mod:`tetherdyn.cable.shooting`) on a layout chosen for this dt (:mod:`tetherdyn.cable.pack`).
+The solver controls of a run come as one :class:`~tetherdyn.cable.options.LineRunOptions`.
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 from numpy.typing import NDArray
 
 from tetherdyn.cable.ends import End, ExternalEnd, encode_end
 from tetherdyn.cable.events import CONVERGED, DAMPED, LUMPED, RESTARTED
+from tetherdyn.cable.options import SCHEMES, LineRunOptions
 from tetherdyn.cable.pack import growth_rates, interval_stats, make_layout, pack, set_tension_scale
 from tetherdyn.cable.properties import LineType, Seabed
 from tetherdyn.cable.results import LineEvent, LineRun, LineStatics
@@ -57,19 +60,18 @@ CONTACT_MARGIN = 0.1
 #: Safety factor on the static tension in the growth-rate estimate of the dynamic layout [-].
 TENSION_SAFETY = 0.5
 MAX_EVENTS = 1000
-#: Time schemes of the line (code in ``ip[I_SCHEME]``) and the tau / dt each uses [-].
-SCHEMES = {"newmark": 0, "bdf2": 1}
 
 
 def scheme_code(scheme: str | None, seabed: Seabed | None = None) -> int:
     """Kernel code of a time scheme name; InputError naming the field otherwise.
 
-    ``None`` (the default of :func:`simulate_line`) is BDF2 for a line with seabed contact and
-    the thesis's Newmark-like rule otherwise. Why: a node in contact is a stiff spring whose
-    period (0.1 s for 6.25 m of chain on MoorDyn's default seabed) no practical time step
-    resolves; the trapezoidal rule (alpha = 1/2) keeps such a mode undamped, BDF2 damps it.
-    On ``cable_peers.catenary_case`` at n 41, dt 0.2 s the alpha = 1/2 rule needs retried and
-    lumped steps where BDF2 converges on every step (docs/theory/cable.md section 13).
+    ``None`` (the default of :class:`~tetherdyn.cable.options.LineSolverOptions`) is BDF2 for
+    a line with seabed contact and the thesis's Newmark-like rule otherwise. Why: a node in
+    contact is a stiff spring whose period (0.1 s for 6.25 m of chain on MoorDyn's default
+    seabed) no practical time step resolves; the trapezoidal rule (alpha = 1/2) keeps such a
+    mode undamped, BDF2 damps it. On ``cable_peers.catenary_case`` at n 41, dt 0.2 s the
+    alpha = 1/2 rule needs retried and lumped steps where BDF2 converges on every step
+    (docs/theory/cable.md section 13).
     """
     if scheme is None:
         scheme = "bdf2" if seabed is not None else "newmark"
@@ -101,18 +103,11 @@ class PreparedLine:
         self.statics = statics
 
 
-def _check_dyn(dt: float, duration: float, alpha: float, tol: float, max_iter: int) -> None:
+def _check_window(dt: float, duration: float) -> None:
     if not (math.isfinite(dt) and dt > 0.0):
         raise InputError("dt", dt, "a time step > 0 [s]")
     if not (math.isfinite(duration) and duration >= 0.0):
         raise InputError("duration", duration, "a duration >= 0 [s]")
-    if not (0.5 <= alpha <= 1.0):
-        raise InputError("alpha", alpha, "an integration control in [0.5, 1] (alpha < 0.5 is "
-                         "unstable, thesis 2.15)")
-    if not (tol > 0.0 and math.isfinite(tol)):
-        raise InputError("tol", tol, "a tolerance > 0")
-    if not (isinstance(max_iter, int | np.integer) and max_iter >= 1):
-        raise InputError("max_iter", max_iter, "an integer >= 1")
 
 
 def prepare_line(
@@ -138,8 +133,9 @@ def prepare_line(
     spurious start transient). With ``initial`` given, its shape is interpolated onto the layout
     instead and taken as the state at rest (it need not be an equilibrium).
 
-    Parameters are those of :func:`simulate_line`; ``substeps`` forces that many substeps in
-    every interval (e.g. to keep the spatial discretization fixed across time steps).
+    Parameters are those of :func:`simulate_line` and of its options
+    (:class:`~tetherdyn.cable.options.LineRunOptions`); ``substeps`` forces that many substeps
+    in every interval (e.g. to keep the spatial discretization fixed across time steps).
     """
     envk = kernel_env(env)
     validate_line(line_type, length, envk, start, end, n_points, seabed)
@@ -205,8 +201,7 @@ def prepare_line(
     return PreparedLine(props, state, work, stat)
 
 
-# lint budget: one keyword per solver setting of the case file's `solver` section
-def simulate_line(  # noqa: PLR0913
+def simulate_line(
     line_type: LineType,
     length: float,
     env: object,
@@ -214,17 +209,10 @@ def simulate_line(  # noqa: PLR0913
     end: End,
     dt: float,
     duration: float,
-    n_points: int = 41,
-    alpha: float = 0.5,
+    options: LineRunOptions | None = None,
+    *,
     seabed: Seabed | None = None,
     initial: LineStatics | None = None,
-    output_interval: float | None = None,
-    n_segments: int | None = None,
-    tol: float = 1e-3,
-    max_iter: int = 50,
-    substeps: int | None = None,
-    scheme: str | None = None,
-    error_estimate: bool = False,
 ) -> LineRun:
     """Simulate one line in the time domain with prescribed end conditions.
 
@@ -243,48 +231,32 @@ def simulate_line(  # noqa: PLR0913
         Time step [s], > 0.
     duration : float
         Simulated time [s]; ``round(duration/dt)`` steps.
-    n_points : int, optional
-        Output/integration points along the line, >= 3.
-    alpha : float, optional
-        Integration control in [0.5, 1] (thesis 2.15; 0.5 = trapezoidal).
+    options : LineRunOptions or None, optional
+        Solver controls: points, integration control, time scheme, Newton tolerance and
+        limit, shooting layout, shape interval, error estimate
+        (:class:`~tetherdyn.cable.options.LineRunOptions`); default ``LineRunOptions()``.
     seabed : Seabed or None, optional
         Seabed contact.
     initial : LineStatics or None, optional
         Initial state at rest; default: static equilibrium solved first.
-    output_interval : float or None, optional
-        Interval between stored shapes [s] (rounded to whole steps); default every step.
-    n_segments : int or None, optional
-        Number of shooting segments; default automatic (:mod:`tetherdyn.cable.pack`).
-    tol : float, optional
-        Scaled Newton tolerance (thesis: 0.001).
-    max_iter : int, optional
-        Newton iteration limit per step (thesis: 50).
-    substeps : int or None, optional
-        Fixed number of collocation substeps per interval (default automatic).
-    scheme : {"newmark", "bdf2"} or None, optional
-        Time discretization: the thesis's Newmark-like relations with ``alpha``, or BDF2
-        (second order, L-stable: damps what the step does not resolve; ``alpha`` is then used
-        only for the alpha = 1 retry of a failed step, which both schemes make). Default: BDF2
-        with a seabed, Newmark-like without (:func:`scheme_code`).
-    error_estimate : bool, optional
-        Also run the line at twice the time step (half the cost again) and report the largest
-        end-tension difference as ``LineRun.error_estimate`` (a Richardson pair; see there).
 
     Returns
     -------
     LineRun
         Tensions at both ends [N], shapes, iterations, residuals and events.
     """
+    opt = LineRunOptions() if options is None else options
+    if not isinstance(opt, LineRunOptions):
+        raise InputError("options", options, "a LineRunOptions or None")
     envk = kernel_env(env)
-    _check_dyn(float(dt), float(duration), float(alpha), float(tol), max_iter)
+    _check_window(float(dt), float(duration))
     for name, e in (("start", start), ("end", end)):
         if isinstance(e, ExternalEnd):
             raise InputError(name, e, "a prescribed end; ExternalEnd needs the coupling layer "
                              "(prepare_line + line_step)")
-    if output_interval is not None and not (output_interval > 0.0):
-        raise InputError("output_interval", output_interval, "an interval > 0 [s] or None")
-    prep = prepare_line(line_type, length, envk, start, end, float(dt), n_points, float(alpha),
-                        seabed, initial, n_segments, substeps, scheme)
+    alpha, output_interval = float(opt.alpha), opt.output_interval
+    prep = prepare_line(line_type, length, envk, start, end, float(dt), opt.n_points, alpha,
+                        seabed, initial, opt.n_segments, opt.substeps, opt.scheme)
     n_steps = int(round(duration / dt))
     out_every = 1 if output_interval is None else max(1, int(round(output_interval / dt)))
     n_out = n_steps // out_every + 1
@@ -295,8 +267,8 @@ def simulate_line(  # noqa: PLR0913
     shapes = LineShapes(z((n_out, npt, 3)), z((n_out, npt)), z((n_out, npt, 3)))
     log = LineEvents(z(MAX_EVENTS), z(MAX_EVENTS), z(MAX_EVENTS, np.int64), z(MAX_EVENTS))
     n_ev = run_line(prep.props, envk, prep.state, prep.work, float(dt), float(alpha), n_steps,
-                    encode_end(start, "start"), encode_end(end, "end"), float(tol),
-                    int(max_iter), out_every, rows, shapes, log)
+                    encode_end(start, "start"), encode_end(end, "end"), float(opt.tol),
+                    int(opt.max_iter), out_every, rows, shapes, log)
     t_start, t_end, iters, resid, stat = rows
     shp, sht, shv = shapes
     ev_t, ev_s, ev_k, ev_v = log
@@ -324,10 +296,12 @@ def simulate_line(  # noqa: PLR0913
     if n_ev > MAX_EVENTS:
         msg += f"; {n_ev} events, the first {MAX_EVENTS} kept"
     est = est_rel = math.nan
-    if error_estimate:
+    if opt.error_estimate:
         coarse = simulate_line(line_type, length, envk, start, end, 2.0 * float(dt),
-                               float(duration), n_points, alpha, seabed, initial,
-                               float(duration), n_segments, tol, max_iter, substeps, scheme)
+                               float(duration),
+                               replace(opt, output_interval=float(duration),
+                                       error_estimate=False),
+                               seabed=seabed, initial=initial)
         est, est_rel = _richardson_pair(t_start, t_end, coarse)
         msg += f"; estimated error {est:.4g} N ({est_rel:.2%} of the largest end tension)"
     return LineRun(

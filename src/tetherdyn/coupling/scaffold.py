@@ -24,6 +24,7 @@ from numpy.typing import NDArray
 
 from tetherdyn.cable.ends import ExternalEnd, FixedEnd
 from tetherdyn.cable.events import ST_OK
+from tetherdyn.cable.options import LineSolverOptions
 from tetherdyn.cable.properties import ElasticLaw, LineType
 from tetherdyn.cable.rhs import P_TSLACK
 from tetherdyn.cable.simulate import prepare_line
@@ -41,7 +42,7 @@ from tetherdyn.errors import InputError
 from tetherdyn.waves.field import PackedEnv, empty_env
 
 __all__ = ["FIRST_BLOCK", "MAX_EVENTS", "CompiledLegs", "EventLog",
-           "compile_legs", "run_blocks", "shape_rows", "summary_message", "validate_controls"]
+           "check_window", "compile_legs", "run_blocks", "shape_rows", "summary_message"]
 
 #: Capacity of the event arrays (events beyond it are counted, not stored).
 MAX_EVENTS = 10000
@@ -122,17 +123,17 @@ def _typed_list(items: list[CompiledLeg]) -> Any:
 
 
 def compile_legs(system: CoupledSystem, env: PackedEnv, points: NDArray[np.float64],
-                 dt: float, alpha: float, *, n_segments: int | None = None,
-                 line_scheme: str | None = None) -> CompiledLegs:
+                 dt: float, line: LineSolverOptions) -> CompiledLegs:
     """Compile every leg between its anchor and its attachment point ``points[i]`` [m], each in
-    its own static equilibrium (:func:`tetherdyn.cable.simulate.prepare_line`)."""
+    its own static equilibrium (:func:`tetherdyn.cable.simulate.prepare_line`), for steps
+    solved as ``line`` says."""
     items = []
     for i, lg in enumerate(system.legs):
         try:
             prep = prepare_line(lg.line_type, lg.length, env, FixedEnd(lg.anchor),
                                 ExternalEnd(points[i]), float(dt), int(lg.n_points),
-                                float(alpha), system.seabed, n_segments=n_segments,
-                                scheme=line_scheme)
+                                float(line.alpha), system.seabed, n_segments=line.n_segments,
+                                substeps=line.substeps, scheme=line.scheme)
         except InputError as exc:
             raise InputError(f"system.legs[{i}]", getattr(exc, "value", lg), str(exc)) from exc
         items.append(CompiledLeg(prep.props, prep.state, prep.work, backup_of(prep.state)))
@@ -240,22 +241,10 @@ def summary_message(status: int, done: int, dt: float, n_bad: int,
     return msg
 
 
-def validate_controls(dt: float, duration: float, substeps: int, alpha: float, tol: float,
-                      max_iter: int, coupling_tol: float, coupling_max_iter: int,
-                      shape_interval: float | None, block_seconds: float) -> None:
-    """Check the run controls both formulations take; an :class:`InputError` names the first
-    bad one."""
-    for name, val in (("dt", dt), ("tol", tol), ("coupling_tol", coupling_tol),
-                      ("block_seconds", block_seconds)):
-        if not (math.isfinite(val) and val > 0.0):
-            raise InputError(name, val, "a finite number > 0")
+def check_window(dt: float, duration: float) -> None:
+    """Check the time window both formulations take (their options check themselves when
+    made, :mod:`tetherdyn.coupling.options`); an :class:`InputError` names the bad one."""
+    if not (math.isfinite(dt) and dt > 0.0):
+        raise InputError("dt", dt, "a finite number > 0")
     if not (math.isfinite(duration) and duration >= 0.0):
         raise InputError("duration", duration, "a duration >= 0 [s]")
-    if not (0.5 <= alpha <= 1.0):
-        raise InputError("alpha", alpha, "an integration control in [0.5, 1] (thesis 2.15)")
-    for name, val in (("substeps", substeps), ("max_iter", max_iter),
-                      ("coupling_max_iter", coupling_max_iter)):
-        if not (isinstance(val, int | np.integer) and val >= 1):
-            raise InputError(name, val, "an integer >= 1")
-    if shape_interval is not None and not (shape_interval > 0.0):
-        raise InputError("shape_interval", shape_interval, "an interval > 0 [s] or None")

@@ -3,7 +3,8 @@
 The time loop is compiled (:func:`tetherdyn.coupling.kernel.run_block`); this module validates
 inputs, compiles the legs for the cable step (:func:`tetherdyn.cable.simulate.prepare_line`)
 and the buoy (:func:`tetherdyn.buoy.params.pack_buoy`), and calls the kernel for blocks of
-steps, each sized to take about ``block_seconds`` of wall time, handing every block's outputs to
+steps, each sized to take about ``block_seconds`` of wall time
+(:class:`~tetherdyn.coupling.options.CoupledOptions`), handing every block's outputs to
 ``on_chunk`` so a results writer can store them as the run goes. The kernel's state (buoy state,
 ABM4 history, the legs' Newmark histories, the tension history of the interpolation) lives in
 arrays carried between calls, so blocking does not change the result.
@@ -33,6 +34,7 @@ from tetherdyn.buoy.params import (
 )
 from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W, N_STATE
 from tetherdyn.coupling import kernel as K
+from tetherdyn.coupling.options import FORCE_INTERPOLATIONS, CoupledOptions
 from tetherdyn.coupling.records import (
     K_NBAD,
     K_NEV,
@@ -51,10 +53,10 @@ from tetherdyn.coupling.results import (
 )
 from tetherdyn.coupling.scaffold import (
     EventLog,
+    check_window,
     compile_legs,
     run_blocks,
     summary_message,
-    validate_controls,
 )
 from tetherdyn.coupling.system import CoupledSystem
 from tetherdyn.errors import InputError
@@ -62,9 +64,7 @@ from tetherdyn.integrate.schemes import scheme_code
 from tetherdyn.kinematics.orientation import rotation_vectors_into, tait_bryan_into
 from tetherdyn.waves.field import RHO, G
 
-__all__ = ["CoupledSummary", "run_coupled", "simulate_coupled"]
-
-
+__all__ = ["FORCE_INTERPOLATIONS", "CoupledSummary", "run_coupled", "simulate_coupled"]
 
 @dataclass
 class CoupledSummary:
@@ -108,9 +108,6 @@ class CoupledSummary:
     n_retried: int = 0
 
 
-#: Tether-force interpolations over a cable step (large-angle formulation).
-FORCE_INTERPOLATIONS = ("auto", "consistent", "tangent", "linear", "parabolic")
-
 #: ``auto`` takes the consistent profile above this ratio of the legs' mass (with their
 #: normal added mass) to the buoy's mass [-]: a buoy carrying a rigid line mass is stable
 #: with the linear interpolant up to 0.5 and grows from 1 (docs/theory/coupling.md).
@@ -151,32 +148,28 @@ def _initial_buoy_state(system: CoupledSystem, initial: Any) -> NDArray[np.float
     return y0
 
 
-# lint budget: one keyword per solver setting of the case file's `solver` section
-def run_coupled(  # noqa: PLR0913
+def _options(options: CoupledOptions | None) -> CoupledOptions:
+    opt = CoupledOptions() if options is None else options
+    if not isinstance(opt, CoupledOptions):
+        raise InputError("options", options, "a CoupledOptions or None (the large-angle loop; "
+                         "SmallAngleOptions are for run_small_angle)")
+    return opt
+
+
+def run_coupled(
     system: CoupledSystem,
     dt: float,
     duration: float,
+    options: CoupledOptions | None = None,
     *,
-    substeps: int = 50,
-    scheme: str = "heun",
-    alpha: float = 0.5,
-    tol: float = 1e-3,
-    max_iter: int = 50,
-    coupling_tol: float | None = None,
-    coupling_max_iter: int | None = None,
-    shape_interval: float | None = None,
     initial: Any = None,
     on_chunk: Callable[[dict], None] | None = None,
-    block_seconds: float = 2.0,
-    starter: str = "heun",
-    line_scheme: str = "newmark",
-    force_interpolation: str = "auto",
-    n_segments: int | None = None,
 ) -> CoupledSummary:
     """Run the coupled buoy-mooring simulation block by block, handing each block to ``on_chunk``.
 
-    Parameters are those of :func:`simulate_coupled`, plus ``block_seconds`` (target wall time
-    of one kernel call [s]). Each chunk is a dict of numpy arrays for that block's rows
+    Parameters are those of :func:`simulate_coupled`; the blocks take about
+    ``options.block_seconds`` of wall time each. Each chunk is a dict of numpy arrays for that
+    block's rows
     (:data:`tetherdyn.coupling.results.CHUNK_KEYS`; the first chunk starts with the initial
     state at t = 0), plus ``shape_time`` (m,), ``shape_position`` / ``shape_velocity``
     (m, n_legs, p, 3), ``shape_tension`` (m, n_legs, p) for the shapes stored in the block,
@@ -186,21 +179,16 @@ def run_coupled(  # noqa: PLR0913
     -------
     CoupledSummary
     """
+    opt = _options(options)
     if not isinstance(system, CoupledSystem):
         raise InputError("system", system, "a CoupledSystem")
-    coupling_tol = tol if coupling_tol is None else float(coupling_tol)
-    coupling_max_iter = max_iter if coupling_max_iter is None else coupling_max_iter
-    validate_controls(float(dt), float(duration), substeps, float(alpha), float(tol), max_iter,
-                      coupling_tol, coupling_max_iter, shape_interval, float(block_seconds))
-    code = scheme_code(scheme)
-    if force_interpolation not in FORCE_INTERPOLATIONS:
-        raise InputError("force_interpolation", force_interpolation,
-                         "one of " + ", ".join(repr(k) for k in FORCE_INTERPOLATIONS))
-    if starter not in ("heun", "rk4"):
-        raise InputError("starter", starter, "'heun' or 'rk4'")
+    check_window(float(dt), float(duration))
+    alpha, tol, max_iter, substeps = float(opt.alpha), float(opt.tol), opt.max_iter, opt.substeps
+    coupling_tol, coupling_max_iter = opt.coupling_tolerance, opt.coupling_iterations
+    code = scheme_code(opt.scheme)
     wall0 = _time.perf_counter()
     env = system.kernel_env
-    requested = force_interpolation
+    requested = opt.force_interpolation
     force_interpolation = resolve_force_interpolation(requested, system, float(env.rpar[RHO]))
     bp = pack_buoy(system.buoy).bp
     body = tl.body_array(bp)
@@ -208,8 +196,7 @@ def run_coupled(  # noqa: PLR0913
     n_att = attach.shape[0]
     y = _initial_buoy_state(system, initial)
     pts = system.attachment_global(y[I_R:I_R + 3], y[I_P:I_P + 4])
-    cl = compile_legs(system, env, pts, dt, alpha, n_segments=n_segments,
-                      line_scheme=line_scheme)
+    cl = compile_legs(system, env, pts, dt, opt.line)
     n_legs, leg_att = cl.n_legs, cl.attachment
     # forces on the buoy at t = 0, history of the interpolation
     fbuoy = np.zeros((3, max(n_legs, 1), 3))
@@ -245,26 +232,27 @@ def run_coupled(  # noqa: PLR0913
     ctrl_i = np.zeros(K.N_CI, dtype=np.int64)
     ctrl_i[K.CI_SUB], ctrl_i[K.CI_SCHEME], ctrl_i[K.CI_MAXIT] = substeps, code, max_iter
     ctrl_i[K.CI_CMAXIT], ctrl_i[K.CI_BMAXIT] = coupling_max_iter, max_iter
-    ctrl_i[K.CI_RK4START] = 1 if starter == "rk4" else 0
+    ctrl_i[K.CI_RK4START] = 1 if opt.starter == "rk4" else 0
     ctrl_i[K.CI_PARABOLIC] = 1 if force_interpolation == "parabolic" else 0
     ctrl_i[K.CI_TANGENT] = 1 if force_interpolation == "tangent" else 0
     ctrl_i[K.CI_CONSISTENT] = 1 if force_interpolation == "consistent" else 0
-    ctrl_f[K.CF_WEIGHTS:K.CF_WEIGHTS + 4] = (K.consistent_weights(line_scheme, alpha)
+    ctrl_f[K.CF_WEIGHTS:K.CF_WEIGHTS + 4] = (K.consistent_weights(opt.line_scheme, alpha)
                                              if force_interpolation == "consistent"
                                              else K.LINEAR_WEIGHTS)
     counters = np.zeros(N_K, dtype=np.int64)
     log = EventLog.empty()
     n_total = int(round(duration / dt))
-    shp_every = 1 if shape_interval is None else max(1, int(round(shape_interval / dt)))
+    shp_every = (1 if opt.shape_interval is None
+                 else max(1, int(round(opt.shape_interval / dt))))
     if n_legs == 0:
         shp_every = 0
     settings = {"dt": float(dt), "duration": n_total * float(dt), "substeps": int(substeps),
-                "scheme": str(scheme), "alpha": float(alpha), "tol": float(tol),
-                "line_scheme": str(line_scheme), "force_interpolation": force_interpolation,
+                "scheme": str(opt.scheme), "alpha": alpha, "tol": tol,
+                "line_scheme": str(opt.line_scheme), "force_interpolation": force_interpolation,
                 "force_interpolation_requested": requested,
                 "max_iter": int(max_iter),
                 "coupling_tol": float(coupling_tol),
-                "coupling_max_iter": int(coupling_max_iter), "starter": starter,
+                "coupling_max_iter": int(coupling_max_iter), "starter": opt.starter,
                 "shape_every": int(shp_every), "relative_change_floor": floor.tolist(),
                 "force_floor": float(ctrl_f[K.CF_FFLOOR]),
                 "leg_segments": cl.segments}
@@ -283,7 +271,7 @@ def run_coupled(  # noqa: PLR0913
     done = run_blocks(step, n_total=n_total, counters=counters, k_step=K_STEP,
                       k_nev=K_NEV, k_status=K_STATUS, log=log, legs=cl,
                       names=system.leg_names, shape_every=shp_every,
-                      block_seconds=block_seconds, on_chunk=on_chunk)
+                      block_seconds=float(opt.block_seconds), on_chunk=on_chunk)
     status = int(counters[K_STATUS])
     n_events = int(counters[K_NEV])
     all_events = log.events(0, n_events, system.leg_names)
@@ -313,26 +301,14 @@ def _chunk(r: CoupledRows, m: int, n_legs: int) -> dict:
     }
 
 
-# lint budget: one keyword per solver setting of the case file's `solver` section
-def simulate_coupled(  # noqa: PLR0913
+def simulate_coupled(
     system: CoupledSystem,
     dt: float,
     duration: float,
-    substeps: int = 50,
-    scheme: str = "heun",
-    alpha: float = 0.5,
-    tol: float = 1e-3,
-    max_iter: int = 50,
-    coupling_tol: float | None = None,
-    coupling_max_iter: int | None = None,
-    shape_interval: float | None = None,
-    on_chunk: Callable[[dict], None] | None = None,
+    options: CoupledOptions | None = None,
+    *,
     initial: Any = None,
-    starter: str = "heun",
-    block_seconds: float = 2.0,
-    line_scheme: str = "newmark",
-    force_interpolation: str = "auto",
-    n_segments: int | None = None,
+    on_chunk: Callable[[dict], None] | None = None,
 ) -> CoupledRun:
     """Simulate a moored buoy with the large-angle coupled algorithm (thesis 3.5-3.7, 5.2).
 
@@ -344,66 +320,42 @@ def simulate_coupled(  # noqa: PLR0913
         Cable time step [s] (thesis: 0.066 s for the wave-channel cases).
     duration : float
         Simulated time [s]; ``round(duration / dt)`` steps.
-    substeps : int, optional
-        Buoy sub-steps N per cable step (thesis: 20-50).
-    scheme : {'heun', 'abm4', 'rk4'}, optional
-        Buoy integrator: modified Euler (3.47-3.48), Adams-Bashforth-Moulton 4 (3.53-3.54,
-        started by three Heun steps, or RK4 with ``starter='rk4'``), or classical RK4.
-    alpha : float, optional
-        Cable integration control in [0.5, 1] (thesis 2.15).
-    tol : float, optional
-        Tolerance of the line Newton iteration and of the buoy corrector (thesis 0.001).
-    max_iter : int, optional
-        Iteration limit of the line Newton iteration and of the corrector (thesis 50).
-    coupling_tol : float or None, optional
-        Tolerance of the buoy-line iteration on the relative change of the buoy state (3.58)
-        and of the tether forces; default ``tol``.
-    coupling_max_iter : int or None, optional
-        Limit of the buoy-line iteration; default ``max_iter``. Steps reaching it are accepted,
-        counted in ``n_unconverged`` and recorded as events.
-    shape_interval : float or None, optional
-        Interval between stored line shapes [s] (whole steps); default every step.
-    on_chunk : callable or None, optional
-        Called with each block's arrays as the run goes (see :func:`run_coupled`).
+    options : CoupledOptions or None, optional
+        Solver controls (:class:`~tetherdyn.coupling.options.CoupledOptions`: buoy sub-steps
+        and scheme, the legs' integration control, scheme and layout, tolerances and
+        iteration limits, shape interval, block size, tether-force interpolation); default
+        ``CoupledOptions()``.
     initial : array_like (13,) or object with ``buoy_state``, optional
         Initial buoy state; default the BuoySpec's pose at rest. Pass the result of
         :func:`tetherdyn.statics.solve_equilibrium` to start from the static equilibrium.
-    starter : {'heun', 'rk4'}, optional
-        Starter of ABM4.
-    block_seconds : float, optional
-        Target wall time of one kernel call [s].
-    line_scheme : {'newmark', 'bdf2'}, optional
-        Time scheme of the lines (:func:`tetherdyn.cable.simulate.simulate_line`): the thesis's
-        Newmark-like relations with ``alpha``, or BDF2, which damps the line modes the step
-        does not resolve (use it for stiff light lines at large dt).
-    force_interpolation : {'auto', 'consistent', 'tangent', 'linear', 'parabolic'}, optional
-        Tether forces over a step for the buoy sub-steps. ``auto`` (default):
-        ``consistent`` when the legs' mass exceeds :data:`HEAVY_LEGS_RATIO` times the buoy's
-        (:func:`legs_mass_ratio`), else ``tangent``; the run's settings record the choice.
-        ``consistent``: the
-        profile whose first two moments over the step are those of the legs' time scheme
-        (:func:`tetherdyn.coupling.kernel.consistent_weights`; the constant mean of F_n and
-        F_n+1 at alpha = 1/2 and for BDF2), so that with the iteration converged the buoy's
-        translation and the legs' ends follow the same discrete relations; it stays stable when
-        the legs' inertia at the fairlead exceeds the buoy's (the added-mass instability of the
-        other three) and for legs stiff against the step. ``linear`` between t_n and t_n+1;
-        ``tangent``, linear plus each leg's step stiffness times the attachment point's
-        deviation from its linear path (:func:`tetherdyn.buoy.time_loop.
-        stiffness_correction`); or the thesis's ``parabolic`` through t_n-1, t_n, t_n+1 after
-        the first step. The parabolic rule amplifies an undamped mode by 1.017 per step at
-        omega dt = 1 (1.0005 at 0.4) even with a converged iteration. The linear one is neutral
-        only up to omega dt = 2 sqrt(3) (Newmark's linear-acceleration method) for a mode held
-        by the legs; the tangent one follows such a mode at the sub-step. Linear and tangent
-        both grow when the legs are heavier than the buoy (docs/theory/coupling.md).
-    n_segments : int or None, optional
-        Shooting segments of every leg (1 = the thesis's single shooting); default chosen per
-        leg from its growth estimate exp(lambda L) at this time step
-        (:func:`tetherdyn.cable.simulate.simulate_line`).
+    on_chunk : callable or None, optional
+        Called with each block's arrays as the run goes (see :func:`run_coupled`).
 
     Returns
     -------
     CoupledRun
         Buoy motions, tensions at both ends of every leg [N], shapes, diagnostics and events.
+
+    Notes
+    -----
+    ``options.force_interpolation`` chooses the tether forces over a step for the buoy
+    sub-steps. ``auto`` (default): ``consistent`` when the legs' mass exceeds
+    :data:`HEAVY_LEGS_RATIO` times the buoy's (:func:`legs_mass_ratio`), else ``tangent``; the
+    run's settings record the choice. ``consistent``: the profile whose first two moments over
+    the step are those of the legs' time scheme
+    (:func:`tetherdyn.coupling.kernel.consistent_weights`; the constant mean of F_n and F_n+1
+    at alpha = 1/2 and for BDF2), so that with the iteration converged the buoy's translation
+    and the legs' ends follow the same discrete relations; it stays stable when the legs'
+    inertia at the fairlead exceeds the buoy's (the added-mass instability of the other three)
+    and for legs stiff against the step. ``linear`` between t_n and t_n+1; ``tangent``, linear
+    plus each leg's step stiffness times the attachment point's deviation from its linear path
+    (:func:`tetherdyn.buoy.time_loop.stiffness_correction`); or the thesis's ``parabolic``
+    through t_n-1, t_n, t_n+1 after the first step. The parabolic rule amplifies an undamped
+    mode by 1.017 per step at omega dt = 1 (1.0005 at 0.4) even with a converged iteration.
+    The linear one is neutral only up to omega dt = 2 sqrt(3) (Newmark's linear-acceleration
+    method) for a mode held by the legs; the tangent one follows such a mode at the sub-step.
+    Linear and tangent both grow when the legs are heavier than the buoy
+    (docs/theory/coupling.md).
     """
     chunks: list[dict] = []
 
@@ -412,12 +364,7 @@ def simulate_coupled(  # noqa: PLR0913
         if on_chunk is not None:
             on_chunk(ch)
 
-    summ = run_coupled(system, dt, duration, substeps=substeps, scheme=scheme, alpha=alpha,
-                       tol=tol, max_iter=max_iter, coupling_tol=coupling_tol,
-                       coupling_max_iter=coupling_max_iter, shape_interval=shape_interval,
-                       initial=initial, on_chunk=keep, block_seconds=block_seconds,
-                       starter=starter, line_scheme=line_scheme,
-                       force_interpolation=force_interpolation, n_segments=n_segments)
+    summ = run_coupled(system, dt, duration, options, initial=initial, on_chunk=keep)
     cat = {k: np.concatenate([c[k] for c in chunks]) for k in CHUNK_KEYS}
     for k in ("shape_time", "shape_position", "shape_velocity", "shape_tension"):
         cat[k] = np.concatenate([c[k] for c in chunks])

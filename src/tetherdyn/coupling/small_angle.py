@@ -41,7 +41,9 @@ from tetherdyn.buoy.params import (
 )
 from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W
 from tetherdyn.buoy.time_loop import B_ADDED, body_array
+from tetherdyn.cable.options import LineSolverOptions
 from tetherdyn.coupling import small_angle_kernel as S
+from tetherdyn.coupling.options import MAX_ROTATION, SmallAngleOptions
 from tetherdyn.coupling.records import (
     K_NBAD,
     K_NEV,
@@ -61,10 +63,10 @@ from tetherdyn.coupling.results import (
 from tetherdyn.coupling.scaffold import (
     CompiledLegs,
     EventLog,
+    check_window,
     compile_legs,
     run_blocks,
     summary_message,
-    validate_controls,
 )
 from tetherdyn.coupling.simulate import CoupledSummary, _initial_buoy_state
 from tetherdyn.coupling.system import CoupledSystem
@@ -77,15 +79,11 @@ from tetherdyn.kinematics.orientation import (
 )
 from tetherdyn.waves.field import G, PackedEnv
 
-__all__ = ["SMALL_ANGLE_LIMIT", "run_small_angle",
+__all__ = ["MAX_ROTATION", "SMALL_ANGLE_LIMIT", "run_small_angle",
            "simulate_small_angle", "small_angle_jacobians"]
 
 #: Rotation magnitude [rad] above which the run's message warns (about 17 degrees).
 SMALL_ANGLE_LIMIT = 0.3
-#: Default rotation magnitude [rad] at which a small-angle run stops as a runaway (90 degrees:
-#: five times the warning limit; sin(theta) is then 0.64 of theta and the linearized rotation
-#: describes no motion of the buoy).
-MAX_ROTATION = 0.5 * math.pi
 FIRST_BLOCK = 5
 _JAC = {"analytic": S.JAC_ANALYTIC, "finite_difference": S.JAC_FD}
 _JEVERY = {"step": 0, "iteration": 1, "reuse": 2}
@@ -109,8 +107,8 @@ class _Prepared:
     size: float
 
 
-def _prepare(system: CoupledSystem, dt: float, alpha: float, initial: Any,
-             n_segments: int | None = None) -> _Prepared:
+def _prepare(system: CoupledSystem, dt: float, line: LineSolverOptions, initial: Any
+             ) -> _Prepared:
     """Pack the buoy, compile the legs at the initial pose, initial X, X', X''."""
     env = system.kernel_env
     bp = pack_buoy(system.buoy).bp
@@ -124,7 +122,7 @@ def _prepare(system: CoupledSystem, dt: float, alpha: float, initial: Any,
     v0[0:3] = y[I_V:I_V + 3]
     v0[3:6] = rotate(y[I_P:I_P + 4], y[I_W], y[I_W + 1], y[I_W + 2])
     pts = np.array([S.attachment_point(x0, attach, lg.attachment) for lg in system.legs])
-    cl = compile_legs(system, env, pts.reshape(-1, 3), dt, alpha, n_segments=n_segments)
+    cl = compile_legs(system, env, pts.reshape(-1, 3), dt, line)
     n_legs = cl.n_legs
     # initial accelerations from the equations of motion at t = 0
     ws = S.make_workspace(n_legs)
@@ -175,7 +173,8 @@ def small_angle_jacobians(system: CoupledSystem, dt: float, *, alpha: float = 0.
     (J_analytic, J_fd, R) : (6, 6), (6, 6), (6,) arrays
         [N/m, N/rad, N m/m, N m/rad]; R the residual [N, N m] there.
     """
-    p = _prepare(system, dt, alpha, initial)
+    p = _prepare(system, dt, LineSolverOptions(alpha=alpha, tol=tol, max_iter=max_iter),
+                 initial)
     cl = p.legs
     n = max(cl.n_legs, 1)
     for i in range(cl.n_legs):
@@ -237,59 +236,42 @@ def _to_chunk(out: SmallAngleRows, m: int, n_legs: int) -> dict:
     }
 
 
-# lint budget: one keyword per solver setting of the case file's `solver` section
-def run_small_angle(  # noqa: PLR0913
+def _options(options: SmallAngleOptions | None) -> SmallAngleOptions:
+    opt = SmallAngleOptions() if options is None else options
+    if not isinstance(opt, SmallAngleOptions):
+        raise InputError("options", options, "a SmallAngleOptions or None (the small-angle "
+                         "loop; CoupledOptions are for run_coupled)")
+    return opt
+
+
+def run_small_angle(
     system: CoupledSystem,
     dt: float,
     duration: float,
+    options: SmallAngleOptions | None = None,
     *,
-    alpha: float = 0.5,
-    tol: float = 1e-3,
-    max_iter: int = 50,
-    coupling_tol: float | None = None,
-    coupling_max_iter: int | None = None,
-    shape_interval: float | None = None,
     initial: Any = None,
     on_chunk: Callable[[dict], None] | None = None,
-    block_seconds: float = 2.0,
-    jacobian: str = "analytic",
-    jacobian_update: str = "reuse",
-    relaxation: float = 1.0,
-    retry: bool = True,
-    n_segments: int | None = None,
-    max_rotation: float = MAX_ROTATION,
-    **ignored: Any,
 ) -> CoupledSummary:
     """Run the small-angle coupled simulation block by block, handing each block to ``on_chunk``.
 
-    Parameters are those of :func:`simulate_small_angle` plus ``block_seconds`` (target wall
-    time of one kernel call [s]). Chunks have the format of
-    :func:`tetherdyn.coupling.run_coupled`. Keywords of the large-angle loop only (``substeps``,
-    ``scheme``, ``starter``) are accepted and ignored (recorded in ``settings['ignored']``).
+    Parameters are those of :func:`simulate_small_angle`; the blocks take about
+    ``options.block_seconds`` of wall time each. Chunks have the format of
+    :func:`tetherdyn.coupling.run_coupled`.
 
     Returns
     -------
     CoupledSummary
     """
+    opt = _options(options)
     if not isinstance(system, CoupledSystem):
         raise InputError("system", system, "a CoupledSystem")
-    unknown = set(ignored) - {"substeps", "scheme", "starter"}
-    if unknown:
-        raise InputError("run_small_angle", sorted(unknown), "keywords of run_small_angle")
-    coupling_tol = tol if coupling_tol is None else float(coupling_tol)
-    coupling_max_iter = max_iter if coupling_max_iter is None else coupling_max_iter
-    validate_controls(float(dt), float(duration), 1, float(alpha), float(tol), max_iter,
-                      coupling_tol, coupling_max_iter, shape_interval, float(block_seconds))
-    if jacobian not in _JAC:
-        raise InputError("jacobian", jacobian, "'analytic' or 'finite_difference'")
-    if jacobian_update not in _JEVERY:
-        raise InputError("jacobian_update", jacobian_update, "'step', 'iteration' or 'reuse'")
-    if not (0.0 < relaxation <= 1.0):
-        raise InputError("relaxation", relaxation, "a Newton relaxation in (0, 1]")
-    if not (math.isfinite(max_rotation) and max_rotation > 0.0):
-        raise InputError("max_rotation", max_rotation, "a rotation magnitude > 0 [rad]")
+    check_window(float(dt), float(duration))
+    alpha, tol, max_iter = float(opt.alpha), float(opt.tol), opt.max_iter
+    coupling_tol, coupling_max_iter = opt.coupling_tolerance, opt.coupling_iterations
+    relaxation, max_rotation = float(opt.relaxation), float(opt.max_rotation)
     wall0 = _time.perf_counter()
-    p = _prepare(system, float(dt), float(alpha), initial, n_segments)
+    p = _prepare(system, float(dt), opt.line, initial)
     cl = p.legs
     n_legs = cl.n_legs
     legs_n = max(n_legs, 1)
@@ -300,25 +282,25 @@ def run_small_angle(  # noqa: PLR0913
     ctrl_f[S.SF_ROTMAX] = max_rotation
     ctrl_i = np.zeros(S.N_SI, dtype=np.int64)
     ctrl_i[S.SI_MAXIT], ctrl_i[S.SI_CMAXIT] = max_iter, coupling_max_iter
-    ctrl_i[S.SI_JAC], ctrl_i[S.SI_JEVERY] = _JAC[jacobian], _JEVERY[jacobian_update]
-    ctrl_i[S.SI_RETRY] = 1 if retry else 0
+    ctrl_i[S.SI_JAC], ctrl_i[S.SI_JEVERY] = _JAC[opt.jacobian], _JEVERY[opt.jacobian_update]
+    ctrl_i[S.SI_RETRY] = 1 if opt.retry else 0
     counters = np.zeros(N_K, dtype=np.int64)
     jac = np.zeros((6, 6))
     log = EventLog.empty()
     n_total = int(round(duration / dt))
-    shp_every = 1 if shape_interval is None else max(1, int(round(shape_interval / dt)))
+    shp_every = (1 if opt.shape_interval is None
+                 else max(1, int(round(opt.shape_interval / dt))))
     if n_legs == 0:
         shp_every = 0
     settings = {"formulation": "small_angle", "dt": float(dt), "duration": n_total * float(dt),
-                "alpha": float(alpha), "tol": float(tol), "max_iter": int(max_iter),
-                "coupling_tol": float(coupling_tol),
-                "coupling_max_iter": int(coupling_max_iter), "jacobian": jacobian,
-                "jacobian_update": jacobian_update, "relaxation": float(relaxation),
-                "retry": bool(retry), "shape_every": int(shp_every),
+                "alpha": alpha, "tol": tol, "max_iter": int(max_iter),
+                "coupling_tol": coupling_tol,
+                "coupling_max_iter": coupling_max_iter, "jacobian": opt.jacobian,
+                "jacobian_update": opt.jacobian_update, "relaxation": relaxation,
+                "retry": bool(opt.retry), "shape_every": int(shp_every),
                 "max_rotation_allowed": float(max_rotation),
                 "leg_segments": cl.segments,
-                "force_reference": float(p.fref), "length_reference": float(p.size),
-                "ignored": sorted(ignored)}
+                "force_reference": float(p.fref), "length_reference": float(p.size)}
     x, v, a, slack = p.x, p.v, p.a, p.slack
     theta_max = float(np.linalg.norm(x[3:6]))
 
@@ -338,7 +320,7 @@ def run_small_angle(  # noqa: PLR0913
     done = run_blocks(step, n_total=n_total, counters=counters, k_step=K_STEP,
                       k_nev=K_NEV, k_status=K_STATUS, log=log, legs=cl,
                       names=system.leg_names, shape_every=shp_every,
-                      block_seconds=block_seconds, on_chunk=on_chunk)
+                      block_seconds=float(opt.block_seconds), on_chunk=on_chunk)
     status = int(counters[K_STATUS])
     n_events = int(counters[K_NEV])
     all_events = log.events(0, n_events, system.leg_names)
@@ -358,27 +340,14 @@ def run_small_angle(  # noqa: PLR0913
         settings=settings, wall_time=_time.perf_counter() - wall0)
 
 
-# lint budget: one keyword per solver setting of the case file's `solver` section
-def simulate_small_angle(  # noqa: PLR0913
+def simulate_small_angle(
     system: CoupledSystem,
     dt: float,
     duration: float,
+    options: SmallAngleOptions | None = None,
     *,
-    alpha: float = 0.5,
-    tol: float = 1e-3,
-    max_iter: int = 50,
-    coupling_tol: float | None = None,
-    coupling_max_iter: int | None = None,
-    shape_interval: float | None = None,
-    on_chunk: Callable[[dict], None] | None = None,
     initial: Any = None,
-    jacobian: str = "analytic",
-    jacobian_update: str = "reuse",
-    relaxation: float = 1.0,
-    retry: bool = True,
-    block_seconds: float = 2.0,
-    n_segments: int | None = None,
-    max_rotation: float = MAX_ROTATION,
+    on_chunk: Callable[[dict], None] | None = None,
 ) -> CoupledRun:
     """Simulate a moored buoy with the small-angle coupled formulation (thesis 2.4-2.7).
 
@@ -390,43 +359,15 @@ def simulate_small_angle(  # noqa: PLR0913
         Time step of buoy and lines [s] (no sub-steps: one Newmark step for both).
     duration : float
         Simulated time [s]; ``round(duration / dt)`` steps.
-    alpha : float, optional
-        Integration control in [0.5, 1] of lines and buoy alike (2.15, 2.31-2.34).
-    tol, max_iter : optional
-        Tolerance and iteration limit of the line Newton iteration (thesis 0.001, 50).
-    coupling_tol : float or None, optional
-        Tolerance of the buoy Newton iteration on the scaled residual (forces / F_ref, moments /
-        (F_ref r_w), F_ref = max(M g, initial tether forces)) and on the scaled change (|dx| /
-        r_w, |d theta| [rad]); default ``tol``.
-    coupling_max_iter : int or None, optional
-        Newton iterations before the damped retry (which gets twice as many); default
-        ``max_iter``.
-    shape_interval : float or None, optional
-        Interval between stored line shapes [s]; default every step.
-    on_chunk : callable or None, optional
-        Called with each block's arrays (:func:`tetherdyn.coupling.run_coupled` format).
+    options : SmallAngleOptions or None, optional
+        Solver controls (:class:`~tetherdyn.coupling.options.SmallAngleOptions`: integration
+        control, line and buoy Newton tolerances and limits, Jacobian and its updates,
+        relaxation, retry, runaway bound, shape interval, block size, the legs' layout);
+        default ``SmallAngleOptions()``.
     initial : array_like (13,) or object with ``buoy_state``, optional
         Initial buoy state (r, p, v, omega'); p is converted to the rotation vector.
-    jacobian : {'analytic', 'finite_difference'}, optional
-        Jacobian of the buoy residual (appendix B with the line end stiffness, or forward
-        differences in all six unknowns); see :mod:`tetherdyn.coupling.small_angle_kernel`.
-    jacobian_update : {'step', 'iteration', 'reuse'}, optional
-        Jacobian once per step (chord Newton), at every iteration, or kept from step to step
-        while steps converge within two iterations (refreshed otherwise and when the line
-        search fails; the fastest, see ``benchmarks/bench_formulations.py``).
-    relaxation : float, optional
-        Largest Newton step fraction (halved in the retry).
-    retry : bool, optional
-        Retry non-converged steps with the damped Newton before accepting the best iterate.
-    max_rotation : float, optional
-        Rotation magnitude |theta| [rad] at which the run stops with status runaway and an
-        event ``buoy_runaway`` at that time (default :data:`MAX_ROTATION`, 90 degrees); the
-        steps before it are kept.
-    block_seconds : float, optional
-        Target wall time of one kernel call [s].
-    n_segments : int or None, optional
-        Shooting segments of every leg (1 = the thesis's single shooting); default chosen per
-        leg from its growth estimate (:func:`tetherdyn.cable.simulate.simulate_line`).
+    on_chunk : callable or None, optional
+        Called with each block's arrays (:func:`tetherdyn.coupling.run_coupled` format).
 
     Returns
     -------
@@ -440,12 +381,7 @@ def simulate_small_angle(  # noqa: PLR0913
         if on_chunk is not None:
             on_chunk(ch)
 
-    summ = run_small_angle(system, dt, duration, alpha=alpha, tol=tol, max_iter=max_iter,
-                           coupling_tol=coupling_tol, coupling_max_iter=coupling_max_iter,
-                           shape_interval=shape_interval, initial=initial, on_chunk=keep,
-                           block_seconds=block_seconds, jacobian=jacobian,
-                           jacobian_update=jacobian_update, relaxation=relaxation,
-                           retry=retry, n_segments=n_segments, max_rotation=max_rotation)
+    summ = run_small_angle(system, dt, duration, options, initial=initial, on_chunk=keep)
     cat = {k: np.concatenate([c[k] for c in chunks]) for k in CHUNK_KEYS}
     for k in ("shape_time", "shape_position", "shape_velocity", "shape_tension"):
         cat[k] = np.concatenate([c[k] for c in chunks])

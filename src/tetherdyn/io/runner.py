@@ -32,7 +32,7 @@ import math
 import tempfile
 import warnings
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -384,8 +384,9 @@ def _prepare(c: Case, window: TimeWindow) -> tuple[Any, dict[str, Any], Any, flo
     shape_interval = float(interval) if interval else max(step, t_end / DEFAULT_SNAPSHOTS)
     name = c.name or (c.source.stem if c.source else "")
     settings: dict[str, Any] = {"time_step": step, "duration": t_end,
+                                **asdict(prep.options),
                                 "shape_interval": shape_interval,
-                                "initial_state": prep.settings.initial_state, **prep.coupling}
+                                "initial_state": prep.settings.initial_state}
     if window.note:
         settings["duration_requested"] = window.requested
     attrs = global_attributes(case_text(c), name=name,
@@ -404,9 +405,10 @@ def _loop(c: Case, prep: Any, window: TimeWindow, shape_interval: float, stream:
     step = window.time_step
     try:
         with stream.stop.interruptible():
+            options = replace(prep.options, shape_interval=shape_interval)
             summ = coupled_runner(prep.settings)(
-                prep.system, step, window.duration, shape_interval=shape_interval,
-                initial=prep.initial, on_chunk=stream.append, **prep.coupling)
+                prep.system, step, window.duration, options, initial=prep.initial,
+                on_chunk=stream.append)
     except (StopRequested, KeyboardInterrupt) as exc:
         signum = exc.signum if isinstance(exc, StopRequested) else int(signal.SIGINT)
         return INTERRUPTED, f"interrupted by {signal_label(signum)}", signum, None

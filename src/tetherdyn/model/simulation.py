@@ -4,23 +4,33 @@ The command line (``tetherdyn run``) and Python users go through :func:`prepare_
 start from the same state: by default the static equilibrium of the buoy and all its legs
 (thesis 4.2.5, MODEL.md section 5), found by :func:`tetherdyn.statics.solve_equilibrium` from the
 pose the case gives. ``coupling`` and ``statics`` are sibling layers, so this bridge lives here.
+The case's solver section (:class:`~tetherdyn.model.compile.SolverSettings`) becomes the run's
+options (:class:`~tetherdyn.coupling.options.CoupledOptions` or
+:class:`~tetherdyn.coupling.options.SmallAngleOptions`) here and nowhere else.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, replace
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
+from tetherdyn.coupling.options import CoupledOptions, CouplingOptions, SmallAngleOptions
+from tetherdyn.coupling.simulate import CoupledSummary
 from tetherdyn.coupling.system import CoupledSystem
 from tetherdyn.enums import CableFormulation
 from tetherdyn.errors import ConvergenceError, InputError
 from tetherdyn.model.case import Case
 from tetherdyn.model.compile import SolverSettings, compile_solver
 from tetherdyn.model.system import compile_system
-from tetherdyn.statics import SystemEquilibrium, solve_equilibrium
+from tetherdyn.statics import MooredBuoy, SystemEquilibrium, solve_equilibrium
 
-__all__ = ["PreparedRun", "coupled_runner", "prepare_run", "initial_state"]
+__all__ = ["PreparedRun", "coupled_runner", "initial_state", "prepare_run", "run_options"]
+
+if TYPE_CHECKING:
+    # statics types the coupled system structurally (it may not import coupling, a sibling
+    # layer); here, above both, mypy checks that CoupledSystem is a MooredBuoy
+    _MOORED: type[MooredBuoy] = CoupledSystem
 
 
 @dataclass(frozen=True)
@@ -35,16 +45,15 @@ class PreparedRun:
         The case's solver section in the physics' terms.
     initial : SystemEquilibrium or None
         Static equilibrium the run starts from (``None``: the given pose at rest).
-    coupling : dict
-        Keyword arguments of :func:`tetherdyn.coupling.run_coupled` (or, for
-        ``solver.formulation: small_angle``, of :func:`tetherdyn.coupling.run_small_angle`,
-        which ignores the large-angle-only ``substeps`` and ``scheme``) from the settings.
+    options : CoupledOptions or SmallAngleOptions
+        The options of the loop ``solver.formulation`` selects (:func:`coupled_runner`), from
+        the settings (:func:`run_options`).
     """
 
     system: CoupledSystem
     settings: SolverSettings
     initial: SystemEquilibrium | None
-    coupling: dict[str, Any]
+    options: CouplingOptions
 
 
 def initial_state(system: CoupledSystem, settings: SolverSettings) -> SystemEquilibrium | None:
@@ -90,31 +99,42 @@ def prepare_run(case: Case, env: Any = None) -> PreparedRun:
                          "newmark with solver.formulation: small_angle (the thesis's "
                          "small-angle equations share the lines' Newmark relations)")
     system = compile_system(case, env)
-    coupling = {
-        "substeps": settings.substeps,
-        "scheme": settings.buoy_scheme.name.lower(),
-        "alpha": settings.alpha,
-        "tol": settings.tolerance,
-        "max_iter": settings.max_iterations,
-        "coupling_tol": settings.coupling_tolerance,
-        "coupling_max_iter": settings.coupling_max_iterations,
-    }
     if settings.n_segments is not None:
         most = min((lg.n_points - 1 for lg in system.legs), default=settings.n_segments)
         if settings.n_segments > most:
             raise InputError("solver.n_segments", settings.n_segments,
                              f"an integer in [1, {most}]: at most the integration intervals "
                              "(n_points - 1) of the leg with the fewest points")
-        coupling["n_segments"] = settings.n_segments
-    if settings.line_scheme != "newmark":
-        coupling["line_scheme"] = settings.line_scheme
-    if settings.formulation == CableFormulation.LARGE_ANGLE:
-        coupling["force_interpolation"] = settings.force_interpolation
-    return PreparedRun(system, settings, initial_state(system, settings), coupling)
+    options = run_options(settings)
+    return PreparedRun(system, settings, initial_state(system, settings), options)
 
 
-def coupled_runner(settings: SolverSettings) -> Callable[..., Any]:
-    """The coupled loop ``solver.formulation`` selects (same arguments and chunk format).
+def run_options(settings: SolverSettings) -> CoupledOptions | SmallAngleOptions:
+    """The options of the coupled loop ``settings.formulation`` selects, from the settings.
+
+    ``settings.line_scheme`` must be resolved (not ``auto``, :func:`prepare_run` does it). The
+    small-angle loop takes no buoy scheme, sub-steps, force interpolation or line scheme (its
+    legs' scheme is the default of :class:`~tetherdyn.cable.options.LineSolverOptions`).
+    """
+    common: dict[str, Any] = {
+        "alpha": settings.alpha,
+        "tol": settings.tolerance,
+        "max_iter": settings.max_iterations,
+        "coupling_tol": settings.coupling_tolerance,
+        "coupling_max_iter": settings.coupling_max_iterations,
+        "n_segments": settings.n_segments,
+    }
+    if settings.formulation == CableFormulation.SMALL_ANGLE:
+        return SmallAngleOptions(**common)
+    return CoupledOptions(**common, substeps=settings.substeps,
+                          scheme=settings.buoy_scheme.name.lower(),
+                          line_scheme=settings.line_scheme,
+                          force_interpolation=settings.force_interpolation)
+
+
+def coupled_runner(settings: SolverSettings) -> Callable[..., CoupledSummary]:
+    """The coupled loop ``solver.formulation`` selects (same signature and chunk format; each
+    takes the options :func:`run_options` makes for it).
 
     ``large_angle``: :func:`tetherdyn.coupling.run_coupled` (thesis 3.5-3.7);
     ``small_angle``: :func:`tetherdyn.coupling.run_small_angle` (thesis 2.4-2.7).

@@ -29,7 +29,7 @@ import numpy as np
 import pytest
 
 from tetherdyn.cable.ends import TabulatedMotion
-from tetherdyn.cable.simulate import simulate_line
+from tetherdyn.cable.simulate import LineRunOptions, simulate_line
 from tetherdyn.model.compile import compile_environment
 from tetherdyn.model.compile_lines import compile_line, compile_seabed
 
@@ -41,9 +41,9 @@ def test_chain_on_the_seabed_converges_every_step_while_the_fairlead_descends(th
     leg = compile_line(case, 0)
     data = three_leg_fairlead
     drive = TabulatedMotion(data[:, 0], data[:, 1:4])
-    run = simulate_line(leg.line_type, leg.length, compile_environment(case), leg.start, drive,
-                        0.2, float(data[-1, 0]), n_points=leg.n_points, alpha=0.5,
-                        seabed=compile_seabed(case), scheme="bdf2")
+    run = simulate_line(leg.line_type, leg.length, compile_environment(case), leg.start, drive, 0.2,
+                        float(data[-1, 0]), seabed=compile_seabed(case),
+                        options=LineRunOptions(n_points=leg.n_points, alpha=0.5, scheme="bdf2"))
     # every step converged at the requested scheme: no alpha = 1 retry (5), no restart (6).
     # Measured: none. One is tolerated because these steps sit by a fold of the stage
     # equations, where a 24 micrometre change decides solvability, so a CPU that rounds

@@ -9,6 +9,7 @@ from tetherdyn.cable import (
     ElasticLaw,
     FixedEnd,
     ForceEnd,
+    LineRunOptions,
     LineType,
     PolynomialLaw,
     Seabed,
@@ -100,9 +101,10 @@ def test_bad_line_inputs():
 )
 def test_bad_dynamics_inputs(kwargs, field):
     args = {"dt": 0.1, "duration": 1.0}
-    args.update(kwargs)
+    options = {k: v for k, v in kwargs.items() if k not in args}
+    args.update({k: v for k, v in kwargs.items() if k in args})
     with pytest.raises(InputError) as exc:
-        simulate_line(LT, 120.0, ENV, A, B, **args)
+        simulate_line(LT, 120.0, ENV, A, B, **args, options=LineRunOptions(**options))
     assert _field(exc) == field
 
 

@@ -10,7 +10,14 @@ import pytest
 from tests._peers.coupling_cases import tethered_sphere
 
 from tetherdyn.cable.properties import ElasticLaw, LineType
-from tetherdyn.coupling import CHUNK_KEYS, CoupledSystem, Leg, run_coupled, simulate_coupled
+from tetherdyn.coupling import (
+    CHUNK_KEYS,
+    CoupledOptions,
+    CoupledSystem,
+    Leg,
+    run_coupled,
+    simulate_coupled,
+)
 from tetherdyn.errors import InputError
 from tetherdyn.statics import calibrate, solve_equilibrium
 
@@ -22,9 +29,11 @@ def test_chunks_join_to_the_single_run():
     eq = solve_equilibrium(s)
     y0 = eq.buoy_state.copy()
     y0[0] += 0.1
-    ref = simulate_coupled(s, 0.1, 3.0, substeps=10, initial=y0, block_seconds=1e3)
+    ref = simulate_coupled(s, 0.1, 3.0, initial=y0,
+                           options=CoupledOptions(substeps=10, block_seconds=1e3))
     chunks = []
-    run_coupled(s, 0.1, 3.0, substeps=10, initial=y0, block_seconds=1e-6, on_chunk=chunks.append)
+    run_coupled(s, 0.1, 3.0, initial=y0, on_chunk=chunks.append,
+                options=CoupledOptions(substeps=10, block_seconds=1e-6))
     assert len(chunks) > 2
     for k in CHUNK_KEYS:
         joined = np.concatenate([c[k] for c in chunks])
@@ -63,13 +72,13 @@ def test_calibration_hits_the_draft():
 def test_input_errors_name_the_field():
     s = tethered_sphere()
     with pytest.raises(InputError, match="alpha"):
-        simulate_coupled(s, 0.1, 1.0, alpha=0.3)
+        simulate_coupled(s, 0.1, 1.0, options=CoupledOptions(alpha=0.3))
     with pytest.raises(InputError, match="substeps"):
-        simulate_coupled(s, 0.1, 1.0, substeps=0)
+        simulate_coupled(s, 0.1, 1.0, options=CoupledOptions(substeps=0))
     with pytest.raises(InputError, match="force_interpolation"):
-        simulate_coupled(s, 0.1, 1.0, force_interpolation="cubic")
+        simulate_coupled(s, 0.1, 1.0, options=CoupledOptions(force_interpolation="cubic"))
     with pytest.raises(InputError, match="scheme"):
-        simulate_coupled(s, 0.1, 1.0, line_scheme="bdf3")
+        simulate_coupled(s, 0.1, 1.0, options=CoupledOptions(line_scheme="bdf3"))
     with pytest.raises(InputError, match="attachment"):
         CoupledSystem(s.buoy, [Leg(s.legs[0].line_type, 19.8, (0, 0, -25.5), 3)], s.env)
 
@@ -79,10 +88,10 @@ def test_n_segments_sets_the_legs_shooting_segments():
     eq = solve_equilibrium(s)
     y0 = eq.buoy_state.copy()
     y0[2] += 0.05
-    kw = dict(substeps=10, initial=y0, tol=1e-9, coupling_tol=1e-9)
-    auto = simulate_coupled(s, 0.1, 1.0, **kw)
-    single = simulate_coupled(s, 0.1, 1.0, n_segments=1, **kw)
-    multi = simulate_coupled(s, 0.1, 1.0, n_segments=5, **kw)
+    kw = dict(substeps=10, tol=1e-9, coupling_tol=1e-9)
+    auto = simulate_coupled(s, 0.1, 1.0, CoupledOptions(**kw), initial=y0)
+    single = simulate_coupled(s, 0.1, 1.0, CoupledOptions(n_segments=1, **kw), initial=y0)
+    multi = simulate_coupled(s, 0.1, 1.0, CoupledOptions(n_segments=5, **kw), initial=y0)
     assert single.settings["leg_segments"] == [1]
     assert multi.settings["leg_segments"] == [5]
     # single and multiple shooting solve the same collocation equations; with the Newton
@@ -92,14 +101,15 @@ def test_n_segments_sets_the_legs_shooting_segments():
         np.testing.assert_allclose(run.tension_magnitude, auto.tension_magnitude,
                                    rtol=1e-6)
     with pytest.raises(InputError, match="n_segments"):
-        simulate_coupled(s, 0.1, 1.0, n_segments=11)
+        simulate_coupled(s, 0.1, 1.0, options=CoupledOptions(n_segments=11))
 
 
 @pytest.mark.slow
 def test_kernel_runs_as_plain_python(child_env):
     code = ("from tests._peers.coupling_cases import tethered_sphere; "
-            "from tetherdyn.coupling import simulate_coupled; s = tethered_sphere(n_points=5); "
-            "r = simulate_coupled(s, 0.2, 0.4, substeps=2); "
+            "from tetherdyn.coupling import CoupledOptions, simulate_coupled; "
+            "s = tethered_sphere(n_points=5); "
+            "r = simulate_coupled(s, 0.2, 0.4, CoupledOptions(substeps=2)); "
             "assert r.success and r.time.size == 3, r.message; print('ok')"
             )
     env = dict(child_env, NUMBA_DISABLE_JIT="1")
@@ -122,7 +132,8 @@ def test_auto_force_interpolation_picks_consistent_for_heavy_legs():
     y0 = solve_equilibrium(light).buoy_state
     chosen = {}
     for name, s in (("light", light), ("heavy", heavy)):
-        run = simulate_coupled(s, 0.1, 0.2, substeps=4, initial=y0, shape_interval=0.2)
+        run = simulate_coupled(s, 0.1, 0.2, initial=y0,
+                               options=CoupledOptions(substeps=4, shape_interval=0.2))
         chosen[name] = (run.settings["force_interpolation"],
                         run.settings["force_interpolation_requested"])
     assert chosen == {"light": ("tangent", "auto"), "heavy": ("consistent", "auto")}

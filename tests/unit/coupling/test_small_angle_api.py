@@ -12,6 +12,8 @@ from tests._peers.coupling_cases import tethered_sphere, two_leg_disc
 
 from tetherdyn.coupling import (
     CHUNK_KEYS,
+    CoupledOptions,
+    SmallAngleOptions,
     run_coupled,
     run_small_angle,
     simulate_small_angle,
@@ -28,10 +30,11 @@ def test_chunks_have_the_large_angle_format_and_join_to_one_run():
     y0 = solve_equilibrium(s).buoy_state.copy()
     y0[0] += 0.1
     y0[2] += 0.01
-    one = simulate_small_angle(s, 0.05, 1.0, initial=y0, block_seconds=100.0)
+    one = simulate_small_angle(s, 0.05, 1.0, initial=y0,
+                               options=SmallAngleOptions(block_seconds=100.0))
     chunks = []
     summ = run_small_angle(s, 0.05, 1.0, initial=y0, on_chunk=chunks.append,
-                           block_seconds=1e-6)
+                           options=SmallAngleOptions(block_seconds=1e-6))
     assert summ.status == 0 and len(chunks) > 2
     for ch in chunks:
         assert set(CHUNK_KEYS) <= set(ch)
@@ -45,24 +48,29 @@ def test_chunks_have_the_large_angle_format_and_join_to_one_run():
 
 
 @pytest.mark.parametrize("kw", [{"jacobian": "secant"}, {"jacobian_update": "never"},
-                                {"relaxation": 0.0}, {"alpha": 0.4}, {"substep": 3},
+                                {"relaxation": 0.0}, {"alpha": 0.4},
                                 {"coupling_max_iter": 0}])
 def test_bad_input_names_the_field(kw):
-    with pytest.raises(InputError):
-        run_small_angle(tethered_sphere(), 0.05, 0.1, **kw)
+    with pytest.raises(InputError, match=next(iter(kw))):
+        run_small_angle(tethered_sphere(), 0.05, 0.1, SmallAngleOptions(**kw))
 
 
-def test_large_angle_only_keywords_are_ignored_and_recorded():
-    summ = run_small_angle(tethered_sphere(), 0.05, 0.1, substeps=50, scheme="abm4")
-    assert summ.status == 0 and summ.settings["ignored"] == ["scheme", "substeps"]
+def test_options_of_the_other_loop_are_refused():
+    # the large-angle controls (substeps, scheme, starter) are no fields of SmallAngleOptions
+    with pytest.raises(TypeError, match="substeps"):
+        SmallAngleOptions(substeps=50)
+    with pytest.raises(InputError, match="options"):
+        run_small_angle(tethered_sphere(), 0.05, 0.1, CoupledOptions(substeps=50))
+    with pytest.raises(InputError, match="options"):
+        run_coupled(tethered_sphere(), 0.05, 0.1, SmallAngleOptions())
 
 
 def test_two_leg_mooring_keeps_its_symmetry():
     s = two_leg_disc(height=0.4, ramp=3.0)
     # 4 s at dt 0.2 s as the large-angle two-leg test (the line solver fails later in this
     # case, events line_non_finite, in both formulations: reported to the cable layer)
-    run = simulate_small_angle(s, 0.2, 4.0, initial=solve_equilibrium(s), shape_interval=2.0,
-                               tol=1e-6)
+    run = simulate_small_angle(s, 0.2, 4.0, initial=solve_equilibrium(s),
+                               options=SmallAngleOptions(shape_interval=2.0, tol=1e-6))
     assert run.success and run.n_unconverged == 0 and not run.events, run.message
     # waves along +x, legs mirror images in y: sway, roll and yaw stay zero and the two legs
     # carry mirrored tensions (reference: the symmetry). Measured sway 2e-12 m, roll/yaw
@@ -124,7 +132,8 @@ def test_rotation_beyond_the_bound_stops_the_run_as_a_runaway():
     s = tethered_sphere()
     y0 = solve_equilibrium(s).buoy_state.copy()
     y0[3:7] = (np.cos(0.1), 0.0, np.sin(0.1), 0.0)  # Euler parameters of 0.2 rad about y
-    run = simulate_small_angle(s, 0.05, 1.0, initial=y0, max_rotation=0.1)
+    run = simulate_small_angle(s, 0.05, 1.0, initial=y0,
+                               options=SmallAngleOptions(max_rotation=0.1))
     assert run.status == int(StepStatus.RUNAWAY)
     assert "runaway" in run.message
     stop = [e for e in run.events if e.kind == "buoy_runaway"]

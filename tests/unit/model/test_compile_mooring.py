@@ -155,7 +155,7 @@ def test_automatic_line_scheme_is_bdf2_on_a_seabed_and_newmark_without():
     assert prepare_run(_case(data)).settings.line_scheme == "newmark"
     data["environment"]["seabed"] = {"stiffness": "3e4 N/m^2"}
     run = prepare_run(_case(data))
-    assert run.settings.line_scheme == "bdf2" and run.coupling["line_scheme"] == "bdf2"
+    assert run.settings.line_scheme == "bdf2" and run.options.line_scheme == "bdf2"
 
 
 def test_n_segments_reaches_the_coupled_run():
@@ -163,10 +163,10 @@ def test_n_segments_reaches_the_coupled_run():
 
     data = copy.deepcopy(BASE)
     data["solver"] = {"n_segments": 4, "initial_state": "as_given"}
-    assert prepare_run(_case(data)).coupling["n_segments"] == 4
-    # default: chosen per leg by the cable layer (not passed)
+    assert prepare_run(_case(data)).options.n_segments == 4
+    # default: chosen per leg by the cable layer
     data["solver"] = {"initial_state": "as_given"}
-    assert "n_segments" not in prepare_run(_case(data)).coupling
+    assert prepare_run(_case(data)).options.n_segments is None
     # more segments than the leg has intervals (41 points: 40) names the field and the range
     data["solver"] = {"n_segments": 41, "initial_state": "as_given"}
     with pytest.raises(InputError, match=r"solver\.n_segments.*\[1, 40\]"):

@@ -101,16 +101,16 @@ def test_error_estimate_bounds_the_error_of_the_run() -> None:
     # 1 / (1/(2^p - 1)) ~ 1-3 times it; 4 leaves a margin for the noise of the landing nodes.
     from tests._peers.cable_peers import tetherdyn_line
 
-    from tetherdyn.cable import FixedEnd, SinusoidalMotion, simulate_line
+    from tetherdyn.cable import FixedEnd, LineRunOptions, SinusoidalMotion, simulate_line
 
     case = catenary_case()
     lt, bed, env = tetherdyn_line(case)
     ends = (FixedEnd(case.anchors[0]),
             SinusoidalMotion(case.centers[0], case.amplitude, case.period, 0.0, case.ramp))
-    run = simulate_line(lt, case.line.length, env, *ends, dt=0.1, duration=20.0, n_points=41,
-                        seabed=bed, error_estimate=True)
-    ref = simulate_line(lt, case.line.length, env, *ends, dt=0.025, duration=20.0,
-                        n_points=161, seabed=bed)
+    run = simulate_line(lt, case.line.length, env, *ends, dt=0.1, duration=20.0, seabed=bed,
+                        options=LineRunOptions(n_points=41, error_estimate=True))
+    ref = simulate_line(lt, case.line.length, env, *ends, dt=0.025, duration=20.0, seabed=bed,
+                        options=LineRunOptions(n_points=161))
     assert "estimated error" in run.message
     err = 0.0
     for mine, theirs in ((run.tension_start_magnitude, ref.tension_start_magnitude),

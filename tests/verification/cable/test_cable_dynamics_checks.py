@@ -14,6 +14,7 @@ import pytest
 from tetherdyn.cable import (
     ElasticLaw,
     FixedEnd,
+    LineRunOptions,
     LineType,
     SinusoidalMotion,
     simulate_line,
@@ -41,9 +42,8 @@ def test_observed_order_in_dt_trapezoidal():
     drive = SinusoidalMotion([180.0, 0.0, 0.0], [5.0, 0.0, 0.0], 10.0, ramp=5.0)
     vals = []
     for dt in (0.2, 0.1, 0.05):
-        run = simulate_line(
-            CHAIN, 250.0, ENV, ANCHOR, drive, dt=dt, duration=6.0, n_points=21, substeps=4, tol=1e-9
-        )
+        run = simulate_line(CHAIN, 250.0, ENV, ANCHOR, drive, dt=dt, duration=6.0,
+                            options=LineRunOptions(n_points=21, substeps=4, tol=1e-9))
         assert run.status == 0
         vals.append(run.shape_position[-1, 10, :])
     # 2 +- 0.3: pre-asymptotic at these dt (measured 1.93)
@@ -58,19 +58,8 @@ def test_observed_order_in_dt_backward_euler():
     drive = SinusoidalMotion(p1, [0.0, 0.01, 0.0], 2.0, ramp=1.0)
     vals = []
     for dt in (0.04, 0.02, 0.01):
-        run = simulate_line(
-            lt,
-            50.0,
-            ENV,
-            FixedEnd([0.0, 0.0, -10.0]),
-            drive,
-            dt=dt,
-            duration=2.0,
-            n_points=21,
-            alpha=1.0,
-            substeps=8,
-            tol=1e-10,
-        )
+        run = simulate_line(lt, 50.0, ENV, FixedEnd([0.0, 0.0, -10.0]), drive, dt=dt, duration=2.0,
+                            options=LineRunOptions(n_points=21, alpha=1.0, substeps=8, tol=1e-10))
         assert run.status == 0
         vals.append(run.shape_position[-1, 10, 1])
     # 1 +- 0.25: pre-asymptotic
@@ -96,17 +85,8 @@ def test_energy_balance_without_damping(rho, ca):
     amp, period, ramp = np.array([0.0, 0.3, 0.4]), 4.0, 2.0
     drive = SinusoidalMotion(p1, amp, period, ramp=ramp)
     dt = 0.01
-    run = simulate_line(
-        lt,
-        length,
-        env,
-        FixedEnd([0.0, 0.0, -10.0]),
-        drive,
-        dt=dt,
-        duration=4.0,
-        n_points=81,
-        tol=1e-9,
-    )
+    run = simulate_line(lt, length, env, FixedEnd([0.0, 0.0, -10.0]), drive, dt=dt, duration=4.0,
+                        options=LineRunOptions(n_points=81, tol=1e-9))
     assert run.status == 0
     s = run.shape_s
     ke = 0.5 * (m + m_a) * np.trapezoid(np.sum(run.shape_velocity**2, axis=2), s, axis=1)
@@ -144,8 +124,10 @@ def test_chain_runs_at_any_time_step(dt, duration):
 def test_reversed_line_same_dynamics():
     # swapping start and end must give the same physics; the discretizations are mirror images,
     # so the fairlead tensions agree to the spatial error (4th order, ~1e-6 relative at 41 pts)
-    fwd = simulate_line(CHAIN, 250.0, ENV, ANCHOR, SURGE, dt=0.5, duration=10.0, tol=1e-10)
-    rev = simulate_line(CHAIN, 250.0, ENV, SURGE, ANCHOR, dt=0.5, duration=10.0, tol=1e-10)
+    fwd = simulate_line(CHAIN, 250.0, ENV, ANCHOR, SURGE, dt=0.5, duration=10.0,
+                        options=LineRunOptions(tol=1e-10))
+    rev = simulate_line(CHAIN, 250.0, ENV, SURGE, ANCHOR, dt=0.5, duration=10.0,
+                        options=LineRunOptions(tol=1e-10))
     np.testing.assert_allclose(
         rev.end_force_start,
         fwd.end_force_end,
@@ -167,7 +149,8 @@ def test_slack_line_reports_event_and_stays_finite():
     env = empty_env(100.0, 0.0, 9.81)
     top = SinusoidalMotion([0.0, 0.0, -1.0], [0.0, 0.0, -0.5], 1.0)
     bottom = FixedEnd([0.0, 0.0, -11.002])  # taut at rest (stretch 2e-4: about 200 N)
-    run = simulate_line(lt, 10.0, env, bottom, top, dt=0.01, duration=1.0, n_points=21)
+    run = simulate_line(lt, 10.0, env, bottom, top, dt=0.01, duration=1.0,
+                        options=LineRunOptions(n_points=21))
     kinds = [e.kind for e in run.events]
     assert "slack_start" in kinds
     ev = run.events[kinds.index("slack_start")]

@@ -15,7 +15,15 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq, least_squares
 
-from tetherdyn.cable import ElasticLaw, FixedEnd, ForceEnd, LineType, TabulatedMotion, simulate_line
+from tetherdyn.cable import (
+    ElasticLaw,
+    FixedEnd,
+    ForceEnd,
+    LineRunOptions,
+    LineType,
+    TabulatedMotion,
+    simulate_line,
+)
 from tetherdyn.waves.field import empty_env
 
 G = 9.81
@@ -75,17 +83,8 @@ def test_taut_string_frequencies():
     p0 = np.array([0.0, 0.0, -10.0])
     p1 = np.array([length * (1 + t0 / ea), 0.0, -10.0])
     # pulse off-centre (at the end) so that modes 1-3 are all excited
-    run = simulate_line(
-        lt,
-        length,
-        env,
-        FixedEnd(p0),
-        _pulse(p1, [0, 1, 0], 1e-3, 0.5),
-        dt=0.04,
-        duration=25.0,
-        n_points=41,
-        tol=1e-10,
-    )
+    run = simulate_line(lt, length, env, FixedEnd(p0), _pulse(p1, [0, 1, 0], 1e-3, 0.5), dt=0.04,
+                        duration=25.0, options=LineRunOptions(n_points=41, tol=1e-10))
     assert run.status == 0
     sel = run.shape_time > 1.0
     y = run.shape_position[sel, 7, 1]  # s = 8.75 m, no node of modes 1-3
@@ -106,17 +105,9 @@ def test_hanging_chain_frequencies():
     # x0 = f/(m g) = 1e-3 L, shifting w by at most x0/(2L) = 5e-4 (w ~ L^-1/2)
     f_tip = 1e-3 * m * G * length
     top = np.array([0.0, 0.0, -1.0])
-    run = simulate_line(
-        lt,
-        length,
-        env,
-        ForceEnd([0.0, 0.0, -f_tip]),
-        _pulse(top, [1, 0, 0], 1e-3, 0.6),
-        dt=0.04,
-        duration=30.0,
-        n_points=41,
-        tol=1e-10,
-    )
+    run = simulate_line(lt, length, env, ForceEnd([0.0, 0.0, -f_tip]),
+                        _pulse(top, [1, 0, 0], 1e-3, 0.6), dt=0.04, duration=30.0,
+                        options=LineRunOptions(n_points=41, tol=1e-10))
     assert run.status == 0
     sel = run.shape_time > 1.0
     x = run.shape_position[sel, 0, 0]  # the free tip
@@ -179,9 +170,8 @@ def test_sagging_cable_frequencies(sag_ratio, lam2, wbar_sym_table):
     # tiny pulse: the symmetric mode stretches the cable (that is what lambda^2 measures), so
     # the response must stay small against H/EA for the linear theory to apply
     pulse = _pulse(p1, [0.0, 0.3, 1.0], 1e-4, 0.4)
-    run = simulate_line(
-        lt, length, env, FixedEnd(p0), pulse, dt=0.04, duration=25.0, n_points=41, tol=1e-10
-    )
+    run = simulate_line(lt, length, env, FixedEnd(p0), pulse, dt=0.04, duration=25.0,
+                        options=LineRunOptions(n_points=41, tol=1e-10))
     assert run.status == 0
     # static horizontal tension is the H of the closed form (same catenary)
     assert abs(run.tension_start[0, 0]) == pytest.approx(h, rel=1e-6)

@@ -158,14 +158,14 @@ def test_chain_driven_slack_at_its_touchdown_takes_every_step():
     # no quasi-static restart, no failed or non-finite step -- with finite output. (A faster
     # drop, 2.5 m at 4 s, slams the chain onto the seabed at 3-4 m/s: docs/theory/cable.md
     # section 9 has its measured lumped steps and retries; not pinned by a test.)
-    from tetherdyn.cable import Seabed, SinusoidalMotion, simulate_line
+    from tetherdyn.cable import LineRunOptions, Seabed, SinusoidalMotion, simulate_line
 
     chain = LineType(0.0396, 9.63, 1.33, 0.64, 1.0, 0.5, law=ElasticLaw(4.13e7))
     bed = Seabed(stiffness=1.0e4, damping=1.0e3, friction=0.5, friction_velocity=0.01)
     drive = SinusoidalMotion(center=(1.2, 0.0, -0.6), amplitude=(0.0, 0.0, 2.2), period=4.0)
-    run = simulate_line(chain, 120.0, empty_env(50.0, 0.0, G), FixedEnd([100.0, 0.0, -50.0]),
-                        drive, dt=0.2, duration=20.0, n_points=41, alpha=0.5, seabed=bed,
-                        scheme="bdf2")
+    run = simulate_line(chain, 120.0, empty_env(50.0, 0.0, G), FixedEnd([100.0, 0.0, -50.0]), drive,
+                        dt=0.2, duration=20.0, seabed=bed,
+                        options=LineRunOptions(n_points=41, alpha=0.5, scheme="bdf2"))
     kinds = [e.kind for e in run.events]
     assert "slack_start" in kinds and "lumped_step" in kinds
     failed = [(e.kind, e.time) for e in run.events

@@ -22,7 +22,14 @@ import math
 import numpy as np
 import pytest
 
-from tetherdyn.cable import ElasticLaw, FixedEnd, LineType, SinusoidalMotion, simulate_line
+from tetherdyn.cable import (
+    ElasticLaw,
+    FixedEnd,
+    LineRunOptions,
+    LineType,
+    SinusoidalMotion,
+    simulate_line,
+)
 from tetherdyn.waves.environment import make_environment
 
 ROPE = LineType(diameter=0.04, mass_per_length=2.0, cdn=1.2, cdt=0.02, can=1.0,
@@ -38,8 +45,8 @@ def _env():
 
 def _run(dt, alpha, duration, amp=AMP):
     drive = SinusoidalMotion(center=(0.0, 0.9, -0.3), amplitude=tuple(amp), period=PERIOD)
-    return simulate_line(ROPE, 80.0, _env(), start=ANCHOR, end=drive, dt=dt,
-                         duration=duration, n_points=21, alpha=alpha)
+    return simulate_line(ROPE, 80.0, _env(), start=ANCHOR, end=drive, dt=dt, duration=duration,
+                         options=LineRunOptions(n_points=21, alpha=alpha))
 
 
 def _failed(run):
@@ -92,13 +99,13 @@ def test_two_leg_disc_in_waves_has_no_failed_line_solve():
     # from 4-8 s
     from tests._peers.coupling_cases import two_leg_disc
 
-    from tetherdyn.coupling import simulate_coupled
+    from tetherdyn.coupling import CoupledOptions, simulate_coupled
     from tetherdyn.statics import solve_equilibrium
 
     s = two_leg_disc(heading=0.0)
     eq = solve_equilibrium(s)
-    run = simulate_coupled(s, 0.2, 10.0, substeps=20, initial=eq, shape_interval=1.0,
-                           alpha=0.5)
+    run = simulate_coupled(s, 0.2, 10.0, initial=eq,
+                           options=CoupledOptions(substeps=20, shape_interval=1.0, alpha=0.5))
     bad = [e for e in run.events if e.kind in ("line_non_finite", "line_no_convergence",
                                                "line_quasi_static_restart", "line_lumped_step")]
     assert not bad

@@ -16,7 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from tetherdyn.cable.ends import TabulatedMotion
-from tetherdyn.cable.simulate import simulate_line
+from tetherdyn.cable.simulate import LineRunOptions, simulate_line
 from tetherdyn.model.compile import compile_environment
 from tetherdyn.model.compile_lines import compile_line, compile_seabed
 from tetherdyn.waves.field import X_RADIUS
@@ -32,7 +32,8 @@ def test_end_tensions_with_and_without_the_expansion_agree(three_leg_case, three
     exact = env.kernel._replace(rpar=env.kernel.rpar.copy())
     exact[1][X_RADIUS] = 0.0
     runs = [simulate_line(leg.line_type, leg.length, e, leg.start, drive, 0.2, 10.0,
-                          n_points=leg.n_points, seabed=compile_seabed(case), tol=1e-8)
+                          seabed=compile_seabed(case),
+                          options=LineRunOptions(n_points=leg.n_points, tol=1e-8))
             for e in (env.kernel, exact)]
     for name in ("tension_start_magnitude", "tension_end_magnitude"):
         a, b = (np.asarray(getattr(r, name)) for r in runs)

@@ -24,7 +24,14 @@ import math
 
 import numpy as np
 
-from tetherdyn.cable import ElasticLaw, FixedEnd, LineType, SinusoidalMotion, simulate_line
+from tetherdyn.cable import (
+    ElasticLaw,
+    FixedEnd,
+    LineRunOptions,
+    LineType,
+    SinusoidalMotion,
+    simulate_line,
+)
 from tetherdyn.waves.field import empty_env
 
 ENV = empty_env(300.0, 1025.0, 9.81)
@@ -40,7 +47,7 @@ def _runs(line_type: LineType, points: tuple[int, ...]) -> tuple[list, list]:
     tension, mid = [], []
     for n in points:
         run = simulate_line(line_type, 250.0, ENV, ANCHOR, DRIVE, dt=0.2, duration=6.0,
-                            n_points=n, substeps=4, tol=1e-10)
+                            options=LineRunOptions(n_points=n, substeps=4, tol=1e-10))
         assert run.status == 0, run.message
         assert not any(e.kind in ("no_convergence", "damped_step", "non_finite")
                        for e in run.events)

@@ -17,7 +17,14 @@ import math
 import numpy as np
 import pytest
 
-from tetherdyn.cable import ElasticLaw, FixedEnd, LineType, SinusoidalMotion, simulate_line
+from tetherdyn.cable import (
+    ElasticLaw,
+    FixedEnd,
+    LineRunOptions,
+    LineType,
+    SinusoidalMotion,
+    simulate_line,
+)
 from tetherdyn.errors import InputError
 from tetherdyn.waves.environment import make_environment
 from tetherdyn.waves.field import empty_env
@@ -52,7 +59,8 @@ def test_bdf2_observed_order_in_dt_is_two():
     vals = []
     for dt in (0.1, 0.05, 0.025):
         run = simulate_line(CHAIN, 250.0, env, FixedEnd([0.0, 0.0, -150.0]), drive, dt=dt,
-                            duration=6.0, n_points=21, substeps=4, tol=1e-9, scheme="bdf2")
+                            duration=6.0, options=LineRunOptions(n_points=21, substeps=4,
+                                                                 tol=1e-9, scheme="bdf2"))
         assert run.status == 0
         vals.append(run.shape_position[-1, 10, :])
     # second order, approached from below: measured 1.56 at dt 0.2/0.1/0.05 and 1.79 here
@@ -65,7 +73,7 @@ def test_bdf2_observed_order_in_dt_is_two():
 def test_bdf2_unramped_snap_at_large_step_has_no_failed_step(dt):
     # the snap that the trapezoidal rule cannot follow at dt > axial period
     run = simulate_line(ROPE, 80.0, _env(), start=ANCHOR, end=SNAP, dt=dt, duration=24.0,
-                        n_points=21, scheme="bdf2")
+                        options=LineRunOptions(n_points=21, scheme="bdf2"))
     assert not _failed(run)
     t = run.tension_end_magnitude
     assert np.all(np.isfinite(t)) and np.all(np.isfinite(run.shape_position))
@@ -90,7 +98,7 @@ def test_trapezoidal_snap_failure_is_recovered_and_reported():
     # (cable.shooting.shoot_segment) no step needs a restart (12 lumped steps, 2 alpha = 1
     # retries; without them 47 lumped, 1 restart).
     run = simulate_line(ROPE, 80.0, _env(), start=ANCHOR, end=SNAP, dt=0.2, duration=24.0,
-                        n_points=21, alpha=0.5)
+                        options=LineRunOptions(n_points=21, alpha=0.5))
     taken = [e for e in run.events
              if e.kind in ("quasi_static_restart", "lumped_step", "damped_step")]
     assert taken and all(0.0 < e.time <= 24.0 for e in taken)
@@ -107,4 +115,4 @@ def test_trapezoidal_snap_failure_is_recovered_and_reported():
 def test_unknown_scheme_is_an_input_error():
     with pytest.raises(InputError, match="scheme"):
         simulate_line(ROPE, 80.0, _env(), start=ANCHOR, end=SNAP, dt=0.2, duration=1.0,
-                      n_points=21, scheme="leapfrog")
+                      options=LineRunOptions(n_points=21, scheme="leapfrog"))

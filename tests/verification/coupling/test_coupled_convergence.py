@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from tests._peers.coupling_cases import failures, thesis_sphere
 
-from tetherdyn.coupling import simulate_coupled
+from tetherdyn.coupling import CoupledOptions, simulate_coupled
 from tetherdyn.statics import solve_equilibrium
 
 
@@ -18,7 +18,8 @@ def test_substep_doubling_changes_less_than_one_percent():
     s = thesis_sphere()
     eq = solve_equilibrium(s)
     assert eq.converged
-    runs = [simulate_coupled(s, 0.066, 4.62, substeps=n, initial=eq, shape_interval=0.66)
+    runs = [simulate_coupled(s, 0.066, 4.62, initial=eq,
+                             options=CoupledOptions(substeps=n, shape_interval=0.66))
             for n in (50, 100)]
     for run in runs:
         assert run.success and run.n_unconverged == 0 and not failures(run), run.message

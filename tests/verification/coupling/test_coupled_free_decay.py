@@ -15,7 +15,7 @@ import pytest
 from scipy.optimize import brentq
 from tests._peers.coupling_cases import RHO, failures, submerged_sphere
 
-from tetherdyn.coupling import simulate_coupled
+from tetherdyn.coupling import CoupledOptions, simulate_coupled
 from tetherdyn.statics import solve_equilibrium
 
 
@@ -46,8 +46,9 @@ def heave_decay(s, eq, interp, dt=0.025, duration=5.0):
     """Undamped heave decay from the equilibrium raised by 1 cm; every step must converge."""
     y0 = eq.buoy_state.copy()
     y0[2] += 0.01
-    run = simulate_coupled(s, dt, duration, substeps=20, initial=y0, shape_interval=1.0,
-                           force_interpolation=interp)
+    run = simulate_coupled(s, dt, duration, initial=y0,
+                           options=CoupledOptions(substeps=20, shape_interval=1.0,
+                                                  force_interpolation=interp))
     assert run.success and run.n_unconverged == 0 and not failures(run), run.message
     return run
 
@@ -77,7 +78,8 @@ def test_surge_period_inverted_pendulum(system_eq):
     s, eq = system_eq
     y0 = eq.buoy_state.copy()
     y0[0] += 0.2  # 0.56 degrees: amplitude correction theta^2/16 ~ 6e-6
-    run = simulate_coupled(s, 0.2, 32.0, substeps=20, initial=y0, shape_interval=4.0)
+    run = simulate_coupled(s, 0.2, 32.0, initial=y0,
+                           options=CoupledOptions(substeps=20, shape_interval=4.0))
     assert run.success and run.n_unconverged == 0 and not failures(run), run.message
     t_ref = 10.713040  # validation-refs 3 worked example (with I_c)
     # 2 % (brief); measured 0.09 %: the line's own mass (2 kg, ~0.15 %) and weight (4 N of
@@ -114,8 +116,9 @@ def test_linear_interpolation_unstable_beyond_its_limit_tangent_stable(system_eq
     dev = {}
     runs = {}
     for interp in ("linear", "tangent", "consistent"):
-        run = simulate_coupled(s, 0.7, 28.0, substeps=20, initial=y0, shape_interval=7.0,
-                               force_interpolation=interp)
+        run = simulate_coupled(s, 0.7, 28.0, initial=y0,
+                               options=CoupledOptions(substeps=20, shape_interval=7.0,
+                                                      force_interpolation=interp))
         t = np.linalg.norm(run.tension[:, 0, 1, :], axis=-1)
         dev[interp] = np.abs(t - t[0])
         runs[interp] = run
@@ -164,8 +167,9 @@ def test_force_interpolation_linear_is_stable_parabolic_grows(system_eq):
     y0[0] += 0.2
     env = {}
     for interp in ("linear", "parabolic"):
-        run = simulate_coupled(s, 0.2, 32.0, substeps=20, initial=y0, shape_interval=8.0,
-                               force_interpolation=interp)
+        run = simulate_coupled(s, 0.2, 32.0, initial=y0,
+                               options=CoupledOptions(substeps=20, shape_interval=8.0,
+                                                      force_interpolation=interp))
         t = np.linalg.norm(run.tension[:, 0, 1, :], axis=-1)
         dev = np.abs(t - t[0])
         n8 = int(round(8.0 / 0.2))
@@ -210,8 +214,9 @@ def test_heavy_tether_linear_and_tangent_grow_consistent_bounded(heavy_eq):
     s, y0 = heavy_eq
     growth = {}
     for interp in ("linear", "tangent", "consistent"):
-        run = simulate_coupled(s, 0.025, 5.0, substeps=20, initial=y0, shape_interval=5.0,
-                               force_interpolation=interp)
+        run = simulate_coupled(s, 0.025, 5.0, initial=y0,
+                               options=CoupledOptions(substeps=20, shape_interval=5.0,
+                                                      force_interpolation=interp))
         assert run.success and not failures(run), (interp, run.message)
         first, last = _heave_envelopes(run, len(run.time) // 4)
         growth[interp] = last / first
@@ -229,8 +234,9 @@ def test_heavy_tether_consistent_is_the_trapezoidal_rule(heavy_eq):
     # the predicted elongation is 11.3 %, so the check is sharp.
     s, y0 = heavy_eq
     dt = 0.25
-    run = simulate_coupled(s, dt, 20.0, substeps=20, initial=y0, shape_interval=20.0,
-                           force_interpolation="consistent")
+    run = simulate_coupled(s, dt, 20.0, initial=y0,
+                           options=CoupledOptions(substeps=20, shape_interval=20.0,
+                                                  force_interpolation="consistent"))
     assert run.success and run.n_unconverged == 0 and not failures(run), run.message
     t_trap = trapezoidal_period(heave_period(s), dt)
     # 3e-3: the tether's 21-point axial discretization (its wave speed, ~1e-3) and the
@@ -252,8 +258,10 @@ def test_heavy_tether_consistent_with_abm4_buoy(heavy_eq):
     s, y0 = heavy_eq
     runs = {}
     for scheme in ("heun", "abm4"):
-        run = simulate_coupled(s, 0.25, 10.0, substeps=20, initial=y0, shape_interval=10.0,
-                               force_interpolation="consistent", scheme=scheme)
+        run = simulate_coupled(s, 0.25, 10.0, initial=y0,
+                               options=CoupledOptions(substeps=20, shape_interval=10.0,
+                                                      force_interpolation="consistent",
+                                                      scheme=scheme))
         assert run.success and run.n_unconverged == 0 and not failures(run), run.message
         runs[scheme] = run.position[:, 2]
     amp = np.ptp(runs["heun"])

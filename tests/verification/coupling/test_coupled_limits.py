@@ -18,8 +18,15 @@ from tetherdyn.buoy.rigid_body import initial_state
 from tetherdyn.buoy.shapes import Sphere
 from tetherdyn.buoy.simulate import simulate_buoy
 from tetherdyn.buoy.spec import AddedMassSpec, BuoySpec, ConcentratedLoad
-from tetherdyn.cable import ElasticLaw, FixedEnd, LineType, SinusoidalMotion, simulate_line
-from tetherdyn.coupling import CoupledSystem, Leg, simulate_coupled
+from tetherdyn.cable import (
+    ElasticLaw,
+    FixedEnd,
+    LineRunOptions,
+    LineType,
+    SinusoidalMotion,
+    simulate_line,
+)
+from tetherdyn.coupling import CoupledOptions, CoupledSystem, Leg, simulate_coupled
 from tetherdyn.waves.environment import AiryWave, make_environment
 from tetherdyn.waves.field import empty_env
 
@@ -42,15 +49,16 @@ def test_heavy_buoy_reproduces_prescribed_motion_line():
     env = empty_env(100.0, RHO, G)
     sysm = CoupledSystem(spec, [Leg(lt, 60.0, anchor, 0, 21)], env)
     dt, dur = 0.1, 12.0
-    run = simulate_coupled(sysm, dt, dur, substeps=20, tol=1e-9, coupling_tol=1e-9)
+    run = simulate_coupled(sysm, dt, dur,
+                           options=CoupledOptions(substeps=20, tol=1e-9, coupling_tol=1e-9))
     assert run.success and run.n_unconverged == 0 and not failures(run)
     x_ref = amp * (1 - np.cos(w * run.time))
     # Heun with h = 5 ms: phase error (w h)^2/12 per radian ~ 1e-7 m over 12 s
     assert np.max(np.abs(run.position[:, 0] - x_ref)) < 1e-5 * amp
     p0 = np.array([0.0, 0.0, zc - r])
     lr = simulate_line(lt, 60.0, env, FixedEnd(anchor),
-                       SinusoidalMotion(p0 + [amp, 0, 0], [-amp, 0, 0], per, math.pi / 2),
-                       dt, dur, n_points=21, tol=1e-9)
+                       SinusoidalMotion(p0 + [amp, 0, 0], [-amp, 0, 0], per, math.pi / 2), dt, dur,
+                       options=LineRunOptions(n_points=21, tol=1e-9))
     assert lr.status == 0
     scale = np.max(np.abs(lr.tension_end))
     # the same line solver with the same end motion; the motion differs by < 1e-5 m (above)
@@ -73,8 +81,8 @@ def test_buoy_without_lines_is_a_free_buoy(scheme):
                            ramp_duration=2.0)
     y0 = initial_state(position=[0.0, 0.0, 0.05])
     dt, n_sub = 0.1, 10
-    run = simulate_coupled(CoupledSystem(spec, [], env), dt, 6.0, substeps=n_sub,
-                           scheme=scheme, initial=y0)
+    run = simulate_coupled(CoupledSystem(spec, [], env), dt, 6.0, initial=y0,
+                           options=CoupledOptions(substeps=n_sub, scheme=scheme))
     ref = simulate_buoy(spec, env.kernel, dt=dt, duration=6.0, scheme=scheme, substeps=n_sub,
                         initial_state=y0, max_corrector=50, length_scale=r,
                         time_scale=math.sqrt(r / G))

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 from tests._peers.coupling_cases import failures, two_leg_disc
 
-from tetherdyn.coupling import simulate_coupled
+from tetherdyn.coupling import CoupledOptions, simulate_coupled
 from tetherdyn.statics import solve_equilibrium
 
 
@@ -21,8 +21,8 @@ def _run(heading, tol=1e-3, duration=4.0):
     s = two_leg_disc(heading=heading, height=0.4, ramp=3.0)
     eq = solve_equilibrium(s)
     assert eq.converged
-    run = simulate_coupled(s, 0.2, duration, substeps=20, initial=eq, shape_interval=1.0,
-                           tol=tol)
+    run = simulate_coupled(s, 0.2, duration, initial=eq,
+                           options=CoupledOptions(substeps=20, shape_interval=1.0, tol=tol))
     assert run.success and run.n_unconverged == 0 and not failures(run), run.message
     return run
 

@@ -19,6 +19,7 @@ of 30 s, and 40 s simulated; the last 15 s (five wave periods) are compared.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -50,14 +51,9 @@ def _prepare(name: str, formulation: str) -> PreparedRun:
 def _run(name: str, formulation: str):
     pr = _prepare(name, formulation)
     dt = pr.settings.time_step
-    if formulation == "large_angle":
-        run = simulate_coupled(pr.system, dt, DURATION, initial=pr.initial,
-                               shape_interval=DURATION, **pr.coupling)
-    else:
-        kw = {k: pr.coupling[k] for k in ("alpha", "tol", "max_iter", "coupling_tol",
-                                          "coupling_max_iter")}
-        run = simulate_small_angle(pr.system, dt, DURATION, initial=pr.initial,
-                                   shape_interval=DURATION, **kw)
+    options = replace(pr.options, shape_interval=DURATION)
+    simulate = simulate_coupled if formulation == "large_angle" else simulate_small_angle
+    run = simulate(pr.system, dt, DURATION, options, initial=pr.initial)
     assert run.success and run.n_unconverged == 0, run.message
     return run
 

@@ -14,7 +14,13 @@ import pytest
 from scipy.optimize import brentq
 from tests._peers.coupling_cases import RHO, submerged_sphere, thesis_sphere, two_leg_disc
 
-from tetherdyn.coupling import simulate_coupled, simulate_small_angle, small_angle_jacobians
+from tetherdyn.coupling import (
+    CoupledOptions,
+    SmallAngleOptions,
+    simulate_coupled,
+    simulate_small_angle,
+    small_angle_jacobians,
+)
 from tetherdyn.statics import solve_equilibrium
 
 
@@ -57,7 +63,8 @@ def test_heave_period_axial_end_mass(sphere_eq):
     y0 = eq.buoy_state.copy()
     y0[2] += 0.01
     dt = 0.025
-    run = simulate_small_angle(s, dt, 5.0, initial=y0, shape_interval=1.0)
+    run = simulate_small_angle(s, dt, 5.0, initial=y0,
+                               options=SmallAngleOptions(shape_interval=1.0))
     assert run.success and run.n_unconverged == 0 and not run.events
     lg = s.legs[0]
     ea, m = lg.line_type.law.ea, lg.line_type.mass_per_length
@@ -78,7 +85,8 @@ def test_surge_period_inverted_pendulum(sphere_eq):
     s, eq = sphere_eq
     y0 = eq.buoy_state.copy()
     y0[0] += 0.2
-    run = simulate_small_angle(s, 0.2, 32.0, initial=y0, shape_interval=4.0)
+    run = simulate_small_angle(s, 0.2, 32.0, initial=y0,
+                               options=SmallAngleOptions(shape_interval=4.0))
     assert run.success and run.n_unconverged == 0
     t_ref = 10.713040  # validation-refs 3 worked example
     # 2 % (brief); measured 0.21 %: trapezoidal elongation (omega dt)^2/12 = 0.12 % at dt 0.2 s
@@ -90,9 +98,11 @@ def _pair(height, duration, tight):
     s = thesis_sphere(height=height, period=4.0, ramp=3.0)
     eq = solve_equilibrium(s)
     kw = {"tol": 1e-5, "coupling_tol": 1e-5} if tight else {}
-    sa = simulate_small_angle(s, 0.066, duration, initial=eq, shape_interval=2.0, **kw)
-    la = simulate_coupled(s, 0.066, duration, initial=eq, shape_interval=2.0,
-                          substeps=40 if tight else 20, **kw)
+    sa = simulate_small_angle(s, 0.066, duration, SmallAngleOptions(shape_interval=2.0, **kw),
+                              initial=eq)
+    la = simulate_coupled(s, 0.066, duration,
+                          CoupledOptions(shape_interval=2.0, substeps=40 if tight else 20, **kw),
+                          initial=eq)
     assert sa.success and la.success and sa.n_unconverged == 0
     return sa, la
 
@@ -136,12 +146,14 @@ def test_difference_grows_with_wave_height():
 def test_spikes_are_counted_and_the_series_stays_continuous():
     s = thesis_sphere(height=0.5, period=4.0, ramp=2.0)
     eq = solve_equilibrium(s)
-    ref = simulate_small_angle(s, 0.066, 4.0, initial=eq, shape_interval=2.0)
+    ref = simulate_small_angle(s, 0.066, 4.0, initial=eq,
+                               options=SmallAngleOptions(shape_interval=2.0))
     assert ref.success and ref.n_unconverged == 0
     # an unreachable coupling tolerance with one iteration: every step is retried (damped
     # Newton, 2 iterations) and then accepted at its best iterate
-    bad = simulate_small_angle(s, 0.066, 4.0, initial=eq, shape_interval=2.0,
-                               coupling_tol=1e-14, coupling_max_iter=1)
+    bad = simulate_small_angle(s, 0.066, 4.0, initial=eq,
+                               options=SmallAngleOptions(shape_interval=2.0, coupling_tol=1e-14,
+                                                         coupling_max_iter=1))
     n_steps = len(bad.time) - 1
     kinds = [e.kind for e in bad.events]
     assert bad.success and bad.n_unconverged == n_steps
