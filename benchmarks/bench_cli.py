@@ -4,9 +4,10 @@ Each command runs as a whole process (``python -m tetherdyn.cli.main ...``, what
 ``tetherdyn`` script runs; output thrown away), once to warm the disk caches and the caches of
 compiled kernels and unit definitions, then ``--runs`` times; the table gives the median,
 minimum and maximum wall time [s] and which of Numba, SciPy, pint, pydantic and NumPy the
-process imported (read from ``sys.modules`` at exit, in one more run). ``--src DIR`` runs the commands
-against another source tree (``DIR`` first on ``PYTHONPATH``, e.g. an export of an older
-commit: ``git archive <commit> src | tar -x -C /tmp/old``), for a before/after comparison.
+process imported (read from ``sys.modules`` at exit, in one more run). ``--src DIR`` runs
+the commands against another source tree (``DIR`` first on ``PYTHONPATH``, e.g. an export of
+an older commit: ``git archive <commit> src | tar -x -C /tmp/old``), for a before/after
+comparison.
 
 The commands are those a user types before any simulation: ``--help``, ``--version``,
 ``schema`` and ``check`` of two bundled cases (a stream-function wave, whose check solves the

@@ -4,7 +4,11 @@ made-up clocks and caches (no run, no compile)."""
 from __future__ import annotations
 
 import importlib
+import math
+import os
+import subprocess
 import sys
+import threading
 import types
 from pathlib import Path
 
@@ -41,6 +45,16 @@ def test_clock_counts_the_simulation_after_the_first_block_only():
     assert clock.remaining(302.0 + 2 * left) == 0.0
     assert clock.describe(303.0) == f"50 steps/s  0:03 elapsed  0:{round(left - 1):02d} left"
     assert clock.describe(303.0 + 3600.0) == "50 steps/s  1:00:03 elapsed  0:00 left"
+
+
+def test_clock_stops_when_the_simulation_is_done():
+    clock = RunClock(10 * DT, DT, start=0.0)
+    clock.chunk(5 * DT, now=4.0)
+    clock.chunk(10 * DT, now=5.0)  # the last block: then the file is closed and read back
+    assert clock.done
+    assert clock.elapsed(60.0) == 1.0
+    assert clock.remaining(60.0) == 0.0
+    assert clock.rate() == pytest.approx(5.0)
 
 
 class _FakeKernel:
@@ -87,3 +101,31 @@ def test_the_listed_kernels_exist(formulation: str):
         if hasattr(dispatcher, "py_func"):  # compiled (not NUMBA_DISABLE_JIT=1)
             index = cn.cache_index(dispatcher)
             assert index is not None and index.suffix == ".nbi"
+
+
+def test_a_run_with_an_empty_cache_says_it_compiles(tmp_path: Path):
+    # the real thing up to the notice, then SIGTERM: the run is stopped before it compiles
+    # the solver (about 5 CPU s: the start-up, with the few small kernels the case checks call)
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "numba")}
+    env.pop("NUMBA_DISABLE_JIT", None)
+    p = subprocess.Popen([sys.executable, "-m", "tetherdyn", "run",
+                          "three_leg_buoy_jonswap_current", "-o", str(tmp_path / "out.nc"),
+                          "--no-progress", "--no-summary"], env=env, text=True,
+                         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    watchdog = threading.Timer(300.0, p.kill)  # a missing notice must not wait for the compile
+    watchdog.start()
+    lines: list[str] = []
+    try:
+        assert p.stderr is not None
+        for line in p.stderr:
+            lines.append(line)
+            if line.startswith("compiling the solver"):
+                break
+    finally:
+        p.terminate()
+        p.wait(timeout=60)
+        watchdog.cancel()
+    minutes = math.ceil(sum(k.minutes for k in cn.KERNELS["large_angle"]))  # all of them cold
+    assert lines and lines[-1].strip() == ("compiling the solver (first run only, about "
+                                           f"{minutes} min)")
+    assert not (tmp_path / "out.nc").exists()

@@ -40,15 +40,18 @@ class Kernel:
 
 
 #: Formulation (``solver.formulation``) -> the kernels a coupled run compiles, in call order:
-#: the line statics of the initial equilibrium, then the coupled time loop. Compile times
-#: measured with an empty ``NUMBA_CACHE_DIR``, ``tetherdyn run osu_sphere_test5 --duration
-#: "2 s"`` (large angle) and ``tetherdyn run osu_disc_test59 --duration "2 s"`` (small angle).
+#: the line shooting of the initial statics (with the kernels it calls), then the coupled time
+#: loop. Compile times in CPU minutes (Numba compiles on one core, so about the wall time of
+#: an idle machine), measured on ``osu_sphere_test5``: the statics as ``prepare_run`` with an
+#: empty ``NUMBA_CACHE_DIR`` (125 CPU s), the loops as ``tetherdyn run osu_sphere_test5
+#: --duration "1.98 s"`` with the statics cached (large angle 177 CPU s; with
+#: ``solver.formulation: small_angle`` 349 CPU s), less the 8 CPU s of the same runs warm.
 KERNELS: dict[str, tuple[Kernel, ...]] = {
-    "large_angle": (Kernel("tetherdyn.cable.shooting", "solve_bvp", 1.0),
-                    Kernel("tetherdyn.coupling.kernel", "run_block", 4.0)),
-    "small_angle": (Kernel("tetherdyn.cable.shooting", "solve_bvp", 1.0),
+    "large_angle": (Kernel("tetherdyn.cable.shooting", "solve_bvp", 2.0),
+                    Kernel("tetherdyn.coupling.kernel", "run_block", 2.8)),
+    "small_angle": (Kernel("tetherdyn.cable.shooting", "solve_bvp", 2.0),
                     Kernel("tetherdyn.coupling.small_angle_kernel", "run_block_small_angle",
-                           3.0)),
+                           5.7)),
 }
 
 

@@ -111,9 +111,17 @@ class RunClock:
         """Wall time before the first block [s]."""
         return (self.first if self.first is not None else now) - self.start
 
+    @property
+    def done(self) -> bool:
+        """Whether the blocks reached the end of the simulated time."""
+        return self.t_last >= self.duration - 0.5 * self.time_step
+
     def elapsed(self, now: float) -> float:
-        """Wall time since the first block [s] (0 before it)."""
-        return 0.0 if self.first is None else now - self.first
+        """Wall time since the first block [s] (0 before it), up to the last block once the
+        simulation is done (writing the file's end and reading it back are not counted)."""
+        if self.first is None:
+            return 0.0
+        return (self.last if self.done else now) - self.first
 
     def rate(self) -> float | None:
         """Time steps per wall second over the blocks after the first; ``None`` before two."""
@@ -127,7 +135,7 @@ class RunClock:
         if rate is None or rate <= 0.0:
             return None
         left = (self.duration - self.t_last) / self.time_step / rate
-        return max(0.0, left - (now - self.last))
+        return 0.0 if self.done else max(0.0, left - (now - self.last))
 
     def describe(self, now: float) -> str:
         """The clock part of the progress line: the start-up until the first block, then the
