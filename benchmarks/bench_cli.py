@@ -4,10 +4,11 @@ Each command runs as a whole process (``python -m tetherdyn.cli.main ...``, what
 ``tetherdyn`` script runs; output thrown away), once to warm the disk caches and the caches of
 compiled kernels and unit definitions, then ``--runs`` times; the table gives the median,
 minimum and maximum wall time [s] and which of Numba, SciPy, pint, pydantic and NumPy the
-process imported (read from ``sys.modules`` at exit, in one more run). ``--src DIR`` runs
-the commands against another source tree (``DIR`` first on ``PYTHONPATH``, e.g. an export of
-an older commit: ``git archive <commit> src | tar -x -C /tmp/old``), for a before/after
-comparison.
+process imported (read from ``sys.modules`` at exit, in one more run). ``--against DIR``
+runs each command of this tree and of the source tree ``DIR`` in turn (``DIR`` first on
+``PYTHONPATH``, e.g. an export of an older commit: ``git archive <commit> src | tar -x -C
+/tmp/old``) and adds their median times and the median of their ratios run by run, which
+holds when the machine's load drifts.
 
 The commands are those a user types before any simulation: ``--help``, ``--version``,
 ``schema`` and ``check`` of two bundled cases (a stream-function wave, whose check solves the
@@ -50,17 +51,25 @@ def _env(src: str | None) -> dict[str, str]:
     return env
 
 
-def wall_times(args: list[str], runs: int, src: str | None) -> list[float]:
-    """Wall times [s] of ``runs`` runs of ``tetherdyn ARGS`` after one warm-up."""
-    cmd = [sys.executable, "-m", "tetherdyn.cli.main", *args]
-    env = _env(src)
-    out = []
+def _once(args: list[str], env: dict[str, str]) -> float:
+    """Wall time [s] of one run of ``tetherdyn ARGS``."""
+    t0 = time.perf_counter()
+    subprocess.run([sys.executable, "-m", "tetherdyn.cli.main", *args], env=env,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
+    return time.perf_counter() - t0
+
+
+def wall_times(args: list[str], runs: int, srcs: list[str | None]
+               ) -> list[list[float]]:
+    """Wall times [s] of ``runs`` runs of ``tetherdyn ARGS`` from each source tree (``None``:
+    the installed one), the trees in turn, after one warm-up run of each."""
+    envs = [_env(src) for src in srcs]
+    out: list[list[float]] = [[] for _ in srcs]
     for i in range(runs + 1):
-        t0 = time.perf_counter()
-        subprocess.run(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                       check=False)
-        if i:
-            out.append(time.perf_counter() - t0)
+        for k, env in enumerate(envs):
+            t = _once(args, env)
+            if i:
+                out[k].append(t)
     return out
 
 
@@ -75,17 +84,30 @@ def loaded(args: list[str], src: str | None) -> str:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=7, help="timed runs of each command (7)")
-    ap.add_argument("--src", help="source tree to run instead of the installed one")
+    ap.add_argument("--against", metavar="DIR", help="source tree to compare with")
     ns = ap.parse_args()
+    srcs: list[str | None] = [None] if ns.against is None else [None, ns.against]
     print(f"python {sys.version.split()[0]}, {os.cpu_count()} CPUs; "
           f"{ns.runs} runs after a warm-up; wall seconds"
-          + (f"; sources: {ns.src}" if ns.src else ""))
-    print(f"| {'command':48s} | median |   min |   max | imports |")
-    print(f"|{'-' * 50}|-------:|------:|------:|---------|")
+          + (f"; B: {ns.against}" if ns.against else ""))
+    head = f"| {'command':48s} | median |   min |   max | imports |"
+    rule = f"|{'-' * 50}|-------:|------:|------:|---------|"
+    if ns.against:
+        head += " B median | A/B median | B imports |"
+        rule += "---------:|-----------:|-----------|"
+    print(head)
+    print(rule)
     for label, args in COMMANDS:
-        t = wall_times(args, ns.runs, ns.src)
-        print(f"| {label:48s} | {statistics.median(t):6.3f} | {min(t):5.3f} | {max(t):5.3f} "
-              f"| {loaded(args, ns.src)} |", flush=True)
+        t = wall_times(args, ns.runs, srcs)
+        a = t[0]
+        row = (f"| {label:48s} | {statistics.median(a):6.3f} | {min(a):5.3f} | {max(a):5.3f} "
+               f"| {loaded(args, None)} |")
+        if ns.against:
+            b = t[1]
+            ratio = statistics.median(x / y for x, y in zip(a, b, strict=True))
+            row += (f" {statistics.median(b):8.3f} | {ratio:10.3f} "
+                    f"| {loaded(args, ns.against)} |")
+        print(row, flush=True)
 
 
 if __name__ == "__main__":
