@@ -169,9 +169,8 @@ def run_coupled(
 
     Parameters are those of :func:`simulate_coupled`; the blocks take about
     ``options.block_seconds`` of wall time each. Each chunk is a dict of numpy arrays for that
-    block's rows
-    (:data:`tetherdyn.coupling.results.CHUNK_KEYS`; the first chunk starts with the initial
-    state at t = 0), plus ``shape_time`` (m,), ``shape_position`` / ``shape_velocity``
+    block's rows (:data:`tetherdyn.coupling.results.CHUNK_KEYS`; the first chunk starts with
+    the initial state at t = 0), plus ``shape_time`` (m,), ``shape_position`` / ``shape_velocity``
     (m, n_legs, p, 3), ``shape_tension`` (m, n_legs, p) for the shapes stored in the block,
     ``events`` (list of CoupledEvent of the block) and ``first_row`` (index of its first row).
 
