@@ -5,6 +5,14 @@ nopython mode, ``cache=True`` (compiled code is kept next to the sources, so the
 process starts warm), and **no fastmath** (results must be reproducible bit for bit and IEEE
 semantics are needed for NaN detection).
 
+**One specialization per argument type, not per constant.** Numba types a constant argument
+of a call from compiled code as a literal (``Literal[bool](True)``) and compiles the callee,
+and everything it calls with that argument, once per constant value: the line solver's sweep
+was compiled 13 times for one coupled run. :class:`KernelDispatcher` types calls with the
+arguments' plain types first (falling back to the literal ones only where typing needs them),
+so each kernel is compiled once per argument layout. Branches on such a flag are then taken
+at run time, which costs nothing measurable against the work inside them.
+
 Set the documented environment variable ``NUMBA_DISABLE_JIT=1`` to run every kernel as plain
 Python (used in CI for coverage and to check that the kernels are valid Python).
 
@@ -25,17 +33,46 @@ from pathlib import Path
 from typing import Any, TypeVar, cast
 
 import numba
+from numba.core import errors, types
+from numba.core.target_extension import resolve_dispatcher_from_str
 
 F = TypeVar("F", bound=Callable[..., Any])
+
+_CPUDispatcher: Any = resolve_dispatcher_from_str("cpu")
+
+
+class KernelDispatcher(_CPUDispatcher):  # type: ignore[misc]
+    """Numba's CPU dispatcher, typing calls from compiled code with unliteral argument types
+    (see the module docstring)."""
+
+    def get_call_template(self, args: Any, kws: Any) -> Any:
+        plain = tuple(types.unliteral(a) for a in args)
+        plain_kws = {k: types.unliteral(v) for k, v in kws.items()}
+        if plain == tuple(args) and plain_kws == kws:
+            return super().get_call_template(args, kws)
+        try:
+            return super().get_call_template(plain, plain_kws)
+        except errors.TypingError:
+            return super().get_call_template(args, kws)
 
 #: Options applied to every kernel. ``error_model='numpy'`` makes 1/0 give inf instead of raising,
 #: so kernels check for non-finite values explicitly and report them as events.
 JIT_OPTIONS: dict[str, Any] = {"cache": True, "fastmath": False, "error_model": "numpy"}
 
 
+def _dispatcher(func: F, cache: bool) -> F:
+    if numba.config.DISABLE_JIT:
+        return func
+    options = {k: v for k, v in JIT_OPTIONS.items() if k != "cache"}
+    disp = KernelDispatcher(py_func=func, locals={}, targetoptions={"nopython": True, **options})
+    if cache:
+        disp.enable_caching()
+    return cast(F, disp)
+
+
 def njit(func: F) -> F:
     """Compile ``func`` in nopython mode with the project's policy (:data:`JIT_OPTIONS`)."""
-    return cast(F, numba.njit(**JIT_OPTIONS)(func))
+    return _dispatcher(func, cache=True)
 
 
 def njit_nocache(func: F) -> F:
@@ -45,7 +82,7 @@ def njit_nocache(func: F) -> F:
     drivers used in tests): Numba can never hit its cache for those, and would write a new cache
     file in every process.
     """
-    return cast(F, numba.njit(**{**JIT_OPTIONS, "cache": False})(func))
+    return _dispatcher(func, cache=False)
 
 
 _PACKAGE = Path(__file__).resolve().parent

@@ -1,0 +1,57 @@
+"""The Numba policy of :mod:`tetherdyn._jit`: one compiled specialization per argument type.
+
+Numba's own dispatcher compiles a callee once per literal constant it is called with from
+compiled code (``g(x, True)`` and ``g(x, False)`` are two compilations, and so is everything
+``g`` passes the flag on to); :class:`tetherdyn._jit.KernelDispatcher` types such calls with
+plain types. The kernels are written to a module file because Numba caches only functions
+defined in a file.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import sys
+
+import numba
+import pytest
+
+pytestmark = pytest.mark.skipif(numba.config.DISABLE_JIT, reason="needs the JIT")
+
+KERNELS = '''
+from tetherdyn._jit import njit
+
+@njit
+def inner(x, flag, code):
+    return x + code if flag else x - code
+
+@njit
+def middle(x, flag, code):
+    return inner(x, flag, code)
+
+@njit
+def outer(x):
+    return middle(x, True, 1) + middle(x, False, 2) + middle(x, x > 0.0, 3)
+'''
+
+
+def _load(tmp_path):
+    path = tmp_path / "kernels_under_test.py"
+    path.write_text(KERNELS)
+    spec = importlib.util.spec_from_file_location("kernels_under_test", path)
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = mod
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_constants_do_not_multiply_compilations(tmp_path, monkeypatch) -> None:
+    monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path / "cache"))
+    mod = _load(tmp_path)
+    # the branches are taken at run time, not compiled away: (1 + 1) + (1 - 2) + (1 + 3) and
+    # (-1 + 1) + (-1 - 2) + (-1 - 3)
+    assert mod.outer(1.0) == 5.0
+    assert mod.outer(-1.0) == -7.0
+    # three call sites with two literal flags and three literal codes: one compilation each
+    assert len(mod.middle.signatures) == 1
+    assert len(mod.inner.signatures) == 1
+    assert str(mod.inner.signatures[0]) == "(float64, bool, int64)"
