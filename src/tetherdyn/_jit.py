@@ -41,7 +41,7 @@ F = TypeVar("F", bound=Callable[..., Any])
 _CPUDispatcher: Any = resolve_dispatcher_from_str("cpu")
 
 
-class KernelDispatcher(_CPUDispatcher):  # type: ignore[misc]
+class KernelDispatcher(_CPUDispatcher):
     """Numba's CPU dispatcher, typing calls from compiled code with unliteral argument types
     (see the module docstring)."""
 
@@ -61,7 +61,7 @@ JIT_OPTIONS: dict[str, Any] = {"cache": True, "fastmath": False, "error_model": 
 
 
 def _dispatcher(func: F, cache: bool) -> F:
-    if numba.config.DISABLE_JIT:
+    if numba.config.DISABLE_JIT:  # type: ignore[attr-defined]
         return func
     options = {k: v for k, v in JIT_OPTIONS.items() if k != "cache"}
     disp = KernelDispatcher(py_func=func, locals={}, targetoptions={"nopython": True, **options})
