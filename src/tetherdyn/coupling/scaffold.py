@@ -31,14 +31,17 @@ from tetherdyn.cable.simulate import prepare_line
 from tetherdyn.cable.state import CompiledLeg, backup_of
 from tetherdyn.coupling.records import EventArrays, ShapeRows
 from tetherdyn.coupling.results import (
+    CHUNK_KEYS,
     EVENT_NAMES,
     CoupledEvent,
+    CoupledRun,
     add_shapes,
     next_block_size,
     run_message,
 )
 from tetherdyn.coupling.system import CoupledSystem
 from tetherdyn.errors import InputError
+from tetherdyn.kinematics.orientation import rotation_vectors_into, tait_bryan_into
 from tetherdyn.waves.field import PackedEnv, empty_env
 
 __all__ = ["FIRST_BLOCK", "MAX_EVENTS", "CompiledLegs", "EventLog",
@@ -248,3 +251,34 @@ def check_window(dt: float, duration: float) -> None:
         raise InputError("dt", dt, "a finite number > 0")
     if not (math.isfinite(duration) and duration >= 0.0):
         raise InputError("duration", duration, "a duration >= 0 [s]")
+
+
+# lint budget: the arguments of the run it wraps, passed through
+def collect_run(run: Callable[..., Any], system: CoupledSystem, dt: float, duration: float,
+                options: Any, initial: Any, on_chunk: Callable[[dict], None] | None
+                ) -> CoupledRun:
+    """Run ``run`` (:func:`tetherdyn.coupling.run_coupled` or
+    :func:`tetherdyn.coupling.small_angle.run_small_angle`) and gather its blocks into one
+    :class:`~tetherdyn.coupling.results.CoupledRun`, with the rotation vectors and Tait-Bryan
+    angles of its quaternions; ``on_chunk`` still sees each block as it comes."""
+    chunks: list[dict] = []
+
+    def keep(ch: dict) -> None:
+        chunks.append(ch)
+        if on_chunk is not None:
+            on_chunk(ch)
+
+    summ = run(system, dt, duration, options, initial=initial, on_chunk=keep)
+    cat = {k: np.concatenate([c[k] for c in chunks]) for k in CHUNK_KEYS}
+    for k in ("shape_time", "shape_position", "shape_velocity", "shape_tension"):
+        cat[k] = np.concatenate([c[k] for c in chunks])
+    q = np.ascontiguousarray(cat["quaternion"])
+    rv = np.empty((q.shape[0], 3))
+    tb = np.empty((q.shape[0], 3))
+    rotation_vectors_into(q, rv)
+    tait_bryan_into(q, tb)
+    return CoupledRun(
+        **cat, rotation_vector=rv, tait_bryan=tb, shape_s=summ.shape_s,
+        shape_n_points=summ.shape_n_points, leg_names=summ.leg_names, events=summ.events,
+        n_unconverged=summ.n_unconverged, initial_residual=summ.initial_residual,
+        status=summ.status, message=summ.message, settings=summ.settings)

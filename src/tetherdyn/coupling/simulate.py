@@ -47,13 +47,13 @@ from tetherdyn.coupling.records import (
     coupled_rows,
 )
 from tetherdyn.coupling.results import (
-    CHUNK_KEYS,
     CoupledEvent,
     CoupledRun,
 )
 from tetherdyn.coupling.scaffold import (
     EventLog,
     check_window,
+    collect_run,
     compile_legs,
     run_blocks,
     summary_message,
@@ -61,7 +61,6 @@ from tetherdyn.coupling.scaffold import (
 from tetherdyn.coupling.system import CoupledSystem
 from tetherdyn.errors import InputError
 from tetherdyn.integrate.schemes import scheme_code
-from tetherdyn.kinematics.orientation import rotation_vectors_into, tait_bryan_into
 from tetherdyn.waves.field import RHO, G
 
 __all__ = ["FORCE_INTERPOLATIONS", "CoupledSummary", "run_coupled", "simulate_coupled"]
@@ -356,24 +355,4 @@ def simulate_coupled(
     Linear and tangent both grow when the legs are heavier than the buoy
     (docs/theory/coupling.md).
     """
-    chunks: list[dict] = []
-
-    def keep(ch: dict) -> None:
-        chunks.append(ch)
-        if on_chunk is not None:
-            on_chunk(ch)
-
-    summ = run_coupled(system, dt, duration, options, initial=initial, on_chunk=keep)
-    cat = {k: np.concatenate([c[k] for c in chunks]) for k in CHUNK_KEYS}
-    for k in ("shape_time", "shape_position", "shape_velocity", "shape_tension"):
-        cat[k] = np.concatenate([c[k] for c in chunks])
-    q = np.ascontiguousarray(cat["quaternion"])
-    rv = np.empty((q.shape[0], 3))
-    tb = np.empty((q.shape[0], 3))
-    rotation_vectors_into(q, rv)
-    tait_bryan_into(q, tb)
-    return CoupledRun(
-        **cat, rotation_vector=rv, tait_bryan=tb, shape_s=summ.shape_s,
-        shape_n_points=summ.shape_n_points, leg_names=summ.leg_names, events=summ.events,
-        n_unconverged=summ.n_unconverged, initial_residual=summ.initial_residual,
-        status=summ.status, message=summ.message, settings=summ.settings)
+    return collect_run(run_coupled, system, dt, duration, options, initial, on_chunk)

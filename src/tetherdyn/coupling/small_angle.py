@@ -57,13 +57,13 @@ from tetherdyn.coupling.records import (
     small_angle_rows,
 )
 from tetherdyn.coupling.results import (
-    CHUNK_KEYS,
     CoupledRun,
 )
 from tetherdyn.coupling.scaffold import (
     CompiledLegs,
     EventLog,
     check_window,
+    collect_run,
     compile_legs,
     run_blocks,
     summary_message,
@@ -73,8 +73,6 @@ from tetherdyn.coupling.system import CoupledSystem
 from tetherdyn.errors import InputError
 from tetherdyn.kinematics.euler_parameters import rotate
 from tetherdyn.kinematics.orientation import (
-    rotation_vectors_into,
-    tait_bryan_into,
     to_rotation_vector,
 )
 from tetherdyn.waves.field import G, PackedEnv
@@ -374,24 +372,4 @@ def simulate_small_angle(
     CoupledRun
         Same content as the large-angle :func:`tetherdyn.coupling.simulate_coupled`.
     """
-    chunks: list[dict] = []
-
-    def keep(ch: dict) -> None:
-        chunks.append(ch)
-        if on_chunk is not None:
-            on_chunk(ch)
-
-    summ = run_small_angle(system, dt, duration, options, initial=initial, on_chunk=keep)
-    cat = {k: np.concatenate([c[k] for c in chunks]) for k in CHUNK_KEYS}
-    for k in ("shape_time", "shape_position", "shape_velocity", "shape_tension"):
-        cat[k] = np.concatenate([c[k] for c in chunks])
-    q = np.ascontiguousarray(cat["quaternion"])
-    rv = np.empty((q.shape[0], 3))
-    tb = np.empty((q.shape[0], 3))
-    rotation_vectors_into(q, rv)
-    tait_bryan_into(q, tb)
-    return CoupledRun(
-        **cat, rotation_vector=rv, tait_bryan=tb, shape_s=summ.shape_s,
-        shape_n_points=summ.shape_n_points, leg_names=summ.leg_names, events=summ.events,
-        n_unconverged=summ.n_unconverged, initial_residual=summ.initial_residual,
-        status=summ.status, message=summ.message, settings=summ.settings)
+    return collect_run(run_small_angle, system, dt, duration, options, initial, on_chunk)
