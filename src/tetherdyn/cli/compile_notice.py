@@ -42,16 +42,16 @@ class Kernel:
 #: Formulation (``solver.formulation``) -> the kernels a coupled run compiles, in call order:
 #: the line shooting of the initial statics (with the kernels it calls), then the coupled time
 #: loop. Compile times in CPU minutes (Numba compiles on one core, so about the wall time of
-#: an idle machine), measured on ``osu_sphere_test5``: the statics as ``prepare_run`` with an
-#: empty ``NUMBA_CACHE_DIR`` (125 CPU s), the loops as ``tetherdyn run osu_sphere_test5
-#: --duration "1.98 s"`` with the statics cached (large angle 177 CPU s; with
-#: ``solver.formulation: small_angle`` 349 CPU s), less the 8 CPU s of the same runs warm.
+#: an idle machine), measured on ``osu_sphere_test5`` with an empty ``NUMBA_CACHE_DIR``: the
+#: statics as ``prepare_run`` (72 CPU s, 3 warm), the whole ``tetherdyn run osu_sphere_test5
+#: --duration "1.98 s"`` (large angle 158 CPU s; with ``solver.formulation: small_angle``
+#: 185 CPU s; 8 warm), the loops being the difference.
 KERNELS: dict[str, tuple[Kernel, ...]] = {
-    "large_angle": (Kernel("tetherdyn.cable.shooting", "solve_bvp", 2.0),
-                    Kernel("tetherdyn.coupling.kernel", "run_block", 2.8)),
-    "small_angle": (Kernel("tetherdyn.cable.shooting", "solve_bvp", 2.0),
+    "large_angle": (Kernel("tetherdyn.cable.shooting", "solve_bvp", 1.15),
+                    Kernel("tetherdyn.coupling.kernel", "run_block", 1.35)),
+    "small_angle": (Kernel("tetherdyn.cable.shooting", "solve_bvp", 1.15),
                     Kernel("tetherdyn.coupling.small_angle_kernel", "run_block_small_angle",
-                           5.7)),
+                           1.8)),
 }
 
 
