@@ -13,7 +13,7 @@ are frozen and check their fields when made: an invalid value raises
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from tetherdyn.cable.options import (
     SCHEMES,
@@ -202,3 +202,12 @@ class SmallAngleOptions(CouplingOptions):
             raise InputError("retry", self.retry, "True or False")
         check_positive("max_rotation", self.max_rotation,
                        allowed="a rotation magnitude > 0 [rad]")
+
+    @property
+    def line(self) -> LineSolverOptions:
+        """How the legs' steps are solved: always by the Newmark-like rule (thesis 2.15), on a
+        seabed too, because the small-angle equations take the buoy's motion through the same
+        Newmark relations as the lines' boundary condition (docs/theory/small-angle.md); a case
+        file that asks for another line scheme with this formulation is refused
+        (``solver.line_scheme``)."""
+        return replace(super().line, scheme="newmark")

@@ -67,8 +67,9 @@ def test_the_legs_step_is_a_line_solver_options():
                           line_scheme="bdf2").line
     assert line == LineSolverOptions(alpha=0.6, tol=1e-5, max_iter=30, n_segments=2,
                                      scheme="bdf2")
-    # the small-angle loop's legs take the line's default scheme (chosen from the seabed)
-    assert SmallAngleOptions(alpha=0.7).line == LineSolverOptions(alpha=0.7)
+    # the small-angle loop's legs always take the Newmark rule its equations are built on
+    # (with the line's default, a seabed would have given them BDF2)
+    assert SmallAngleOptions(alpha=0.7).line == LineSolverOptions(alpha=0.7, scheme="newmark")
     assert isinstance(LineRunOptions(), LineSolverOptions)
 
 
