@@ -150,6 +150,14 @@ CASES = [
     ("record file missing",
      _env({"kind": "record", "file": "no_such_record.csv"}), "environment.waves.file",
      "file not found"),
+    # a name longer than the file system allows (255 bytes a component on Linux): the check
+    # itself raises OSError, which must become the field's error, not a traceback
+    ("record file name too long",
+     _env({"kind": "record", "file": "r" * 300 + ".csv"}), "environment.waves.file",
+     "cannot read"),
+    ("table law file name too long",
+     _m("line_types.chain.law", {"kind": "table", "file": "t" * 300 + ".csv"}),
+     "line_types.chain.law.file", "cannot read"),
     ("waves not a mapping", _with("environment.waves", 3), "environment.waves",
      "expected a mapping"),
     ("buoy section wrong type", _with("buoy", [1, 2]), "buoy", "expected a mapping"),

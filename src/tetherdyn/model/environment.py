@@ -198,7 +198,7 @@ class RecordedSea(_WaveBase):
     @classmethod
     def _exists(cls, v: str, info: ValidationInfo) -> str:
         path = resolve_path(v, info.context)
-        if not path.is_file():
+        if not file_exists(path):
             raise PydanticCustomError("file_missing", "file not found: {path}",
                                       {"path": str(path)})
         return v
@@ -217,6 +217,17 @@ class RecordedSea(_WaveBase):
     def path(self, base_dir: str | Path | None) -> Path:
         """Absolute path of the record file."""
         return resolve_path(self.file, {"base_dir": base_dir})
+
+
+def file_exists(path: Path) -> bool:
+    """Whether ``path`` is a file; where the system refuses to look (a name longer than it
+    allows, a component that is not a folder), a ``file_read`` error with its reason, so that
+    the case's field reports it instead of a traceback."""
+    try:
+        return path.is_file()
+    except OSError as exc:
+        raise PydanticCustomError("file_read", "cannot read {path}: {why}",
+                                  {"path": str(path), "why": exc.strerror or str(exc)}) from None
 
 
 def resolve_path(file: str, context: Any) -> Path:

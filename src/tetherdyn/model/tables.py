@@ -14,7 +14,7 @@ import numpy as np
 from pydantic import ValidationInfo
 from pydantic_core import PydanticCustomError
 
-from tetherdyn.model.environment import resolve_path
+from tetherdyn.model.environment import file_exists, resolve_path
 from tetherdyn.model.units import Dimension, to_si, ureg
 
 
@@ -62,7 +62,7 @@ def read_columns(file: str, info: ValidationInfo, columns: dict[str, Dimension |
         ``file_read`` with the path and the problem.
     """
     path = resolve_path(file, info.context)
-    if not path.is_file():
+    if not file_exists(path):
         raise PydanticCustomError("file_read", "file not found: {path}", {"path": str(path)})
     try:
         with path.open(newline="", encoding="utf-8") as fh:
