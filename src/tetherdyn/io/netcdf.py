@@ -169,11 +169,18 @@ class ResultWriter:
             arr = arr.astype(object) if spec.dtype == "str" else arr.astype(spec.dtype)
             self._var(name)[i0 : i0 + n, ...] = arr
         self._counts[dim] = i0 + n
-        self._nc.setncattr(COUNTS[dim], np.int64(i0 + n))
 
     def _sync(self, force: bool = False) -> None:
+        """Commit what is written, in two flushes: the records first, then the counts that
+        make them visible (``n_steps``, ...). HDF5 writes a flush's blocks in no set order, and
+        a count that reached the disk before its records would expose half-written ones after
+        a kill; with the counts flushed only once their records are, a file killed at any
+        moment holds whole chunks."""
         now = _time.monotonic()
         if force or now - self._last_sync >= self.sync_interval:
+            self._nc.sync()
+            for dim, key in COUNTS.items():
+                self._nc.setncattr(key, np.int64(self._counts[dim]))
             self._nc.sync()
             self._last_sync = now
 
@@ -206,6 +213,7 @@ class ResultWriter:
             return
         if not self._defined:  # no chunk came: still a well-formed (empty) result
             self._define({})
+        self._sync(force=True)
         if attrs:
             self._nc.setncatts(dict(attrs))
         self._nc.setncattr("status", status)
