@@ -246,7 +246,7 @@ def open_result(path: str | Path) -> Any:
     p = Path(path)
     try:
         out = _load_committed(p)
-    except OSError:
+    except (OSError, RuntimeError):  # locked by its writer, or caught mid-write
         if not p.is_file():
             raise
         out = _load_live_copy(p)
@@ -292,15 +292,15 @@ def _load_live_copy(p: Path) -> Any:
     import shutil
     import tempfile
 
-    last: OSError | None = None
+    last: Exception | None = None
     with tempfile.TemporaryDirectory(prefix="tetherdyn-live-") as tmp:
         copy = Path(tmp) / p.name
         for _ in range(LIVE_COPY_ATTEMPTS):
             shutil.copyfile(p, copy)
             try:
                 return _load_committed(copy)
-            except OSError as exc:
-                last = exc
+            except (OSError, RuntimeError) as exc:  # netCDF4: RuntimeError for an HDF error
+                last = exc                          # in the data of a copy caught mid-write
                 _time.sleep(LIVE_COPY_PAUSE)
     raise OSError(f"{p}: cannot be read while it is being written ({last}); try again "
                   "after the run's next flush or when it ends") from last
