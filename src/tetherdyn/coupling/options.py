@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from typing import Any, TypeVar
 
 from tetherdyn.cable.options import (
     SCHEMES,
@@ -25,6 +26,8 @@ from tetherdyn.cable.options import (
 )
 from tetherdyn.errors import InputError
 from tetherdyn.integrate.schemes import scheme_code
+
+T = TypeVar("T", bound="CouplingOptions")
 
 __all__ = ["FORCE_INTERPOLATIONS", "JACOBIANS", "JACOBIAN_UPDATES", "MAX_ROTATION", "STARTERS",
            "CoupledOptions", "CouplingOptions", "SmallAngleOptions"]
@@ -211,3 +214,12 @@ class SmallAngleOptions(CouplingOptions):
         file that asks for another line scheme with this formulation is refused
         (``solver.line_scheme``)."""
         return replace(super().line, scheme="newmark")
+
+
+def options_for(options: Any, kind: type[T], loop: str) -> T:
+    """``options`` if it is a ``kind`` (``kind()`` for None), else an InputError naming the
+    field and the type allowed; ``loop`` says which loop takes it (in parentheses)."""
+    opt = kind() if options is None else options
+    if not isinstance(opt, kind):
+        raise InputError("options", options, f"a {kind.__name__} or None ({loop})")
+    return opt

@@ -34,7 +34,7 @@ from tetherdyn.buoy.params import (
 )
 from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W, N_STATE
 from tetherdyn.coupling import kernel as K
-from tetherdyn.coupling.options import FORCE_INTERPOLATIONS, CoupledOptions
+from tetherdyn.coupling.options import FORCE_INTERPOLATIONS, CoupledOptions, options_for
 from tetherdyn.coupling.records import (
     K_NBAD,
     K_NEV,
@@ -148,11 +148,8 @@ def _initial_buoy_state(system: CoupledSystem, initial: Any) -> NDArray[np.float
 
 
 def _options(options: CoupledOptions | None) -> CoupledOptions:
-    opt = CoupledOptions() if options is None else options
-    if not isinstance(opt, CoupledOptions):
-        raise InputError("options", options, "a CoupledOptions or None (the large-angle loop; "
-                         "SmallAngleOptions are for run_small_angle)")
-    return opt
+    return options_for(options, CoupledOptions,
+                       "the large-angle loop; SmallAngleOptions are for run_small_angle")
 
 
 def run_coupled(

@@ -43,7 +43,7 @@ from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W
 from tetherdyn.buoy.time_loop import B_ADDED, body_array
 from tetherdyn.cable.options import LineSolverOptions
 from tetherdyn.coupling import small_angle_kernel as S
-from tetherdyn.coupling.options import MAX_ROTATION, SmallAngleOptions
+from tetherdyn.coupling.options import MAX_ROTATION, SmallAngleOptions, options_for
 from tetherdyn.coupling.records import (
     K_NBAD,
     K_NEV,
@@ -235,11 +235,8 @@ def _to_chunk(out: SmallAngleRows, m: int, n_legs: int) -> dict:
 
 
 def _options(options: SmallAngleOptions | None) -> SmallAngleOptions:
-    opt = SmallAngleOptions() if options is None else options
-    if not isinstance(opt, SmallAngleOptions):
-        raise InputError("options", options, "a SmallAngleOptions or None (the small-angle "
-                         "loop; CoupledOptions are for run_coupled)")
-    return opt
+    return options_for(options, SmallAngleOptions,
+                       "the small-angle loop; CoupledOptions are for run_coupled")
 
 
 def run_small_angle(
