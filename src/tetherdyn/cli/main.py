@@ -37,6 +37,8 @@ COMMANDS: dict[str, tuple[str, str]] = {
                    "goes."),
     "plot": ("plot", "Write time histories, line-shape snapshots and response spectra of RESULT "
                      "(PNG)."),
+    "export": ("export", "Write RESULT for other programs: VTK files for ParaView, MoorDyn-style "
+                         "text outputs."),
     "waves": ("waves", "Elevation, fluid velocity and acceleration at a point, and the "
                        "elevation spectrum."),
     "schema": ("schema", "Print the JSON Schema of case files (for editors and validators)."),
