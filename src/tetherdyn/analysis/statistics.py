@@ -8,6 +8,7 @@ narrow-band Gaussian process; it is a range, not a peak).
 
 from __future__ import annotations
 
+import json
 from collections import Counter
 from dataclasses import dataclass, field
 from typing import Any
@@ -132,6 +133,20 @@ def tension_statistics(ds: Any, *, start: float | None = None,
     return out
 
 
+def _event_counts(ds: Any) -> Counter[str]:
+    """Events by kind: the file's ``event_counts`` attribute (JSON, every committed event),
+    else the ``event_kind`` variable counted."""
+    text = ds.attrs.get("event_counts")
+    if isinstance(text, str):
+        try:
+            counts = json.loads(text)
+        except ValueError:
+            counts = None
+        if isinstance(counts, dict):
+            return Counter({str(k): int(n) for k, n in counts.items()})
+    return Counter(str(k) for k in ds["event_kind"].values) if "event_kind" in ds else Counter()
+
+
 def solver_health(ds: Any) -> SolverHealth:
     """Non-converged steps, iteration maxima, largest residual and events of a run."""
     def _max_int(name: str) -> int:
@@ -143,7 +158,7 @@ def solver_health(ds: Any) -> SolverHealth:
     res = (float(np.nanmax(ds["coupling_error"].values)) if "coupling_error" in ds.data_vars
            and ds["coupling_error"].size else float("nan"))
     n_lf = int((ds["line_status"] != 0).sum()) if "line_status" in ds.data_vars else 0
-    kinds = Counter(str(k) for k in ds["event_kind"].values) if "event_kind" in ds else Counter()
+    kinds = _event_counts(ds)
     return SolverHealth(
         n_steps=int(ds.sizes.get("time", 0)), n_not_converged=n_nc,
         max_coupling_iterations=_max_int("coupling_iterations"),

@@ -21,11 +21,13 @@ from numbers import Integral, Real
 
 from tetherdyn.errors import InputError
 
-__all__ = ["SCHEMES", "LineRunOptions", "LineSolverOptions", "check_alpha", "check_choice",
-           "check_integer", "check_positive"]
+__all__ = ["KEPT_LINE_EVENTS", "SCHEMES", "LineRunOptions", "LineSolverOptions", "check_alpha",
+           "check_choice", "check_integer", "check_positive"]
 
 #: Time schemes of the line and their kernel codes (``ip[I_SCHEME]``).
 SCHEMES = {"newmark": 0, "bdf2": 1}
+#: Events a line run keeps at each end (the first and the last; its counts are complete).
+KEPT_LINE_EVENTS = 1000
 
 
 def check_positive(field: str, value: object, *, optional: bool = False,
@@ -119,11 +121,15 @@ class LineRunOptions(LineSolverOptions):
     error_estimate : bool, optional
         Also run the line at twice the time step (half the cost again) and report the largest
         end-tension difference as ``LineRun.error_estimate`` (a Richardson pair; see there).
+    kept_events : int, optional
+        Events the run keeps in ``LineRun.events`` at each end (the first and the last
+        ``kept_events``), >= 0; ``LineRun.event_counts`` counts every event by kind.
     """
 
     n_points: int = 41
     output_interval: float | None = None
     error_estimate: bool = False
+    kept_events: int = KEPT_LINE_EVENTS
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -135,3 +141,4 @@ class LineRunOptions(LineSolverOptions):
                        allowed="an interval > 0 [s]")
         if not isinstance(self.error_estimate, bool):
             raise InputError("error_estimate", self.error_estimate, "True or False")
+        check_integer("kept_events", self.kept_events, 0)

@@ -110,7 +110,9 @@ class LineRun:
     step_status : ndarray
         Solver status per step (0 converged, 5 converged with alpha = 1, else failed), (nt,).
     events : list of LineEvent
-        Numerical events (no convergence, slack, non-finite), in time order.
+        Numerical events (no convergence, slack, non-finite), in time order: every event, or
+        the first and the last ``LineRunOptions.kept_events`` when there are more than twice
+        as many.
     status : int
         0 all steps converged (possibly some only with alpha = 1), 1 some steps failed.
     message : str
@@ -124,6 +126,10 @@ class LineRun:
         it bounds this run's own error (its error is the difference times 1/(2^p - 1) <= 1).
     error_estimate_relative : float
         ``error_estimate`` over the largest end tension of this run [-].
+    n_events : int
+        Events logged (``len(events)`` unless some were left out of ``events``).
+    event_counts : dict
+        Events of every kind logged, by name (complete).
     """
 
     time: NDArray[np.float64]
@@ -144,6 +150,8 @@ class LineRun:
     n_segments: int
     error_estimate: float = math.nan
     error_estimate_relative: float = math.nan
+    n_events: int = 0
+    event_counts: dict[str, int] = field(default_factory=dict)
 
     @property
     def tension_start_magnitude(self) -> NDArray[np.float64]:

@@ -59,7 +59,24 @@ __all__ = ["PreparedLine", "prepare_line", "simulate_line"]
 CONTACT_MARGIN = 0.1
 #: Safety factor on the static tension in the growth-rate estimate of the dynamic layout [-].
 TENSION_SAFETY = 0.5
-MAX_EVENTS = 1000
+#: Most events a step of :func:`tetherdyn.cable.step.run_line` logs: its line event and a
+#: slack change; the run's log holds :func:`line_event_capacity` events, so none is lost.
+EVENTS_PER_STEP = 2
+
+
+def line_event_capacity(n_steps: int) -> int:
+    """Events a line run of ``n_steps`` steps can log: a slack start at t = 0, then
+    :data:`EVENTS_PER_STEP` per step (the log costs 32 bytes an event, less than the run's
+    per-step rows)."""
+    return 1 + EVENTS_PER_STEP * max(n_steps, 0)
+
+
+def kept_indices(n_events: int, keep: int) -> range | list[int]:
+    """Indices of the events a run keeps: all of them up to ``2 keep``, else the first and the
+    last ``keep``."""
+    if n_events <= 2 * keep:
+        return range(n_events)
+    return [*range(keep), *range(n_events - keep, n_events)]
 
 
 def scheme_code(scheme: str | None, seabed: Seabed | None = None) -> int:
@@ -265,15 +282,20 @@ def simulate_line(
     z = np.zeros
     rows = LineRows(z((nt, 3)), z((nt, 3)), z(nt, np.int64), z(nt), z(nt, np.int64))
     shapes = LineShapes(z((n_out, npt, 3)), z((n_out, npt)), z((n_out, npt, 3)))
-    log = LineEvents(z(MAX_EVENTS), z(MAX_EVENTS), z(MAX_EVENTS, np.int64), z(MAX_EVENTS))
+    cap = line_event_capacity(n_steps)
+    log = LineEvents(z(cap), z(cap), z(cap, np.int64), z(cap))
     n_ev = run_line(prep.props, envk, prep.state, prep.work, float(dt), float(alpha), n_steps,
                     encode_end(start, "start"), encode_end(end, "end"), float(opt.tol),
                     int(opt.max_iter), out_every, rows, shapes, log)
     t_start, t_end, iters, resid, stat = rows
     shp, sht, shv = shapes
     ev_t, ev_s, ev_k, ev_v = log
+    n_stored = min(int(n_ev), cap)
+    counts: dict[str, int] = {}
+    for code, n in zip(*np.unique(ev_k[:n_stored], return_counts=True), strict=True):
+        counts[event_name(int(code), line_run=True)] = int(n)
     events = []
-    for i in range(min(int(n_ev), MAX_EVENTS)):
+    for i in kept_indices(n_stored, opt.kept_events):
         kind = event_name(int(ev_k[i]), line_run=True)
         what = ("tension" if kind in ("slack_start", "slack_end") else "scaled residual")
         unit = " N" if what == "tension" else ""
@@ -293,8 +315,11 @@ def simulate_line(
                 f"at that time)")
     if n_lumped:
         msg += f"; {n_lumped} steps taken by the lumped-mass fallback (slack)"
-    if n_ev > MAX_EVENTS:
-        msg += f"; {n_ev} events, the first {MAX_EVENTS} kept"
+    if len(events) < n_ev:
+        msg += (f"; {n_ev} events (the first and the last {opt.kept_events} listed; "
+                "event_counts has them all by kind)")
+    if n_ev > cap:
+        msg += f"; {n_ev - cap} events counted but not recorded (past the log's capacity)"
     est = est_rel = math.nan
     if opt.error_estimate:
         coarse = simulate_line(line_type, length, envk, start, end, 2.0 * float(dt),
@@ -311,7 +336,8 @@ def simulate_line(
         shape_position=shp, shape_velocity=shv, shape_tension=sht, iterations=iters,
         residual=resid, step_status=stat, events=events, status=0 if n_fail == 0 else 1,
         message=msg, n_nodes=int(prep.props.sub_s.size), n_segments=int(prep.props.seg.size - 1),
-        error_estimate=est, error_estimate_relative=est_rel,
+        error_estimate=est, error_estimate_relative=est_rel, n_events=int(n_ev),
+        event_counts=dict(sorted(counts.items())),
     )
 
 

@@ -29,8 +29,8 @@ from tetherdyn.integrate.schemes import scheme_code
 
 T = TypeVar("T", bound="CouplingOptions")
 
-__all__ = ["FORCE_INTERPOLATIONS", "JACOBIANS", "JACOBIAN_UPDATES", "MAX_ROTATION", "STARTERS",
-           "CoupledOptions", "CouplingOptions", "SmallAngleOptions"]
+__all__ = ["FORCE_INTERPOLATIONS", "JACOBIANS", "JACOBIAN_UPDATES", "KEPT_EVENTS", "MAX_ROTATION",
+           "STARTERS", "CoupledOptions", "CouplingOptions", "SmallAngleOptions"]
 
 #: Tether-force interpolations over a cable step (large-angle formulation).
 FORCE_INTERPOLATIONS = ("auto", "consistent", "tangent", "linear", "parabolic")
@@ -39,6 +39,10 @@ STARTERS = ("heun", "rk4")
 #: Jacobians of the small-angle buoy residual, and when they are evaluated.
 JACOBIANS = ("analytic", "finite_difference")
 JACOBIAN_UPDATES = ("step", "iteration", "reuse")
+#: Events a coupled run's summary keeps at each end of the run (the first and the last; the
+#: counts by kind are complete and every block's chunk holds all of its events). 5000 + 5000
+#: events of about 200 bytes each keep the summary near 2 MB.
+KEPT_EVENTS = 5000
 #: Default rotation magnitude [rad] at which a small-angle run stops as a runaway (90 degrees:
 #: five times the warning limit; sin(theta) is then 0.64 of theta and the linearized rotation
 #: describes no motion of the buoy).
@@ -74,6 +78,9 @@ class CouplingOptions:
         Shooting segments of every leg (1 = the thesis's single shooting); default chosen per
         leg from its growth estimate exp(lambda L) at this time step
         (:mod:`tetherdyn.cable.pack`).
+    kept_events : int, optional
+        Events the run's summary keeps at each end (the first and the last ``kept_events``),
+        >= 0; the counts by kind are complete and each block's chunk holds all its events.
     """
 
     alpha: float = 0.5
@@ -84,6 +91,7 @@ class CouplingOptions:
     shape_interval: float | None = None
     block_seconds: float = 2.0
     n_segments: int | None = None
+    kept_events: int = KEPT_EVENTS
 
     def __post_init__(self) -> None:
         check_alpha("alpha", self.alpha)
@@ -95,6 +103,7 @@ class CouplingOptions:
                        allowed="an interval > 0 [s]")
         check_positive("block_seconds", self.block_seconds)
         check_integer("n_segments", self.n_segments, 1, optional=True)
+        check_integer("kept_events", self.kept_events, 0)
 
     @property
     def coupling_tolerance(self) -> float:

@@ -12,9 +12,11 @@ from collections import namedtuple
 import numpy as np
 
 #: Slots of the ``counters`` (N_K,) int array both coupled kernels carry: steps done, buoy
-#: steps taken (the large-angle ABM4 start), events logged (may exceed the log's capacity),
-#: steps accepted without convergence, status (:class:`tetherdyn.enums.StepStatus`), retried
-#: steps and the Jacobian-reuse flag (small angle).
+#: steps taken (the large-angle ABM4 start), events logged into the block's log (the scaffold
+#: resets it before each block, :func:`tetherdyn.coupling.scaffold.run_blocks`; may exceed the
+#: log's capacity), steps accepted without convergence, status
+#: (:class:`tetherdyn.enums.StepStatus`), retried steps and the Jacobian-reuse flag (small
+#: angle).
 K_STEP, K_TAKEN, K_NEV, K_NBAD, K_STATUS, K_NRETRY, K_JACOK = 0, 1, 2, 3, 4, 5, 6
 N_K = 8
 
@@ -22,9 +24,9 @@ __all__ = ["CoupledRows", "CoupledState", "EventArrays", "ShapeRows", "SmallAngl
            "SmallAngleState"]
 
 EventArrays = namedtuple("EventArrays", "time leg kind value")
-EventArrays.__doc__ = """Event log of a run, capacity n: time (n,) [s], leg (n,) int (-1: the
-buoy or the coupling iteration), kind (n,) int (:class:`tetherdyn.enums.Event`), value (n,)
-(coupling error, line residual, minimum tension [N] or a count)."""
+EventArrays.__doc__ = """Event log of a block of steps, capacity n: time (n,) [s], leg (n,) int
+(-1: the buoy or the coupling iteration), kind (n,) int (:class:`tetherdyn.enums.Event`), value
+(n,) (coupling error, line residual, minimum tension [N] or a count)."""
 
 ShapeRows = namedtuple("ShapeRows", "time position tension velocity")
 ShapeRows.__doc__ = """Line-shape snapshots of a block: time (m,) [s], position (m, L, p, 3)

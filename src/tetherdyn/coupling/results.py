@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -9,14 +10,20 @@ from numpy.typing import NDArray
 
 from tetherdyn.enums import Event, StepStatus, event_name
 
-__all__ = ["CHUNK_KEYS", "EVENT_NAMES", "CoupledEvent", "CoupledRun", "add_shapes",
-           "next_block_size", "run_message"]
+__all__ = ["CHUNK_KEYS", "CORRECTOR_KIND", "EVENT_NAMES", "UNCONVERGED_KINDS", "CoupledEvent",
+           "CoupledRun", "add_shapes", "next_block_size", "run_message"]
 
 #: Event kind codes of the kernels -> names (generated from :class:`tetherdyn.enums.Event`).
 EVENT_NAMES = {int(kind): event_name(kind) for kind in Event}
 _LINE_FAILED = (event_name(Event.LINE_NO_CONVERGENCE), event_name(Event.LINE_NON_FINITE))
 _LINE_LUMPED = event_name(Event.LINE_LUMPED_STEP)
 _LINE_RESTART = event_name(Event.LINE_QUASI_STATIC_RESTART)
+#: Event kinds of a step the loop accepted without convergence (counted in its
+#: ``n_unconverged``): the buoy-line (small angle: Newton) iteration at its limit, or a line
+#: solve that failed or restarted quasi-statically.
+UNCONVERGED_KINDS = (event_name(Event.COUPLING_NOT_CONVERGED), *_LINE_FAILED, _LINE_RESTART)
+#: The buoy's predictor-corrector at its pass limit in a sub-step (not in ``n_unconverged``).
+CORRECTOR_KIND = event_name(Event.BUOY_CORRECTOR_NOT_CONVERGED)
 #: One-line text of each run status.
 _STATUS_TEXT = {StepStatus.OK: "completed", StepStatus.NON_FINITE: "non-finite buoy state",
                 StepStatus.SINGULAR: "singular mass matrix",
@@ -91,12 +98,14 @@ class CoupledRun:
     shape_n_points : (n_legs,) output points of each leg
     leg_names : list of str
     events : list of CoupledEvent
+        Every event of the run, in time order.
     n_unconverged : coupling steps accepted without meeting ``coupling_tol``
     initial_residual : (6,) net force [N] and moment about G [N m] on the buoy at rest at t = 0
         (zero for a static-equilibrium start)
     status : 0 completed, 1 non-finite buoy state, 2 singular mass matrix
     message : str
     settings : dict of the numerical settings used
+    event_counts : dict of the number of events of each kind
     """
 
     time: NDArray[np.float64]
@@ -129,6 +138,7 @@ class CoupledRun:
     status: int
     message: str
     settings: dict = field(default_factory=dict)
+    event_counts: dict[str, int] = field(default_factory=dict)
 
     @property
     def success(self) -> bool:
@@ -152,7 +162,7 @@ class CoupledRun:
 
 
 def run_message(status: int, done: int, dt: float, n_bad: int, events: list, iteration: str,
-                n_retry: int = 0) -> str:
+                n_retry: int = 0, counts: Mapping[str, int] | None = None) -> str:
     """The one-line summary of a coupled run (both formulations).
 
     Parameters
@@ -166,12 +176,19 @@ def run_message(status: int, done: int, dt: float, n_bad: int, events: list, ite
     n_bad : int
         Steps accepted without convergence.
     events : list of CoupledEvent
-        All recorded events.
+        The recorded events (their kinds are counted unless ``counts`` is given).
     iteration : str
         Name of the step's outer iteration ("buoy-line iteration", "buoy Newton iteration").
     n_retry : int, optional
         Steps that needed a damped retry (small-angle formulation).
+    counts : mapping, optional
+        Events of the run by kind (complete, where ``events`` may hold only some).
     """
+    if counts is None:
+        tally: dict[str, int] = {}
+        for e in events:
+            tally[e.kind] = tally.get(e.kind, 0) + 1
+        counts = tally
     msg = _STATUS_TEXT[StepStatus(status)]
     if status != 0:
         msg += f" after t = {done * dt:.6g} s"
@@ -179,14 +196,14 @@ def run_message(status: int, done: int, dt: float, n_bad: int, events: list, ite
             "solve)" if n_bad else f"; all {done} steps converged")
     if n_retry > n_bad:
         msg += f" ({n_retry} after a damped retry)"
-    n_line = sum(e.kind in _LINE_FAILED for e in events)
+    n_line = sum(counts.get(k, 0) for k in _LINE_FAILED)
     if n_line:
         msg += f"; {n_line} line solves failed (see events)"
-    n_lumped = sum(e.kind == _LINE_LUMPED for e in events)
+    n_lumped = counts.get(_LINE_LUMPED, 0)
     if n_lumped:
         msg += (f"; {n_lumped} line steps taken by the lumped-mass fallback (slack; see "
                 "events)")
-    n_restart = sum(e.kind == _LINE_RESTART for e in events)
+    n_restart = counts.get(_LINE_RESTART, 0)
     if n_restart:
         msg += f"; {n_restart} line quasi-static restarts"
     return msg

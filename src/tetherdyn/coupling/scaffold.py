@@ -8,6 +8,12 @@ fresh output rows and returns the rows and shapes it wrote and the block's chunk
 about ``block_seconds`` of wall time each, attaches the shapes and the new events to every chunk
 and hands it to ``on_chunk`` as the run goes, so a results writer stores each block before the
 next is computed.
+
+Events: every block gets a fresh event log that the block cannot overflow
+(:func:`tetherdyn.coupling.event_tally.event_capacity`; the kernels' event counter
+``counters[K_NEV]`` counts the block's events and is reset before each block), so every event
+reaches its chunk; the run's :class:`~tetherdyn.coupling.event_tally.EventTally` counts them by
+kind and keeps the first and the last ``kept_events`` for the summary.
 """
 
 from __future__ import annotations
@@ -29,7 +35,8 @@ from tetherdyn.cable.properties import ElasticLaw, LineType
 from tetherdyn.cable.rhs import P_TSLACK
 from tetherdyn.cable.simulate import prepare_line
 from tetherdyn.cable.state import CompiledLeg, backup_of
-from tetherdyn.coupling.records import EventArrays, ShapeRows
+from tetherdyn.coupling.event_tally import EventTally, event_capacity
+from tetherdyn.coupling.records import K_NEV, K_STATUS, K_STEP, EventArrays, ShapeRows
 from tetherdyn.coupling.results import (
     CHUNK_KEYS,
     EVENT_NAMES,
@@ -44,11 +51,9 @@ from tetherdyn.errors import InputError
 from tetherdyn.kinematics.orientation import rotation_vectors_into, tait_bryan_into
 from tetherdyn.waves.field import PackedEnv, empty_env
 
-__all__ = ["FIRST_BLOCK", "MAX_EVENTS", "CompiledLegs", "EventLog",
-           "check_window", "compile_legs", "run_blocks", "shape_rows", "summary_message"]
+__all__ = ["FIRST_BLOCK", "BlockLoop", "CompiledLegs", "EventLog", "check_window",
+           "compile_legs", "run_blocks", "shape_rows", "summary_message"]
 
-#: Capacity of the event arrays (events beyond it are counted, not stored).
-MAX_EVENTS = 10000
 #: Steps of the first block (it includes the JIT warm-up; later blocks are sized by timing).
 FIRST_BLOCK = 5
 
@@ -157,7 +162,7 @@ def compile_legs(system: CoupledSystem, env: PackedEnv, points: NDArray[np.float
 
 @dataclass
 class EventLog:
-    """The kernels' event arrays: time [s], leg (-1: buoy or coupling), kind
+    """The kernels' event arrays of one block: time [s], leg (-1: buoy or coupling), kind
     (:class:`tetherdyn.enums.Event`) and value, for at most ``capacity`` events."""
 
     time: NDArray[np.float64]
@@ -166,7 +171,7 @@ class EventLog:
     value: NDArray[np.float64]
 
     @classmethod
-    def empty(cls, capacity: int = MAX_EVENTS) -> EventLog:
+    def empty(cls, capacity: int) -> EventLog:
         return cls(np.zeros(capacity), np.zeros(capacity, dtype=np.int64),
                    np.zeros(capacity, dtype=np.int64), np.zeros(capacity))
 
@@ -197,50 +202,86 @@ def shape_rows(rows: int, every: int, n_legs: int, p_max: int) -> ShapeRows:
                      np.full((n, legs, p), np.nan), np.full((n, legs, p, 3), np.nan))
 
 
-#: A formulation's block: ``(nb, rows, shapes) -> (rows written, shapes written, chunk)``.
-BlockStep = Callable[[int, int, ShapeRows], tuple[int, int, dict]]
+#: A formulation's block: ``(nb, rows, shapes, log) -> (rows written, shapes written, chunk)``.
+BlockStep = Callable[[int, int, ShapeRows, EventLog], tuple[int, int, dict]]
 
 
-def run_blocks(step: BlockStep, *, n_total: int, counters: NDArray[np.int64],
-               k_step: int, k_nev: int, k_status: int, log: EventLog, legs: CompiledLegs,
-               names: list[str], shape_every: int, block_seconds: float,
+@dataclass
+class BlockLoop:
+    """What :func:`run_blocks` needs of a run besides its step.
+
+    Attributes
+    ----------
+    n_total : int
+        Steps of the run.
+    counters : (N_K,) int
+        The kernel's counters (:mod:`tetherdyn.coupling.records`), carried between blocks.
+    legs : CompiledLegs
+    names : list of str
+        Leg names (for the events).
+    shape_every : int
+        Steps between line-shape snapshots (0: none).
+    block_seconds : float
+        Target wall time of a block [s].
+    tally : EventTally
+        The run's events, counted as the blocks come.
+    """
+
+    n_total: int
+    counters: NDArray[np.int64]
+    legs: CompiledLegs
+    names: list[str]
+    shape_every: int
+    block_seconds: float
+    tally: EventTally
+
+
+def run_blocks(step: BlockStep, loop: BlockLoop,
                on_chunk: Callable[[dict], None] | None) -> int:
-    """Run ``n_total`` steps block by block; returns the steps done.
+    """Run ``loop.n_total`` steps block by block; returns the steps done.
 
     The first block also writes the initial state (one more row); the run stops early when the
-    kernel's status (``counters[k_status]``) is not OK.
+    kernel's status (``counters[K_STATUS]``) is not OK. Each block logs its events into a fresh
+    :class:`EventLog` it cannot overflow, with ``counters[K_NEV]`` reset first; they go to the
+    block's chunk and to ``loop.tally``.
     """
-    done, n_ev_seen, first_row, block = 0, 0, 0, FIRST_BLOCK
+    counters, legs = loop.counters, loop.legs
+    done, first_row, block = 0, 0, FIRST_BLOCK
     while True:
-        nb = min(block, n_total - done)
+        nb = min(block, loop.n_total - done)
         rows = nb + (1 if done == 0 else 0)
         if nb <= 0 and rows <= 0:
             break
-        shapes = shape_rows(rows, shape_every, legs.n_legs, legs.p_max)
+        shapes = shape_rows(rows, loop.shape_every, legs.n_legs, legs.p_max)
+        log = EventLog.empty(event_capacity(rows, legs.n_legs))
+        counters[K_NEV] = 0
         tic = _time.perf_counter()
-        nrow, nsrow, chunk = step(nb, rows, shapes)
+        nrow, nsrow, chunk = step(nb, rows, shapes, log)
         wall = _time.perf_counter() - tic
-        new_events = log.events(n_ev_seen, int(counters[k_nev]), names)
-        n_ev_seen = int(counters[k_nev])
+        n_logged = int(counters[K_NEV])
+        new_events = log.events(0, n_logged, loop.names)
+        loop.tally.add(new_events, n_logged)
         add_shapes(chunk, shapes.time, shapes.position, shapes.velocity, shapes.tension,
                    nsrow, legs.n_legs, new_events, first_row)
         first_row += nrow
-        done = int(counters[k_step])
+        done = int(counters[K_STEP])
         if on_chunk is not None:
             on_chunk(chunk)
-        if counters[k_status] != ST_OK or done >= n_total:
+        if counters[K_STATUS] != ST_OK or done >= loop.n_total:
             break
-        block = next_block_size(wall, nb, block_seconds)
+        block = next_block_size(wall, nb, loop.block_seconds)
     return done
 
 
-def summary_message(status: int, done: int, dt: float, n_bad: int,
-                    events: list[CoupledEvent], n_events: int, iteration: str,
-                    n_retry: int = 0) -> str:
-    """:func:`tetherdyn.coupling.results.run_message`, plus a note when events were dropped."""
-    msg = run_message(status, done, dt, n_bad, events, iteration, n_retry)
-    if n_events > MAX_EVENTS:
-        msg += f"; {n_events} events, the first {MAX_EVENTS} kept"
+def summary_message(status: int, done: int, dt: float, n_bad: int, tally: EventTally,
+                    iteration: str, n_retry: int = 0) -> str:
+    """:func:`tetherdyn.coupling.results.run_message` with the run's event counts, plus a note
+    if a kernel logged more events than its block's log held."""
+    msg = run_message(status, done, dt, n_bad, tally.events, iteration, n_retry,
+                      counts=tally.counts)
+    if tally.lost:
+        msg += (f"; {tally.lost} of {tally.total} events were counted but not recorded (a "
+                "block logged more than its log's capacity)")
     return msg
 
 
@@ -260,7 +301,8 @@ def collect_run(run: Callable[..., Any], system: CoupledSystem, dt: float, durat
     """Run ``run`` (:func:`tetherdyn.coupling.run_coupled` or
     :func:`tetherdyn.coupling.small_angle.run_small_angle`) and gather its blocks into one
     :class:`~tetherdyn.coupling.results.CoupledRun`, with the rotation vectors and Tait-Bryan
-    angles of its quaternions; ``on_chunk`` still sees each block as it comes."""
+    angles of its quaternions and every event of the blocks; ``on_chunk`` still sees each
+    block as it comes."""
     chunks: list[dict] = []
 
     def keep(ch: dict) -> None:
@@ -270,6 +312,7 @@ def collect_run(run: Callable[..., Any], system: CoupledSystem, dt: float, durat
 
     summ = run(system, dt, duration, options, initial=initial, on_chunk=keep)
     cat = {k: np.concatenate([c[k] for c in chunks]) for k in CHUNK_KEYS}
+    events = [e for c in chunks for e in c["events"]]
     for k in ("shape_time", "shape_position", "shape_velocity", "shape_tension"):
         cat[k] = np.concatenate([c[k] for c in chunks])
     q = np.ascontiguousarray(cat["quaternion"])
@@ -279,6 +322,7 @@ def collect_run(run: Callable[..., Any], system: CoupledSystem, dt: float, durat
     tait_bryan_into(q, tb)
     return CoupledRun(
         **cat, rotation_vector=rv, tait_bryan=tb, shape_s=summ.shape_s,
-        shape_n_points=summ.shape_n_points, leg_names=summ.leg_names, events=summ.events,
+        shape_n_points=summ.shape_n_points, leg_names=summ.leg_names, events=events,
         n_unconverged=summ.n_unconverged, initial_residual=summ.initial_residual,
-        status=summ.status, message=summ.message, settings=summ.settings)
+        status=summ.status, message=summ.message, settings=summ.settings,
+        event_counts=dict(summ.event_counts))

@@ -21,7 +21,7 @@ from __future__ import annotations
 import math
 import time as _time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -34,12 +34,11 @@ from tetherdyn.buoy.params import (
 )
 from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W, N_STATE
 from tetherdyn.coupling import kernel as K
+from tetherdyn.coupling.event_tally import EventTally
 from tetherdyn.coupling.options import FORCE_INTERPOLATIONS, CoupledOptions, options_for
 from tetherdyn.coupling.records import (
     K_NBAD,
-    K_NEV,
     K_STATUS,
-    K_STEP,
     N_K,
     CoupledRows,
     CoupledState,
@@ -51,6 +50,7 @@ from tetherdyn.coupling.results import (
     CoupledRun,
 )
 from tetherdyn.coupling.scaffold import (
+    BlockLoop,
     EventLog,
     check_window,
     collect_run,
@@ -74,8 +74,10 @@ class CoupledSummary:
     n_steps : int
         Cable steps completed.
     events : list of CoupledEvent
+        The first and the last ``options.kept_events`` events (every event if there are at
+        most twice as many; every chunk holds all of its block's).
     n_events : int
-        Events counted (may exceed ``len(events)`` past :data:`MAX_EVENTS`).
+        Events logged (may exceed ``len(events)``).
     n_unconverged : int
         Coupling steps accepted without meeting the coupling tolerance.
     status : int
@@ -90,6 +92,15 @@ class CoupledSummary:
     settings : dict
     wall_time : float
         Wall time of the run [s].
+    n_retried : int
+        Steps that needed a damped retry (small angle).
+    event_counts : dict
+        Events of every kind logged (complete).
+    n_corrector_only : int
+        Steps whose only failure was the buoy corrector at its pass limit
+        (:attr:`~tetherdyn.coupling.event_tally.EventTally.corrector_only_steps`).
+    n_events_lost : int
+        Events counted but not recorded (0 unless a kernel outgrew its block's log).
     """
 
     n_steps: int
@@ -105,6 +116,16 @@ class CoupledSummary:
     settings: dict[str, Any]
     wall_time: float
     n_retried: int = 0
+    event_counts: dict[str, int] = field(default_factory=dict)
+    n_corrector_only: int = 0
+    n_events_lost: int = 0
+
+
+def summary_fields(tally: EventTally) -> dict[str, Any]:
+    """The event fields of a :class:`CoupledSummary` from the run's tally."""
+    return {"events": tally.events, "n_events": tally.total,
+            "event_counts": dict(sorted(tally.counts.items())),
+            "n_corrector_only": tally.corrector_only_steps, "n_events_lost": tally.lost}
 
 
 #: ``auto`` takes the consistent profile above this ratio of the legs' mass (with their
@@ -235,7 +256,7 @@ def run_coupled(
                                              if force_interpolation == "consistent"
                                              else K.LINEAR_WEIGHTS)
     counters = np.zeros(N_K, dtype=np.int64)
-    log = EventLog.empty()
+    tally = EventTally(opt.kept_events)
     n_total = int(round(duration / dt))
     shp_every = (1 if opt.shape_interval is None
                  else max(1, int(round(opt.shape_interval / dt))))
@@ -255,7 +276,7 @@ def run_coupled(
 
     carried = CoupledState(y, acc, f0, fhist, fbuoy, slack, counters)
 
-    def step(nb: int, n_rows: int, shapes: ShapeRows) -> tuple[int, int, dict]:
+    def step(nb: int, n_rows: int, shapes: ShapeRows, log: EventLog) -> tuple[int, int, dict]:
         rows = coupled_rows(n_rows, legs_n)
         nrow, nsrow = K.run_block(cl.legs, n_legs, leg_att, cl.anchors, bp, body, env, ctrl_f,
                                   ctrl_i, floor, carried, nb, shp_every, rows, shapes,
@@ -263,21 +284,16 @@ def run_coupled(
         m = int(nrow)
         return m, int(nsrow), _chunk(rows, m, n_legs)
 
-    done = run_blocks(step, n_total=n_total, counters=counters, k_step=K_STEP,
-                      k_nev=K_NEV, k_status=K_STATUS, log=log, legs=cl,
-                      names=system.leg_names, shape_every=shp_every,
-                      block_seconds=float(opt.block_seconds), on_chunk=on_chunk)
+    loop = BlockLoop(n_total, counters, cl, system.leg_names, shp_every,
+                     float(opt.block_seconds), tally)
+    done = run_blocks(step, loop, on_chunk)
     status = int(counters[K_STATUS])
-    n_events = int(counters[K_NEV])
-    all_events = log.events(0, n_events, system.leg_names)
     n_bad = int(counters[K_NBAD])
-    msg = summary_message(status, done, dt, n_bad, all_events, n_events,
-                          "buoy-line iteration")
+    msg = summary_message(status, done, dt, n_bad, tally, "buoy-line iteration")
     return CoupledSummary(
-        n_steps=done, events=all_events, n_events=int(counters[K_NEV]), n_unconverged=n_bad,
-        status=status, message=msg, initial_residual=initial_residual, shape_s=cl.shape_s,
-        shape_n_points=cl.n_points, leg_names=system.leg_names, settings=settings,
-        wall_time=_time.perf_counter() - wall0)
+        n_steps=done, **summary_fields(tally), n_unconverged=n_bad, status=status, message=msg,
+        initial_residual=initial_residual, shape_s=cl.shape_s, shape_n_points=cl.n_points,
+        leg_names=system.leg_names, settings=settings, wall_time=_time.perf_counter() - wall0)
 
 
 def _chunk(r: CoupledRows, m: int, n_legs: int) -> dict:

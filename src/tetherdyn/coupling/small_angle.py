@@ -43,13 +43,12 @@ from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W
 from tetherdyn.buoy.time_loop import B_ADDED, body_array
 from tetherdyn.cable.options import LineSolverOptions
 from tetherdyn.coupling import small_angle_kernel as S
+from tetherdyn.coupling.event_tally import EventTally
 from tetherdyn.coupling.options import MAX_ROTATION, SmallAngleOptions, options_for
 from tetherdyn.coupling.records import (
     K_NBAD,
-    K_NEV,
     K_NRETRY,
     K_STATUS,
-    K_STEP,
     N_K,
     ShapeRows,
     SmallAngleRows,
@@ -60,6 +59,7 @@ from tetherdyn.coupling.results import (
     CoupledRun,
 )
 from tetherdyn.coupling.scaffold import (
+    BlockLoop,
     CompiledLegs,
     EventLog,
     check_window,
@@ -68,7 +68,7 @@ from tetherdyn.coupling.scaffold import (
     run_blocks,
     summary_message,
 )
-from tetherdyn.coupling.simulate import CoupledSummary, _initial_buoy_state
+from tetherdyn.coupling.simulate import CoupledSummary, _initial_buoy_state, summary_fields
 from tetherdyn.coupling.system import CoupledSystem
 from tetherdyn.errors import InputError
 from tetherdyn.kinematics.euler_parameters import rotate
@@ -281,7 +281,7 @@ def run_small_angle(
     ctrl_i[S.SI_RETRY] = 1 if opt.retry else 0
     counters = np.zeros(N_K, dtype=np.int64)
     jac = np.zeros((6, 6))
-    log = EventLog.empty()
+    tally = EventTally(opt.kept_events)
     n_total = int(round(duration / dt))
     shp_every = (1 if opt.shape_interval is None
                  else max(1, int(round(opt.shape_interval / dt))))
@@ -301,7 +301,7 @@ def run_small_angle(
 
     carried = SmallAngleState(x, v, a, slack, counters, jac)
 
-    def step(nb: int, n_rows: int, shapes: ShapeRows) -> tuple[int, int, dict]:
+    def step(nb: int, n_rows: int, shapes: ShapeRows, log: EventLog) -> tuple[int, int, dict]:
         nonlocal theta_max
         rows = small_angle_rows(n_rows, legs_n)
         nrow, nsrow = S.run_block_small_angle(cl.legs, n_legs, cl.attachment, cl.anchors, p.bp,
@@ -312,27 +312,23 @@ def run_small_angle(
             theta_max = max(theta_max, float(np.max(np.linalg.norm(rows.x[:m, 3:6], axis=1))))
         return m, int(nsrow), _to_chunk(rows, m, n_legs)
 
-    done = run_blocks(step, n_total=n_total, counters=counters, k_step=K_STEP,
-                      k_nev=K_NEV, k_status=K_STATUS, log=log, legs=cl,
-                      names=system.leg_names, shape_every=shp_every,
-                      block_seconds=float(opt.block_seconds), on_chunk=on_chunk)
+    loop = BlockLoop(n_total, counters, cl, system.leg_names, shp_every,
+                     float(opt.block_seconds), tally)
+    done = run_blocks(step, loop, on_chunk)
     status = int(counters[K_STATUS])
-    n_events = int(counters[K_NEV])
-    all_events = log.events(0, n_events, system.leg_names)
     n_bad = int(counters[K_NBAD])
     n_retry = int(counters[K_NRETRY])
-    msg = summary_message(status, done, dt, n_bad, all_events, n_events,
-                          "buoy Newton iteration", n_retry)
+    msg = summary_message(status, done, dt, n_bad, tally, "buoy Newton iteration", n_retry)
     if theta_max > SMALL_ANGLE_LIMIT:
         msg += (f"; rotation reached {math.degrees(theta_max):.3g} deg: beyond the small-angle "
                 "range, use formulation large_angle")
     settings["n_retried"] = n_retry
     settings["max_rotation"] = theta_max
     return CoupledSummary(
-        n_steps=done, events=all_events, n_events=int(counters[K_NEV]), n_unconverged=n_bad,
-        n_retried=n_retry, status=status, message=msg, initial_residual=p.initial_residual,
-        shape_s=cl.shape_s, shape_n_points=cl.n_points, leg_names=system.leg_names,
-        settings=settings, wall_time=_time.perf_counter() - wall0)
+        n_steps=done, **summary_fields(tally), n_unconverged=n_bad, n_retried=n_retry,
+        status=status, message=msg, initial_residual=p.initial_residual, shape_s=cl.shape_s,
+        shape_n_points=cl.n_points, leg_names=system.leg_names, settings=settings,
+        wall_time=_time.perf_counter() - wall0)
 
 
 def simulate_small_angle(

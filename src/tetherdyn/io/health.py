@@ -19,19 +19,19 @@ The file's ``status`` is ``complete`` only with no unconverged step; otherwise
 from __future__ import annotations
 
 from collections import Counter
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
+from tetherdyn.coupling.results import CORRECTOR_KIND, UNCONVERGED_KINDS
 from tetherdyn.enums import Event, event_name
 
 __all__ = ["FAILURE_KINDS", "FALLBACK_KINDS", "RunHealth", "run_health"]
 
 #: Event kinds of a step accepted without convergence.
-FAILURE_KINDS = tuple(event_name(k) for k in (
-    Event.COUPLING_NOT_CONVERGED, Event.LINE_NO_CONVERGENCE, Event.LINE_NON_FINITE,
-    Event.LINE_QUASI_STATIC_RESTART))
+FAILURE_KINDS = UNCONVERGED_KINDS
 #: The buoy corrector's pass limit in a sub-step (not in the loop's own count).
-BUOY_KIND = event_name(Event.BUOY_CORRECTOR_NOT_CONVERGED)
+BUOY_KIND = CORRECTOR_KIND
 #: Event kinds of a step that converged by a fallback method.
 FALLBACK_KINDS = tuple(event_name(k) for k in (
     Event.LINE_DAMPED_STEP, Event.LINE_LUMPED_STEP, Event.COUPLING_STEP_RETRIED))
@@ -54,8 +54,9 @@ class RunHealth:
     fallbacks : dict
         Events of the fallback kinds by kind.
     events_dropped : int
-        Events counted by the loop but not stored (past its capacity): the counts by kind are
-        then lower bounds.
+        Events counted by the loop but not counted by kind (a summary without complete counts
+        whose events list is shorter than its ``n_events``, or events a kernel could not
+        record): the counts by kind are then lower bounds.
     n_loop : int
         The coupled loop's own count of unconverged steps (``CoupledSummary.n_unconverged``).
     """
@@ -94,19 +95,27 @@ class RunHealth:
 
 def run_health(summary: Any) -> RunHealth:
     """The :class:`RunHealth` of a coupled run's summary (``CoupledSummary`` of
-    :func:`tetherdyn.coupling.run_coupled` or :func:`~tetherdyn.coupling.run_small_angle`)."""
-    events = list(getattr(summary, "events", []) or [])
-    kinds = Counter(str(e.kind) for e in events)
-    failed_at = {float(e.time) for e in events if e.kind in FAILURE_KINDS}
-    buoy_only = {float(e.time) for e in events if e.kind == BUOY_KIND} - failed_at
+    :func:`tetherdyn.coupling.run_coupled` or :func:`~tetherdyn.coupling.run_small_angle`).
+
+    A summary with ``event_counts`` (complete counts by kind) and ``n_corrector_only`` is read
+    from those, whatever part of its events it keeps; otherwise its ``events`` are counted.
+    """
+    counts = getattr(summary, "event_counts", None)
     n_loop = int(getattr(summary, "n_unconverged", 0))
-    n_bad = n_loop + len(buoy_only)
     n_steps = int(getattr(summary, "n_steps", 0))
-    stored = len(events)
-    n_events = int(getattr(summary, "n_events", stored))
+    if isinstance(counts, Mapping):
+        kinds = Counter({str(k): int(n) for k, n in counts.items()})
+        n_buoy_only = int(getattr(summary, "n_corrector_only", 0))
+        dropped = int(getattr(summary, "n_events_lost", 0))
+    else:
+        events = list(getattr(summary, "events", []) or [])
+        kinds = Counter(str(e.kind) for e in events)
+        failed_at = {float(e.time) for e in events if e.kind in FAILURE_KINDS}
+        n_buoy_only = len({float(e.time) for e in events if e.kind == BUOY_KIND} - failed_at)
+        dropped = max(int(getattr(summary, "n_events", len(events))) - len(events), 0)
     return RunHealth(
-        n_steps=n_steps, n_unconverged=n_bad,
+        n_steps=n_steps, n_unconverged=n_loop + n_buoy_only,
         n_fallback=sum(kinds[k] for k in FALLBACK_KINDS),
         failures={k: kinds[k] for k in (*FAILURE_KINDS, BUOY_KIND) if kinds[k]},
         fallbacks={k: kinds[k] for k in FALLBACK_KINDS if kinds[k]},
-        events_dropped=max(n_events - stored, 0), n_loop=n_loop)
+        events_dropped=dropped, n_loop=n_loop)

@@ -8,7 +8,9 @@ flush) after it, so a run that is killed keeps every chunk written before. The g
 counted in the attribute ``n_unconverged``), ``"interrupted"`` or ``"failed"``
 (:data:`STATUSES`). The attributes ``n_steps``, ``n_shapes`` and ``n_events``
 count the records *committed*: they are updated after all variables of a chunk are written, so
-a chunk cut in the middle by a kill is ignored by :func:`open_result`.
+a chunk cut in the middle by a kill is ignored by :func:`open_result`. Every event of the run is
+stored (the coupled loop loses none); ``event_counts`` (JSON) counts the committed ones by
+kind.
 
 :func:`open_result` reads a file into memory (the file is closed afterwards); a file whose
 status is still ``"running"`` comes from a run that did not end: it is reported with a warning
@@ -21,6 +23,7 @@ from __future__ import annotations
 
 import time as _time
 import warnings
+from collections import Counter
 from collections.abc import Mapping
 from pathlib import Path
 from types import TracebackType
@@ -30,6 +33,7 @@ import numpy as np
 
 from tetherdyn.model.result import (
     COMPLETE,
+    EVENT_COUNTS,
     EVENTS,
     FAILED,
     INTERRUPTED,
@@ -42,6 +46,7 @@ from tetherdyn.model.result import (
     derive_events,
     derive_shapes,
     global_attributes,
+    kind_counts_json,
     layout_with_chunk,
     reference_of,
 )
@@ -102,6 +107,7 @@ class ResultWriter:
         self.sync_interval = float(sync_interval)
         self._ref: np.ndarray | None = None
         self._counts = {"time": 0, "shape_time": 0, "event": 0}
+        self._kinds: Counter[str] = Counter()
         self._last_sync = -np.inf
         self.status = RUNNING
         if not overwrite and (self.path.exists() or self.path.is_symlink()):
@@ -112,6 +118,7 @@ class ResultWriter:
         a["status"] = RUNNING
         for k in COUNTS.values():
             a[k] = np.int64(0)
+        a[EVENT_COUNTS] = "{}"
         nc.setncatts(a)
         for d in ("time", "shape_time", "event"):
             nc.createDimension(d, None)
@@ -181,6 +188,7 @@ class ResultWriter:
             self._nc.sync()
             for dim, key in COUNTS.items():
                 self._nc.setncattr(key, np.int64(self._counts[dim]))
+            self._nc.setncattr(EVENT_COUNTS, kind_counts_json(self._kinds))
             self._nc.sync()
             self._last_sync = now
 
@@ -203,7 +211,10 @@ class ResultWriter:
         if series["time"].size:
             self._write("time", series, (*SERIES, "time"))
         self._write("shape_time", derive_shapes(chunk, self.layout), (*SHAPES, "shape_time"))
-        self._write("event", derive_events(chunk, self.layout), (*EVENTS[1:], EVENTS[0]))
+        events = derive_events(chunk, self.layout)
+        self._write("event", events, (*EVENTS[1:], EVENTS[0]))
+        if events:
+            self._kinds.update(str(k) for k in events["event_kind"])
         self._sync()
 
     def close(self, status: str = COMPLETE, attrs: Mapping[str, Any] | None = None) -> None:
@@ -312,5 +323,8 @@ def write_dataset(ds: Any, path: str | Path) -> Path:
     ds = ds.copy()
     for dim, key in COUNTS.items():
         ds.attrs[key] = int(ds.sizes.get(dim, 0))
+    if "event_kind" in ds:
+        ds.attrs[EVENT_COUNTS] = kind_counts_json(Counter(str(k) for k in
+                                                          ds["event_kind"].values))
     ds.to_netcdf(p, engine="netcdf4", format="NETCDF4")
     return p

@@ -204,6 +204,15 @@ SERIES = tuple(k for k, v in VARIABLES.items() if v.dims[:1] == ("time",) and k 
 SHAPES = ("shape_position", "shape_velocity", "shape_tension")
 EVENTS = ("event_time", "event_leg", "event_kind", "event_value", "event_message")
 
+#: Global attribute counting the events by kind (JSON object, kinds sorted).
+EVENT_COUNTS = "event_counts"
+
+
+def kind_counts_json(counts: Mapping[str, int]) -> str:
+    """``{"kind": count, ...}`` with the kinds sorted (the ``event_counts`` attribute)."""
+    return json.dumps({k: int(counts[k]) for k in sorted(counts)})
+
+
 #: Global attributes common to every result.
 BASE_ATTRS: dict[str, str] = {
     "Conventions": "CF-1.11",
@@ -521,6 +530,10 @@ def assemble(chunks: Iterable[Mapping[str, Any]], layout: ResultLayout,
     ds.attrs.setdefault("layout", layout.to_json())
     for dim, key in (("time", "n_steps"), ("shape_time", "n_shapes"), ("event", "n_events")):
         ds.attrs[key] = int(ds.sizes.get(dim, 0))
+    kinds: dict[str, int] = {}
+    for k in (ds["event_kind"].values if "event_kind" in ds else ()):
+        kinds[str(k)] = kinds.get(str(k), 0) + 1
+    ds.attrs[EVENT_COUNTS] = kind_counts_json(kinds)
     return ds
 
 
