@@ -8,7 +8,8 @@ Public API (``docs/user-guide.md``, section "Python API")
 ---------------------------------------------------------
 Cases: :func:`load_case` (a case file or a bundled example's name -> :class:`Case`),
 :func:`run` (the coupled run ``tetherdyn run`` makes -> :class:`CaseRun`, results as an
-:class:`xarray.Dataset`), :func:`open_result` (a results file), :func:`example_names`.
+:class:`xarray.Dataset`), :func:`resume` (the rest of an interrupted run, in its file),
+:func:`open_result` (a results file), :func:`example_names`.
 One line: :func:`simulate_line` -> :class:`LineRun` (controls: :class:`LineRunOptions`),
 :func:`solve_line_statics` -> :class:`LineStatics`, with :class:`LineType`, the laws, the ends,
 :class:`Seabed` and :func:`empty_env` (still water). One buoy: :func:`simulate_buoy` ->
@@ -39,6 +40,7 @@ _EXPORTS: dict[str, str] = {
     "example_names": "tetherdyn.io.case",
     "load_case": "tetherdyn.io.case",
     "open_result": "tetherdyn.io.netcdf",
+    "resume": "tetherdyn.io.resume",
     "run": "tetherdyn.io.runner",
     # errors
     "CaseError": "tetherdyn.io.errors",
@@ -80,7 +82,7 @@ __all__ = [
     "CoupledRun", "CoupledSystem", "ElasticLaw", "FixedEnd", "ForceEnd", "InputError", "Leg",
     "LineRun", "LineRunOptions", "LineSolverOptions", "LineStatics", "LineType",
     "PolynomialLaw", "Seabed", "SinusoidalMotion", "SmallAngleOptions", "TableLaw",
-    "TabulatedMotion", "empty_env", "example_names", "load_case", "open_result", "run",
+    "TabulatedMotion", "empty_env", "example_names", "load_case", "open_result", "resume", "run",
     "simulate_buoy", "simulate_coupled", "simulate_line", "solve_line_statics",
 ]
 
@@ -116,6 +118,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from tetherdyn.io.case import example_names, load_case
     from tetherdyn.io.errors import CaseError
     from tetherdyn.io.netcdf import open_result
+    from tetherdyn.io.resume import resume
     from tetherdyn.io.runner import CaseRun, run
     from tetherdyn.model.case import Case
     from tetherdyn.waves.field import empty_env

@@ -1,4 +1,5 @@
-"""``tetherdyn run CASE -o out.nc [--csv out.csv] [--force]``: a coupled time-domain run.
+"""``tetherdyn run CASE -o out.nc [--csv out.csv] [--force]``: a coupled time-domain run;
+``tetherdyn run --resume out.nc [CASE]``: the rest of an interrupted one.
 
 The run is :func:`tetherdyn.io.runner.run` (``tetherdyn.run`` in Python): the case is compiled
 (:func:`tetherdyn.model.system.compile_system`), the coupled loop
@@ -13,6 +14,12 @@ of the motions and tensions and the solver's health.
 Outputs (``-o``, ``--csv``) are checked before the start-up: an existing file is replaced only
 with ``--force``, the case file (or its wave record) never; the NetCDF file is locked while the
 run writes it (``<out>.lock``), so a second run on it stops at once.
+
+``--resume out.nc`` continues a run whose file has status ``interrupted`` (or ``running``,
+after a kill) from its last committed block, appending to the file
+(:func:`tetherdyn.io.resume.resume`): the case is the one stored in the file, or CASE if given
+(it must resolve to the stored one); the time step and duration are the file's. A file whose
+run reached its end has nothing to resume (exit code 0, with a message).
 
 Exit codes (:data:`EXIT_CODES`): 0 complete, every step converged; 1 the run failed (a
 numerical failure: the file holds the steps up to it, status ``failed``; or the output is
@@ -227,7 +234,8 @@ def print_summary(ds: Any, *, start: float | None = None) -> None:
 
 
 def run(
-    case: Annotated[str, typer.Argument(help=CASE_HELP)],
+    case: Annotated[str | None, typer.Argument(
+        help=CASE_HELP + " Optional with --resume (the file holds its case).")] = None,
     output: Annotated[Path | None, typer.Option(
         "--output", "-o", help="Results file (NetCDF). Default: the case's output.file, else "
                                "<case name>.nc in the current folder.")] = None,
@@ -242,6 +250,10 @@ def run(
         "--force", help="Replace existing output files (never the case file).")] = False,
     progress: Annotated[bool, typer.Option(help="Show the progress bar (stderr).")] = True,
     summary: Annotated[bool, typer.Option(help="Print the summary tables at the end.")] = True,
+    resume: Annotated[Path | None, typer.Option(
+        "--resume", help="Continue the interrupted run of this results file from its last "
+                         "completed block, appending to it (CASE, if given, must be the "
+                         "file's case).")] = None,
 ) -> None:
     """Run the coupled buoy-mooring simulation of CASE, writing results as it goes."""
     from tetherdyn.errors import InputError
@@ -251,7 +263,17 @@ def run(
     state: dict[str, Any] = {"out": None, "chunks": 0, "result": None}
     with stop_signals():
         try:
-            code = _run(case, output, csv_out, duration, dt, force, progress, summary, state)
+            if resume is not None:
+                code = _resume(resume, case, output, csv_out, (duration, dt), force,
+                               (progress, summary), state)
+            elif case is None:
+                from tetherdyn.io.errors import CaseError
+
+                raise CaseError(["CASE: required: a case file or a bundled example's name "
+                                 "(or --resume FILE to continue an interrupted run)"])
+            else:
+                code = _run(case, output, csv_out, duration, dt, force, progress, summary,
+                            state)
         except StopRequested as exc:
             echo_err(f"tetherdyn run: stopped by {signal_label(exc.signum)} "
                      + _stopped_where(state))
@@ -290,9 +312,7 @@ def _run(case: str, output: Path | None, csv_out: Path | None, duration: str | N
     import warnings
 
     from tetherdyn.cli.compile_notice import compile_notice
-    from tetherdyn.io.csv_export import to_csv
     from tetherdyn.io.errors import CaseError
-    from tetherdyn.io.netcdf import COMPLETE_UNCONVERGED
     from tetherdyn.io.outputs import (
         OutputLock,
         check_output,
@@ -302,8 +322,6 @@ def _run(case: str, output: Path | None, csv_out: Path | None, duration: str | N
     )
     from tetherdyn.io.runner import DurationRoundedWarning, case_inputs, plan_time
     from tetherdyn.io.runner import run as run_case
-    from tetherdyn.io.signals import exit_code, signal_label
-    from tetherdyn.model.result import COMPLETE, FAILED, INTERRUPTED
     from tetherdyn.model.units import TIME
 
     started = time.perf_counter()
@@ -345,24 +363,109 @@ def _run(case: str, output: Path | None, csv_out: Path | None, duration: str | N
             result = run_case(c, duration=window.requested, time_step=window.time_step,
                               output=out, on_chunk=chunk, overwrite=force)
         state["result"] = result
-        typer.echo(f"{out}: {result.status}, {result.n_steps} steps. {result.message}"
-                   .rstrip(), err=True)
-        ds = result.dataset
-        if result.status == INTERRUPTED:
-            t = float(ds["time"][-1]) if "time" in ds and ds.sizes.get("time", 0) else 0.0
-            code = exit_code(result.stop_signal)
-            echo_err(f"{out}: interrupted by {signal_label(code - 128)}: the {result.n_steps} "
-                     f"steps up to t = {t:.6g} s are kept (status interrupted)"
-                     + ("; the CSV was not written" if csv_out is not None else ""))
-            return code
+        return _report(result, out, csv_out, force, summary)
+
+
+def _stored_formulation(info: Any) -> str | None:
+    """``solver.formulation`` of the case stored in a result file (for the compile notice)."""
+    import yaml
+
+    try:
+        data = yaml.safe_load(str(info.attrs["case"]))
+        return str(data["solver"]["formulation"])
+    except (yaml.YAMLError, KeyError, TypeError):
+        return None
+
+
+# lint budget: the command's options, passed through from run()
+def _resume(path: Path, case: str | None, output: Path | None, csv_out: Path | None,
+            window: tuple[str | None, str | None], force: bool, show: tuple[bool, bool],
+            state: dict[str, Any]) -> int:
+    """``run --resume``: continue the run of ``path``; returns the exit code."""
+    import contextlib
+    import json
+
+    from tetherdyn.cli.compile_notice import compile_notice
+    from tetherdyn.io.errors import CaseError
+    from tetherdyn.io.netcdf import COMPLETE_UNCONVERGED
+    from tetherdyn.io.outputs import OutputLock, check_output, prepare_folder, same_file
+    from tetherdyn.io.resume import check_resumable, inspect_result
+    from tetherdyn.io.resume import resume as resume_run
+    from tetherdyn.model.result import COMPLETE
+
+    started = time.perf_counter()
+    for option, value in zip(("--duration", "--dt"), window, strict=True):
+        if value is not None:
+            raise CaseError([f"{option}: {value}: not with --resume: the run continues with "
+                             f"the time step and duration {path} was written with"])
+    if output is not None and not same_file(output, path):
+        raise CaseError([f"-o: {output}: not with --resume: the run continues in {path}"])
+    info = inspect_result(path)  # a CaseError naming the file if it is not a result
+    if info.status in (COMPLETE, COMPLETE_UNCONVERGED):
+        echo_err(f"{path}: {info.status}, {int(info.attrs.get('n_steps', 0))} steps: the run "
+                 "reached its end, nothing to resume")
+        return EXIT_OK
+    check_resumable(info)  # a CaseError: failed, or no checkpoint
+    progress, summary = show
+    settings = json.loads(str(info.attrs["settings"]))
+    with contextlib.ExitStack() as stack:
         if csv_out is not None:
-            try:
-                to_csv(ds, csv_out, overwrite=force)
-            except OSError as exc:
-                echo_err(f"error: --csv: {csv_out}: cannot be written: {exc.strerror or exc} "
-                         f"(the results are in {out})")
-                return EXIT_FAILED
-            echo_err(f"wrote {csv_out}")
+            if same_file(csv_out, path):
+                raise CaseError([f"--csv: {csv_out}: the same file as --resume; give another "
+                                 "name"])
+            check_output(csv_out, option="--csv", overwrite=force, hint="--force")
+            prepare_folder(csv_out, "--csv")
+            stack.enter_context(OutputLock(csv_out, "--csv"))
+            check_output(csv_out, option="--csv", overwrite=force, hint="--force")
+        state["out"] = path
+        clock = RunClock(float(settings["duration"]), float(settings["time_step"]), started)
+        formulation = _stored_formulation(info)
+        notice = compile_notice(formulation) if formulation else None
+        if notice is not None:
+            echo_err(notice)
+            clock.compiling = True
+        done = info.checkpoint.records["n_steps"] if info.checkpoint is not None else 0
+        echo_err(f"resuming {path} ({info.status}) after its {done} time records")
+
+        def chunk(ch: dict[str, Any]) -> None:
+            state["chunks"] += 1
+            bar.update(ch)
+
+        with _Progress(clock, progress) as bar:
+            result = resume_run(path, case=case, on_chunk=chunk)
+        state["result"] = result
+        if result.nothing_to_do:  # another run finished it meanwhile
+            echo_err(f"{path}: {result.message}")
+            return EXIT_OK
+        return _report(result, path, csv_out, force, summary)
+
+
+def _report(result: Any, out: Path, csv_out: Path | None, force: bool, summary: bool) -> int:
+    """Print how a run ended, write its CSV and summary; returns the exit code."""
+    from tetherdyn.io.csv_export import to_csv
+    from tetherdyn.io.netcdf import COMPLETE_UNCONVERGED
+    from tetherdyn.io.signals import exit_code, signal_label
+    from tetherdyn.model.result import COMPLETE, FAILED, INTERRUPTED
+
+    typer.echo(f"{out}: {result.status}, {result.n_steps} steps. {result.message}"
+               .rstrip(), err=True)
+    ds = result.dataset
+    if result.status == INTERRUPTED:
+        t = float(ds["time"][-1]) if "time" in ds and ds.sizes.get("time", 0) else 0.0
+        code = exit_code(result.stop_signal)
+        echo_err(f"{out}: interrupted by {signal_label(code - 128)}: the {result.n_steps} "
+                 f"steps up to t = {t:.6g} s are kept (status interrupted; continue with "
+                 f"tetherdyn run --resume {out})"
+                 + ("; the CSV was not written" if csv_out is not None else ""))
+        return code
+    if csv_out is not None:
+        try:
+            to_csv(ds, csv_out, overwrite=force)
+        except OSError as exc:
+            echo_err(f"error: --csv: {csv_out}: cannot be written: {exc.strerror or exc} "
+                     f"(the results are in {out})")
+            return EXIT_FAILED
+        echo_err(f"wrote {csv_out}")
     if summary and result.n_steps:
         print_summary(ds)
     if result.status == FAILED:

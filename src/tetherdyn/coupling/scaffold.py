@@ -14,6 +14,13 @@ Events: every block gets a fresh event log that the block cannot overflow
 ``counters[K_NEV]`` counts the block's events and is reset before each block), so every event
 reaches its chunk; the run's :class:`~tetherdyn.coupling.event_tally.EventTally` counts them by
 kind and keeps the first and the last ``kept_events`` for the summary.
+
+Restarts: :class:`RunState` holds a run's live arrays by name
+(:func:`tetherdyn.coupling.checkpoint.kernel_state`) with the digest of its compiled inputs; a
+run asked for checkpoints attaches a copy of them to every chunk (``chunk["checkpoint"]``, a
+:class:`~tetherdyn.coupling.checkpoint.KernelCheckpoint`), and a run given a
+:class:`~tetherdyn.coupling.checkpoint.Restart` copies one back before its first block and
+continues from there.
 """
 
 from __future__ import annotations
@@ -35,6 +42,13 @@ from tetherdyn.cable.properties import ElasticLaw, LineType
 from tetherdyn.cable.rhs import P_TSLACK
 from tetherdyn.cable.simulate import prepare_line
 from tetherdyn.cable.state import CompiledLeg, backup_of
+from tetherdyn.coupling.checkpoint import (
+    KernelCheckpoint,
+    Restart,
+    kernel_state,
+    restore,
+    snapshot,
+)
 from tetherdyn.coupling.event_tally import EventTally, event_capacity
 from tetherdyn.coupling.records import K_NEV, K_STATUS, K_STEP, EventArrays, ShapeRows
 from tetherdyn.coupling.results import (
@@ -51,7 +65,7 @@ from tetherdyn.errors import InputError
 from tetherdyn.kinematics.orientation import rotation_vectors_into, tait_bryan_into
 from tetherdyn.waves.field import PackedEnv, empty_env
 
-__all__ = ["FIRST_BLOCK", "BlockLoop", "CompiledLegs", "EventLog", "check_window",
+__all__ = ["FIRST_BLOCK", "BlockLoop", "CompiledLegs", "EventLog", "RunState", "check_window",
            "compile_legs", "run_blocks", "shape_rows", "summary_message"]
 
 #: Steps of the first block (it includes the JIT warm-up; later blocks are sized by timing).
@@ -225,6 +239,11 @@ class BlockLoop:
         Target wall time of a block [s].
     tally : EventTally
         The run's events, counted as the blocks come.
+    first_row : int
+        Output rows written before the first block (a restarted run's).
+    checkpoint : callable or None
+        ``checkpoint(rows)``: the run's :class:`KernelCheckpoint` once ``rows`` output rows are
+        written, attached to every chunk (``None``: no checkpoints).
     """
 
     n_total: int
@@ -234,19 +253,73 @@ class BlockLoop:
     shape_every: int
     block_seconds: float
     tally: EventTally
+    first_row: int = 0
+    checkpoint: Callable[[int], KernelCheckpoint] | None = None
+
+
+@dataclass
+class RunState:
+    """A run's live arrays between blocks, by name, its event tally and the rows it wrote.
+
+    Attributes
+    ----------
+    live : dict of arrays
+        :func:`~tetherdyn.coupling.checkpoint.kernel_state` of the run, with ``run.rows`` and
+        ``run.tally`` (and any extra ``run.*`` array of the formulation).
+    digest : str
+        :func:`~tetherdyn.coupling.checkpoint.inputs_digest` of its compiled inputs.
+    tally : EventTally
+    rows : int
+        Output rows written (non-zero for a restarted run).
+    """
+
+    live: dict[str, NDArray[Any]]
+    digest: str
+    tally: EventTally
+    rows: int = 0
+
+    @classmethod
+    def start(cls, carried: Any, legs: CompiledLegs, digest: str, keep: int,
+              restart: Restart | None, **extra: NDArray[Any]) -> RunState:
+        """The state of a run about to start: as compiled, or restored from ``restart``
+        (:func:`~tetherdyn.coupling.checkpoint.restore`, an :class:`InputError` if it is not
+        this run's); ``extra`` are the formulation's own ``run.*`` arrays (updated in place
+        by it)."""
+        tally = EventTally(keep)
+        live = kernel_state(carried, legs.items, rows=np.zeros(1, dtype=np.int64),
+                            tally=tally.to_array(), **extra)
+        if restart is None:
+            return cls(live, digest, tally)
+        restore(live, digest, restart.checkpoint)
+        tally = EventTally.from_array(keep, live["run.tally"], restart.events)
+        return cls(live, digest, tally, int(live["run.rows"][0]))
+
+    def checkpoint(self, rows: int) -> KernelCheckpoint:
+        """A copy of the live arrays once ``rows`` output rows are written."""
+        self.live["run.rows"][0] = rows
+        self.live["run.tally"][:] = self.tally.to_array()
+        return snapshot(self.live, self.digest)
+
+    def loop(self, n_total: int, counters: NDArray[np.int64], legs: CompiledLegs,
+             names: list[str], shape_every: int, block_seconds: float,
+             checkpoints: bool) -> BlockLoop:
+        """The :class:`BlockLoop` of this run (checkpoints attached if ``checkpoints``)."""
+        return BlockLoop(n_total, counters, legs, names, shape_every, block_seconds, self.tally,
+                         self.rows, self.checkpoint if checkpoints else None)
 
 
 def run_blocks(step: BlockStep, loop: BlockLoop,
                on_chunk: Callable[[dict], None] | None) -> int:
     """Run ``loop.n_total`` steps block by block; returns the steps done.
 
-    The first block also writes the initial state (one more row); the run stops early when the
+    The first block of a run from t = 0 also writes the initial state (one more row); a
+    restarted run continues from its step ``counters[K_STEP]``. The run stops early when the
     kernel's status (``counters[K_STATUS]``) is not OK. Each block logs its events into a fresh
     :class:`EventLog` it cannot overflow, with ``counters[K_NEV]`` reset first; they go to the
     block's chunk and to ``loop.tally``.
     """
     counters, legs = loop.counters, loop.legs
-    done, first_row, block = 0, 0, FIRST_BLOCK
+    done, first_row, block = int(counters[K_STEP]), loop.first_row, FIRST_BLOCK
     while True:
         nb = min(block, loop.n_total - done)
         rows = nb + (1 if done == 0 else 0)
@@ -265,6 +338,8 @@ def run_blocks(step: BlockStep, loop: BlockLoop,
                    nsrow, legs.n_legs, new_events, first_row)
         first_row += nrow
         done = int(counters[K_STEP])
+        if loop.checkpoint is not None:
+            chunk["checkpoint"] = loop.checkpoint(first_row)
         if on_chunk is not None:
             on_chunk(chunk)
         if counters[K_STATUS] != ST_OK or done >= loop.n_total:

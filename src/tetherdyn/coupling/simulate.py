@@ -34,6 +34,7 @@ from tetherdyn.buoy.params import (
 )
 from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W, N_STATE
 from tetherdyn.coupling import kernel as K
+from tetherdyn.coupling.checkpoint import Restart, inputs_digest
 from tetherdyn.coupling.event_tally import EventTally
 from tetherdyn.coupling.options import FORCE_INTERPOLATIONS, CoupledOptions, options_for
 from tetherdyn.coupling.records import (
@@ -50,8 +51,8 @@ from tetherdyn.coupling.results import (
     CoupledRun,
 )
 from tetherdyn.coupling.scaffold import (
-    BlockLoop,
     EventLog,
+    RunState,
     check_window,
     collect_run,
     compile_legs,
@@ -181,6 +182,8 @@ def run_coupled(
     *,
     initial: Any = None,
     on_chunk: Callable[[dict], None] | None = None,
+    checkpoints: bool = False,
+    restart: Restart | None = None,
 ) -> CoupledSummary:
     """Run the coupled buoy-mooring simulation block by block, handing each block to ``on_chunk``.
 
@@ -190,6 +193,12 @@ def run_coupled(
     the initial state at t = 0), plus ``shape_time`` (m,), ``shape_position`` / ``shape_velocity``
     (m, n_legs, p, 3), ``shape_tension`` (m, n_legs, p) for the shapes stored in the block,
     ``events`` (list of CoupledEvent of the block) and ``first_row`` (index of its first row).
+
+    With ``checkpoints`` every chunk also holds ``checkpoint``, the
+    :class:`~tetherdyn.coupling.checkpoint.KernelCheckpoint` of the run after the block; a run
+    given a ``restart`` (:class:`~tetherdyn.coupling.checkpoint.Restart`, a checkpoint of a run
+    of the same system, time window and options) continues from it, its chunks those of the
+    uninterrupted run after that block, bit for bit.
 
     Returns
     -------
@@ -256,7 +265,6 @@ def run_coupled(
                                              if force_interpolation == "consistent"
                                              else K.LINEAR_WEIGHTS)
     counters = np.zeros(N_K, dtype=np.int64)
-    tally = EventTally(opt.kept_events)
     n_total = int(round(duration / dt))
     shp_every = (1 if opt.shape_interval is None
                  else max(1, int(round(opt.shape_interval / dt))))
@@ -275,6 +283,9 @@ def run_coupled(
     legs_n = max(n_legs, 1)
 
     carried = CoupledState(y, acc, f0, fhist, fbuoy, slack, counters)
+    digest = inputs_digest(env, bp, body, attach, leg_att, cl.anchors, ctrl_f, ctrl_i, floor,
+                           n_total, shp_every, *(leg.props for leg in cl.items))
+    state = RunState.start(carried, cl, digest, opt.kept_events, restart)
 
     def step(nb: int, n_rows: int, shapes: ShapeRows, log: EventLog) -> tuple[int, int, dict]:
         rows = coupled_rows(n_rows, legs_n)
@@ -284,9 +295,10 @@ def run_coupled(
         m = int(nrow)
         return m, int(nsrow), _chunk(rows, m, n_legs)
 
-    loop = BlockLoop(n_total, counters, cl, system.leg_names, shp_every,
-                     float(opt.block_seconds), tally)
+    loop = state.loop(n_total, counters, cl, system.leg_names, shp_every,
+                      float(opt.block_seconds), checkpoints)
     done = run_blocks(step, loop, on_chunk)
+    tally = state.tally
     status = int(counters[K_STATUS])
     n_bad = int(counters[K_NBAD])
     msg = summary_message(status, done, dt, n_bad, tally, "buoy-line iteration")

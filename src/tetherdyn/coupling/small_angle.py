@@ -43,7 +43,7 @@ from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W
 from tetherdyn.buoy.time_loop import B_ADDED, body_array
 from tetherdyn.cable.options import LineSolverOptions
 from tetherdyn.coupling import small_angle_kernel as S
-from tetherdyn.coupling.event_tally import EventTally
+from tetherdyn.coupling.checkpoint import Restart, inputs_digest
 from tetherdyn.coupling.options import MAX_ROTATION, SmallAngleOptions, options_for
 from tetherdyn.coupling.records import (
     K_NBAD,
@@ -59,9 +59,9 @@ from tetherdyn.coupling.results import (
     CoupledRun,
 )
 from tetherdyn.coupling.scaffold import (
-    BlockLoop,
     CompiledLegs,
     EventLog,
+    RunState,
     check_window,
     collect_run,
     compile_legs,
@@ -247,12 +247,14 @@ def run_small_angle(
     *,
     initial: Any = None,
     on_chunk: Callable[[dict], None] | None = None,
+    checkpoints: bool = False,
+    restart: Restart | None = None,
 ) -> CoupledSummary:
     """Run the small-angle coupled simulation block by block, handing each block to ``on_chunk``.
 
     Parameters are those of :func:`simulate_small_angle`; the blocks take about
     ``options.block_seconds`` of wall time each. Chunks have the format of
-    :func:`tetherdyn.coupling.run_coupled`.
+    :func:`tetherdyn.coupling.run_coupled`, and so have ``checkpoints`` and ``restart``.
 
     Returns
     -------
@@ -281,7 +283,6 @@ def run_small_angle(
     ctrl_i[S.SI_RETRY] = 1 if opt.retry else 0
     counters = np.zeros(N_K, dtype=np.int64)
     jac = np.zeros((6, 6))
-    tally = EventTally(opt.kept_events)
     n_total = int(round(duration / dt))
     shp_every = (1 if opt.shape_interval is None
                  else max(1, int(round(opt.shape_interval / dt))))
@@ -297,33 +298,37 @@ def run_small_angle(
                 "leg_segments": cl.segments,
                 "force_reference": float(p.fref), "length_reference": float(p.size)}
     x, v, a, slack = p.x, p.v, p.a, p.slack
-    theta_max = float(np.linalg.norm(x[3:6]))
+    theta_max = np.array([np.linalg.norm(x[3:6])])  # largest |theta| so far [rad]
 
     carried = SmallAngleState(x, v, a, slack, counters, jac)
+    digest = inputs_digest(p.env, p.bp, p.body, cl.attachment, cl.anchors, ctrl_f, ctrl_i,
+                           n_total, shp_every, *(leg.props for leg in cl.items))
+    state = RunState.start(carried, cl, digest, opt.kept_events, restart, theta_max=theta_max)
 
     def step(nb: int, n_rows: int, shapes: ShapeRows, log: EventLog) -> tuple[int, int, dict]:
-        nonlocal theta_max
         rows = small_angle_rows(n_rows, legs_n)
         nrow, nsrow = S.run_block_small_angle(cl.legs, n_legs, cl.attachment, cl.anchors, p.bp,
                                               p.body, p.env, ctrl_f, ctrl_i, carried, nb,
                                               shp_every, rows, shapes, log.arrays)
         m = int(nrow)
         if m:
-            theta_max = max(theta_max, float(np.max(np.linalg.norm(rows.x[:m, 3:6], axis=1))))
+            theta_max[0] = max(theta_max[0], np.max(np.linalg.norm(rows.x[:m, 3:6], axis=1)))
         return m, int(nsrow), _to_chunk(rows, m, n_legs)
 
-    loop = BlockLoop(n_total, counters, cl, system.leg_names, shp_every,
-                     float(opt.block_seconds), tally)
+    loop = state.loop(n_total, counters, cl, system.leg_names, shp_every,
+                      float(opt.block_seconds), checkpoints)
     done = run_blocks(step, loop, on_chunk)
+    tally = state.tally
     status = int(counters[K_STATUS])
     n_bad = int(counters[K_NBAD])
     n_retry = int(counters[K_NRETRY])
     msg = summary_message(status, done, dt, n_bad, tally, "buoy Newton iteration", n_retry)
-    if theta_max > SMALL_ANGLE_LIMIT:
-        msg += (f"; rotation reached {math.degrees(theta_max):.3g} deg: beyond the small-angle "
+    theta_peak = float(theta_max[0])
+    if theta_peak > SMALL_ANGLE_LIMIT:
+        msg += (f"; rotation reached {math.degrees(theta_peak):.3g} deg: beyond the small-angle "
                 "range, use formulation large_angle")
     settings["n_retried"] = n_retry
-    settings["max_rotation"] = theta_max
+    settings["max_rotation"] = theta_peak
     return CoupledSummary(
         n_steps=done, **summary_fields(tally), n_unconverged=n_bad, n_retried=n_retry,
         status=status, message=msg, initial_residual=p.initial_residual, shape_s=cl.shape_s,

@@ -10,7 +10,9 @@ counted in the attribute ``n_unconverged``), ``"interrupted"`` or ``"failed"``
 count the records *committed*: they are updated after all variables of a chunk are written, so
 a chunk cut in the middle by a kill is ignored by :func:`open_result`. Every event of the run is
 stored (the coupled loop loses none); ``event_counts`` (JSON) counts the committed ones by
-kind.
+kind. A chunk that carries the loop's ``checkpoint`` (its state after the block) has it stored
+in the group ``checkpoint`` in the same two flushes (:mod:`tetherdyn.io.checkpoint`), and
+:meth:`ResultWriter.reopen` continues such a file from it (``tetherdyn run --resume``).
 
 :func:`open_result` reads a file into memory (the file is closed afterwards); a file whose
 status is still ``"running"`` comes from a run that did not end: it is reported with a warning
@@ -31,6 +33,7 @@ from typing import Any
 
 import numpy as np
 
+from tetherdyn.io.checkpoint import CheckpointSlots, SavedCheckpoint
 from tetherdyn.model.result import (
     COMPLETE,
     EVENT_COUNTS,
@@ -47,6 +50,7 @@ from tetherdyn.model.result import (
     derive_shapes,
     global_attributes,
     kind_counts_json,
+    layout_from_json,
     layout_with_chunk,
     reference_of,
 )
@@ -110,6 +114,7 @@ class ResultWriter:
         self._kinds: Counter[str] = Counter()
         self._last_sync = -np.inf
         self.status = RUNNING
+        self._slots: CheckpointSlots | None = None
         if not overwrite and (self.path.exists() or self.path.is_symlink()):
             raise FileExistsError(f"{self.path}: the file exists")
         nc = netCDF4.Dataset(self.path, "w", clobber=overwrite, format="NETCDF4")
@@ -124,6 +129,34 @@ class ResultWriter:
             nc.createDimension(d, None)
         self._defined = False
         self._sync(force=True)
+
+    @classmethod
+    def reopen(cls, path: str | Path, checkpoint: SavedCheckpoint) -> ResultWriter:
+        """Open a result file to continue it from ``checkpoint`` (read by
+        :func:`tetherdyn.io.checkpoint.read_checkpoint`): the records past the checkpoint's are
+        dropped (they are computed again), the status is ``running`` again, and the next chunk
+        is appended after the checkpoint's records."""
+        import netCDF4
+
+        self = cls.__new__(cls)
+        self.path = Path(path)
+        nc = netCDF4.Dataset(self.path, "a")
+        self._nc = nc
+        self.layout = layout_from_json(str(nc.getncattr("layout")))
+        self.sync_interval = 0.0
+        rec = checkpoint.records
+        self._counts = {dim: int(rec[key]) for dim, key in COUNTS.items()}
+        n_ev = self._counts["event"]
+        kinds = nc.variables["event_kind"][:n_ev] if n_ev else []
+        self._kinds = Counter(str(k) for k in kinds)
+        self._ref = np.asarray(nc.variables["position"][0, :], dtype=np.float64)
+        self._defined = True
+        self._last_sync = -np.inf
+        self._slots = CheckpointSlots(nc, committed=checkpoint.slot)
+        self.status = RUNNING
+        nc.setncattr("status", RUNNING)
+        self._sync(force=True)
+        return self
 
     def _define(self, chunk: Mapping[str, Any]) -> None:
         """Fixed dimensions and per-leg variables, once the first chunk fixes the layout."""
@@ -189,6 +222,8 @@ class ResultWriter:
             for dim, key in COUNTS.items():
                 self._nc.setncattr(key, np.int64(self._counts[dim]))
             self._nc.setncattr(EVENT_COUNTS, kind_counts_json(self._kinds))
+            if self._slots is not None:
+                self._slots.commit()
             self._nc.sync()
             self._last_sync = now
 
@@ -215,6 +250,11 @@ class ResultWriter:
         self._write("event", events, (*EVENTS[1:], EVENTS[0]))
         if events:
             self._kinds.update(str(k) for k in events["event_kind"])
+        checkpoint = chunk.get("checkpoint")
+        if checkpoint is not None:
+            if self._slots is None:
+                self._slots = CheckpointSlots(self._nc)
+            self._slots.write(checkpoint, {key: self._counts[dim] for dim, key in COUNTS.items()})
         self._sync()
 
     def close(self, status: str = COMPLETE, attrs: Mapping[str, Any] | None = None) -> None:

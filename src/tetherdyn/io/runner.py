@@ -86,6 +86,11 @@ class CaseRun:
         Steps that converged by a fallback method (a note, not a failure).
     stop_signal : int or None
         The signal that interrupted the run (``signal.SIGINT``, ``signal.SIGTERM``).
+    resumed_from : int or None
+        A resumed run (:func:`tetherdyn.io.resume.resume`): the time records of the file it
+        continued from (``None``: a run from t = 0).
+    nothing_to_do : bool
+        A resume of a file whose run had reached its end: nothing was computed.
     """
 
     dataset: Any
@@ -96,6 +101,8 @@ class CaseRun:
     n_unconverged: int = 0
     n_fallback: int = 0
     stop_signal: int | None = None
+    resumed_from: int | None = None
+    nothing_to_do: bool = False
 
     @property
     def success(self) -> bool:
@@ -325,9 +332,11 @@ class _Stream:
     start-up leaves no file), every block written with stop signals held."""
 
     def __init__(self, out: Path, layout: Any, attrs: dict[str, Any], stop: Any,
-                 overwrite: bool, on_chunk: Callable[[dict[str, Any]], None] | None) -> None:
+                 overwrite: bool, on_chunk: Callable[[dict[str, Any]], None] | None,
+                 reopen: Callable[[], Any] | None = None) -> None:
         self.out, self.layout, self.attrs, self.stop = out, layout, attrs, stop
         self.overwrite, self.on_chunk = overwrite, on_chunk
+        self.reopen = reopen  # a resumed run: the writer that continues the file
         self.writer: Any = None
 
     @property
@@ -339,8 +348,9 @@ class _Stream:
 
         if self.writer is None:
             try:
-                self.writer = ResultWriter(self.out, self.layout, self.attrs,
-                                           overwrite=self.overwrite)
+                self.writer = (self.reopen() if self.reopen is not None else
+                               ResultWriter(self.out, self.layout, self.attrs,
+                                            overwrite=self.overwrite))
             except OSError as exc:
                 raise _OutputFailed(f"{self.out}: cannot be written: "
                                     f"{exc.strerror or exc}") from exc
@@ -395,8 +405,10 @@ def _prepare(c: Case, window: TimeWindow) -> tuple[Any, dict[str, Any], Any, flo
 
 
 def _loop(c: Case, prep: Any, window: TimeWindow, shape_interval: float, stream: _Stream,
-          ) -> tuple[str, str, int | None, Any]:
-    """Run the coupled loop into ``stream``: ``(status, message, stop signal, summary)``."""
+          restart: Any = None, checkpoints: bool = False) -> tuple[str, str, int | None, Any]:
+    """Run the coupled loop into ``stream``: ``(status, message, stop signal, summary)``;
+    with ``checkpoints`` every block carries the loop's state, and a ``restart``
+    (:class:`tetherdyn.coupling.checkpoint.Restart`) continues a run from one."""
     import signal
 
     from tetherdyn.io.signals import StopRequested, signal_label
@@ -408,7 +420,7 @@ def _loop(c: Case, prep: Any, window: TimeWindow, shape_interval: float, stream:
             options = replace(prep.options, shape_interval=shape_interval)
             summ = coupled_runner(prep.settings)(
                 prep.system, step, window.duration, options, initial=prep.initial,
-                on_chunk=stream.append)
+                on_chunk=stream.append, checkpoints=checkpoints, restart=restart)
     except (StopRequested, KeyboardInterrupt) as exc:
         signum = exc.signum if isinstance(exc, StopRequested) else int(signal.SIGINT)
         return INTERRUPTED, f"interrupted by {signal_label(signum)}", signum, None
@@ -433,14 +445,21 @@ def _loop(c: Case, prep: Any, window: TimeWindow, shape_interval: float, stream:
 
 def _run_locked(c: Case, window: TimeWindow, out: Path,
                 on_chunk: Callable[[dict[str, Any]], None] | None, stop: Any, *,
-                kept: bool, overwrite: bool) -> CaseRun:
-    """:func:`run` once the output is checked and locked."""
+                kept: bool, overwrite: bool, resume: Any = None) -> CaseRun:
+    """:func:`run` once the output is checked and locked; ``resume``
+    (:class:`tetherdyn.io.resume.ResumePoint`) continues the file instead of creating it."""
     from tetherdyn.io.health import run_health
     from tetherdyn.io.netcdf import COMPLETE_UNCONVERGED, open_result
 
     prep, attrs, layout, shape_interval = _prepare(c, window)
-    stream = _Stream(out, layout, attrs, stop, overwrite or not kept, on_chunk)
-    status, message, signum, summ = _loop(c, prep, window, shape_interval, stream)
+    restart = reopen = None
+    if resume is not None:
+        resume.check(attrs)  # a CaseError if the file is not this run's
+        restart = resume.restart(prep.options.kept_events)
+        reopen = resume.writer
+    stream = _Stream(out, layout, attrs, stop, overwrite or not kept, on_chunk, reopen)
+    status, message, signum, summ = _loop(c, prep, window, shape_interval, stream, restart,
+                                          checkpoints=kept)
     health = run_health(summ) if summ is not None else None
     extra: dict[str, Any] = {}
     if health is not None:
@@ -466,4 +485,5 @@ def _run_locked(c: Case, window: TimeWindow, out: Path,
     return CaseRun(ds, status, message, stream.n_steps, out if kept else None,
                    n_unconverged=health.n_unconverged if health is not None else 0,
                    n_fallback=health.n_fallback if health is not None else 0,
-                   stop_signal=signum)
+                   stop_signal=signum,
+                   resumed_from=None if resume is None else resume.n_steps)
