@@ -41,6 +41,8 @@ COMMANDS: dict[str, tuple[str, str]] = {
                          "text outputs."),
     "waves": ("waves", "Elevation, fluid velocity and acceleration at a point, and the "
                        "elevation spectrum."),
+    "convert": ("convert", "Convert a MoorDyn input file (v1 or v2) into a case file, or a "
+                           "case's lines into a MoorDyn v2 input file."),
     "schema": ("schema", "Print the JSON Schema of case files (for editors and validators)."),
     "example": ("examples", "List the bundled example cases, or copy one (or all) into "
                             "DIRECTORY."),

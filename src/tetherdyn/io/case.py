@@ -9,6 +9,9 @@
 * :func:`build_environment` compiles the environment (reading a wave record if there is one);
   errors from the physics are reported with the ``environment.`` prefix.
 * :func:`resolve_case_path` accepts a file path or the name of a bundled example.
+* A MoorDyn input file (v1 or v2, recognised by its ``--- LINE TYPES ---`` header) given to
+  :func:`load_case` is converted to a case in memory
+  (:func:`tetherdyn.io.moordyn_case.load_deck_case`), what has no equivalent logged by name.
 """
 
 from __future__ import annotations
@@ -21,6 +24,7 @@ from pydantic import ValidationError
 
 from tetherdyn.errors import InputError
 from tetherdyn.io.errors import CaseError, did_you_mean, format_validation_error, show
+from tetherdyn.io.moordyn_deck import is_moordyn_deck
 from tetherdyn.io.record import read_record
 from tetherdyn.io.yaml_strict import LIMITS, parse_case_text
 from tetherdyn.model.case import Case
@@ -108,7 +112,8 @@ def load_case(path: str | Path) -> Case:
     """Read and validate the case file ``path``, or the bundled example so named.
 
     ``path`` is resolved by :func:`resolve_case_path` (``"osu_sphere_test5"`` names the bundled
-    example when no such file exists here); see :func:`validate_case` for the checks.
+    example when no such file exists here); see :func:`validate_case` for the checks. A MoorDyn
+    input file is read as a case (:func:`tetherdyn.io.moordyn_case.load_deck_case`).
 
     Raises
     ------
@@ -116,6 +121,10 @@ def load_case(path: str | Path) -> Case:
         With every problem found (a missing file, YAML syntax, the schema, the checks).
     """
     p = resolve_case_path(path)
+    if is_moordyn_deck(p):
+        from tetherdyn.io.moordyn_case import load_deck_case
+
+        return load_deck_case(p)
     data = read_case_data(p)
     case = validate_case(data, base_dir=p.resolve().parent, source=str(p))
     return case.with_source(p)
