@@ -28,21 +28,47 @@ def load(case: str) -> Case:
     return load_case(resolve_case_path(case))
 
 
+#: Characters of an option value a message shows (a longer one is cut, with its length).
+SHOWN_CHARACTERS = 60
+
+
+def shown_value(text: str) -> str:
+    """``text`` quoted as a message shows it: whole up to :data:`SHOWN_CHARACTERS`, else its
+    start and its length."""
+    if len(text) <= SHOWN_CHARACTERS:
+        return repr(text)
+    return f"{text[:SHOWN_CHARACTERS - 20]!r}... ({len(text)} characters)"
+
+
 def quantity_option(text: str, dim: Dimension, system: str, option: str) -> float:
-    """Read an option value like ``130`` or ``"2 min"`` as a quantity in SI."""
+    """Read an option value like ``130`` or ``"2 min"`` as a quantity in SI.
+
+    The value is read as a case file's is (:func:`tetherdyn.model.units.to_si`): a decimal
+    number in ASCII digits, then an optional unit; a bare number is in the unit system
+    ``system``. Nothing else is read as a number (``float()`` would take ``"1_000"``,
+    ``"１０"`` or ``"٣"``).
+
+    Raises
+    ------
+    CaseError
+        For any value that is not such a quantity, finite, of dimension ``dim``: the message
+        names the option, the value and what is allowed (never another exception).
+    """
     from pydantic_core import PydanticCustomError
 
     from tetherdyn.io.errors import CaseError
     from tetherdyn.model.units import to_si
 
     try:
-        value: float | str = float(text)
-    except ValueError:
-        value = text
-    try:
-        return to_si(value, dim, system)
+        return to_si(text, dim, system)
     except PydanticCustomError as exc:
-        raise CaseError([f"{option}: {text!r}: {exc.message()}"]) from None
+        reason = exc.message()
+    except (ValueError, TypeError, ArithmeticError, RecursionError) as exc:
+        # not reached by the grammar's own checks; a message rather than a traceback
+        reason = f"cannot read a {dim.name}: {type(exc).__name__}: {exc}"
+    if dim.examples not in reason:
+        reason += f" (give a {dim.name}: a number with an optional unit, e.g. {dim.examples})"
+    raise CaseError([f"{option}: {shown_value(str(text))}: {reason}"])
 
 
 def echo_err(text: str) -> None:
