@@ -16,8 +16,10 @@ import xarray as xr
 
 import tetherdyn
 from tetherdyn.cli.main import main
+from tetherdyn.io.case import example_names, example_path, load_case
 from tetherdyn.io.netcdf import InterruptedResultWarning, open_result
-from tetherdyn.io.runner import run
+from tetherdyn.io.resume import case_from_text
+from tetherdyn.io.runner import case_text, run
 
 CASE = "osu_sphere_test5"
 #: 300 steps of 0.066 s: blocks of 5 steps, then at most ten times the last (at most 100, then
@@ -158,3 +160,12 @@ def test_a_failed_run_is_not_resumed(files, tmp_path: Path, capsys) -> None:
 def test_case_is_required_without_resume(capsys) -> None:
     assert main(["run", *QUIET]) == 2
     assert "CASE: required" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("name", example_names())
+def test_every_bundled_case_is_rebuilt_from_its_stored_text(name: str) -> None:
+    # the resume's case when none is given: the file's `case` attribute, resolved again to
+    # the same text (so to the same SI values, bit for bit)
+    case = load_case(name)
+    text = case_text(case)
+    assert case_text(case_from_text(text, base_dir=example_path(name).parent)) == text
