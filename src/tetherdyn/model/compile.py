@@ -21,6 +21,7 @@ import numpy as np
 from tetherdyn import enums
 from tetherdyn.enums import CableFormulation, CurrentKind, IntegrationScheme, Stretching
 from tetherdyn.errors import InputError
+from tetherdyn.model import user_cache
 from tetherdyn.model.case import Case
 from tetherdyn.model.compile_buoy import compile_buoy, initial_attachment_positions
 from tetherdyn.model.compile_lines import (
@@ -161,10 +162,16 @@ def compile_environment(case: Case | EnvironmentSpec, *, record: Record | None =
             logger.warning("warning: environment.%s: %s (SI): %s", exc.field, f"{exc.value:g}",
                            exc.allowed)
     stretching = STRETCHING[getattr(waves, "stretching", "wheeler")]
+    fourier = None
+    if isinstance(waves, StreamFunctionWaves):
+        # about 1 s to solve: kept on disk for the next check or run of the case
+        fourier = user_cache.stream_function(waves.height, waves.period, env.depth,
+                                             env.gravity, waves.order)
     return make_environment(
         depth=env.depth, rho=env.water_density, g=env.gravity,
         waves=compile_waves(waves, record), current=compile_current(env.current),
         stretching=stretching, ramp_duration=float(getattr(waves, "ramp", 0.0)),
+        fourier=fourier,
     )
 
 

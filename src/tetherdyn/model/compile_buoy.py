@@ -74,12 +74,22 @@ def hull_dimensions(spec: Any) -> tuple[float, float, float]:
     raise TypeError(f"not a shape spec: {type(spec).__name__}")  # pragma: no cover
 
 
+def _python(kernel: Any) -> Any:
+    """The Python function of a compiled kernel (the kernel itself without the JIT).
+
+    The same code gives the same floats (no fastmath); a few scalar calls from Python, as a
+    check of a case makes, then cost microseconds instead of Numba's set-up on loading the
+    first compiled kernel of a process (0.5-1 s; ``python benchmarks/bench_cli.py``).
+    """
+    return getattr(kernel, "py_func", kernel)
+
+
 def orientation_quaternion(section: BuoySection) -> tuple[float, float, float, float]:
     """Euler parameters (e0, e1, e2, e3) of A = R_z(yaw) R_y(pitch) R_x(roll)."""
-    from tetherdyn.kinematics.orientation import quaternion_from_tait_bryan
+    from tetherdyn.kinematics.orientation import from_tait_bryan
 
     o = section.initial_orientation
-    q = quaternion_from_tait_bryan(o.roll, o.pitch, o.yaw)
+    q = np.array(_python(from_tait_bryan)(float(o.roll), float(o.pitch), float(o.yaw)))
     q = q / np.linalg.norm(q)
     return (float(q[0]), float(q[1]), float(q[2]), float(q[3]))
 
@@ -220,9 +230,10 @@ def initial_attachment_positions(section: BuoySection) -> dict[str, np.ndarray]:
     :math:`\\mathbf r_P = \\mathbf r_G + A(p)\\, \\mathbf s'_P` (thesis 3.12), with the
     body-frame point :math:`\\mathbf s'_P` = hull point - (0, 0, centre_of_gravity).
     """
-    from tetherdyn.kinematics.euler_parameters import rotation_matrix
+    from tetherdyn.kinematics.euler_parameters import rotation_matrix_into
 
-    a = rotation_matrix(np.array(orientation_quaternion(section)))
+    a = np.empty((3, 3))
+    _python(rotation_matrix_into)(np.array(orientation_quaternion(section)), a)
     r_g = np.array(section.initial_position, dtype=float)
     cg = section.centre_of_gravity
     return {name: r_g + a @ np.array(_body(p, cg))

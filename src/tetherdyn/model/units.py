@@ -441,23 +441,15 @@ def registry_cache_folder() -> Any:
     """Where pint keeps its parsed unit definitions for the next process, or ``None``.
 
     Reading pint's definition files takes about 0.35 s; the parsed definitions, pickled in
-    ``<user cache>/tetherdyn/pint`` (``$XDG_CACHE_HOME/tetherdyn/pint``, by default
-    ``~/.cache/tetherdyn/pint`` on Linux), load in 0.03 s. pint names each file by a hash of
-    the definitions and its own version, so an upgrade writes new ones. ``None`` (no cache) when
-    the folder cannot be created or written, or without ``platformdirs``.
+    ``<user cache>/tetherdyn/pint`` (:func:`tetherdyn.model.user_cache.cache_folder`:
+    ``$XDG_CACHE_HOME/tetherdyn/pint``, by default ``~/.cache/tetherdyn/pint`` on Linux), load
+    in 0.03 s. pint names each file by a hash of the definitions and its own version, so an
+    upgrade writes new ones. ``None`` (no cache) when the folder cannot be created or written,
+    or without ``platformdirs``.
     """
-    import os
+    from tetherdyn.model.user_cache import cache_folder
 
-    try:
-        import platformdirs  # a dependency of pint since 0.24
-    except ImportError:  # pragma: no cover
-        return None
-    folder = platformdirs.user_cache_path("tetherdyn", appauthor=False) / "pint"
-    try:
-        folder.mkdir(parents=True, exist_ok=True)
-    except OSError:
-        return None
-    return folder if os.access(folder, os.W_OK) else None
+    return cache_folder("pint")
 
 
 @dataclass(frozen=True)

@@ -149,7 +149,8 @@ def _positive(field: str, value: float, what: str) -> None:
 def make_environment(*, depth: float, rho: float, g: float, waves: WaveSpec | None = None,
                      current: CurrentProfile | None = None,
                      stretching: Stretching = Stretching.WHEELER,
-                     ramp_duration: float = 0.0) -> Environment:
+                     ramp_duration: float = 0.0,
+                     fourier: FourierWave | None = None) -> Environment:
     """Resolve waves and current into the packed kernel environment.
 
     Parameters
@@ -169,6 +170,10 @@ def make_environment(*, depth: float, rho: float, g: float, waves: WaveSpec | No
         their surface and never stretched).
     ramp_duration : float
         Duration of the half-cosine amplitude ramp from rest [s], >= 0 (0: no ramp).
+    fourier : FourierWave or None
+        The solution of a :class:`StreamFunctionWave` ``waves`` for this depth and gravity,
+        solved beforehand (:func:`tetherdyn.waves.nonlinear.stream_function`, e.g. kept on disk
+        by :func:`tetherdyn.model.user_cache.stream_function`); ``None``: solved here.
 
     Returns
     -------
@@ -207,7 +212,7 @@ def make_environment(*, depth: float, rho: float, g: float, waves: WaveSpec | No
                      trough_depth=-0.5 * waves.height)
     elif isinstance(waves, StreamFunctionWave | Stokes5Wave):
         if isinstance(waves, StreamFunctionWave):
-            fw = stream_function(waves.height, waves.period, depth, g, waves.order)
+            fw = fourier or stream_function(waves.height, waves.period, depth, g, waves.order)
         else:
             fw = stokes5(waves.height, waves.period, depth, g)
         four = np.ascontiguousarray(fw.coefficients)

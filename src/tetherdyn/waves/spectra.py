@@ -22,7 +22,6 @@ import math
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.special import gammaln
 
 __all__ = [
     "cos2s_spreading",
@@ -158,6 +157,8 @@ def cos2s_spreading(theta: ArrayLike, theta0: float, s: float) -> NDArray[np.flo
     ndarray
         D [1/rad].
     """
+    from scipy.special import gammaln  # 0.2-0.3 s to import: only where a sea is spread
+
     th = np.asarray(theta, dtype=float)
     norm = math.exp(gammaln(s + 1.0) - gammaln(s + 0.5)) / (2.0 * math.sqrt(math.pi))
     return norm * np.abs(np.cos(0.5 * (th - theta0))) ** (2.0 * s)
