@@ -35,6 +35,8 @@ COMMANDS: dict[str, tuple[str, str]] = {
                            "held at its initial position)."),
     "run": ("run", "Run the coupled buoy-mooring simulation of CASE, writing results as it "
                    "goes."),
+    "sweep": ("sweep", "Run CASE for every combination of varied values on Dask, stacked into "
+                       "one file."),
     "plot": ("plot", "Write time histories, line-shape snapshots and response spectra of RESULT "
                      "(PNG)."),
     "export": ("export", "Write RESULT for other programs: VTK files for ParaView, MoorDyn-style "
