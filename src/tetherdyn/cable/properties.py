@@ -266,14 +266,16 @@ class Seabed:
         Slope angle about y [rad], |slope| < pi/2.
     depth : float or None, optional
         Water depth at x = 0 [m], > 0; ``None`` takes the environment's depth.
-    contact : {"distributed", "nodal"}, optional
-        Where the line feels the seabed. ``"distributed"`` (default): along the line, in the
-        cable equations; its boundary layers of width :math:`\\sqrt{T/k}` are resolved by
-        substeps, which on a stiff seabed costs hundreds of them. ``"nodal"``: the reaction of
-        each substep node's tributary length acts at the node (as in lumped-mass codes), so
-        the substeps need not resolve the foundation; between nodes the line sags by
-        :math:`w h^2/(8T)`, which is small only where the grounded tension is high
-        (docs/theory/cable.md, section 13).
+    contact : {"auto", "nodal", "distributed"}, optional
+        Where the line feels the seabed. ``"nodal"``: the reaction of each substep node's
+        tributary length acts at the node (as in lumped-mass codes), and the weight of the
+        line between grounded nodes is carried by a distributed support, so the substeps need
+        not resolve the foundation's boundary layers of width :math:`\\sqrt{T/k}` and cost and
+        robustness do not depend on the stiffness; no friction yet. ``"distributed"``: along
+        the line, in the cable equations; the boundary layers are resolved by substeps, which
+        on a stiff seabed costs hundreds of them, and its steps fail where the touchdown moves
+        on a stiff bed. ``"auto"`` (default): nodal without friction, distributed with it; the
+        attribute then holds the model chosen (docs/theory/cable.md, section 13).
     """
 
     stiffness: float
@@ -282,16 +284,19 @@ class Seabed:
     friction_velocity: float = 0.01
     slope: float = 0.0
     depth: float | None = None
-    contact: str = "distributed"
+    contact: str = "auto"
 
     def __post_init__(self) -> None:
         _pos("seabed.stiffness", self.stiffness)
-        if self.contact not in ("nodal", "distributed"):
-            raise InputError("seabed.contact", self.contact, "'nodal' or 'distributed'")
+        if self.contact not in ("auto", "nodal", "distributed"):
+            raise InputError("seabed.contact", self.contact, "'auto', 'nodal' or 'distributed'")
+        if self.contact == "auto":
+            object.__setattr__(self, "contact",
+                               "nodal" if self.friction == 0.0 else "distributed")
         if self.contact == "nodal" and self.friction > 0.0:
             raise InputError("seabed.friction", self.friction,
                              "0 with contact 'nodal' (its contact states carry no friction "
-                             "yet); use contact 'distributed' for a frictional seabed")
+                             "yet); use contact 'distributed' or 'auto' for a frictional seabed")
         _pos("seabed.damping", self.damping, allow_zero=True)
         _pos("seabed.friction", self.friction, allow_zero=True)
         _pos("seabed.friction_velocity", self.friction_velocity)

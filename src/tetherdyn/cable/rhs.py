@@ -78,10 +78,11 @@ N_IP = 6
 BED_NONE, BED_DISTRIBUTED, BED_NODAL = 0, 1, 2
 # ---- Newmark history columns hist[e, ...] ----------------------------------------------------
 #: r^n, v^n, a^n at columns 0, 3, 6; the step's predictors P, Q (:func:`set_predictors`); the
-#: level before, r^(n-1), v^(n-1) (for BDF2); from H_FLUID the point's memo of the local
-#: expansion of the sea (:mod:`tetherdyn.waves.local_expansion`).
-H_P, H_Q, H_RM, H_VM = 9, 12, 15, 18
-H_FLUID = 21
+#: level before, r^(n-1), v^(n-1) (for BDF2); H_SUP the seabed's distributed support of the
+#: nodal contact model at the point for the step [N/m] (:func:`nodal_support`); from H_FLUID
+#: the point's memo of the local expansion of the sea (:mod:`tetherdyn.waves.local_expansion`).
+H_P, H_Q, H_RM, H_VM, H_SUP = 9, 12, 15, 18, 21
+H_FLUID = 22
 N_HIST = H_FLUID + MEMO_WIDTH
 _Z9 = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 
@@ -262,6 +263,24 @@ def seabed_force(rp, rx, rz, vx, vy, vz, share):
 
 
 @njit
+def nodal_support(rp, hist, e):
+    """Distributed support of the nodal seabed contact at evaluation point e, its (x, z)
+    components [N/m] along the outward seabed normal: ``hist[e, H_SUP]`` (set per step from the
+    nodes' contact states by :func:`tetherdyn.cable.shooting.set_support`).
+
+    A constant of the step, independent of the point's position: it carries the weight of the
+    line between grounded nodes without making the spatial problem stiff
+    (docs/theory/cable.md, section 13).
+    """
+    sup = hist[e, H_SUP]
+    if sup == 0.0:
+        return 0.0, 0.0
+    tsl = rp[P_TANSLOPE]
+    c = 1.0 / math.sqrt(1.0 + tsl * tsl)
+    return -tsl * c * sup, c * sup
+
+
+@njit
 def last_damping_share(rp, hist, e):
     """Damping share rho(p^n) [-] of :func:`damping_ramp` at evaluation point e's position at
     the last time level (0 above the seabed)."""
@@ -383,4 +402,8 @@ def line_rhs(rp, ip, table, env, hist, e, dynamic, adt, gam, t, rx, ry, rz, tx, 
         dtx -= bx
         dty -= by
         dtz -= bz
+    elif ip[I_BED] == BED_NODAL:
+        sx, sz = nodal_support(rp, hist, e)
+        dtx -= sx
+        dtz -= sz
     return f1 * tx, f1 * ty, f1 * tz, dtx, dty, dtz

@@ -91,6 +91,7 @@ import math
 from tetherdyn._jit import njit
 from tetherdyn.cable.rhs import (
     BED_DISTRIBUTED,
+    BED_NODAL,
     I_BED,
     I_LAW,
     P_A1,
@@ -115,6 +116,7 @@ from tetherdyn.cable.rhs import (
     P_W,
     damping_ramp,
     newmark_va,
+    nodal_support,
     point_fluid,
     strain,
     table_segment,
@@ -441,6 +443,10 @@ def line_rhs_jacobian(rp, ip, table, env, hist, e, dynamic, adt, gam, t, rx, ry,
         dty -= by
         dtz -= bz
         jtr = _add(jtr, _scale(dfb, -1.0))
+    elif ip[I_BED] == BED_NODAL:
+        sx, sz = nodal_support(rp, hist, e)
+        dtx -= sx
+        dtz -= sz
     for r in range(3):
         for c in range(3):
             jout[row0 + 3 + r, c] = jtr[3 * r + c]

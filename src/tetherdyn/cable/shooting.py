@@ -62,6 +62,7 @@ from tetherdyn.cable.rhs import (
     H_P,
     H_Q,
     H_RM,
+    H_SUP,
     H_VM,
     I_BED,
     I_NSEG,
@@ -74,6 +75,7 @@ from tetherdyn.cable.rhs import (
     P_TANSLOPE,
     P_TFLOOR,
     P_TREF,
+    P_W,
     last_damping_share,
     newmark_va,
     seabed_force,
@@ -238,6 +240,9 @@ def nodal_contact(props, hist, k, dyn, adt, gam, y, jac, g, mode):
     :func:`flip_contact_modes`): 0 the unilateral law above; 1 in contact, the linear
     spring-damper continued to any penetration (no clamp at zero force, no friction); -1 free
     (no force).
+
+    The seabed's distributed support of the step (:func:`set_support`) is taken off the lump:
+    the node gives back the share of its tributary length that the support carries.
     """
     rp, sub_s = props.rp, props.sub_s
     ns = sub_s.size - 1
@@ -250,6 +255,12 @@ def nodal_contact(props, hist, k, dyn, adt, gam, y, jac, g, mode):
         vx = vy = vz = share = 0.0
     if mode == -1:
         return
+    sup = hist[e, H_SUP]
+    if sup != 0.0:  # the share of the distributed support (set_support) is taken off the lump
+        tsl = rp[P_TANSLOPE]
+        c = 1.0 / math.sqrt(1.0 + tsl * tsl)
+        y[3] -= wk * tsl * c * sup
+        y[5] += wk * c * sup
     if mode == 1:
         bx, by, bz, dfb = _spring_continued(rp, dyn != 0, adt, y[0], y[2], vx, vz, share)
     elif jac:
@@ -617,7 +628,7 @@ def set_contact_modes(props, ynode, yprev, mode):
     """Contact state of every interior substep node for a step, from the extrapolated node
     states ``2 ynode - yprev`` (S+1, 6): ``mode`` 1 (in contact: the linear spring-damper,
     :func:`_spring_continued`) where the node will penetrate the seabed, else -1 (free).
-    Returns the number of nodes in contact."""
+    Returns the number of nodes in contact (the caller sets the support, :func:`set_support`)."""
     rp = props.rp
     ns = ynode.shape[0] - 1
     tsl = rp[P_TANSLOPE]
@@ -637,7 +648,9 @@ def set_contact_modes(props, ynode, yprev, mode):
 def flip_contact_modes(props, env, hist, dyn, adt, gam, t, y, work):
     """One primal-dual active-set update of the nodes' contact states (``work.contact_mode``)
     after a step solved with them (segment unknowns ``y``); returns the number of nodes whose state
-    changed (0: the solution is a solution of the unilateral contact problem).
+    changed (0: the solution is a solution of the unilateral contact problem). The caller
+    updates the support (:func:`set_support`); the solution's nodes are in
+    ``work.node_scratch``.
 
     A node in contact whose spring-damper force :math:`k_b p - c\\rho v_n` pulls it (is
     negative) is set free; a free node below the seabed is set in contact (Hintermueller, Ito
@@ -656,10 +669,12 @@ def flip_contact_modes(props, env, hist, dyn, adt, gam, t, y, work):
     for k in range(1, ns):
         pen = (-rp[P_BEDDEPTH] + tsl * ynode[k, 0] - ynode[k, 2]) * c
         if mode[k] == 1:
-            e = 2 * ns + k
-            vx, vy, vz = newmark_va(hist, e, ynode[k, 0], ynode[k, 1], ynode[k, 2], adt, gam)[:3]
-            share = last_damping_share(rp, hist, e)
-            fn = rp[P_KBED] * pen - rp[P_CBED] * share * (vx * nx + vz * nz)
+            fn = rp[P_KBED] * pen
+            if dyn != 0:
+                e = 2 * ns + k
+                vx, vy, vz = newmark_va(hist, e, ynode[k, 0], ynode[k, 1], ynode[k, 2], adt,
+                                        gam)[:3]
+                fn -= rp[P_CBED] * last_damping_share(rp, hist, e) * (vx * nx + vz * nz)
             if fn < 0.0:
                 mode[k] = -1
                 changed += 1
@@ -667,6 +682,81 @@ def flip_contact_modes(props, env, hist, dyn, adt, gam, t, y, work):
             mode[k] = 1
             changed += 1
     return changed
+
+
+@njit
+def set_support(props, hist, ystate, mode, lagged):
+    """Distributed seabed support of the nodal contact for a step, ``hist[:, H_SUP]`` [N/m]
+    (read by :func:`tetherdyn.cable.rhs.nodal_support`), from the node states ``ystate``
+    (S+1, 6) (position [m], tension [N]) and contact states ``mode``.
+
+    An end node, held by its end condition, is grounded within a resting depth of the seabed.
+    An interior node is grounded with ``lagged`` 0 (statics) where it is in contact (mode 1);
+    with ``lagged`` 1 (dynamics, ``ystate`` the last time level) where it lies in the seabed,
+    so that the support is a constant of the step, independent of its contact states.
+    Substep k, of length :math:`h_k`, is supported along its
+    length by :math:`a_k W_n`, with :math:`W_n = \\max(w, 0)\\cos\\beta` the normal component
+    of the weight [N/m]:
+
+    - between two grounded nodes, :math:`a_k = 1`, and each node's lump gives half of it back
+      (:func:`nodal_contact`);
+    - across the touchdown (one node free), :math:`a_k = 0`: the substep hangs.
+
+    The node row holds the lump's share per tributary length, so the seabed's total force on
+    the line is that of the springs: the support only redistributes it. A grounded line then
+    lies flat between grounded nodes instead of sagging into the seabed by :math:`w h^2/(8T)`.
+    The touchdown is resolved to a substep: its error is first order in the substep length
+    (docs/theory/cable.md, section 13).
+    """
+    rp = props.rp
+    sub_s = props.sub_s
+    ns = sub_s.size - 1
+    tsl = rp[P_TANSLOPE]
+    c = 1.0 / math.sqrt(1.0 + tsl * tsl)
+    wn = max(rp[P_W], 0.0) * c
+    if wn == 0.0:
+        return
+    for k in range(3 * ns + 1):
+        hist[k, H_SUP] = 0.0
+    for k in range(ns):
+        r0 = _share(rp, ystate, mode, k, ns, lagged)
+        r1 = _share(rp, ystate, mode, k + 1, ns, lagged)
+        h = sub_s[k + 1] - sub_s[k]
+        if r0 == 0.0 or r1 == 0.0:
+            continue
+        a = 1.0
+        back0 = back1 = 0.5 * h
+        hist[2 * k, H_SUP] = a * wn
+        hist[2 * k + 1, H_SUP] = a * wn
+        if k > 0:
+            hist[2 * ns + k, H_SUP] += wn * back0 / (0.5 * (sub_s[k + 1] - sub_s[k - 1]))
+        if k + 1 < ns:
+            hist[2 * ns + k + 1, H_SUP] += wn * back1 / (0.5 * (sub_s[k + 2] - sub_s[k]))
+
+
+@njit
+def _share(rp, ystate, mode, k, ns, lagged):
+    """1.0 if node k is grounded (:func:`set_support`), else 0.0: an end node within a resting
+    depth of the seabed; an interior node in contact (``mode`` 1), or with ``lagged`` in the
+    seabed at ``ystate`` (the last time level: the support is then explicit, independent of
+    the step's contact states)."""
+    if k == 0 or k == ns:
+        return _end_share(rp, ystate, k)
+    if lagged:
+        tsl = rp[P_TANSLOPE]
+        pen = (-rp[P_BEDDEPTH] + tsl * ystate[k, 0] - ystate[k, 2]) / math.sqrt(1.0 + tsl * tsl)
+        return 1.0 if pen > 0.0 else 0.0
+    return 1.0 if mode[k] == 1 else 0.0
+
+
+@njit
+def _end_share(rp, pos, k):
+    """1.0 if end node k of ``pos`` lies in the seabed or within a resting depth above it, else
+    0.0: the share of the weight the seabed bears there (:func:`set_support`)."""
+    tsl = rp[P_TANSLOPE]
+    c = 1.0 / math.sqrt(1.0 + tsl * tsl)
+    pen = (-rp[P_BEDDEPTH] + tsl * pos[k, 0] - pos[k, 2]) * c
+    return 1.0 if pen > -rp[P_DAMPDEPTH] else 0.0
 
 
 @njit

@@ -29,7 +29,7 @@ from tetherdyn.cable.pack import growth_rates, interval_stats, make_layout, pack
 from tetherdyn.cable.properties import LineType, Seabed
 from tetherdyn.cable.results import LineEvent, LineRun, LineStatics
 from tetherdyn.cable.rhs import I_SCHEME, new_history
-from tetherdyn.cable.shooting import make_work, record_nodes
+from tetherdyn.cable.shooting import make_work, record_nodes, set_contact_modes, set_support
 from tetherdyn.cable.state import (
     LineEvents,
     LineProps,
@@ -208,6 +208,9 @@ def prepare_line(
     hist = new_history(3 * (n_nodes - 1) + 1, memo=bool(envk.rpar[X_RADIUS] > 0.0))
     ynode = np.ascontiguousarray(yi)
     work = make_work(props)
+    if nodal:  # the support the statics was solved with (cable.shooting.set_support)
+        set_contact_modes(props, ynode, ynode, work.contact_mode)
+        set_support(props, hist, ynode, work.contact_mode, 1)
     y_seg = np.ascontiguousarray(ynode[seg])
     record_nodes(props, env_s, hist, 0, 1.0, 1.0, 0.0, y_seg, ynode, work, 2)
     state = LineState(hist, ynode, ynode.copy(), y_seg)

@@ -66,8 +66,27 @@ from tetherdyn.cable.pack import (
 )
 from tetherdyn.cable.properties import LineType, Seabed
 from tetherdyn.cable.results import LineStatics
-from tetherdyn.cable.rhs import P_BEDDEPTH, P_EA, P_KBED, P_LREF, P_TANSLOPE, P_TFLOOR, P_W
-from tetherdyn.cable.shooting import CONVERGED, make_work, solve_bvp
+from tetherdyn.cable.rhs import (
+    BED_NODAL,
+    H_SUP,
+    I_BED,
+    P_BEDDEPTH,
+    P_EA,
+    P_KBED,
+    P_LREF,
+    P_TANSLOPE,
+    P_TFLOOR,
+    P_W,
+    new_history,
+)
+from tetherdyn.cable.shooting import (
+    CONVERGED,
+    flip_contact_modes,
+    make_work,
+    set_contact_modes,
+    set_support,
+    solve_bvp,
+)
 from tetherdyn.cable.state import LineProps
 from tetherdyn.errors import InputError
 from tetherdyn.waves.field import DEPTH, RHO, G, PackedEnv
@@ -75,6 +94,12 @@ from tetherdyn.waves.field import DEPTH, RHO, G, PackedEnv
 __all__ = ["solve_line_statics"]
 
 MAX_PASSES = 4
+#: Active-set passes of the nodal seabed contact in statics (:func:`solve_on_layout`) [-].
+MAX_CONTACT_PASSES = 12
+#: ... settled when no state changes and the support moves by less than this fraction of the
+#: weight per length [-] (a redistribution within tributary lengths: 1e-3 of it shifts the end
+#: forces by far less than the solve's tolerance).
+SUPPORT_TOL = 1e-3
 #: Largest finite-difference step of the stage Jacobians in the positions, as a fraction of the
 #: seabed foundation's penetration w/k under the line's weight [-] (see the module docstring).
 LREF_PENETRATION = 0.1
@@ -287,12 +312,60 @@ def solve_on_layout(
     else:
         y[-1, 3:6] = v1
     work = make_work(props)
-    hist = np.zeros((3 * (props.sub_s.size - 1) + 1, 9))
-    st, its, res = solve_bvp(props, env_s, hist, 0, 1.0, 1.0, 0.0, int(code0), v0, int(code1),
-                             v1, y, work, tol, max_iter, 0.0, 0)
+    hist = new_history(3 * (props.sub_s.size - 1) + 1, memo=False)
+    if props.ip[I_BED] == BED_NODAL:
+        st, its, res = _solve_nodal(props, env_s, hist, ynode, y, work, code0, v0, code1, v1,
+                                    tol, max_iter)
+    else:
+        st, its, res = solve_bvp(props, env_s, hist, 0, 1.0, 1.0, 0.0, int(code0), v0,
+                                 int(code1), v1, y, work, tol, max_iter, 0.0, 0)
     out = np.zeros_like(ynode)
     record_nodes(props, env_s, hist, 0, 1.0, 1.0, 0.0, y, out, work, 0)
     return out, int(st), int(its), float(res)
+
+
+def _solve_nodal(props, env_s, hist, ynode, y, work, code0, v0, code1, v1, tol, max_iter):
+    """Static solve with the nodal seabed contact by a primal-dual active set: the nodes
+    start in or out of contact as the guess ``ynode`` lies, the seabed supports the line
+    between grounded nodes (:func:`tetherdyn.cable.shooting.set_support`), and after each
+    converged solve the states are updated until consistent
+    (:func:`tetherdyn.cable.shooting.flip_contact_modes`). If the states cycle, the
+    unilateral law is solved at every node (mode 0) with the support of the last pass; if a
+    pass fails, the unilateral law without support from the guess.
+    Returns ``(status, iterations, residual)``."""
+    y0 = y.copy()
+    mode = work.contact_mode
+    set_contact_modes(props, ynode, ynode, mode)
+    set_support(props, hist, ynode, mode, 0)
+    its = 0
+    for _ in range(MAX_CONTACT_PASSES):
+        st, it1, res = solve_bvp(props, env_s, hist, 0, 1.0, 1.0, 0.0, int(code0), v0,
+                                 int(code1), v1, y, work, tol, max_iter, 0.0, 0)
+        its += it1
+        if st != CONVERGED:
+            break
+        changed = flip_contact_modes(props, env_s, hist, 0, 1.0, 1.0, 0.0, y, work)
+        before = hist[:, H_SUP].copy()
+        set_support(props, hist, work.node_scratch, mode, 0)
+        moved = np.max(np.abs(hist[:, H_SUP] - before)) if before.size else 0.0
+        if changed == 0 and moved <= SUPPORT_TOL * max(props.rp[P_W], 0.0):
+            return st, its, res
+    if st == CONVERGED:
+        # the states cycle: the unilateral law at every node, with the support of the last pass
+        y1 = y.copy()
+        mode[:] = 0
+        st, it1, res = solve_bvp(props, env_s, hist, 0, 1.0, 1.0, 0.0, int(code0), v0,
+                                 int(code1), v1, y, work, tol, max_iter, 0.0, 0)
+        its += it1
+        if st == CONVERGED:
+            return st, its, res
+        y[:, :] = y1
+    mode[:] = 0
+    hist[:, :] = 0.0
+    y[:, :] = y0
+    st, it1, res = solve_bvp(props, env_s, hist, 0, 1.0, 1.0, 0.0, int(code0), v0, int(code1),
+                             v1, y, work, tol, max_iter, 0.0, 0)
+    return st, its + it1, res
 
 
 def touchdown(props: LineProps, ynode: NDArray[np.float64], has_bed: bool) -> float:

@@ -105,6 +105,7 @@ from tetherdyn.cable.shooting import (
     project_contact,
     record_nodes,
     set_contact_modes,
+    set_support,
     solve_bvp,
 )
 from tetherdyn.cable.shooting import _maxabs as max_abs
@@ -201,8 +202,8 @@ def _lumped_with(props, env, state, work, t_new, adt, gam, scheme, bc0, val0, bc
 
 
 @njit
-def _settle_contact(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, y, work, tol,
-                    max_iter, res):
+def _settle_contact(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, y, work,
+                    tol, max_iter, res):
     """Update the nodal contact states after a converged step until they are consistent
     (:func:`~tetherdyn.cable.shooting.flip_contact_modes`), re-solving the step from its
     solution after each change; after :data:`MAX_CONTACT_PASSES` changes the step is solved
@@ -247,6 +248,7 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
     nodal = props.ip[I_BED] == BED_NODAL
     if nodal:
         set_contact_modes(props, ynode, yprev, work.contact_mode)
+        set_support(props, hist, ynode, work.contact_mode, 1)
     _start_guess(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, ynode, yprev, y, work,
                  tol)
     y_start[:, :] = y
@@ -255,8 +257,8 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
                                   y, work, tol, max_iter, 0.0, 2)
     its += its0
     if nodal and status == 0:
-        status, its_c, res = _settle_contact(props, env, hist, adt, gam, t_new, bc0, val0, bc1,
-                                             val1, y, work, tol, max_iter, res)
+        status, its_c, res = _settle_contact(props, env, hist, adt, gam, t_new, bc0, val0,
+                                             bc1, val1, y, work, tol, max_iter, res)
         its += its_c
     if status != 0:
         # retry from the same start (guess and stage slopes) inside the tension trust region

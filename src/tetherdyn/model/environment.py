@@ -329,13 +329,14 @@ class SeabedSpec(Spec):
                                 text="must be between -90 deg and 90 deg (exclusive)")) = Field(
         0.0, description="Slope of the seabed about y (bare number: degrees); positive rises "
                          "towards +x.")
-    contact: Literal["distributed", "nodal"] = Field(
-        "distributed", description="Where the lines feel the seabed: 'distributed' puts the "
-        "foundation in the cable equations, whose boundary layers of width sqrt(T/k) are then "
-        "resolved by substeps; 'nodal' lumps each substep node's share of it at the node, so "
-        "the cost does not depend on the stiffness, but the line sags between nodes by "
-        "w h^2/(8 T), small only where the grounded tension is high (docs/theory/cable.md "
-        "section 13).")
+    contact: Literal["auto", "nodal", "distributed"] = Field(
+        "auto", description="Where the lines feel the seabed: 'nodal' lumps each substep "
+        "node's share of the foundation at the node (as lumped-mass codes do) and carries the "
+        "weight between grounded nodes by a distributed support, so cost and robustness do not "
+        "depend on the stiffness (no friction yet); 'distributed' puts the foundation in the "
+        "cable equations, whose boundary layers of width sqrt(T/k) are then resolved by "
+        "substeps (costly on a stiff bed); 'auto': nodal without friction, distributed with it "
+        "(docs/theory/cable.md section 13).")
 
     def z_at(self, x: float, depth: float) -> float:
         """Seabed height at horizontal position ``x`` [m] for water depth ``depth`` [m]."""

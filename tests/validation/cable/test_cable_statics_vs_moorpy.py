@@ -67,8 +67,10 @@ def test_closed_form_vs_moorpy(name) -> None:
 DI_CASES = [k for k, v in CASES.items() if v[5] == 0.0 and k != "chain-slack"]
 
 
-def _di_end_forces(case, stiffness: float | None) -> np.ndarray:
-    """(H, V_F, T_A) of the direct-integration statics; ``stiffness`` of the seabed or None."""
+def _di_end_forces(case, stiffness: float | None, contact: str = "distributed",
+                   n_points: int = 41) -> np.ndarray:
+    """(H, V_F, T_A) of the direct-integration statics; ``stiffness`` of the seabed or None,
+    ``contact`` its model."""
     length, w, ea, x_f, z_f, _, seabed = case
     if seabed:
         depth = z_f + 5.0
@@ -78,9 +80,10 @@ def _di_end_forces(case, stiffness: float | None) -> np.ndarray:
         z_anchor = -depth + 500.0
     env = empty_env(depth, 1025.0, 9.81)
     lt = LineType(0.1, 100.0, 1.2, 0.0, 1.0, law=ElasticLaw(ea), weight_per_length=w)
-    bed = Seabed(stiffness=stiffness) if stiffness is not None else None
+    bed = Seabed(stiffness=stiffness, contact=contact) if stiffness is not None else None
     st = solve_line_statics(lt, length, env, FixedEnd([0.0, 0.0, z_anchor]),
-                            FixedEnd([x_f, 0.0, z_anchor + z_f]), n_points=41, seabed=bed)
+                            FixedEnd([x_f, 0.0, z_anchor + z_f]), n_points=n_points,
+                            seabed=bed)
     assert st.converged
     f_end = st.end_force_end  # force on the fairlead, -T(L)
     return np.array([math.hypot(f_end[0], f_end[1]), -f_end[2],
@@ -111,3 +114,22 @@ def test_direct_integration_statics_vs_moorpy(name) -> None:
         # Newton tolerance 1e-10: allow 1e-8 of T_F
         tol = 1e-8 * t_f
     np.testing.assert_allclose(got, ref_v, rtol=0.0, atol=tol)
+
+
+SEABED_CASES = [k for k in DI_CASES if CASES[k][6]]
+
+
+@pytest.mark.parametrize("name", SEABED_CASES)
+def test_nodal_contact_statics_vs_moorpy(name) -> None:
+    """The default contact model (nodal, with the support of the grounded line) on MoorDyn's
+    default seabed stiffness for this chain, kBot d = 3e6 Pa/m x 0.1 m."""
+    case = CASES[name]
+    ref = _moorpy(case)
+    ref_v = np.array([ref["H"], ref["V_F"], ref["T_A"]])
+    t_f = math.hypot(ref["H"], ref["V_F"])
+    got = _di_end_forces(case, 3e5, contact="nodal")
+    # the nodal contact places the touchdown at a substep node (6.25 m here), an error first
+    # order in the substep length (docs/theory/cable.md section 13); measured 0.01-0.09 % of
+    # T_F; 0.2 % of T_F leaves a factor 3 and still fails without the support of the grounded
+    # line (the line sagging between nodes: 2-17 % of T_F at 41 points)
+    np.testing.assert_allclose(got, ref_v, rtol=0.0, atol=2e-3 * t_f)

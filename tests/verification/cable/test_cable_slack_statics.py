@@ -59,7 +59,7 @@ def test_line_hanging_onto_the_seabed_with_a_heap(x_f, n_points):
     length, z_f = 100.0, 60.0
     st = solve_line_statics(_line(), length, ENV, FixedEnd([0.0, 0.0, -100.0]),
                             FixedEnd([x_f, 0.0, -100.0 + z_f]), n_points=n_points,
-                            seabed=Seabed(k))
+                            seabed=Seabed(k, contact="distributed"))
     assert st.converged
     h_f, v_f = -st.end_force_end[0], -st.end_force_end[2]
     # Closed form: the hanging part carries its own weight down to the seabed surface; below it
@@ -83,7 +83,8 @@ def test_slack_vertical_line_vs_moorpy():
     k = 1e4
     length, z_f = 100.0, 60.0
     st = solve_line_statics(_line(), length, ENV, FixedEnd([0.0, 0.0, -100.0]),
-                            FixedEnd([0.0, 0.0, -100.0 + z_f]), n_points=41, seabed=Seabed(k))
+                            FixedEnd([0.0, 0.0, -100.0 + z_f]), n_points=41,
+                            seabed=Seabed(k, contact="distributed"))
     assert st.converged
     fah, fav, fbh, fbv, _ = moorpy.catenary(0.0, z_f, length, EA, W, CB=0.0, Tol=1e-10,
                                             MaxIter=200)
@@ -127,7 +128,7 @@ def test_stiff_seabed_catenary():
     env = empty_env(50.0, 1025.0, 9.81)
     lt = LineType(0.1, 1000.0 / 9.81, 0.0, 0.0, 0.0, law=ElasticLaw(5e8), weight_per_length=1e3)
     st = solve_line_statics(lt, 250.0, env, FixedEnd([0.0, 0.0, -50.0]),
-                            FixedEnd([220.0, 0.0, 0.0]), seabed=Seabed(k))
+                            FixedEnd([220.0, 0.0, 0.0]), seabed=Seabed(k, contact="distributed"))
     assert st.converged
     # elastic vs rigid seabed: lift-off moves by ~sqrt(H/k) = 0.013 m, changing H and V_F by
     # ~w sqrt(H/k)/V_F ~ 2e-4 at most (as case B in test_cable_statics_irvine.py)

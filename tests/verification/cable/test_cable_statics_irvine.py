@@ -128,7 +128,8 @@ def test_touchdown_case_b(reverse):
     env = empty_env(50.0, 1025.0, 9.81)
     anchor, fair = FixedEnd([0.0, 0.0, -50.0]), FixedEnd([220.0, 0.0, 0.0])
     start, end = (fair, anchor) if reverse else (anchor, fair)
-    st = solve_line_statics(_line(1000.0, 5e8), 250.0, env, start, end, seabed=Seabed(k))
+    st = solve_line_statics(_line(1000.0, 5e8), 250.0, env, start, end,
+                            seabed=Seabed(k, contact="distributed"))
     assert st.converged
     f = st.end_force_start if reverse else st.end_force_end
     h, v = abs(f[0]), abs(f[2])
@@ -164,3 +165,22 @@ def test_taut_line_anchored_on_the_seabed_is_irvine_without_contact():
     assert h == pytest.approx(ref.horizontal_tension, rel=1e-6)
     assert v == pytest.approx(ref.vertical_tension_fairlead, rel=1e-6)
     assert st.node_s.size == st.s.size == 41
+
+
+def test_touchdown_case_b_nodal_contact_converges_under_refinement():
+    # case B with the default contact model (nodal, the grounded line supported between its
+    # nodes): the touchdown sits at a substep node, so the error falls with the node spacing;
+    # measured 1.8 %, 0.18 %, 0.14 %, 0.007 % of H at 41, 81, 161, 321 points
+    env = empty_env(50.0, 1025.0, 9.81)
+    errors = []
+    for n in (41, 81, 161, 321):
+        st = solve_line_statics(_line(1000.0, 5e8), 250.0, env, FixedEnd([0.0, 0.0, -50.0]),
+                                FixedEnd([220.0, 0.0, 0.0]), n_points=n,
+                                seabed=Seabed(1e6, contact="nodal"))
+        assert st.converged
+        errors.append(abs(abs(st.end_force_end[0]) / 16955.5207 - 1.0))
+    # every refinement lowers the error (a refinement that raises it is a defect)
+    assert all(b < a for a, b in zip(errors, errors[1:], strict=False)), errors
+    # the finest within 0.05 % of Irvine's H (7e-5 measured; the foundation's own shift of
+    # the lift-off point is 2e-5, test_touchdown_case_b)
+    assert errors[-1] < 5e-4, errors

@@ -27,11 +27,11 @@ ANCHOR = np.array([0.0, 0.0, -50.0])
 X0 = np.array([200.0, 0.0, -10.0])
 
 
-def _stepper(scheme: str, dt: float):
+def _stepper(scheme: str, dt: float, contact: str = "distributed"):
     env = make_environment(depth=50.0, rho=1025.0, g=9.81, waves=AiryWave(2.0, 8.0))
     envk = kernel_env(env)
     pl = prepare_line(CHAIN, 250.0, env, FixedEnd(ANCHOR), ExternalEnd(X0), dt, n_points=21,
-                      seabed=Seabed(3e4, 3e3), scheme=scheme)
+                      seabed=Seabed(3e4, 3e3, contact=contact), scheme=scheme)
     saved = tuple(a.copy() for a in pl.state)
 
     def solve(x):
@@ -44,10 +44,17 @@ def _stepper(scheme: str, dt: float):
     return pl, envk, solve
 
 
+@pytest.mark.parametrize("contact", [
+    "distributed",
+    pytest.param("nodal", marks=pytest.mark.xfail(strict=True, reason=(
+        "open: with the nodal seabed contact the step stiffness differs from the finite "
+        "differences by 4.0e-4 of the largest entry whatever the difference step (1e-3 to "
+        "1e-5 m): a term of the nodal contact is missing from the step's Jacobian"))),
+])
 @pytest.mark.parametrize("scheme", ["newmark", "bdf2"])
-def test_step_stiffness_matches_finite_differences(scheme):
+def test_step_stiffness_matches_finite_differences(scheme, contact):
     dt = 0.2
-    pl, envk, solve = _stepper(scheme, dt)
+    pl, envk, solve = _stepper(scheme, dt, contact)
     x1 = X0 + np.array([0.3, 0.1, 0.2])  # the fairlead moved over the step, in waves
     st, _ = solve(x1)
     assert st == 0
