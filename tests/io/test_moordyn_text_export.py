@@ -66,9 +66,12 @@ def test_line_files_hold_node_positions_and_segment_tensions(result: Path, expor
         seg = table[:, 1 + 3 * n :]
         np.testing.assert_allclose(seg, 0.5 * (ten[:, :-1] + ten[:, 1:]), rtol=RTOL, atol=0)
         # node 0 carries the anchor's tension, node n - 1 the fairlead's: the result stores
-        # the same numbers for both (here every step is a snapshot: the same time axes)
+        # the same values for both (here every step is a snapshot: the same time axes), computed
+        # along two paths (the shape's node states, the end forces), so equal to round-off:
+        # 1e-14 relative (one ulp, 2e-16, measured)
         np.testing.assert_array_equal(ds["shape_time"].values, ds["time"].values)
-        np.testing.assert_array_equal(ten[:, [0, -1]], ds["tension"].values[:, leg, :])
+        np.testing.assert_allclose(ten[:, [0, -1]], ds["tension"].values[:, leg, :], rtol=1e-14,
+                                   atol=0)
 
 
 def test_system_file_holds_fairlead_and_anchor_tensions(result: Path, exported) -> None:

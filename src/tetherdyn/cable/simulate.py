@@ -170,7 +170,7 @@ def prepare_line(
     code1, v1 = end_value(end, 0.0)
     props_s, ynode_s, st, its, res = static_layout_solve(
         line_type, length, envk, code0, v0, code1, v1, int(n_points), seabed, 1e-10, 100,
-        None, "catenary")
+        None, "catenary", refine_touchdown=False)
     if st != CONVERGED and initial is None:
         raise ConvergenceError(f"initial statics did not converge (residual {res:.3g})")
     if initial is not None:

@@ -103,6 +103,9 @@ SUPPORT_TOL = 1e-3
 #: Largest finite-difference step of the stage Jacobians in the positions, as a fraction of the
 #: seabed foundation's penetration w/k under the line's weight [-] (see the module docstring).
 LREF_PENETRATION = 0.1
+#: Substeps of an output interval that holds a touchdown of the nodal seabed contact, and of its
+#: neighbours, in a line's statics (:func:`touchdown_substeps`) [-].
+TOUCHDOWN_SUBSTEPS = 16
 
 
 def kernel_env(env: object) -> PackedEnv:
@@ -384,10 +387,35 @@ def touchdown(props: LineProps, ynode: NDArray[np.float64], has_bed: bool) -> fl
     return float(sub_s[k] + f * (sub_s[k + 1] - sub_s[k]))
 
 
+def touchdown_substeps(props: LineProps, ynode: NDArray[np.float64]) -> NDArray[np.int64]:
+    """Fewest substeps per output interval for the statics of the nodal seabed contact:
+    :data:`TOUCHDOWN_SUBSTEPS` in every interval whose substep nodes are partly in the seabed
+    and partly above it (a touchdown) and in its neighbours, else 1.
+
+    Why: the nodal contact places the touchdown at a substep node (docs/theory/cable.md
+    section 13), an error first order in the substep length that is large where the grounded
+    line is nearly slack (Irvine's case B: 1.8 % of H at 41 points with one substep an
+    interval, 0.007 % with 8). Refining the touchdown's intervals alone costs a few dozen
+    substeps; the dynamics keeps its own layout (:func:`tetherdyn.cable.simulate.prepare_line`
+    solves its initial statics on it).
+    """
+    rp, outn = props.rp, props.outn
+    pen = -rp[P_BEDDEPTH] + rp[P_TANSLOPE] * ynode[:, 0] - ynode[:, 2]
+    n_int = outn.size - 1
+    low = np.ones(n_int, dtype=np.int64)
+    for i in range(n_int):
+        inside = pen[outn[i]:outn[i + 1] + 1] > 0.0
+        if inside.any() and not inside.all():
+            low[max(i - 1, 0):i + 2] = TOUCHDOWN_SUBSTEPS
+    return low
+
+
 # lint budget: the layout loop takes the statics problem as the solver does
 def _layout_passes(props, ip, table, env_s, ynode, n_sub, length, n_points, seabed, code0, v0,  # noqa: PLR0913
-                   code1, v1, tol, max_iter, n_segments, status):
-    """Solve / re-derive the layout / re-solve until the layout is stable (module docstring)."""
+                   code1, v1, tol, max_iter, n_segments, status, refine_touchdown):
+    """Solve / re-derive the layout / re-solve until the layout is stable (module docstring);
+    with ``refine_touchdown`` and the nodal contact, the touchdown's intervals are refined
+    (:func:`touchdown_substeps`)."""
     rp = props.rp
     total_it = 0
     res = math.inf
@@ -398,8 +426,11 @@ def _layout_passes(props, ip, table, env_s, ynode, n_sub, length, n_points, seab
         nodal = seabed is not None and seabed.contact == "nodal"
         lam = growth_rates(props.rp, tmin, contact, None, 0.5, not nodal)
         lam_seg = growth_rates(props.rp, tmin, contact, None, 0.5)
+        low = n_sub
+        if refine_touchdown and nodal and status == CONVERGED:
+            low = np.maximum(n_sub, touchdown_substeps(props, ynode))
         new_s, new_seg, new_outn, new_sub = make_layout(length, n_points, lam, n_segments,
-                                                        min_substeps=n_sub, lam_seg=lam_seg)
+                                                        min_substeps=low, lam_seg=lam_seg)
         if status == CONVERGED and np.array_equal(new_sub, n_sub):
             break
         if not np.array_equal(new_sub, n_sub) or status == -1:
@@ -428,8 +459,11 @@ def static_layout_solve(
     max_iter: int,
     n_segments: int | None,
     guess: str,
+    refine_touchdown: bool = True,
 ) -> tuple[LineProps, NDArray[np.float64], int, int, float]:
     """Statics with layout refinement; returns ``(props, ynode, status, iterations, residual)``.
+    ``refine_touchdown``: refine the nodal contact's touchdown intervals
+    (:func:`touchdown_substeps`; the dynamics' initial statics does not).
 
     On a stiff seabed the position scale ``rp[P_LREF]`` (Newton scaling and the finite-difference
     step of the stage Jacobians, :data:`tetherdyn.cable.collocation.FD_REL` times it) is reduced
@@ -448,7 +482,7 @@ def static_layout_solve(
     yg = initial_guess(sub_s, length, rp, code0, v0, code1, v1, seabed is not None, guess)
     props, ynode, _, status, total_it, res = _layout_passes(
         props0, ip, table, env_s, yg, n_sub, length, n_points, seabed, code0, v0, code1, v1,
-        tol, max_iter, n_segments, -1)
+        tol, max_iter, n_segments, -1, refine_touchdown)
     # hand back the standard position scale: callers (the dynamics) scale with it
     props.rp[P_LREF] = length
     return props, ynode, status, total_it, res

@@ -32,7 +32,7 @@ from pathlib import Path
 import numpy as np
 
 from tetherdyn.cable.events import LUMPED
-from tetherdyn.cable.rhs import H_FLUID, new_history
+from tetherdyn.cable.rhs import H_SUP, new_history
 from tetherdyn.cable.shooting import make_work
 from tetherdyn.cable.state import LineProps, LineState
 from tetherdyn.cable.step import line_step
@@ -46,7 +46,9 @@ def test_slack_chain_on_the_seabed_step_is_taken_by_the_lumped_fallback(three_le
     props = LineProps(*(d[k] for k in LineProps._fields))
     env = build_environment(three_leg_case).kernel
     hist = new_history(d["hist"].shape[0], memo=True)
-    hist[:, :H_FLUID] = d["hist"]
+    # the saved history predates the nodal contact's support column, H_SUP (zero here: the
+    # line has the distributed contact) and the sea memo after it
+    hist[:, :H_SUP] = d["hist"]
     ynode = d["ynode"].copy()
     state = LineState(hist, ynode, d["yprev"].copy(), np.zeros((props.seg.size, 6)))
     t_before = float(np.linalg.norm(ynode[-1, 3:6]))

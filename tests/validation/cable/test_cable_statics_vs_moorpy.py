@@ -128,8 +128,9 @@ def test_nodal_contact_statics_vs_moorpy(name) -> None:
     ref_v = np.array([ref["H"], ref["V_F"], ref["T_A"]])
     t_f = math.hypot(ref["H"], ref["V_F"])
     got = _di_end_forces(case, 3e5, contact="nodal")
-    # the nodal contact places the touchdown at a substep node (6.25 m here), an error first
-    # order in the substep length (docs/theory/cable.md section 13); measured 0.01-0.09 % of
-    # T_F; 0.2 % of T_F leaves a factor 3 and still fails without the support of the grounded
-    # line (the line sagging between nodes: 2-17 % of T_F at 41 points)
-    np.testing.assert_allclose(got, ref_v, rtol=0.0, atol=2e-3 * t_f)
+    # the nodal contact places the touchdown at a substep node (docs/theory/cable.md section
+    # 13), in statics of an interval refined 16 times; what remains is that and the foundation's
+    # penetration w/k: measured 4.6e-5 to 6.7e-5 of T_F on the
+    # chains. 2e-4 of T_F leaves room and fails without the
+    # touchdown's refinement (0.03-0.09 %) or the support of the grounded line (2-17 %)
+    np.testing.assert_allclose(got, ref_v, rtol=0.0, atol=2e-4 * t_f)

@@ -120,8 +120,9 @@ def test_reversed_line_gives_same_statics():
     np.testing.assert_allclose(rev.position[::-1], fwd.position, atol=250e-6)
 
 
+@pytest.mark.parametrize("contact", ["nodal", "distributed"])
 @pytest.mark.parametrize("reverse", [False, True])
-def test_touchdown_case_b(reverse):
+def test_touchdown_case_b(reverse, contact):
     # validation-refs 1, case B: anchor on the seabed, L_B = 185.231255 m, H = 16955.5207 N,
     # V_F = 64768.7450 N (rigid, frictionless seabed)
     k = 1e6  # foundation stiffness [N/m/m]: sinks w/k = 1 mm
@@ -129,7 +130,7 @@ def test_touchdown_case_b(reverse):
     anchor, fair = FixedEnd([0.0, 0.0, -50.0]), FixedEnd([220.0, 0.0, 0.0])
     start, end = (fair, anchor) if reverse else (anchor, fair)
     st = solve_line_statics(_line(1000.0, 5e8), 250.0, env, start, end,
-                            seabed=Seabed(k, contact="distributed"))
+                            seabed=Seabed(k, contact=contact))
     assert st.converged
     f = st.end_force_start if reverse else st.end_force_end
     h, v = abs(f[0]), abs(f[2])
@@ -169,8 +170,9 @@ def test_taut_line_anchored_on_the_seabed_is_irvine_without_contact():
 
 def test_touchdown_case_b_nodal_contact_converges_under_refinement():
     # case B with the default contact model (nodal, the grounded line supported between its
-    # nodes): the touchdown sits at a substep node, so the error falls with the node spacing;
-    # measured 1.8 %, 0.18 %, 0.14 %, 0.007 % of H at 41, 81, 161, 321 points
+    # nodes, the touchdown's intervals refined): the error falls with the node spacing towards
+    # the foundation's own shift of the lift-off point (about 4.5e-5, the distributed model's);
+    # measured 6.9e-5, 5.3e-5, 4.8e-5, 4.6e-5 of H at 41, 81, 161, 321 points
     env = empty_env(50.0, 1025.0, 9.81)
     errors = []
     for n in (41, 81, 161, 321):
@@ -181,6 +183,6 @@ def test_touchdown_case_b_nodal_contact_converges_under_refinement():
         errors.append(abs(abs(st.end_force_end[0]) / 16955.5207 - 1.0))
     # every refinement lowers the error (a refinement that raises it is a defect)
     assert all(b < a for a, b in zip(errors, errors[1:], strict=False)), errors
-    # the finest within 0.05 % of Irvine's H (7e-5 measured; the foundation's own shift of
-    # the lift-off point is 2e-5, test_touchdown_case_b)
-    assert errors[-1] < 5e-4, errors
+    # the finest within 1e-4 of Irvine's H (4.6e-5 measured; without the touchdown's
+    # refinement 1.8e-2 at 41 points)
+    assert errors[-1] < 1e-4, errors
