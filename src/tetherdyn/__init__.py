@@ -11,7 +11,8 @@ Cases: :func:`load_case` (a case file or a bundled example's name -> :class:`Cas
 :class:`xarray.Dataset`), :func:`resume` (the rest of an interrupted run, in its file),
 :func:`open_result` (a results file), :func:`example_names`.
 Studies on Dask: :func:`sweep` (a parameter sweep, its results stacked along the varied keys
-in one :class:`xarray.Dataset`).
+in one :class:`xarray.Dataset`), :func:`calibrate` (coefficients fitted to a measured record,
+with confidence intervals, as an :class:`xarray.Dataset`).
 One line: :func:`simulate_line` -> :class:`LineRun` (controls: :class:`LineRunOptions`),
 :func:`solve_line_statics` -> :class:`LineStatics`, with :class:`LineType`, the laws, the ends,
 :class:`Seabed` and :func:`empty_env` (still water). One buoy: :func:`simulate_buoy` ->
@@ -45,6 +46,7 @@ _EXPORTS: dict[str, str] = {
     "resume": "tetherdyn.io.resume",
     "run": "tetherdyn.io.runner",
     # studies
+    "calibrate": "tetherdyn.studies.calibrate",
     "sweep": "tetherdyn.studies.sweep",
     # errors
     "CaseError": "tetherdyn.io.errors",
@@ -86,8 +88,9 @@ __all__ = [
     "CoupledRun", "CoupledSystem", "ElasticLaw", "FixedEnd", "ForceEnd", "InputError", "Leg",
     "LineRun", "LineRunOptions", "LineSolverOptions", "LineStatics", "LineType",
     "PolynomialLaw", "Seabed", "SinusoidalMotion", "SmallAngleOptions", "TableLaw",
-    "TabulatedMotion", "empty_env", "example_names", "load_case", "open_result", "resume", "run",
-    "simulate_buoy", "simulate_coupled", "simulate_line", "solve_line_statics", "sweep",
+    "TabulatedMotion", "calibrate", "empty_env", "example_names", "load_case", "open_result",
+    "resume", "run", "simulate_buoy", "simulate_coupled", "simulate_line", "solve_line_statics",
+    "sweep",
 ]
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -125,6 +128,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from tetherdyn.io.resume import resume
     from tetherdyn.io.runner import CaseRun, run
     from tetherdyn.model.case import Case
+    from tetherdyn.studies.calibrate import calibrate
     from tetherdyn.studies.sweep import sweep
     from tetherdyn.waves.field import empty_env
 

@@ -33,13 +33,6 @@ VARY = ["--vary", f"environment.waves.height={','.join(HEIGHTS)}",
 DURATION = "1.98 s"
 
 
-@pytest.fixture(scope="module")
-def cluster(tmp_path_factory: pytest.TempPathFactory):
-    c = start_cluster(tmp_path_factory.mktemp("dask"))
-    yield c
-    c.stop()
-
-
 def _one_by_one(height: str, c_a26: float, duration: float) -> xr.Dataset:
     """The run of the case with these values, made alone (the case file edited by hand)."""
     path = example_path(CASE)
@@ -61,10 +54,10 @@ def _same(a: np.ndarray, b: np.ndarray) -> bool:
     return bool(np.array_equal(a, b, equal_nan=True))
 
 
-def test_grid_equals_the_six_runs_one_by_one(cluster: LoopbackCluster, tmp_path: Path,
+def test_grid_equals_the_six_runs_one_by_one(loopback_dask: LoopbackCluster, tmp_path: Path,
                                              capsys):
     out = tmp_path / "sweep.nc"
-    assert _sweep(out, cluster.address) == 0
+    assert _sweep(out, loopback_dask.address) == 0
     err = capsys.readouterr().err
     assert "[6/6]" in err and "6 complete" in err
     with xr.open_dataset(out) as ds:
@@ -90,20 +83,20 @@ def test_grid_equals_the_six_runs_one_by_one(cluster: LoopbackCluster, tmp_path:
             assert std == float(np.std(alone["heave"].values))
 
 
-def test_a_second_run_skips_completed_cases(cluster: LoopbackCluster, tmp_path: Path, capsys):
+def test_a_second_run_skips_completed_cases(loopback_dask: LoopbackCluster, tmp_path: Path, capsys):
     out = tmp_path / "sweep.nc"
-    assert _sweep(out, cluster.address) == 0
+    assert _sweep(out, loopback_dask.address) == 0
     files = sorted((tmp_path / "sweep.nc.d").glob("case-*.nc"))
     assert len(files) == 6
     stamps = {f: f.stat().st_mtime_ns for f in files}
     capsys.readouterr()
-    assert _sweep(out, cluster.address) == 0
+    assert _sweep(out, loopback_dask.address) == 0
     err = capsys.readouterr().err
     assert err.count("(done before)") == 6
     assert {f: f.stat().st_mtime_ns for f in files} == stamps  # nothing ran again
     files[0].unlink()
     files[3].unlink()
-    assert _sweep(out, cluster.address) == 0
+    assert _sweep(out, loopback_dask.address) == 0
     err = capsys.readouterr().err
     assert err.count("(done before)") == 4
     assert err.count("(31 steps,") == 2  # the two missing cases ran again
@@ -112,7 +105,7 @@ def test_a_second_run_skips_completed_cases(cluster: LoopbackCluster, tmp_path: 
         assert np.isfinite(ds["heave"].values).all()
 
 
-def test_a_failed_case_is_recorded_and_the_others_go_on(cluster: LoopbackCluster,
+def test_a_failed_case_is_recorded_and_the_others_go_on(loopback_dask: LoopbackCluster,
                                                         tmp_path: Path):
     # a design table; its second row asks the initial statics for a tolerance below
     # round-off in two iterations: a valid case whose run fails at start-up (on the worker)
@@ -121,7 +114,8 @@ def test_a_failed_case_is_recorded_and_the_others_go_on(cluster: LoopbackCluster
                      "1e-10,100\n1e-16,2\n")
     seen = []
     ds = tetherdyn.sweep(CASE, design=table, output=tmp_path / "s.nc", duration=1.98,
-                         scheduler=cluster.address, on_progress=lambda p, o: seen.append(o))
+                         scheduler=loopback_dask.address,
+                         on_progress=lambda p, o: seen.append(o))
     with ds:
         assert ds["case_status"].dims == ("case",)
         assert list(ds["solver.statics.max_iterations"].values) == [100, 2]

@@ -37,6 +37,8 @@ COMMANDS: dict[str, tuple[str, str]] = {
                    "goes."),
     "sweep": ("sweep", "Run CASE for every combination of varied values on Dask, stacked into "
                        "one file."),
+    "calibrate": ("calibrate", "Fit coefficients of CASE to a measured record by least "
+                               "squares, its runs on Dask."),
     "plot": ("plot", "Write time histories, line-shape snapshots and response spectra of RESULT "
                      "(PNG)."),
     "export": ("export", "Write RESULT for other programs: VTK files for ParaView, MoorDyn-style "
