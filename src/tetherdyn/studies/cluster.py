@@ -2,7 +2,9 @@
 
 By default a ``dask.distributed.LocalCluster`` sized to the machine: one single-threaded worker
 process per core this process may use (the Numba kernels hold the GIL, so processes, not
-threads, run cases side by side), no dashboard. With ``scheduler="tcp://host:port"`` the study
+threads, run cases side by side), its scheduler's HTTP server (the dashboard, when bokeh is
+installed) on a free port, so that two studies, or another cluster on the default port 8787,
+do not collide. With ``scheduler="tcp://host:port"`` the study
 connects to a running ``dask scheduler`` and uses its workers, which must be able to import
 the same tetherdyn version (the tasks, :mod:`tetherdyn.studies.tasks`, send the case and return
 the results, so the workers need no shared file system). A ``Client`` given by the caller is
@@ -82,7 +84,7 @@ def dask_client(scheduler: str | None = None, *, client: Any = None,
         raise CaseError([f"--workers: {n}: give at least one worker"])
     try:
         cluster = distributed.LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                                           dashboard_address=None)
+                                           dashboard_address=":0")
     except (OSError, RuntimeError, TimeoutError) as exc:  # pragma: no cover - the machine's
         raise CaseError([f"cannot start a local Dask cluster: {exc}"]) from None
     with cluster, distributed.Client(cluster, set_as_default=False) as c:

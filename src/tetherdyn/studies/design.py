@@ -6,8 +6,9 @@ as the case file reads them (YAML 1.2 scalars: ``2.5`` and ``21`` are numbers, `
 ``wheeler`` are text that the schema reads with its units), so ``environment.waves.height=2
 ft,2.5 ft`` means what ``height: 2 ft`` means in the file; a bare number is in the case's unit
 system. ``KEY=START:STOP:COUNT`` is ``COUNT`` evenly spaced values from ``START`` to ``STOP``
-(``1 ft:3 ft:5``; one unit for both ends, or none). A design table (:func:`read_table`: CSV with
-the keys as header, or YAML, a list of mappings) is one factor of dimension ``case`` whose
+(``1 ft:3 ft:5``; one unit for both ends, or none; each value rounded to 12 significant
+digits). A design table (:func:`read_table`: CSV with the keys as header, or YAML, a list of
+mappings) is one factor of dimension ``case`` whose
 levels set several keys at once (non-grid designs: Latin hypercubes, measured sea states).
 The study is the cross product of its factors (:class:`Design`), in C order: the last factor
 varies fastest.
@@ -185,7 +186,9 @@ def _range(key: str, text: str, option: str) -> tuple[list[Any], list[str]]:
         x = a if count == 1 else a + (b - a) * i / (count - 1)
         if i == count - 1 and count > 1:
             x = b  # the end exactly as written
-        number: Any = int(round(x)) if whole else x
+        # 12 significant digits: the value as written (-0.2, not -0.19999999999999996), the
+        # same case as a file holding it
+        number: Any = int(round(x)) if whole else float(f"{x:.12g}")
         values.append(f"{number!r} {unit}" if unit else number)
         given.append(f"{number:.12g} {unit}".rstrip())
     return values, given
