@@ -97,7 +97,16 @@ from tetherdyn.cable.events import (
     line_event,
 )
 from tetherdyn.cable.lumped import lumped_step
-from tetherdyn.cable.rhs import BED_NODAL, I_BED, I_SCHEME, P_LREF, P_TREF, P_TSLACK, set_predictors
+from tetherdyn.cable.rhs import (
+    BED_NODAL,
+    H_RM,
+    I_BED,
+    I_SCHEME,
+    P_LREF,
+    P_TREF,
+    P_TSLACK,
+    set_predictors,
+)
 from tetherdyn.cable.shooting import (
     TENSION_TRUST,
     assemble,
@@ -329,6 +338,19 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
 
 
 @njit
+def _swap_last_level(hist):
+    """Swap every point's committed position ``hist[:, 0:3]`` with the level before it
+    (``H_RM``): after a committed step, the nodal contact's damping share
+    (:func:`~tetherdyn.cable.rhs.last_damping_share`) reads the last time level's position
+    there, and :func:`end_stiffness` must assemble the equations the step was solved with."""
+    for e in range(hist.shape[0]):
+        for c in range(3):
+            x = hist[e, c]
+            hist[e, c] = hist[e, H_RM + c]
+            hist[e, H_RM + c] = x
+
+
+@njit
 def end_stiffness(props, env, state, work, t_new, dt, alpha, status, bc0, val0, bc1, val1,
                   kout):
     """Step stiffness of the terminal end after :func:`line_step`: kout (3, 3) [N/m].
@@ -356,8 +378,13 @@ def end_stiffness(props, env, state, work, t_new, dt, alpha, status, bc0, val0, 
         adt, gam = step_constants(props.ip[I_SCHEME], dt, alpha)
     a, f, key = work.band, work.resid, work.jac_key
     key[0] = 0.0
+    nodal = props.ip[I_BED] == BED_NODAL
+    if nodal:
+        _swap_last_level(hist)
     merit = assemble(props, env, hist, 1, adt, gam, t_new, bc0, val0, bc1, val1, y, f, a, True,
                      work)
+    if nodal:
+        _swap_last_level(hist)
     if not math.isfinite(merit):
         return False
     rp = props.rp

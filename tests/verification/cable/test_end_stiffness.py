@@ -44,13 +44,7 @@ def _stepper(scheme: str, dt: float, contact: str = "distributed"):
     return pl, envk, solve
 
 
-@pytest.mark.parametrize("contact", [
-    "distributed",
-    pytest.param("nodal", marks=pytest.mark.xfail(strict=True, reason=(
-        "open: with the nodal seabed contact the step stiffness differs from the finite "
-        "differences by 4.0e-4 of the largest entry whatever the difference step (1e-3 to "
-        "1e-5 m): a term of the nodal contact is missing from the step's Jacobian"))),
-])
+@pytest.mark.parametrize("contact", ["distributed", "nodal"])
 @pytest.mark.parametrize("scheme", ["newmark", "bdf2"])
 def test_step_stiffness_matches_finite_differences(scheme, contact):
     dt = 0.2
