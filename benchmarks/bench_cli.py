@@ -3,16 +3,16 @@
 Each command runs as a whole process (``python -m tetherdyn.cli.main ...``, what the
 ``tetherdyn`` script runs; output thrown away), once to warm the disk caches and the caches of
 compiled kernels and unit definitions, then ``--runs`` times; the table gives the median,
-minimum and maximum wall time [s] and which of Numba, SciPy, pint, pydantic and NumPy the
-process imported (read from ``sys.modules`` at exit, in one more run). ``--against DIR``
-runs each command of this tree and of the source tree ``DIR`` in turn (``DIR`` first on
-``PYTHONPATH``, e.g. an export of an older commit: ``git archive <commit> src | tar -x -C
-/tmp/old``) and adds their median times and the median of their ratios run by run, which
-holds when the machine's load drifts.
+minimum and maximum wall time [s], the median CPU time (user + system, which a busy machine
+inflates less) and which of Numba, SciPy, pint, pydantic and NumPy the process imported (read
+from ``sys.modules`` at exit, in one more run). ``--against DIR`` runs each command of this
+tree and of the source tree ``DIR`` in turn (``DIR`` first on ``PYTHONPATH``, e.g. an export
+of an older commit: ``git archive <commit> src | tar -x -C /tmp/old``) and adds their median
+times and the median of their ratios run by run, which holds when the machine's load drifts.
 
 The commands are those a user types before any simulation: ``--help``, ``--version``,
-``schema`` and ``check`` of two bundled cases (a stream-function wave, whose check solves the
-wave, and the three-leg buoy in a JONSWAP sea).
+``schema`` and ``check`` of two bundled cases (a stream-function wave, whose solution the check
+reads from the user cache after the first run, and the three-leg buoy in a JONSWAP sea).
 """
 
 from __future__ import annotations
@@ -51,26 +51,32 @@ def _env(src: str | None) -> dict[str, str]:
     return env
 
 
-def _once(args: list[str], env: dict[str, str]) -> float:
-    """Wall time [s] of one run of ``tetherdyn ARGS``."""
+def _once(args: list[str], env: dict[str, str]) -> tuple[float, float]:
+    """Wall and CPU time (user + system) [s] of one run of ``tetherdyn ARGS``."""
+    c0 = os.times()
     t0 = time.perf_counter()
     subprocess.run([sys.executable, "-m", "tetherdyn.cli.main", *args], env=env,
                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
-    return time.perf_counter() - t0
+    wall = time.perf_counter() - t0
+    c1 = os.times()
+    return wall, (c1.children_user - c0.children_user) + (c1.children_system
+                                                          - c0.children_system)
 
 
 def wall_times(args: list[str], runs: int, srcs: list[str | None]
-               ) -> list[list[float]]:
-    """Wall times [s] of ``runs`` runs of ``tetherdyn ARGS`` from each source tree (``None``:
-    the installed one), the trees in turn, after one warm-up run of each."""
+               ) -> tuple[list[list[float]], list[list[float]]]:
+    """Wall and CPU times [s] of ``runs`` runs of ``tetherdyn ARGS`` from each source tree
+    (``None``: the installed one), the trees in turn, after one warm-up run of each."""
     envs = [_env(src) for src in srcs]
-    out: list[list[float]] = [[] for _ in srcs]
+    walls: list[list[float]] = [[] for _ in srcs]
+    cpus: list[list[float]] = [[] for _ in srcs]
     for i in range(runs + 1):
         for k, env in enumerate(envs):
-            t = _once(args, env)
+            wall, cpu = _once(args, env)
             if i:
-                out[k].append(t)
-    return out
+                walls[k].append(wall)
+                cpus[k].append(cpu)
+    return walls, cpus
 
 
 def loaded(args: list[str], src: str | None) -> str:
@@ -90,24 +96,25 @@ def main() -> None:
     print(f"python {sys.version.split()[0]}, {os.cpu_count()} CPUs; "
           f"{ns.runs} runs after a warm-up; wall seconds"
           + (f"; B: {ns.against}" if ns.against else ""))
-    head = f"| {'command':48s} | median |   min |   max | imports |"
-    rule = f"|{'-' * 50}|-------:|------:|------:|---------|"
+    head = f"| {'command':48s} | median |   min |   max |   CPU | imports |"
+    rule = f"|{'-' * 50}|-------:|------:|------:|------:|---------|"
     if ns.against:
-        head += " B median | A/B median | B imports |"
-        rule += "---------:|-----------:|-----------|"
+        head += " B median | B CPU | A/B median | B imports |"
+        rule += "---------:|------:|-----------:|-----------|"
     print(head)
     print(rule)
     for label, args in COMMANDS:
-        t = wall_times(args, ns.runs, srcs)
-        a = t[0]
+        walls, cpus = wall_times(args, ns.runs, srcs)
+        a = walls[0]
         row = (f"| {label:48s} | {statistics.median(a):6.3f} | {min(a):5.3f} | {max(a):5.3f} "
-               f"| {loaded(args, None)} |")
+               f"| {statistics.median(cpus[0]):5.2f} | {loaded(args, None)} |")
         if ns.against:
-            b = t[1]
+            b = walls[1]
             ratio = statistics.median(x / y for x, y in zip(a, b, strict=True))
-            row += (f" {statistics.median(b):8.3f} | {ratio:10.3f} "
-                    f"| {loaded(args, ns.against)} |")
+            row += (f" {statistics.median(b):8.3f} | {statistics.median(cpus[1]):5.2f} "
+                    f"| {ratio:10.3f} | {loaded(args, ns.against)} |")
         print(row, flush=True)
+    print(f"load average at the end: {os.getloadavg()[0]:.2f}")
 
 
 if __name__ == "__main__":
