@@ -54,6 +54,33 @@ def test_a_command_imports_its_own_module_only():
     assert not _top(mods) & {"numpy", "numba", "scipy", "pint"}  # the schema ships as data
 
 
+#: Runs ``tetherdyn ARGS`` and prints the kernels whose compiled code it loaded and the modules
+#: it imported (JSON).
+_KERNELS_PROBE = """\
+import gc, json, sys
+from tetherdyn.cli.main import main
+code = main(sys.argv[1:])
+from tetherdyn._jit import KernelDispatcher
+loaded = sorted(f"{d.py_func.__module__}.{d.py_func.__name__}" for d in gc.get_objects()
+                if isinstance(d, KernelDispatcher) and d.signatures)
+print(json.dumps({"loaded": loaded, "modules": sorted(sys.modules)}), file=sys.stderr)
+"""
+
+
+@pytest.mark.parametrize("case", ["osu_sphere_test5", "three_leg_buoy_jonswap_current",
+                                  "two_leg_disc_0deg"])
+def test_check_loads_no_compiled_code(case: str):
+    # the first compiled call of a process costs Numba's set-up, 0.5-1 s with the SciPy it
+    # imports: a check makes its few scalar kernel calls as Python (the same code), and
+    # imports scipy.optimize only where a draft is solved
+    p = subprocess.run([sys.executable, "-c", _KERNELS_PROBE, "check", case, "-q"],
+                       capture_output=True, text=True, timeout=300, check=False)
+    assert p.returncode == 0, p.stderr
+    seen = json.loads(p.stderr.strip().splitlines()[-1])
+    assert seen["loaded"] == []
+    assert "scipy.optimize" not in seen["modules"]
+
+
 @pytest.mark.parametrize("name", list(COMMANDS))
 def test_listed_help_is_the_commands_docstring(name: str):
     # `tetherdyn --help` lists COMMANDS' text without importing the modules: it must be the

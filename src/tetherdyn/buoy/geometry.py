@@ -48,7 +48,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.optimize import brentq
 
 from tetherdyn._jit import njit
 from tetherdyn.enums import BuoyShape
@@ -221,6 +220,8 @@ def draft_for_displacement(shape, volume: float, rtol: float = 1e-12) -> float:
     InputError
         If the volume is negative or exceeds the hull's total volume.
     """
+    from scipy.optimize import brentq  # 0.3-0.7 s to import: only where a draft is solved
+
     kind, sr, prof = shape.pack()
     vtot = float(cumulative(kind, sr, prof, sr[2])[0])
     if not (0.0 <= volume <= vtot):
