@@ -128,6 +128,20 @@ def test_a_failed_case_is_recorded_and_the_others_go_on(loopback_dask: LoopbackC
     assert sorted(o.status for o in seen if o is not None) == ["complete", "failed"]
 
 
+def _warm(client, addresses) -> None:
+    """Run one step of the case on each worker, so that the sweep's cases find the compiled
+    kernels loaded (a cold Numba cache compiles for minutes, on each worker at once)."""
+    from tetherdyn.studies.tasks import CaseJob, run_case
+
+    path = example_path(CASE)
+    job = CaseJob(data=read_case_data(path), source=str(path), duration=0.066)
+    futures = [client.submit(run_case, job, workers=[a], allow_other_workers=False, pure=False)
+               for a in addresses]
+    assert all(f.result()["status"] == "complete" for f in futures)
+    for f in futures:
+        f.release()
+
+
 @pytest.mark.slow
 def test_a_worker_killed_mid_sweep_loses_no_completed_case(tmp_path: Path):
     from distributed import Client
@@ -136,14 +150,18 @@ def test_a_worker_killed_mid_sweep_loses_no_completed_case(tmp_path: Path):
     try:
         out = tmp_path / "sweep.nc"
         folder = tmp_path / "sweep.nc.d"
-        # 120 steps a case (about a second each), so the kill lands while one runs
-        proc = subprocess.Popen(
-            [sys.executable, "-m", "tetherdyn", "sweep", CASE, *VARY, "--duration", "7.92 s",
-             "-o", str(out), "--scheduler", c.address], stderr=subprocess.PIPE, text=True)
-        victim = next(a for a, n in worker_names(c.address).items() if n == "w1")
-        before: dict[Path, bytes] = {}
+        names = worker_names(c.address)
+        victim = next(a for a, n in names.items() if n == "w1")
+        log = tmp_path / "sweep.log"
         with Client(c.address, timeout=30) as client:
-            deadline = time.monotonic() + 120
+            _warm(client, list(names))
+            # 120 steps a case (about a second each), so the kill lands while one runs
+            with log.open("w") as err_file:
+                proc = subprocess.Popen(
+                    [sys.executable, "-m", "tetherdyn", "sweep", CASE, *VARY, "--duration",
+                     "7.92 s", "-o", str(out), "--scheduler", c.address], stderr=err_file)
+            before: dict[Path, bytes] = {}
+            deadline = time.monotonic() + 300
             while time.monotonic() < deadline and proc.poll() is None:
                 done = sorted(folder.glob("case-*.nc")) if folder.is_dir() else []
                 if done and client.processing().get(victim):
@@ -151,9 +169,14 @@ def test_a_worker_killed_mid_sweep_loses_no_completed_case(tmp_path: Path):
                     c.kill("w1")
                     break
                 time.sleep(0.02)
-        assert before, "the sweep ended before a worker could be killed mid-sweep"
+        if not before:
+            proc.kill()
+            proc.wait()
+            pytest.fail("the sweep ended before a worker could be killed mid-sweep: "
+                        f"{log.read_text()}")
         assert len(before) < 6
-        _, err = proc.communicate(timeout=180)
+        proc.wait(timeout=300)
+        err = log.read_text()
         assert proc.returncode == 0, err
         with xr.open_dataset(out) as ds:
             assert (ds["case_status"].values == "complete").all(), err
