@@ -257,7 +257,7 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
     nodal = props.ip[I_BED] == BED_NODAL
     if nodal:
         set_contact_modes(props, ynode, yprev, work.contact_mode)
-        set_support(props, hist, ynode, work.contact_mode, 1)
+        set_support(props, hist, _last_level(hist, work.node_scratch), work.contact_mode, 1)
     _start_guess(props, env, hist, adt, gam, t_new, bc0, val0, bc1, val1, ynode, yprev, y, work,
                  tol)
     y_start[:, :] = y
@@ -335,6 +335,20 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
             yprev[k, c] = ynode[k, c]
     record_nodes(props, env, hist, 1, adt, gam, t_new, y, ynode, work, 1)
     return status, its, res
+
+
+@njit
+def _last_level(hist, out):
+    """The substep nodes' positions at the last time level, from the history's node rows
+    ``2 S + k``, into ``out`` (S+1, 6) [m]; returns it. Why not ``state.ynode``: a coupled
+    buoy-line iteration restarts a step from its last iterate there (the history is restored),
+    and a seabed support taken from the iterate would change between the iterations, in steps,
+    and the iteration would not converge."""
+    ns = out.shape[0] - 1
+    for k in range(ns + 1):
+        for c in range(3):
+            out[k, c] = hist[2 * ns + k, c]
+    return out
 
 
 @njit

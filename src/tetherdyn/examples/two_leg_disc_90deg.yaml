@@ -60,10 +60,6 @@ environment:
     stiffness: 100             # lbf/ft^2 per ft of line (ASSUMED): a leg rests 0.07 ft deep
     damping: 100               # lbf s/ft^2 (ASSUMED), dynamics only
     friction: 0.0              # ASSUMED: no seabed friction
-    # The distributed contact: on this soft bed its boundary layers sqrt(T/k) (about 1.7 ft) are
-    # cheap to resolve, and with the nodal contact (the default without friction) the buoy-line
-    # iteration of 10-19 of the 200 steps at 45 and 90 deg did not converge (docs/examples.md).
-    contact: distributed
 
 buoy:
   mass: 25.84                  # slug (table 5.1)
