@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="package")
 def loopback_dask(tmp_path_factory: pytest.TempPathFactory):
     """A ``dask scheduler`` and two ``dask worker`` processes on loopback
     (:func:`tests._peers.dask_cluster.start_cluster`), shared by the study tests that leave it
