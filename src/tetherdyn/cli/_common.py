@@ -7,7 +7,7 @@ the functions that use it, so that ``tetherdyn --help`` loads none of it.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
@@ -19,6 +19,14 @@ if TYPE_CHECKING:  # pragma: no cover
 EXIT_INPUT = 2
 
 CASE_HELP = "Case file (YAML), or the name of a bundled example (see `tetherdyn example list`)."
+
+#: ``--scheduler`` of the commands that run on Dask (``sweep``, ``calibrate``).
+SchedulerOption = Annotated[str | None, typer.Option(
+    "--scheduler", help="Address of a running Dask scheduler (tcp://host:port); default "
+                        "a local cluster.")]
+#: ``--workers`` of the commands that run on Dask (``sweep``, ``calibrate``).
+WorkersOption = Annotated[int | None, typer.Option(
+    "--workers", help="Worker processes of the local cluster (default: one per core).")]
 
 
 def load(case: str) -> Case:

@@ -23,7 +23,7 @@ from typing import Annotated, Any
 
 import typer
 
-from tetherdyn.cli._common import CASE_HELP, echo_err
+from tetherdyn.cli._common import CASE_HELP, SchedulerOption, WorkersOption, echo_err
 
 EXIT_OK, EXIT_FAILED, EXIT_NOT_CONVERGED = 0, 1, 3
 #: Exit code -> meaning.
@@ -102,12 +102,8 @@ def calibrate(
     figure: Annotated[Path | None, typer.Option(
         "--figure", help="Figure of measured against simulated (PNG); default beside -o.")]
     = None,
-    scheduler: Annotated[str | None, typer.Option(
-        "--scheduler", help="Address of a running Dask scheduler (tcp://host:port); default "
-                            "a local cluster.")] = None,
-    workers: Annotated[int | None, typer.Option(
-        "--workers", help="Worker processes of the local cluster (default: one per "
-                          "core).")] = None,
+    scheduler: SchedulerOption = None,
+    workers: WorkersOption = None,
     max_evaluations: Annotated[int, typer.Option(
         "--max-evaluations", help="Most objective evaluations (each runs the point and its "
                                   "finite-difference neighbours).")] = 30,

@@ -25,7 +25,13 @@ from typing import Annotated, Any
 
 import typer
 
-from tetherdyn.cli._common import CASE_HELP, echo_err, quantity_option
+from tetherdyn.cli._common import (
+    CASE_HELP,
+    SchedulerOption,
+    WorkersOption,
+    echo_err,
+    quantity_option,
+)
 
 EXIT_OK, EXIT_FAILED, EXIT_UNCONVERGED = 0, 1, 3
 #: Exit code -> meaning.
@@ -91,12 +97,8 @@ def sweep(
     duration: Annotated[str | None, typer.Option(
         help="Simulated time of every case, overriding solver.duration (case units or "
              "'10 s').")] = None,
-    scheduler: Annotated[str | None, typer.Option(
-        "--scheduler", help="Address of a running Dask scheduler (tcp://host:port); default "
-                            "a local cluster.")] = None,
-    workers: Annotated[int | None, typer.Option(
-        "--workers", help="Worker processes of the local cluster (default: one per "
-                          "core).")] = None,
+    scheduler: SchedulerOption = None,
+    workers: WorkersOption = None,
     stats_from: Annotated[str | None, typer.Option(
         "--stats-from", help="Start of the summary statistics' window (e.g. '30 s' to leave "
                              "out the wave ramp); default the whole run.")] = None,
