@@ -132,5 +132,5 @@ def test_nodal_contact_statics_vs_moorpy(name) -> None:
     # 13), in statics of an interval refined 16 times; what remains is that and the foundation's
     # penetration w/k: measured 4.6e-5 to 6.7e-5 of T_F on the
     # chains. 2e-4 of T_F leaves room and fails without the
-    # touchdown's refinement (0.03-0.09 %) or the support of the grounded line (2-17 %)
+    # touchdown's refinement (0.01-0.09 %) or the support of the grounded line (0.4-8.5 %)
     np.testing.assert_allclose(got, ref_v, rtol=0.0, atol=2e-4 * t_f)
