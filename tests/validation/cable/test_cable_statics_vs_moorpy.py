@@ -130,7 +130,7 @@ def test_nodal_contact_statics_vs_moorpy(name) -> None:
     got = _di_end_forces(case, 3e5, contact="nodal")
     # the nodal contact places the touchdown at a substep node (docs/theory/cable.md section
     # 13), in statics of an interval refined 16 times; what remains is that and the foundation's
-    # penetration w/k: measured 4.6e-5 to 6.7e-5 of T_F on the
-    # chains. 2e-4 of T_F leaves room and fails without the
-    # touchdown's refinement (0.01-0.09 %) or the support of the grounded line (0.4-8.5 %)
+    # penetration w/k: measured 4.6e-5 to 6.7e-5 of T_F on the chains. 2e-4 of T_F leaves
+    # room and fails without the support of the grounded line (0.4-8.5 %) and, on chain-near
+    # and chain-mid, without the touchdown's refinement (0.06-0.09 %; chain-tight 0.01 %)
     np.testing.assert_allclose(got, ref_v, rtol=0.0, atol=2e-4 * t_f)
