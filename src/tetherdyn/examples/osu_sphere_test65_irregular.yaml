@@ -62,14 +62,17 @@ buoy:
 
 line_types:
   rubber_tube:                 # 5/16 in surgical rubber tube (table 4.2)
-    diameter: 0.013            # ft
+    diameter: 0.013            # ft (table 4.2, sphere); table 4.2 cross-section 4.88e-5 ft^2
+                               #   is not used (ASSUMED the rubber wall's, which the tension law
+                               #   already accounts for; see osu_sphere_test5.yaml)
     weight_per_length: 0.00072 # lbf/ft, unit buoyant weight (table 4.2)
     mass_per_length: 2.87e-4   # slug/ft, ASSUMED: w/g + rho pi d^2/4 (the water inside moves
                                #   with the tube)
-    cdn: 1.2
-    cdt: 0.03
+    cdn: 1.2                   # table 4.2
+    cdt: 0.03                  # table 4.2
     can: 1.0                   # table 4.2: C_A
-    cat: 0.0
+    cat: 0.0                   # ASSUMED: no tangential added mass (the thesis's cable model has
+                               #   only the normal one; table 4.2 gives one C_A)
     law:                       # ASSUMED coefficients (thesis fig. 4.2, recalibrated): T in lbf
       kind: polynomial
       coefficients: [3.15, -0.6, 0.1]   # T = 3.15 e - 0.6 e^2 + 0.1 e^3 lbf; 6.79 lbf at e = 3.02
@@ -78,7 +81,7 @@ line_types:
 lines:
   - name: tether
     line_type: rubber_tube
-    length: 2.42 ft            # unstretched (table 4.2)
+    length: 2.42 ft            # unstretched (table 4.2; section 4.1 says 2.41 ft)
     n_points: 31               # table 4.2: 31 integration points for the sphere
     start:
       kind: anchor
@@ -90,11 +93,17 @@ lines:
 solver:                        # table 4.2 and thesis 4.2.1
   time_step: 0.033 s           # thesis 4.2.1: 0.033 s for the irregular cases
   duration: 165 s              # thesis: 165 s runs, last 99 s compared
-  substeps: 50
-  alpha: 0.5
-  tolerance: 0.001
-  max_iterations: 50
-  formulation: large_angle     # thesis 4.2.2
+  substeps: 50                 # table 4.2: 50 small steps for the sphere
+  alpha: 0.5                   # table 4.2: integration control
+  tolerance: 0.001             # table 4.2
+  max_iterations: 50           # table 4.2
+  formulation: large_angle     # thesis 4.7: irregular cases with the large-angle formulation
+  force_interpolation: auto    # ASSUMED: tetherdyn's default (`tangent` for this light tether,
+                               #   docs/theory/coupling.md); the thesis interpolated the tension
+                               #   parabolically through the last three solutions (3.7)
+  # n_segments is not given: ASSUMED tetherdyn's multiple shooting, the segments chosen from the
+  #   tether's stiffness and the time step; the thesis shot once from end to end (n_segments: 1).
+  #   A converged step solves the same discretized problem either way.
 
 output:
   interval: 0.033 s

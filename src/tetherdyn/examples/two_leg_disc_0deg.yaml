@@ -22,9 +22,10 @@
 #   mid-depth, the moments of inertia of a uniform solid disc, and the fairleads on the keel,
 #   3.5 ft either side of the axis, facing the anchors.
 # - added mass: the thesis computed it (KBLDYN94, oblate-spheroid formulas, 4.2.3, zero frequency
-#   since the waves are long); here the non-dimensional coefficients of the NDBC-type OSU disc of
-#   table 4.2 (osu_disc_test59.yaml) are used, which are those formulas' values for a disc of
-#   similar proportions.
+#   since the waves are long); here the non-dimensional coefficients of the NDBC-type OSU disc
+#   are used: table 4.2's C_A11, C_A22, C_A33 (those formulas' values for a disc of similar
+#   proportions) and the coupled and rotational C_A62 = 0.1887, C_A66 = 0.1434 the thesis
+#   tuned for that disc (4.4.2, osu_disc_test60.yaml), not table 4.2's -0.579, 1.164.
 # - the legs' axial stiffness EA = 1.0e6 lbf (table 5.1 gives no tension-strain law): the static
 #   strain is then ~0.1 %, so the legs behave as nearly inextensible catenaries. Their mass per
 #   length is the buoyant weight plus the displaced water, w/g + rho pi d^2/4.
@@ -90,12 +91,12 @@ buoy:
   drag_axial: 0.5              # table 5.1
   drag_transverse: 0.5         # table 5.1
   added_mass:
-    source: user               # ASSUMED: the OSU disc's coefficients (table 4.2), see above
+    source: user               # ASSUMED: the OSU disc's coefficients, see the note above
     C_A11: 2.225               # axial (heave)
     C_A22: 0.291               # transverse
     C_A33: 0.291
-    C_A26: 0.1887              # coupled (thesis's C_A62)
-    C_A66: 0.1434              # rotational
+    C_A26: 0.1887              # coupled (thesis's C_A62): the OSU disc's TUNED value (4.4.2),
+    C_A66: 0.1434              #   not table 4.2's -0.579, 1.164; rotational, likewise
   hydrostatics: axial          # thesis: axial immersion plus waterplane moment
   initial_position: [0, 0, 0.14]   # ft, G; ASSUMED draft 0.86 ft (the static state is found
                                    #   from here, solver.initial_state: static)
@@ -106,10 +107,11 @@ line_types:
     diameter: 0.375            # ft (area 0.11 ft^2)
     weight_per_length: 6.856   # lbf/ft, unit buoyant weight
     mass_per_length: 0.4327    # slug/ft, ASSUMED: w/g + rho pi d^2/4 = 0.2129 + 0.2198
-    cdn: 1.2
-    cdt: 0.02
-    can: 1.0
-    cat: 0.0                   # as the thesis
+    cdn: 1.2                   # table 5.1
+    cdt: 0.02                  # table 5.1
+    can: 1.0                   # table 5.1: C_A
+    cat: 0.0                   # ASSUMED: no tangential added mass (the thesis's cable model has
+                               #   only the normal one; table 5.1 gives one C_A)
     law: {kind: elastic, ea: 1.0e6}   # lbf (ASSUMED, see above)
 
 lines:
@@ -143,6 +145,10 @@ solver:                        # table 5.1
   tolerance: 0.001
   max_iterations: 50
   formulation: large_angle     # thesis chapter 5 extends the large-angle algorithm
+  # force_interpolation: not given, `auto`: `consistent` here (see the note at the top), an
+  #   ASSUMED departure from the thesis's parabolic interpolation (3.7).
+  # n_segments is not given: ASSUMED tetherdyn's multiple shooting, the segments chosen from
+  #   the legs' stiffness and the time step; the thesis shot once from end to end.
 
 output:
   interval: 0.5 s
