@@ -319,11 +319,12 @@ def test_v2_chain_maps_onto_the_case_model():
     (ln,) = data["lines"]
     assert ln["n_points"] == 41  # NumSegs + 1 nodes
     assert ln["start"] == {"kind": "anchor", "position": [-220.0, 0.0, -100.0]}
-    assert ln["end"] == {"kind": "fixed", "position": [0.0, 0.0, -50.0]}
+    # the Coupled point 2: an end the host moves, named after the point's ID
+    assert ln["end"] == {"kind": "coupled", "point": "point2", "position": [0.0, 0.0, -50.0]}
     assert _has(conv.findings, "not supported: BA (internal damping) of line type chain: -1")
     assert _has(conv.findings, "ignored: options dtM = 0.0005", "threshIC = 1e-5")
     assert _has(conv.findings, "ignored: OUTPUTS FairTen1, AnchTen1")
-    assert _has(conv.findings, "note: point 2 (Coupled), coupled: fixed")
+    assert _has(conv.findings, "note: point 2 (Coupled), coupled: ends of kind coupled")
     case = validate_case(data)
     assert case.environment.seabed.friction == 0.0
 
@@ -463,10 +464,26 @@ def _roundtrip(conv_data: dict[str, Any], tmp_path: Path, stem: str) -> dict[str
     return deck_to_case(read_deck(path), base_dir=folder).data
 
 
+def _coupled_by_order(data: dict) -> dict:
+    """``data`` with its coupled points renamed c0, c1, ... in the order they first appear.
+
+    A deck's points are numbered, so a coupled point's name is its ID in the deck it was read
+    from (``point<ID>``), and the deck written numbers the points anew: which ends share a
+    coupled point is what a round trip keeps."""
+    names: dict[str, str] = {}
+    for ln in data["lines"]:
+        for which in ("start", "end"):
+            if ln[which]["kind"] == "coupled":
+                name = names.setdefault(ln[which]["point"], f"c{len(names)}")
+                ln[which] = {**ln[which], "point": name}
+    return data
+
+
 @pytest.mark.parametrize("path", [CHAIN_V2, RM3_V1])
 def test_deck_case_deck_case_gives_the_same_case(tmp_path, path):
     first = deck_to_case(read_deck(path)).data
-    second = _roundtrip(first, tmp_path, path.stem)
+    second = _coupled_by_order(_roundtrip(first, tmp_path, path.stem))
+    first = _coupled_by_order(first)
     second.pop("description")
     first.pop("description")
     _approx_equal(first, second)

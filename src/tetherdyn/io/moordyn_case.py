@@ -24,8 +24,9 @@ length, so ``stiffness = kBot d`` and ``damping = cBot d`` (one seabed serves al
 with several diameters the largest is used, and said). Defaults are MoorDyn-C's: g = 9.80665
 m/s^2, rho = 1025 kg/m^3, kBot = 3e6 Pa/m, cBot = 3e5 Pa s/m.
 
-Ends: a Fixed point is an ``anchor`` on the seabed, else ``fixed``; a Coupled point (and a
-point on a coupled or fixed body, or a rod end) is ``fixed`` at its initial position; a free
+Ends: a Fixed point is an ``anchor`` on the seabed, else ``fixed``; a Coupled point is a
+``coupled`` end named ``point<ID>`` (the host moves it through :class:`tetherdyn.Mooring`); a
+point on a coupled or fixed body, or a rod end, is ``fixed`` at its initial position; a free
 point at one line's end is a ``force`` end, its buoyancy less its weight; a free point joining
 lines is held ``fixed`` at its initial position (a case's lines do not join), said so. The
 deck's only free body becomes the buoy when it can (:mod:`tetherdyn.io.moordyn_body`), its
@@ -55,7 +56,8 @@ from tetherdyn.io.moordyn_deck import Line as DeckLine
 if TYPE_CHECKING:  # pragma: no cover
     from tetherdyn.model.case import Case
 
-__all__ = ["DeckConversion", "Finding", "deck_to_case", "load_deck_case"]
+__all__ = ["DeckConversion", "Finding", "coupled_point_name", "coupled_point_order",
+           "deck_to_case", "load_deck_case"]
 
 logger = logging.getLogger("tetherdyn.moordyn")
 
@@ -316,7 +318,8 @@ class _Ends(_FromDeck):
             label = f"{p.id} ({p.attachment})"
             if label not in self.coupled:
                 self.coupled.append(label)
-            return self.fixed(p.position)
+            return {"kind": "coupled", "point": coupled_point_name(p.id),
+                    "position": [float(x) for x in p.position]}
         if p.kind == "body":
             assert p.body is not None
             b = self.deck.body(p.body)
@@ -372,9 +375,9 @@ class _Ends(_FromDeck):
 
     def report_objects(self) -> None:
         if self.coupled:
-            self.add("note", f"{_plural('point', self.coupled)}, coupled: fixed at the "
-                             "initial position (the motion a coupling program gives a point is "
-                             "not part of a deck; give the end a motion, or a buoy, to move it)")
+            self.add("note", f"{_plural('point', self.coupled)}, coupled: ends of kind coupled "
+                             "(point<ID>), moved by a host program through tetherdyn.Mooring; "
+                             "statics and runs without a host hold them at the initial position")
         for b in self.deck.bodies:
             if b is self.buoy:
                 continue
@@ -402,6 +405,17 @@ class _Ends(_FromDeck):
         unused = [str(p.id) for p in self.deck.points if str(p.id) not in self.uses]
         if unused:
             self.add("ignored", f"{_plural('point', unused)}: attached to no line")
+
+
+def coupled_point_name(point_id: int) -> str:
+    """The name of the coupled point a deck's Coupled point ``point_id`` becomes."""
+    return f"point{point_id}"
+
+
+def coupled_point_order(deck: Deck) -> list[str]:
+    """The names (:func:`coupled_point_name`) of the deck's Coupled points in MoorDyn's order of
+    coupled degrees of freedom: the order of the POINTS section."""
+    return [coupled_point_name(p.id) for p in deck.points if p.kind in ("coupled", "turbine")]
 
 
 def deck_to_case(deck: Deck, base_dir: str | Path | None = None,

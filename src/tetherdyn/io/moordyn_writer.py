@@ -164,7 +164,8 @@ def case_to_deck(case: Case, curve_name: Callable[[str], str] | None = None) -> 
     """The lines of ``case`` as a MoorDyn v2 deck, and what it cannot hold.
 
     Line types, their lines, every end as its own point (anchors and fixed ends ``Fixed``;
-    moving ends and buoy ends ``Coupled`` at their t = 0 positions; a force end a ``Free``
+    coupled ends one ``Coupled`` point per coupled point; moving ends and buoy ends
+    ``Coupled`` at their t = 0 positions; a force end a ``Free``
     point whose mass or volume gives the vertical force), and the options WtrDpth, rho, g,
     kBot = stiffness / d, cBot = damping / d (d the largest diameter of the line types, as
     :func:`deck_to_case` reads them back) and FrictionCoefficient. ``curve_name(type)`` names
@@ -172,7 +173,13 @@ def case_to_deck(case: Case, curve_name: Callable[[str], str] | None = None) -> 
     """
     from tetherdyn.model.compile import compile_lines
     from tetherdyn.model.compile_lines import end_position0
-    from tetherdyn.model.lines import BuoyEnd, ForceEndSpec, SinusoidalEnd, TabulatedEnd
+    from tetherdyn.model.lines import (
+        BuoyEnd,
+        CoupledEnd,
+        ForceEndSpec,
+        SinusoidalEnd,
+        TabulatedEnd,
+    )
 
     name_of = curve_name or (lambda t: f"{_token(t)}_EA.dat")
     env = case.environment
@@ -194,6 +201,7 @@ def case_to_deck(case: Case, curve_name: Callable[[str], str] | None = None) -> 
     body = _buoy_body(case, findings)
     radius = 0.0 if case.buoy is None else 0.5 * getattr(case.buoy.shape, "diameter", 0.0)
     body_points: dict[str, str] = {}  # attachment point -> its point's ID
+    coupled_points: dict[str, str] = {}  # coupled point -> its point's ID
     points: list[Point] = []
     rows: list[DeckLine] = []
     moving: list[str] = []
@@ -212,7 +220,13 @@ def case_to_deck(case: Case, curve_name: Callable[[str], str] | None = None) -> 
             assert p0 is not None  # not a force end
             pos = (float(p0[0]), float(p0[1]), float(p0[2]))
             kind = "Fixed"
-            if isinstance(end, SinusoidalEnd | TabulatedEnd):
+            if isinstance(end, CoupledEnd):
+                if end.point in coupled_points:  # one point per coupled point
+                    ids[-1] = coupled_points[end.point]
+                    continue
+                coupled_points[end.point] = str(pid)
+                kind = "Coupled"
+            elif isinstance(end, SinusoidalEnd | TabulatedEnd):
                 kind = "Coupled"
                 moving.append(f"{spec.name} {which} ({end.kind})")
             elif isinstance(end, BuoyEnd) and body is not None:

@@ -3,7 +3,8 @@
 * the buoy compiles (:func:`tetherdyn.model.compile_buoy.build_buoy_spec`, with its added-mass
   coefficients resolved): centre of gravity inside the hull, attachment points on the hull,
   positive-definite inertia, the coefficients the added-mass source needs;
-* line names are unique;
+* line names are unique; the ends naming one coupled point (``kind: coupled``) are at one
+  position (:func:`coupled_point_problems`);
 * each line compiles (:func:`tetherdyn.model.compile_lines.compile_line`): its line type and
   buoy attachment point exist, its ends are on or above the seabed, it can reach between its
   ends (:func:`~tetherdyn.model.compile_lines.line_reach`), at least one end has a prescribed
@@ -86,6 +87,7 @@ from tetherdyn.model.environment import (
 from tetherdyn.model.lines import (
     AnchorEnd,
     BuoyEnd,
+    CoupledEnd,
     ElasticLawSpec,
     FixedEnd,
     ForceEndSpec,
@@ -209,7 +211,29 @@ def check_case(case: Case) -> list[Problem]:
             compiled[i] = compile_line(case, i)
         except InputError as exc:
             out.append(Problem("error", exc.field, format_input_error(exc)))
-    return out + plausibility_problems(case, compiled)
+    return out + coupled_point_problems(case) + plausibility_problems(case, compiled)
+
+
+def coupled_point_problems(case: Case) -> list[Problem]:
+    """An error for every ``kind: coupled`` end whose point another end names at another
+    position: the ends of one coupled point are one point (tolerance 1e-9 max(1, depth) m)."""
+    tol = 1e-9 * max(1.0, case.environment.depth)
+    first: dict[str, tuple[str, tuple[float, float, float]]] = {}
+    out = []
+    for i, line in enumerate(case.lines):
+        for which, end in (("start", line.start), ("end", line.end)):
+            if not isinstance(end, CoupledEnd):
+                continue
+            key, pos = f"lines[{i}].{which}", vector3(end.position)
+            if end.point not in first:
+                first[end.point] = (key, pos)
+            elif max(abs(a - b) for a, b in zip(pos, first[end.point][1], strict=True)) > tol:
+                k0, p0 = first[end.point]
+                out.append(_problem(
+                    "error", f"{key}.position", list(pos),
+                    f"the position of coupled point {end.point!r} as {k0}.position gives it, "
+                    f"{list(p0)}: ends naming one point are one point"))
+    return out
 
 
 def case_problems(case: Case) -> list[str]:
@@ -388,7 +412,7 @@ def _holds_up(case: Case, end: Any, length: float) -> tuple[bool, float]:
     """
     if isinstance(end, ForceEndSpec):
         return False, max(vector3(end.force)[2], 0.0)
-    if isinstance(end, AnchorEnd | FixedEnd):
+    if isinstance(end, AnchorEnd | FixedEnd | CoupledEnd):
         x, _, z = vector3(end.position)
     elif isinstance(end, SinusoidalEnd):
         x, _, z = vector3(end.center)

@@ -44,6 +44,7 @@ from tetherdyn.model.environment import (
 from tetherdyn.model.lines import (
     AnchorEnd,
     BuoyEnd,
+    CoupledEnd,
     ElasticLawSpec,
     ForceEndSpec,
     LineTypeSpec,
@@ -78,6 +79,34 @@ class BuoyAttachedEnd(ExternalEnd):
 
     attachment: int = 0
     point: str = ""
+
+
+@dataclass(frozen=True, eq=False)
+class CoupledPointEnd(ExternalEnd):
+    """A line end on a point the host moves (``kind: coupled``): an
+    :class:`~tetherdyn.cable.ExternalEnd` at the point's initial position, which records the
+    point's name (ends with one name are one point of :class:`tetherdyn.Mooring`).
+
+    Attributes
+    ----------
+    position : ndarray
+        Initial global position of the point [m], (3,).
+    point : str
+        Its name in the case file.
+    """
+
+    point: str = ""
+
+
+def coupled_point_names(case: Case) -> list[str]:
+    """Names of the case's coupled points (``kind: coupled`` ends), in the order they first
+    appear along ``lines`` (each line's start before its end)."""
+    names: list[str] = []
+    for spec in case.lines:
+        for end in (spec.start, spec.end):
+            if isinstance(end, CoupledEnd) and end.point not in names:
+                names.append(end.point)
+    return names
 
 
 class CompiledLine(NamedTuple):
@@ -165,6 +194,8 @@ def compile_end(spec: Any, case: Case, field: str) -> End:
             return ForceEnd(spec.force)
         if isinstance(spec, BuoyEnd):
             return _buoy_end(spec, case, field)
+        if isinstance(spec, CoupledEnd):
+            return CoupledPointEnd(spec.position, point=spec.point)
     except InputError as exc:
         if exc.field.startswith(f"{field}."):
             raise

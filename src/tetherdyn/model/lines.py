@@ -260,11 +260,31 @@ class BuoyEnd(Spec):
     point: str = Field(description="Name of the attachment point in buoy.attachment_points.")
 
 
+class CoupledEnd(Spec):
+    """End moved by a host program through the coupling API (``tetherdyn.Mooring``).
+
+    The host gives the point's position at every step and receives the force the lines exert
+    on it; ends that name the same ``point`` (the fairleads of lines meeting at one point of a
+    vessel) move together and their forces are summed. A MoorDyn deck's Coupled points read as
+    these ends. Statics and runs without a host (``tetherdyn statics``, ``run``) hold the end at
+    ``position``.
+    """
+
+    kind: Literal["coupled"]
+    point: str = Field(
+        description="Name of the coupled point; ends with the same name are one point (their "
+                    "positions must agree).")
+    position: Point3 = Field(description="Initial position (x, y, z), z up from the still-water "
+                                         "level: where statics and runs without a host hold "
+                                         "it.")
+
+
 EndSpec = Annotated[
-    AnchorEnd | FixedEnd | SinusoidalEnd | TabulatedEnd | ForceEndSpec | BuoyEnd,
+    AnchorEnd | FixedEnd | SinusoidalEnd | TabulatedEnd | ForceEndSpec | BuoyEnd | CoupledEnd,
     Field(discriminator="kind"),
 ]
-END_KINDS: tuple[str, ...] = ("anchor", "fixed", "sinusoidal", "tabulated", "force", "buoy")
+END_KINDS: tuple[str, ...] = ("anchor", "fixed", "sinusoidal", "tabulated", "force", "buoy",
+                              "coupled")
 
 
 class LineSpec(Spec):
@@ -286,7 +306,7 @@ def points_to_check(end: Any) -> list[tuple[str, tuple[float, float, float]]]:
     checks the whole motion: the point of a fixed end, both extremes of a sinusoid, every row of
     a table.
     """
-    if isinstance(end, AnchorEnd | FixedEnd):
+    if isinstance(end, AnchorEnd | FixedEnd | CoupledEnd):
         return [("position", vector3(end.position))]
     if isinstance(end, SinusoidalEnd):
         c = np.array(end.center, dtype=float)
@@ -301,6 +321,6 @@ def points_to_check(end: Any) -> list[tuple[str, tuple[float, float, float]]]:
     return []
 
 
-__all__ = ["AnchorEnd", "BuoyEnd", "ElasticLawSpec", "EndSpec", "FixedEnd", "ForceEndSpec",
-           "LineSpec", "LineTypeSpec", "PolynomialLawSpec", "SinusoidalEnd", "TableLawSpec",
-           "TabulatedEnd", "END_KINDS", "LAW_KINDS", "points_to_check"]
+__all__ = ["AnchorEnd", "BuoyEnd", "CoupledEnd", "ElasticLawSpec", "EndSpec", "FixedEnd",
+           "ForceEndSpec", "LineSpec", "LineTypeSpec", "PolynomialLawSpec", "SinusoidalEnd",
+           "TableLawSpec", "TabulatedEnd", "END_KINDS", "LAW_KINDS", "points_to_check"]
