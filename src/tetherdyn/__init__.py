@@ -10,6 +10,8 @@ Cases: :func:`load_case` (a case file or a bundled example's name -> :class:`Cas
 :func:`run` (the coupled run ``tetherdyn run`` makes -> :class:`CaseRun`, results as an
 :class:`xarray.Dataset`), :func:`resume` (the rest of an interrupted run, in its file),
 :func:`open_result` (a results file), :func:`example_names`.
+A host program's mooring: :class:`Mooring` (``from_file``, ``init``, ``step``: MoorDyn's
+Create/Init/Step; ``checkpoint``/``restore``, ``save``/``load``).
 Studies on Dask: :func:`sweep` (a parameter sweep, its results stacked along the varied keys
 in one :class:`xarray.Dataset`), :func:`calibrate` (coefficients fitted to a measured record,
 with confidence intervals, as an :class:`xarray.Dataset`).
@@ -42,6 +44,8 @@ _EXPORTS: dict[str, str] = {
     "CaseRun": "tetherdyn.io.runner",
     "example_names": "tetherdyn.io.case",
     "load_case": "tetherdyn.io.case",
+    # a mooring stepped by a host program
+    "Mooring": "tetherdyn.io.mooring",
     "open_result": "tetherdyn.io.netcdf",
     "resume": "tetherdyn.io.resume",
     "run": "tetherdyn.io.runner",
@@ -86,7 +90,7 @@ __all__ = [
     "__version__",
     "BuoyRun", "BuoySpec", "Case", "CaseError", "CaseRun", "ConvergenceError", "CoupledOptions",
     "CoupledRun", "CoupledSystem", "ElasticLaw", "FixedEnd", "ForceEnd", "InputError", "Leg",
-    "LineRun", "LineRunOptions", "LineSolverOptions", "LineStatics", "LineType",
+    "LineRun", "LineRunOptions", "LineSolverOptions", "LineStatics", "LineType", "Mooring",
     "PolynomialLaw", "Seabed", "SinusoidalMotion", "SmallAngleOptions", "TableLaw",
     "TabulatedMotion", "calibrate", "empty_env", "example_names", "load_case", "open_result",
     "resume", "run", "simulate_buoy", "simulate_coupled", "simulate_line", "solve_line_statics",
@@ -124,6 +128,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from tetherdyn.errors import ConvergenceError, InputError
     from tetherdyn.io.case import example_names, load_case
     from tetherdyn.io.errors import CaseError
+    from tetherdyn.io.mooring import Mooring
     from tetherdyn.io.netcdf import open_result
     from tetherdyn.io.resume import resume
     from tetherdyn.io.runner import CaseRun, run
