@@ -163,7 +163,8 @@ class StepStatus(IntEnum):
     OK = 0
     NON_FINITE = 1  # non-finite buoy state
     SINGULAR = 2  # singular buoy mass matrix
-    RUNAWAY = 3  # the buoy's rotation left the formulation's range (small-angle: |theta| bound)
+    RUNAWAY = 3  # runaway motion: the small-angle rotation bound, or motion faster than the
+    #              inputs can drive (tetherdyn.coupling.runaway)
 
 
 class Event(IntEnum):
@@ -186,6 +187,8 @@ class Event(IntEnum):
     LINE_LUMPED_STEP = 11
     COUPLING_STEP_RETRIED = 12  # small-angle: the step is retried from a fresh Jacobian
     BUOY_RUNAWAY = 13  # value: rotation magnitude |theta| [rad] that stopped the run
+    BUOY_SPEED_RUNAWAY = 14  # value: speed of G [m/s] beyond the run's bound (coupling.runaway)
+    BUOY_SPIN_RUNAWAY = 15  # value: angular speed [rad/s] beyond the run's bound
 
 
 def event_name(kind: int, line_run: bool = False) -> str:

@@ -84,6 +84,21 @@ def test_waves_bad_point_exits_2(capsys):
     assert "--at" in capsys.readouterr().err
 
 
+def test_waves_series_too_long_exits_2_before_allocating(capsys):
+    # 1e12 s at the default step is 1.3e13 samples (97 TiB): refused by name, not a MemoryError
+    assert main(["waves", "osu_sphere_test5", "--at", "0,0,-1", "--duration", "1e12 s"]) == 2
+    err = capsys.readouterr().err
+    assert "--duration" in err and "at most 1e+07" in err and "Traceback" not in err
+
+
+def test_waves_step_that_underflows_exits_2(capsys):
+    # 1e-400 is read as 0.0 by float(): the grammar refuses it with what was written
+    assert main(["waves", "osu_sphere_test5", "--at", "0,0,-1", "--duration", "10 s",
+                 "--dt", "1e-400 s"]) == 2
+    err = capsys.readouterr().err
+    assert "--dt" in err and "'1e-400" in err and "too small" in err
+
+
 def test_schema_is_valid_json_schema_and_accepts_examples(tmp_path: Path):
     out = tmp_path / "case.schema.json"
     assert main(["schema", "-o", str(out)]) == 0

@@ -23,3 +23,12 @@ def test_plot_writes_png_files(tmp_path: Path) -> None:
 
 def test_plot_missing_file_is_an_input_error(tmp_path: Path) -> None:
     assert main(["plot", str(tmp_path / "nope.nc")]) == 2
+
+
+def test_plot_of_a_file_that_is_not_netcdf_says_so(tmp_path: Path, capsys) -> None:
+    # a text file with a .nc name is not "being written": it is not a NetCDF file at all
+    f = tmp_path / "notes.nc"
+    f.write_text("results are in the other folder\n")
+    assert main(["plot", str(f)]) == 2
+    err = capsys.readouterr().err
+    assert "not a NetCDF file" in err and "being written" not in err

@@ -17,6 +17,7 @@ from typing import Any
 
 import numpy as np
 import pytest
+import yaml
 
 from tetherdyn.cli.main import main
 from tetherdyn.coupling.results import CoupledEvent
@@ -145,11 +146,14 @@ def test_exit_code_and_status_follow_the_loop(loop: Any, code: int, status: str 
         assert ds.attrs["status_message"].startswith("loop: ")
 
 
-def _variant(tmp_path: Path, old: str, new: str) -> Path:
-    text = example_path(CASE).read_text()
-    assert old in text
+def _variant(tmp_path: Path, solver: dict, line_length: str | None = None) -> Path:
+    """The bundled case with ``solver`` keys set (and its line's length)."""
+    data = yaml.safe_load(example_path(CASE).read_text())
+    data["solver"].update(solver)
+    if line_length is not None:
+        data["lines"][0]["length"] = line_length
     path = tmp_path / "variant.yaml"
-    path.write_text(text.replace(old, new))
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
     return path
 
 
@@ -169,9 +173,7 @@ def test_a_converged_run_is_complete_and_exits_0(tmp_path: Path, capsys) -> None
 
 def test_an_unconverged_run_says_so_and_exits_3(tmp_path: Path, capsys) -> None:
     # defect 5 on a real run: one buoy-line iteration at a tolerance no step can meet
-    case = _variant(tmp_path, "  max_iterations: 50\n",
-                    "  max_iterations: 50\n  coupling_tolerance: 1.0e-12\n"
-                    "  coupling_max_iterations: 1\n")
+    case = _variant(tmp_path, {"coupling_tolerance": 1.0e-12, "coupling_max_iterations": 1})
     out = tmp_path / "bad.nc"
     assert main(["run", str(case), "-o", str(out), "--duration", "0.198 s", *QUIET]) == 3
     err = capsys.readouterr().err
@@ -183,9 +185,7 @@ def test_an_unconverged_run_says_so_and_exits_3(tmp_path: Path, capsys) -> None:
 
 def test_a_slack_tether_at_statics_is_an_input_error(tmp_path: Path, capsys) -> None:
     # defect 3: a ConvergenceError traceback; the tether is longer than the water is deep
-    case = _variant(tmp_path, "  formulation: large_angle",
-                    "  formulation: large_angle\n  initial_state: as_given")
-    case.write_text(case.read_text().replace("length: 2.42 ft ", "length: 12.0 ft "))
+    case = _variant(tmp_path, {"initial_state": "as_given"}, line_length="12.0 ft")
     out = tmp_path / "slack.nc"
     assert main(["run", str(case), "-o", str(out), "--duration", "0.198 s", *QUIET]) == 2
     err = capsys.readouterr().err

@@ -141,6 +141,8 @@ ROWS = [
         "lines[0].length", "'9**9**9'", "expected a unit name, found '**'"),
     Row("power-tower-with-unit", lambda: sub("time_step: 0.066 s", "time_step: 9**9**9 s"),
         "solver.time_step", "'9**9**9 s'", "found '**'"),
+    Row("underflow-to-zero", lambda: sub("time_step: 0.066 s", "time_step: 1e-400 s"),
+        "solver.time_step", "'1e-400 s'", "too small for a double-precision number"),
     Row("alias-bomb", lambda: _bomb() + sub("[0, 0, -10.3]", "*l9"),
         "lol", "more than 100000 values once the aliases are expanded", "(line"),
     Row("100000-digit-number", lambda: sub("depth: 11.3", "depth: " + "9" * 100_000),

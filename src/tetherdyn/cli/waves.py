@@ -17,6 +17,9 @@ if TYPE_CHECKING:  # pragma: no cover
 
 #: Samples per characteristic wave period for the default time step.
 SAMPLES_PER_PERIOD = 40
+#: Most samples of a series (10^7: about 0.6 GB for its time, elevation, velocity and
+#: acceleration in float64).
+MAX_SAMPLES = 10**7
 
 
 def _period(case: Case) -> float | None:
@@ -109,6 +112,10 @@ def waves(
             else (period / SAMPLES_PER_PERIOD if period else 0.05))
     if not 0.0 < step <= t_end / 8.0:
         raise CaseError([f"--dt: {step:g} s: must be > 0 and at most duration/8"])
+    if t_end / step > MAX_SAMPLES:
+        raise CaseError([f"--duration: {t_end:g} s at --dt {step:g} s is {t_end / step:.3g} "
+                         f"samples; at most {MAX_SAMPLES:.0e} are written (a longer --dt or a "
+                         "shorter --duration)"])
     t = np.arange(0.0, t_end + 0.5 * step, step)
     series = sample_point(env, point, t)
     ramp = float(getattr(c.environment.waves, "ramp", 0.0))

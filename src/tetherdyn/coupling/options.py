@@ -24,6 +24,7 @@ from tetherdyn.cable.options import (
     check_integer,
     check_positive,
 )
+from tetherdyn.coupling.runaway import MARGIN
 from tetherdyn.errors import InputError
 from tetherdyn.integrate.schemes import scheme_code
 
@@ -81,6 +82,10 @@ class CouplingOptions:
     kept_events : int, optional
         Events the run's summary keeps at each end (the first and the last ``kept_events``),
         >= 0; the counts by kind are complete and each block's chunk holds all its events.
+    runaway_margin : float or None, optional
+        Factor (> 1) on the speed the run's inputs can drive beyond which the buoy's motion is
+        a runaway and the run stops (:mod:`tetherdyn.coupling.runaway`; default
+        :data:`~tetherdyn.coupling.runaway.MARGIN`, 10); ``None``: no check.
     """
 
     alpha: float = 0.5
@@ -92,6 +97,7 @@ class CouplingOptions:
     block_seconds: float = 2.0
     n_segments: int | None = None
     kept_events: int = KEPT_EVENTS
+    runaway_margin: float | None = MARGIN
 
     def __post_init__(self) -> None:
         check_alpha("alpha", self.alpha)
@@ -104,6 +110,11 @@ class CouplingOptions:
         check_positive("block_seconds", self.block_seconds)
         check_integer("n_segments", self.n_segments, 1, optional=True)
         check_integer("kept_events", self.kept_events, 0)
+        if self.runaway_margin is not None and not (
+                isinstance(self.runaway_margin, int | float)
+                and math.isfinite(self.runaway_margin) and self.runaway_margin > 1.0):
+            raise InputError("runaway_margin", self.runaway_margin,
+                             "a factor > 1, or None for no runaway check")
 
     @property
     def coupling_tolerance(self) -> float:

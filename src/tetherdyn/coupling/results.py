@@ -161,6 +161,21 @@ class CoupledRun:
         return np.linalg.norm(self.tension, axis=-1)
 
 
+#: Events that stop a run as a runaway: the small-angle rotation bound, and the speed and spin
+#: bounds of :mod:`tetherdyn.coupling.runaway` (whose events carry their own message).
+_RUNAWAY_KINDS = {event_name(Event.BUOY_RUNAWAY): _STATUS_TEXT[StepStatus.RUNAWAY],
+                  event_name(Event.BUOY_SPEED_RUNAWAY): "", event_name(Event.BUOY_SPIN_RUNAWAY): ""}
+
+
+def _runaway_text(events: list) -> str:
+    """What stopped a runaway run: the text of its (last) runaway event."""
+    for e in reversed(events):
+        text = _RUNAWAY_KINDS.get(e.kind)
+        if text is not None:
+            return text or f"{e.message} from t = {e.time:.6g} s"
+    return "runaway motion"
+
+
 def run_message(status: int, done: int, dt: float, n_bad: int, events: list, iteration: str,
                 n_retry: int = 0, counts: Mapping[str, int] | None = None) -> str:
     """The one-line summary of a coupled run (both formulations).
@@ -168,7 +183,7 @@ def run_message(status: int, done: int, dt: float, n_bad: int, events: list, ite
     Parameters
     ----------
     status : int
-        Kernel status: 0 completed, 1 non-finite buoy state, 2 singular mass matrix.
+        Kernel status: 0 completed, 1 non-finite buoy state, 2 singular mass matrix, 3 runaway.
     done : int
         Steps completed.
     dt : float
@@ -190,8 +205,10 @@ def run_message(status: int, done: int, dt: float, n_bad: int, events: list, ite
             tally[e.kind] = tally.get(e.kind, 0) + 1
         counts = tally
     msg = _STATUS_TEXT[StepStatus(status)]
+    if status == StepStatus.RUNAWAY:
+        msg = _runaway_text(events)
     if status != 0:
-        msg += f" after t = {done * dt:.6g} s"
+        msg += f", stopped after t = {done * dt:.6g} s"
     msg += (f"; {n_bad} of {done} steps accepted without convergence ({iteration} or a line "
             "solve)" if n_bad else f"; all {done} steps converged")
     if n_retry > n_bad:

@@ -60,7 +60,9 @@ from tetherdyn.coupling.results import (
     next_block_size,
     run_message,
 )
+from tetherdyn.coupling.runaway import RunawayBounds, first_runaway
 from tetherdyn.coupling.system import CoupledSystem
+from tetherdyn.enums import StepStatus
 from tetherdyn.errors import InputError
 from tetherdyn.kinematics.orientation import rotation_vectors_into, tait_bryan_into
 from tetherdyn.waves.field import PackedEnv, empty_env
@@ -244,6 +246,9 @@ class BlockLoop:
     checkpoint : callable or None
         ``checkpoint(rows)``: the run's :class:`KernelCheckpoint` once ``rows`` output rows are
         written, attached to every chunk (``None``: no checkpoints).
+    runaway : RunawayBounds or None
+        Speed and spin bounds checked on every block (:mod:`tetherdyn.coupling.runaway`;
+        ``None``: no check).
     """
 
     n_total: int
@@ -255,6 +260,7 @@ class BlockLoop:
     tally: EventTally
     first_row: int = 0
     checkpoint: Callable[[int], KernelCheckpoint] | None = None
+    runaway: RunawayBounds | None = None
 
 
 @dataclass
@@ -302,10 +308,11 @@ class RunState:
 
     def loop(self, n_total: int, counters: NDArray[np.int64], legs: CompiledLegs,
              names: list[str], shape_every: int, block_seconds: float,
-             checkpoints: bool) -> BlockLoop:
-        """The :class:`BlockLoop` of this run (checkpoints attached if ``checkpoints``)."""
+             checkpoints: bool, runaway: RunawayBounds | None = None) -> BlockLoop:
+        """The :class:`BlockLoop` of this run (checkpoints attached if ``checkpoints``, the
+        blocks checked against ``runaway``)."""
         return BlockLoop(n_total, counters, legs, names, shape_every, block_seconds, self.tally,
-                         self.rows, self.checkpoint if checkpoints else None)
+                         self.rows, self.checkpoint if checkpoints else None, runaway)
 
 
 def run_blocks(step: BlockStep, loop: BlockLoop,
@@ -314,9 +321,10 @@ def run_blocks(step: BlockStep, loop: BlockLoop,
 
     The first block of a run from t = 0 also writes the initial state (one more row); a
     restarted run continues from its step ``counters[K_STEP]``. The run stops early when the
-    kernel's status (``counters[K_STATUS]``) is not OK. Each block logs its events into a fresh
-    :class:`EventLog` it cannot overflow, with ``counters[K_NEV]`` reset first; they go to the
-    block's chunk and to ``loop.tally``.
+    kernel's status (``counters[K_STATUS]``) is not OK, or after a block whose motion is a
+    runaway (``loop.runaway``: the status becomes runaway, with its event). Each block logs its
+    events into a fresh :class:`EventLog` it cannot overflow, with ``counters[K_NEV]`` reset
+    first; they go to the block's chunk and to ``loop.tally``.
     """
     counters, legs = loop.counters, loop.legs
     done, first_row, block = int(counters[K_STEP]), loop.first_row, FIRST_BLOCK
@@ -333,6 +341,14 @@ def run_blocks(step: BlockStep, loop: BlockLoop,
         wall = _time.perf_counter() - tic
         n_logged = int(counters[K_NEV])
         new_events = log.events(0, n_logged, loop.names)
+        if loop.runaway is not None and counters[K_STATUS] == ST_OK:
+            stop = _runaway_event(loop.runaway, chunk)
+            if stop is not None:
+                # the run ends at the first runaway row: what follows is not the physics
+                nrow, nsrow, new_events = _cut_at(chunk, stop, shapes, nsrow, new_events)
+                counters[K_STATUS] = StepStatus.RUNAWAY
+                counters[K_STEP] = done + nrow - (1 if done == 0 else 0)
+                n_logged = len(new_events)
         loop.tally.add(new_events, n_logged)
         add_shapes(chunk, shapes.time, shapes.position, shapes.velocity, shapes.tension,
                    nsrow, legs.n_legs, new_events, first_row)
@@ -346,6 +362,28 @@ def run_blocks(step: BlockStep, loop: BlockLoop,
             break
         block = next_block_size(wall, nb, loop.block_seconds)
     return done
+
+
+def _runaway_event(bounds: RunawayBounds, chunk: dict) -> CoupledEvent | None:
+    """The runaway event of a block's chunk (:func:`~tetherdyn.coupling.runaway.
+    first_runaway`), or ``None``."""
+    hit = first_runaway(bounds, chunk["time"], chunk["velocity"], chunk["omega_body"])
+    if hit is None:
+        return None
+    t, kind, value, message = hit
+    return CoupledEvent(t, -1, kind, value, message)
+
+
+def _cut_at(chunk: dict, stop: CoupledEvent, shapes: ShapeRows, n_shapes: int,
+            events: list[CoupledEvent]) -> tuple[int, int, list[CoupledEvent]]:
+    """Cut a block's chunk after its row at ``stop.time`` (the runaway event's, which ends the
+    events kept); returns the rows, the shapes and the events that stay."""
+    times = chunk["time"]
+    nrow = int(np.searchsorted(times, stop.time, side="right"))
+    for key in CHUNK_KEYS:
+        chunk[key] = chunk[key][:nrow]
+    kept_shapes = int(np.searchsorted(shapes.time[:n_shapes], stop.time, side="right"))
+    return nrow, kept_shapes, [e for e in events if e.time <= stop.time] + [stop]
 
 
 def summary_message(status: int, done: int, dt: float, n_bad: int, tally: EventTally,

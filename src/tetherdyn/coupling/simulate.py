@@ -50,6 +50,7 @@ from tetherdyn.coupling.results import (
     CoupledEvent,
     CoupledRun,
 )
+from tetherdyn.coupling.runaway import system_bounds
 from tetherdyn.coupling.scaffold import (
     EventLog,
     RunState,
@@ -239,6 +240,8 @@ def run_coupled(
         raise InputError("system.buoy", "mass matrix", "a regular mass + added-mass matrix")
     acc = np.array(ws.acc, copy=True)
     initial_residual = np.array(ws.loads, copy=True)
+    runaway = system_bounds(system, opt.runaway_margin, env, y[I_R:I_R + 3], y[I_V:I_V + 3],
+                            y[I_W:I_W + 3], initial_residual)
     fhist = np.zeros((4, N_STATE))
     fhist[0] = f0
     # scales: relative-change floors and force floor
@@ -296,7 +299,7 @@ def run_coupled(
         return m, int(nsrow), _chunk(rows, m, n_legs)
 
     loop = state.loop(n_total, counters, cl, system.leg_names, shp_every,
-                      float(opt.block_seconds), checkpoints)
+                      float(opt.block_seconds), checkpoints, runaway)
     done = run_blocks(step, loop, on_chunk)
     tally = state.tally
     status = int(counters[K_STATUS])

@@ -58,6 +58,7 @@ from tetherdyn.coupling.records import (
 from tetherdyn.coupling.results import (
     CoupledRun,
 )
+from tetherdyn.coupling.runaway import system_bounds
 from tetherdyn.coupling.scaffold import (
     CompiledLegs,
     EventLog,
@@ -315,8 +316,10 @@ def run_small_angle(
             theta_max[0] = max(theta_max[0], np.max(np.linalg.norm(rows.x[:m, 3:6], axis=1)))
         return m, int(nsrow), _to_chunk(rows, m, n_legs)
 
+    runaway = system_bounds(system, opt.runaway_margin, p.env, p.x[0:3], p.v[0:3], p.v[3:6],
+                            p.initial_residual)
     loop = state.loop(n_total, counters, cl, system.leg_names, shp_every,
-                      float(opt.block_seconds), checkpoints)
+                      float(opt.block_seconds), checkpoints, runaway)
     done = run_blocks(step, loop, on_chunk)
     tally = state.tally
     status = int(counters[K_STATUS])

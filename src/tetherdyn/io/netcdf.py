@@ -300,6 +300,9 @@ def open_result(path: str | Path) -> Any:
     except (OSError, RuntimeError):  # locked by its writer, or caught mid-write
         if not p.is_file():
             raise
+        if not _has_netcdf_signature(p):
+            raise OSError(f"{p}: not a NetCDF file (it starts with neither the HDF5 nor the "
+                          "classic NetCDF signature)") from None
         out = _load_live_copy(p)
     for var in out.variables.values():
         var.encoding = {}
@@ -320,6 +323,19 @@ def open_result(path: str | Path) -> Any:
 
 #: Attempts and pause [s] when reading a copy of a file another process is writing.
 LIVE_COPY_ATTEMPTS, LIVE_COPY_PAUSE = 5, 0.2
+
+
+#: Signatures of a NetCDF-4 (HDF5) file, at byte 0, 512, 1024 or 2048, and of a classic file.
+HDF5_SIGNATURE, CDF_SIGNATURE = b"\x89HDF\r\n\x1a\n", b"CDF"
+
+
+def _has_netcdf_signature(p: Path) -> bool:
+    """Whether the file starts like a NetCDF file (HDF5 superblock or classic header)."""
+    with p.open("rb") as f:
+        head = f.read(2048 + len(HDF5_SIGNATURE))
+    if head.startswith(CDF_SIGNATURE):
+        return True
+    return any(head[o:o + len(HDF5_SIGNATURE)] == HDF5_SIGNATURE for o in (0, 512, 1024, 2048))
 
 
 def _load_committed(p: Path) -> Any:

@@ -261,6 +261,8 @@ class SolverSettings:
         Newton iteration limit of the static solver.
     statics_guess : str
         Static start guess, ``"catenary"`` or ``"straight"`` (the cable API takes the name).
+    runaway_margin : float or None
+        Factor of the runaway bound (:mod:`tetherdyn.coupling.runaway`; ``None``: no check).
     """
 
     time_step: float | None
@@ -280,6 +282,7 @@ class SolverSettings:
     statics_tolerance: float
     statics_max_iterations: int
     statics_guess: str
+    runaway_margin: float | None = 10.0
 
 
 def compile_solver(case: Case) -> SolverSettings:
@@ -294,4 +297,4 @@ def compile_solver(case: Case) -> SolverSettings:
         initial_state=s.initial_state,
         formulation=FORMULATION[s.formulation], buoy_scheme=BUOY_SCHEME[s.buoy_scheme],
         statics_tolerance=s.statics.tolerance, statics_max_iterations=s.statics.max_iterations,
-        statics_guess=s.statics.guess)
+        statics_guess=s.statics.guess, runaway_margin=s.runaway_margin)

@@ -188,9 +188,11 @@ VARIABLES: dict[str, VariableSpec] = {
                     "str"),
     "event_kind": _V(("event",), "kind of event", "1", "str"),
     "event_value": _V(("event",), "value of the event: coupling error or line residual [1], "
-                      "minimum tension [N], or a count", "1",
+                      "minimum tension [N], a count, or the motion that stopped a runaway",
+                      "1",
                       comment="its unit depends on event_kind (N for slack_start, "
-                              "slack_end)"),
+                              "slack_end; rad for buoy_runaway, m s-1 for "
+                              "buoy_speed_runaway, rad s-1 for buoy_spin_runaway)"),
     "event_message": _V(("event",), "description of the event", "1", "str"),
 }
 

@@ -123,6 +123,7 @@ def run_options(settings: SolverSettings) -> CoupledOptions | SmallAngleOptions:
         "coupling_tol": settings.coupling_tolerance,
         "coupling_max_iter": settings.coupling_max_iterations,
         "n_segments": settings.n_segments,
+        "runaway_margin": settings.runaway_margin,
     }
     if settings.formulation == CableFormulation.SMALL_ANGLE:
         return SmallAngleOptions(**common)

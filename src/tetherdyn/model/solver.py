@@ -58,6 +58,11 @@ class SolverSpec(Spec):
     n_segments: Annotated[PositiveInt, Field(le=10_000)] | None = Field(
         None, description="Shooting segments per line (1 = single shooting). Default: chosen "
                           "from the line's stiffness and the time step.")
+    runaway_margin: bounded(Dimensionless, Range(gt=1.0, le=1e6)) | None = Field(  # type: ignore[valid-type]
+        10.0, description="The run stops as a runaway when the buoy moves faster than this "
+                          "factor times the speed its sea, wind and loads can drive (plus 3 "
+                          "times what its initial state holds; docs/theory/coupling.md, "
+                          "\"Runaway detection\"); `null`: no check.")
     substeps: Annotated[PositiveInt, Field(le=100_000)] = Field(
         50, description="Buoy sub-steps per cable time step in the large-angle formulation "
                         "(thesis 3.7: 20 for the spar, 50 for the disc and sphere).")

@@ -386,6 +386,10 @@ def parse_quantity(text: str) -> ParsedQuantity:
         rest = "1" + rest.lstrip()
     powers = parse_unit(rest, after_number=True)
     magnitude = float(s[:m.end()]) / denominator  # finite or +-inf: never raises here
+    if magnitude == 0.0 and any(ch in "123456789" for ch in m.group().split("e")[0]
+                                .split("E")[0]):
+        raise QuantitySyntaxError(f"{number!r} is too small for a double-precision number "
+                                  "(it would be read as 0)")
     return ParsedQuantity(magnitude, rest.strip(), powers)
 
 
