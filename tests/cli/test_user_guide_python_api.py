@@ -1,8 +1,8 @@
 """The user guide's "Python API" examples run as they stand and print what the guide says.
 
 Each ``python`` block of the section is executed on its own, in an empty folder. Reference for
-the line's static tension: the elastic catenary of the same line between the same points
-(:mod:`tetherdyn.cable.catenary`, no seabed).
+the line's static tension (one line, and the mooring's): the elastic catenary of the same line
+between the same points (:mod:`tetherdyn.cable.catenary`, no seabed).
 """
 
 from __future__ import annotations
@@ -21,7 +21,8 @@ def _python_blocks() -> list[str]:
     assert "\n## Python API\n" in text, "the user guide has no Python API section"
     section = text.split("\n## Python API\n", 1)[1].split("\n## ", 1)[0]
     blocks = re.findall(r"```python\n(.*?)```", section, re.S)
-    assert len(blocks) == 2, "expected two python blocks: a bundled example, one line"
+    assert len(blocks) == 3, ("expected three python blocks: a bundled example, one line, a "
+                              "mooring stepped by a host")
     return blocks
 
 
@@ -69,3 +70,23 @@ def test_line_block(tmp_path: Path, monkeypatch, capsys) -> None:
     assert np.all(line.step_status == 0)
     assert printed[1].startswith("all steps converged ")
     assert line.tension_end_magnitude.max() == pytest.approx(87e3, rel=0.02)
+
+
+def test_mooring_block(tmp_path: Path, monkeypatch, capsys) -> None:
+    from tetherdyn.cable.catenary import solve_catenary
+
+    scope = _run_block(2, tmp_path, monkeypatch)
+    printed = capsys.readouterr().out.splitlines()
+    # as the comments in the block say
+    assert printed[0] == "('fairlead',) -69.9 kN"
+    assert printed[1] == "4.0 [] 86.2 kN"
+    chain = scope["m"].case.line_types["chain"]
+    w = (chain.mass_per_length - 1025.0 * np.pi * chain.diameter**2 / 4.0) * 9.81
+    cat = solve_catenary(120.0, w, 3.84e8, 100.0, 50.0, seabed=False)
+    # the statics force on the fairlead: the line pulls it down by the catenary's vertical
+    # force V_F; 11 points resolve the static state to 1e-3 (as the one-line block's check)
+    f0 = float(printed[0].split()[1]) * 1e3
+    assert f0 == pytest.approx(-cat.vertical_tension_fairlead, rel=1e-3)
+    # the host pulled the fairlead 1 m away from the anchor: a tauter line
+    assert 86.2e3 > cat.fairlead_tension
+    assert scope["saved"].state  # a checkpoint of the carried arrays
