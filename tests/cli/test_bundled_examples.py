@@ -24,6 +24,12 @@ BUNDLED = sorted([
     "osu_spar_test48_irregular", "osu_disc_test59",
     "two_leg_disc_0deg", "two_leg_disc_45deg", "two_leg_disc_90deg",
     "three_leg_buoy_jonswap_current",
+    # the rest of the thesis's regular tests (issue 26), and the variants with the added-mass
+    # coefficients of the thesis's first runs (table 4.2, or computed for the sphere)
+    "osu_disc_test60", "osu_disc_test61", "osu_sphere_test6", "osu_sphere_test70",
+    "osu_spar_test45", "osu_spar_test50",
+    "osu_disc_test60_table42", "osu_disc_test61_table42", "osu_sphere_test5_computed",
+    "osu_sphere_test6_computed", "osu_spar_test44_table42", "osu_spar_test50_table42",
 ])
 
 # the coupled cases added for issue 5, and the simulated time of their short runs [s]
@@ -34,6 +40,11 @@ NEW_COUPLED = {
     "two_leg_disc_45deg": "8 s",
     "two_leg_disc_90deg": "8 s",
     "three_leg_buoy_jonswap_current": "4 s",
+    # issue 26's new tests, one per buoy: 30 steps of 0.066 s (their full 99 s runs, every step
+    # converged, are in docs/validation/thesis-cases.md)
+    "osu_disc_test61": "1.98 s",
+    "osu_sphere_test70": "1.98 s",
+    "osu_spar_test50": "1.98 s",
 }
 
 # The full 100 s of the 45- and 90-degree chapter-5 cases, every step converged and no failed
