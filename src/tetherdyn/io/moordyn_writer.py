@@ -179,6 +179,7 @@ def case_to_deck(case: Case, curve_name: Callable[[str], str] | None = None) -> 
         ForceEndSpec,
         SinusoidalEnd,
         TabulatedEnd,
+        VesselEnd,
     )
 
     name_of = curve_name or (lambda t: f"{_token(t)}_EA.dat")
@@ -226,7 +227,7 @@ def case_to_deck(case: Case, curve_name: Callable[[str], str] | None = None) -> 
                     continue
                 coupled_points[end.point] = str(pid)
                 kind = "Coupled"
-            elif isinstance(end, SinusoidalEnd | TabulatedEnd):
+            elif isinstance(end, SinusoidalEnd | TabulatedEnd | VesselEnd):
                 kind = "Coupled"
                 moving.append(f"{spec.name} {which} ({end.kind})")
             elif isinstance(end, BuoyEnd) and body is not None:

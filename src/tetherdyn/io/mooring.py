@@ -83,7 +83,7 @@ from tetherdyn.model.compile_lines import (
     coupled_point_names,
 )
 
-__all__ = ["Mooring", "MooringState", "MooringStepError", "LineSnapshot"]
+__all__ = ["LineSnapshot", "Mooring", "MooringRun", "MooringState", "MooringStepError"]
 
 #: Time step used to lay the lines out for the statics of :meth:`Mooring.init` when the
 #: mooring's time step is not known yet (the first step lays them out again for its own) [s].
@@ -161,6 +161,30 @@ class MooringState:
     velocity: NDArray[np.float64]
     force: NDArray[np.float64]
     lines: tuple[LineSnapshot, ...]
+
+
+@dataclass(frozen=True)
+class MooringRun:
+    """A mooring stepped alone (:meth:`Mooring.run`).
+
+    Attributes
+    ----------
+    time : ndarray
+        Time levels [s], (n,).
+    line_names : tuple of str
+        The lines, in the order of ``end_force``.
+    end_force : ndarray
+        Force of each line on what holds its start and its end [N], (n, n_lines, 2, 3).
+    """
+
+    time: NDArray[np.float64]
+    line_names: tuple[str, ...]
+    end_force: NDArray[np.float64]
+
+    @property
+    def tension(self) -> NDArray[np.float64]:
+        """Tension at each line's start and end [N], (n, n_lines, 2)."""
+        return np.linalg.norm(self.end_force, axis=-1)
 
 
 @dataclass
@@ -496,7 +520,54 @@ class Mooring:
         if kind in FAILURES:
             failures.append((t_new, name, kind, float(res)))
 
+    def run(self, duration: float) -> MooringRun:
+        """Step on alone for ``duration`` [s] in steps of the lines' time step: ends of
+        ``kind: vessel`` and prescribed motions move as the case says, coupled points stay where
+        the host last put them (at rest). For a mooring run from measured vessel motion.
+
+        Returns
+        -------
+        MooringRun
+            The time levels from the one reached (included) and the end forces of every line.
+
+        Raises
+        ------
+        InputError
+            ``duration`` not >= 0, no time step known (``from_file(..., dt=...)`` or the
+            case's ``solver.time_step``), or a call before :meth:`init`.
+        MooringStepError
+            As :meth:`step`.
+        """
+        self._require("run", ("ready",))
+        if not (isinstance(duration, Real) and math.isfinite(float(duration))
+                and float(duration) >= 0.0):
+            raise InputError("duration", duration, "a duration >= 0 [s]")
+        if self._dt is None:
+            raise InputError("dt", None, "a time step: Mooring.from_file(..., dt=...) or the "
+                             "case's solver.time_step (run has no host step to take it from)")
+        n = int(round(float(duration) / self._dt))
+        times = self.time + self._dt * np.arange(n + 1)
+        ends = np.empty((n + 1, len(self._lines), 2, 3))
+        ends[0] = self.end_forces()
+        r, still = self._host.r.copy(), np.zeros_like(self._host.r)
+        for k in range(1, n + 1):
+            self.step(r, still, self.time, self._dt)
+            ends[k] = self.end_forces()
+        return MooringRun(times, self.line_names, ends)
+
     # -- outputs ------------------------------------------------------------------------------
+
+    def end_forces(self) -> NDArray[np.float64]:
+        """Force of each line on what holds its start and its end [N], (n_lines, 2, 3):
+        :math:`+\\mathbf T(0)` and :math:`-\\mathbf T(L)`."""
+        self._require("end_forces", ("ready",))
+        out = np.empty((len(self._lines), 2, 3))
+        for i, ln in enumerate(self._lines):
+            assert ln.prep is not None
+            y = ln.prep.state.ynode
+            out[i, 0] = y[0, 3:6]
+            out[i, 1] = -y[-1, 3:6]
+        return out
 
     def forces(self) -> NDArray[np.float64]:
         """Force of the lines on each coupled point at the last time level [N], (n_coupled, 3):

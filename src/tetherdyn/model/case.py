@@ -23,6 +23,7 @@ from tetherdyn.model.resolve import annotated, resolved
 from tetherdyn.model.solver import OutputSpec, SolverSpec
 from tetherdyn.model.spec import Spec
 from tetherdyn.model.units import UNIT_SYSTEMS
+from tetherdyn.model.vessel import VesselSpec
 
 
 def validation_context(obj: Any, context: dict[str, Any] | None = None) -> dict[str, Any]:
@@ -54,6 +55,10 @@ class Case(Spec):
                                           "referred to by the lines' `line_type`.")
     lines: list[LineSpec] = Field(default_factory=list, description="Mooring lines / tethers.")
     buoy: BuoySection | None = Field(None, description="The buoy (none: lines only).")
+    vessels: dict[str, VesselSpec] = Field(
+        default_factory=dict, description="Named rigid bodies moving as a table prescribes "
+                                          "(measured vessel motion), carrying the line ends of "
+                                          "kind vessel.")
     solver: SolverSpec = Field(default_factory=lambda: SolverSpec.model_validate({}),
                                description="Time integration and solver settings.")
     output: OutputSpec = Field(default_factory=lambda: OutputSpec.model_validate({}),

@@ -52,6 +52,7 @@ from tetherdyn.model.lines import (
     SinusoidalEnd,
     TableLawSpec,
     TabulatedEnd,
+    VesselEnd,
     points_to_check,
 )
 from tetherdyn.model.lines import FixedEnd as FixedEndSpec
@@ -172,6 +173,40 @@ def _buoy_end(spec: BuoyEnd, case: Case, field: str) -> BuoyAttachedEnd:
     return BuoyAttachedEnd(pos, attachment=names.index(spec.point), point=spec.point)
 
 
+def vessel_path(spec: VesselEnd, case: Case, field: str) -> TabulatedMotion:
+    """The path of a ``kind: vessel`` end (:mod:`tetherdyn.kinematics.rigid_path`): its
+    positions at the vessel table's times and at every multiple of ``solver.time_step`` within
+    them, linear in between (held outside), so a line stepped at that step reads the end on
+    the rigid body exactly.
+
+    Raises
+    ------
+    tetherdyn.errors.InputError
+        Unknown vessel (with a suggestion), or a position of the path below the seabed.
+    """
+    from tetherdyn.kinematics.rigid_path import rigid_point_paths, sample_times
+
+    names = list(case.vessels)
+    if spec.vessel not in case.vessels:
+        listed = ", ".join(names) if names else "none defined"
+        raise InputError(f"{field}.vessel", spec.vessel,
+                         f"unknown vessel{did_you_mean(spec.vessel, names)} (vessels: "
+                         f"{listed})")
+    v = case.vessels[spec.vessel]
+    times, poses = v.arrays()
+    at = sample_times(times, case.solver.time_step)
+    path = rigid_point_paths(times, poses, v.reference_point, [spec.position], at)[:, 0, :]
+    zb = np.array([seabed_z(case, float(x)) for x in path[:, 0]])
+    low = np.flatnonzero(path[:, 2] < zb - 1e-9 * np.maximum(1.0, np.abs(zb)))
+    if low.size:
+        k = int(low[0])
+        raise InputError(f"{field}.position", tuple(float(c) for c in spec.position),
+                         f"a point the vessel {spec.vessel!r} takes below the seabed: at "
+                         f"t = {at[k]:.6g} s it is at z = {path[k, 2]:.6g} m, below "
+                         f"z = {zb[k]:.6g} m there")
+    return TabulatedMotion(at, path)
+
+
 def compile_end(spec: Any, case: Case, field: str) -> End:
     """The physics end of an end spec; ``field`` is its key path (``lines[0].start``)."""
     for key, p in points_to_check(spec):
@@ -196,6 +231,8 @@ def compile_end(spec: Any, case: Case, field: str) -> End:
             return _buoy_end(spec, case, field)
         if isinstance(spec, CoupledEnd):
             return CoupledPointEnd(spec.position, point=spec.point)
+        if isinstance(spec, VesselEnd):
+            return vessel_path(spec, case, field)
     except InputError as exc:
         if exc.field.startswith(f"{field}."):
             raise

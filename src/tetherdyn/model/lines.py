@@ -279,12 +279,23 @@ class CoupledEnd(Spec):
                                          "it.")
 
 
+class VesselEnd(Spec):
+    """End on a vessel whose motion a table prescribes (``vessels.<name>``): it moves with the
+    vessel as a point of a rigid body."""
+
+    kind: Literal["vessel"]
+    vessel: str = Field(description="Name of the vessel in `vessels`.")
+    position: Point3 = Field(description="Position (x, y, z) of the end when the vessel rests "
+                                         "(zero pose).")
+
+
 EndSpec = Annotated[
-    AnchorEnd | FixedEnd | SinusoidalEnd | TabulatedEnd | ForceEndSpec | BuoyEnd | CoupledEnd,
+    AnchorEnd | FixedEnd | SinusoidalEnd | TabulatedEnd | ForceEndSpec | BuoyEnd | CoupledEnd
+    | VesselEnd,
     Field(discriminator="kind"),
 ]
 END_KINDS: tuple[str, ...] = ("anchor", "fixed", "sinusoidal", "tabulated", "force", "buoy",
-                              "coupled")
+                              "coupled", "vessel")
 
 
 class LineSpec(Spec):
@@ -323,4 +334,4 @@ def points_to_check(end: Any) -> list[tuple[str, tuple[float, float, float]]]:
 
 __all__ = ["AnchorEnd", "BuoyEnd", "CoupledEnd", "ElasticLawSpec", "EndSpec", "FixedEnd",
            "ForceEndSpec", "LineSpec", "LineTypeSpec", "PolynomialLawSpec", "SinusoidalEnd",
-           "TableLawSpec", "TabulatedEnd", "END_KINDS", "LAW_KINDS", "points_to_check"]
+           "TableLawSpec", "TabulatedEnd", "VesselEnd", "END_KINDS", "LAW_KINDS", "points_to_check"]

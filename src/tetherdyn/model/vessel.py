@@ -1,0 +1,115 @@
+"""The ``vessels:`` section of a case file: rigid bodies moving as a table prescribes.
+
+A vessel is a name, where its reference point rests and its motion: a table of poses, rows
+``[t, x, y, z]`` or ``[t, x, y, z, roll, pitch, yaw]`` inline or from a CSV file with those
+columns (a measured motion record). Line ends of ``kind: vessel`` ride on it
+(:class:`~tetherdyn.model.lines.VesselEnd`), so one record moves every fairlead of the vessel
+and a whole mooring runs alone from it. The geometry is
+:mod:`tetherdyn.kinematics.rigid_path`'s: the reference point is displaced by (x, y, z) and
+the body turns about it by ``R_z(yaw) R_y(pitch) R_x(roll)``.
+"""
+
+from __future__ import annotations
+
+import csv
+
+import numpy as np
+from pydantic import Field, PrivateAttr, ValidationInfo, model_validator
+from pydantic_core import PydanticCustomError
+
+from tetherdyn.model.environment import file_exists, resolve_path
+from tetherdyn.model.spec import Spec
+from tetherdyn.model.tables import read_columns
+from tetherdyn.model.units import ANGLE, LENGTH, TIME, Angle, Length, Point3, Time
+
+__all__ = ["ANGLE_COLUMNS", "POSITION_COLUMNS", "VesselSpec"]
+
+#: Columns of a vessel's motion file: always t, x, y, z; roll, pitch, yaw all or none.
+POSITION_COLUMNS = ("t", "x", "y", "z")
+ANGLE_COLUMNS = ("roll", "pitch", "yaw")
+
+
+def _header(file: str, info: ValidationInfo) -> list[str]:
+    """The column names of a CSV file's header row (empty if it cannot be read: the reader
+    reports why)."""
+    path = resolve_path(file, info.context)
+    if not file_exists(path):
+        return []
+    try:
+        with path.open(newline="", encoding="utf-8") as fh:
+            for row in csv.reader(ln for ln in fh if not ln.lstrip().startswith("#")):
+                if row and any(c.strip() for c in row):
+                    return [c.strip() for c in row]
+    except (OSError, UnicodeDecodeError):
+        return []
+    return []
+
+
+class VesselSpec(Spec):
+    """A rigid body (a vessel) moving as a table prescribes, carrying line ends of
+    ``kind: vessel``.
+
+    Give either ``table`` or ``file``. Each row is a pose: the displacement (x, y, z) of the
+    reference point from ``reference_point`` and, optionally, the rotation about it by roll,
+    pitch and yaw (z-y-x: R_z(yaw) R_y(pitch) R_x(roll); bare numbers in degrees). Poses are
+    interpolated linearly in time and held outside the table.
+    """
+
+    table: list[tuple[Time, Length, Length, Length]
+                | tuple[Time, Length, Length, Length, Angle, Angle, Angle]] | None = Field(
+        None, description="Rows [t, x, y, z] or [t, x, y, z, roll, pitch, yaw], t strictly "
+                          "increasing.")
+    file: str | None = Field(None, description="CSV file with a header row t,x,y,z (and "
+                                               "roll,pitch,yaw, all three or none), relative "
+                                               "to the case file (instead of `table`).")
+    units: dict[str, str] | None = Field(
+        None, description="Units of the file's columns, e.g. {t: s, x: ft, roll: rad}; "
+                          "default: the case's unit system (angles in degrees).")
+    reference_point: Point3 = Field(
+        (0.0, 0.0, 0.0), description="Where the reference point rests (zero pose): the point "
+                                     "x, y, z displace and roll, pitch, yaw turn about.")
+    _arrays: tuple[np.ndarray, np.ndarray] | None = PrivateAttr(None)
+
+    @model_validator(mode="after")
+    def _read_and_check(self, info: ValidationInfo) -> VesselSpec:
+        if (self.table is None) == (self.file is None):
+            raise PydanticCustomError("cross_field", "{msg}", {
+                "path": "table", "msg": "give exactly one of table or file"})
+        poses = np.zeros((0, 6))
+        if self.table is not None:
+            rows = [list(r) + [0.0] * (7 - len(r)) for r in self.table]
+            arr = np.array(rows, dtype=float).reshape(-1, 7)
+            t, poses = arr[:, 0], arr[:, 1:7]
+            where = "table"
+        else:
+            assert self.file is not None
+            header = _header(self.file, info)
+            angles = [c for c in ANGLE_COLUMNS if c in header]
+            if angles and len(angles) < 3:
+                missing = [c for c in ANGLE_COLUMNS if c not in header]
+                raise PydanticCustomError("cross_field", "{msg}", {
+                    "path": "file", "msg": f"columns {', '.join(angles)} without "
+                                           f"{', '.join(missing)}: give roll, pitch and yaw, "
+                                           "or none"})
+            dims = {c: TIME if c == "t" else LENGTH for c in POSITION_COLUMNS}
+            dims.update({c: ANGLE for c in angles})
+            try:
+                cols = read_columns(self.file, info, dims, self.units)  # type: ignore[arg-type]
+            except PydanticCustomError as exc:
+                raise PydanticCustomError("cross_field", "{msg}",
+                                          {"path": "file", "msg": exc.message()}) from None
+            t = cols["t"]
+            zero = np.zeros_like(t)
+            poses = np.column_stack([cols[c] for c in POSITION_COLUMNS[1:]]
+                                    + [cols.get(c, zero) for c in ANGLE_COLUMNS])
+            where = "file"
+        if t.size < 1 or np.any(np.diff(t) <= 0.0):
+            raise PydanticCustomError("cross_field", "{msg}", {
+                "path": where, "msg": "times must be strictly increasing"})
+        self._arrays = (t, poses)
+        return self
+
+    def arrays(self) -> tuple[np.ndarray, np.ndarray]:
+        """Times [s] (k,) and poses [x, y, z (m), roll, pitch, yaw (rad)] (k, 6)."""
+        assert self._arrays is not None
+        return self._arrays
