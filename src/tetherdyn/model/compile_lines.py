@@ -160,15 +160,23 @@ def seabed_z(case: Case, x: float) -> float:
     return -depth if sb is None else sb.z_at(x, depth)
 
 
+def unknown_name(field: str, value: str, names: list[str], what: str,
+                 section: str) -> InputError:
+    """The error of a name ``value`` that is not among ``names`` (the keys of ``section``): a
+    suggestion and the names there (``unknown line type; did you mean 'chain'? (line_types:
+    chain)``)."""
+    listed = ", ".join(names) if names else "none defined"
+    return InputError(field, value, f"unknown {what}{did_you_mean(value, names)} "
+                                    f"({section}: {listed})")
+
+
 def _buoy_end(spec: BuoyEnd, case: Case, field: str) -> BuoyAttachedEnd:
     if case.buoy is None:
         raise InputError(f"{field}.kind", "buoy", "an end of kind 'buoy' needs a buoy section")
     names = list(case.buoy.attachment_points)
     if spec.point not in names:
-        listed = ", ".join(names) if names else "none defined"
-        raise InputError(f"{field}.point", spec.point,
-                         f"unknown attachment point{did_you_mean(spec.point, names)} "
-                         f"(buoy.attachment_points: {listed})")
+        raise unknown_name(f"{field}.point", spec.point, names, "attachment point",
+                           "buoy.attachment_points")
     pos = initial_attachment_positions(case.buoy)[spec.point]
     return BuoyAttachedEnd(pos, attachment=names.index(spec.point), point=spec.point)
 
@@ -186,12 +194,9 @@ def vessel_path(spec: VesselEnd, case: Case, field: str) -> TabulatedMotion:
     """
     from tetherdyn.kinematics.rigid_path import rigid_point_paths, sample_times
 
-    names = list(case.vessels)
     if spec.vessel not in case.vessels:
-        listed = ", ".join(names) if names else "none defined"
-        raise InputError(f"{field}.vessel", spec.vessel,
-                         f"unknown vessel{did_you_mean(spec.vessel, names)} (vessels: "
-                         f"{listed})")
+        raise unknown_name(f"{field}.vessel", spec.vessel, list(case.vessels), "vessel",
+                           "vessels")
     v = case.vessels[spec.vessel]
     times, poses = v.arrays()
     at = sample_times(times, case.solver.time_step)
@@ -441,12 +446,9 @@ def compile_line(case: Case, index: int) -> CompiledLine:
     """
     spec = case.lines[index]
     field = f"lines[{index}]"
-    types = list(case.line_types)
     if spec.line_type not in case.line_types:
-        listed = ", ".join(types) if types else "none defined"
-        raise InputError(f"{field}.line_type", spec.line_type,
-                         f"unknown line type{did_you_mean(spec.line_type, types)} "
-                         f"(line_types: {listed})")
+        raise unknown_name(f"{field}.line_type", spec.line_type, list(case.line_types),
+                           "line type", "line_types")
     lt = compile_line_type(case.line_types[spec.line_type], spec.line_type)
     start = compile_end(spec.start, case, f"{field}.start")
     end = compile_end(spec.end, case, f"{field}.end")
