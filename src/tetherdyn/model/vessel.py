@@ -1,8 +1,8 @@
 """The ``vessels:`` section of a case file: rigid bodies moving as a table prescribes.
 
 A vessel is a name, where its reference point rests and its motion: a table of poses, rows
-``[t, x, y, z]`` or ``[t, x, y, z, roll, pitch, yaw]`` inline or from a CSV file with those
-columns (a measured motion record). Line ends of ``kind: vessel`` ride on it
+``[t, x, y, z, roll, pitch, yaw]`` inline, or a CSV file with the columns t, x, y, z and
+optionally roll, pitch, yaw (a measured motion record). Line ends of ``kind: vessel`` ride on it
 (:class:`~tetherdyn.model.lines.VesselEnd`), so one record moves every fairlead of the vessel
 and a whole mooring runs alone from it. The geometry is
 :mod:`tetherdyn.kinematics.rigid_path`'s: the reference point is displaced by (x, y, z) and
@@ -55,10 +55,8 @@ class VesselSpec(Spec):
     interpolated linearly in time and held outside the table.
     """
 
-    table: list[tuple[Time, Length, Length, Length]
-                | tuple[Time, Length, Length, Length, Angle, Angle, Angle]] | None = Field(
-        None, description="Rows [t, x, y, z] or [t, x, y, z, roll, pitch, yaw], t strictly "
-                          "increasing.")
+    table: list[tuple[Time, Length, Length, Length, Angle, Angle, Angle]] | None = Field(
+        None, description="Rows [t, x, y, z, roll, pitch, yaw], t strictly increasing.")
     file: str | None = Field(None, description="CSV file with a header row t,x,y,z (and "
                                                "roll,pitch,yaw, all three or none), relative "
                                                "to the case file (instead of `table`).")
@@ -77,8 +75,7 @@ class VesselSpec(Spec):
                 "path": "table", "msg": "give exactly one of table or file"})
         poses = np.zeros((0, 6))
         if self.table is not None:
-            rows = [list(r) + [0.0] * (7 - len(r)) for r in self.table]
-            arr = np.array(rows, dtype=float).reshape(-1, 7)
+            arr = np.array(self.table, dtype=float).reshape(-1, 7)
             t, poses = arr[:, 0], arr[:, 1:7]
             where = "table"
         else:

@@ -118,11 +118,11 @@ def test_vessel_input_errors_name_the_key(tmp_path: Path) -> None:
     (tmp_path / "motion.csv").write_text("t,x,y,z,roll\n0,0,0,0,0\n1,0,0,0,1\n")
     with pytest.raises(CaseError, match=r"vessels\.ship\.file.*roll without pitch, yaw"):
         load_case(_case(tmp_path, "    file: motion.csv"))
-    bad = _case(tmp_path, "    table: [[0, 0, 0, 0], [1, 0, 0, 0]]").read_text()
+    bad = _case(tmp_path, "    table: [[0, 0, 0, 0, 0, 0, 0], [1, 0, 0, 0, 0, 0, 0]]").read_text()
     (tmp_path / "typo.yaml").write_text(bad.replace("vessel: ship", "vessel: shp"))
     with pytest.raises(CaseError, match=r"lines\[0\]\.end\.vessel: 'shp': unknown vessel; "
                                         r"did you mean 'ship'\? \(vessels: ship\)"):
         load_case(tmp_path / "typo.yaml")
-    sink = _case(tmp_path, "    table: [[0, 0, 0, 0], [10, 0, 0, -95]]")
+    sink = _case(tmp_path, "    table: [[0, 0, 0, 0, 0, 0, 0], [10, 0, 0, -95, 0, 0, 0]]")
     with pytest.raises(CaseError, match=r"lines\[0\]\.end\.position: .*below the seabed"):
         load_case(sink)
