@@ -6,6 +6,7 @@
     f = m.init(r, v)                       # statics with the coupled points at r
     f = m.step(r, v, t, dt)                # from t to t + dt, the points at r at t + dt
     m.tensions(), m.state()                # outputs
+    run = m.run(duration)                  # or alone: vessels' and prescribed motions only
     cp = m.checkpoint(); m.restore(cp)     # in memory; m.save(path), Mooring.load(path)
     m.close()
 
@@ -24,7 +25,7 @@ massless: no end-node weight or inertia is included, unlike MoorDyn's lumped end
 takes them at t and moves the point on with v). Each line is advanced by
 :func:`tetherdyn.cable.step.line_step`, the compiled step :func:`tetherdyn.cable.step.run_line`
 loops over for :func:`tetherdyn.cable.simulate.simulate_line`: a host that moves a coupled end
-as a prescribed motion would gets that run's numbers bit for bit. The lines are compiled
+the way a prescribed motion moves it gets that run's numbers bit for bit. The lines are compiled
 (:func:`tetherdyn.cable.simulate.prepare_line`) for the mooring's time step: ``dt`` of
 :meth:`Mooring.from_file`, else the case's ``solver.time_step``, else the first step's. A host
 step is a whole number n of line steps; within it the coupled points follow the cubic
