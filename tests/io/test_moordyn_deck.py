@@ -633,3 +633,32 @@ def test_convert_writes_the_curve_file_beside_the_deck(tmp_path, capsys):
     law = deck_to_case(deck, base_dir=tmp_path).data["line_types"]["rubber_tube"]["law"]
     assert law["kind"] == "table" and len(law["strain"]) == 41
     assert math.isclose(law["strain"][-1], 5.0)
+
+
+def _two_legs_on_one_point(fairlead_b: list[float]) -> dict[str, Any]:
+    ends = ([-220.0, 0.0, -100.0], [0.0, 0.0, -50.0]), ([220.0, 0.0, -100.0], fairlead_b)
+    return {"units": "SI", "environment": {"depth": 100.0},
+            "line_types": {"chain": {"diameter": 0.09, "mass_per_length": 77.7, "cdn": 1.2,
+                                     "cdt": 0.4, "can": 1.0,
+                                     "law": {"kind": "elastic", "ea": 3.84e8}}},
+            "lines": [{"name": f"leg{i}", "line_type": "chain", "length": 250.0,
+                       "start": {"kind": "anchor", "position": a},
+                       "end": {"kind": "coupled", "point": "fairlead", "position": f}}
+                      for i, (a, f) in enumerate(ends)]}
+
+
+def test_lines_on_one_coupled_point_write_one_coupled_point(tmp_path):
+    deck = case_to_deck(validate_case(_two_legs_on_one_point([0.0, 0.0, -50.0]))).deck
+    coupled = [p for p in deck.points if p.attachment == "Coupled"]
+    assert len(coupled) == 1 and len(deck.points) == 3
+    assert [ln.end_b for ln in deck.lines] == [str(coupled[0].id)] * 2
+    back = deck_to_case(deck).data["lines"]
+    assert back[0]["end"] == back[1]["end"] == {
+        "kind": "coupled", "point": f"point{coupled[0].id}", "position": [0.0, 0.0, -50.0]}
+
+
+def test_one_coupled_point_at_two_positions_is_refused():
+    with pytest.raises(CaseError, match=r"lines\[1\]\.end\.position: \[0, 0, -49\] \(SI\): the "
+                                        r"position of coupled point 'fairlead' as "
+                                        r"lines\[0\]\.end\.position gives it"):
+        validate_case(_two_legs_on_one_point([0.0, 0.0, -49.0]))
