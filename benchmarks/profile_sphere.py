@@ -117,9 +117,8 @@ def command_profile(steps: int | None) -> tuple[float, dict[str, float]]:
     kernel = _cumulative(raw, simulate, "step")  # the blocks' calls of run_block
     writing = _cumulative(raw, "tetherdyn/io/runner.py", "append")
     opening = _cumulative(raw, "tetherdyn/io/netcdf.py", "open_result")
-    typed_list = _cumulative(raw, scaffold, "_typed_list")
-    # first calls of kernels: their machine code is loaded from the cache (or compiled: the
-    # typed list's methods, which Numba does not cache)
+    typed_list = _cumulative(raw, "tetherdyn/coupling/leg_list.py", "leg_list")
+    # first calls of kernels: their machine code is loaded from the cache
     first_calls = _cumulative(raw, "numba/core/dispatcher.py", "_compile_for_args")
     in_loop = sum(ct for _, v in _find(raw, "numba/core/dispatcher.py", "_compile_for_args")
                   for caller, (_, _, _, ct) in v[4].items()

@@ -50,6 +50,7 @@ from tetherdyn.coupling.checkpoint import (
     snapshot,
 )
 from tetherdyn.coupling.event_tally import EventTally, event_capacity
+from tetherdyn.coupling.leg_list import leg_list
 from tetherdyn.coupling.records import K_NEV, K_STATUS, K_STEP, EventArrays, ShapeRows
 from tetherdyn.coupling.results import (
     CHUNK_KEYS,
@@ -137,15 +138,6 @@ def _placeholder_leg() -> CompiledLeg:
     return CompiledLeg(prep.props, prep.state, prep.work, backup_of(prep.state))
 
 
-def _typed_list(items: list[CompiledLeg]) -> Any:
-    from numba.typed import List
-
-    lst = List()
-    for it in items:
-        lst.append(it)
-    return lst
-
-
 def compile_legs(system: CoupledSystem, env: PackedEnv, points: NDArray[np.float64],
                  dt: float, line: LineSolverOptions) -> CompiledLegs:
     """Compile every leg between its anchor and its attachment point ``points[i]`` [m], each in
@@ -168,7 +160,7 @@ def compile_legs(system: CoupledSystem, env: PackedEnv, points: NDArray[np.float
     for i, leg in enumerate(items):
         shape_s[i, :n_points[i]] = leg.props.sub_s[leg.props.outn]
     return CompiledLegs(
-        legs=_typed_list(items if items else [_placeholder_leg()]), items=items, n_legs=n_legs,
+        legs=leg_list(items if items else [_placeholder_leg()]), items=items, n_legs=n_legs,
         attachment=np.array([lg.attachment for lg in system.legs] or [0], dtype=np.int64),
         anchors=np.array([lg.anchor for lg in system.legs] or [[0.0, 0.0, 0.0]],
                          dtype=np.float64).reshape(-1, 3),
