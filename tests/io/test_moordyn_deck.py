@@ -348,12 +348,19 @@ def test_everything_without_an_equivalent_is_named():
     conv = deck_to_case(parse_deck(FULL_V2, source="full.dat"))
     f = conv.findings
     lines = {ln["name"]: ln for ln in conv.data["lines"]}
-    # body 1 is coupled, at (10, 0, 0) turned 90 deg in yaw: its point (5, 0, -10) is at
-    # (10, 5, -10), a fixed end
-    assert lines["line1"]["end"]["kind"] == "fixed"
-    assert lines["line1"]["end"]["position"] == pytest.approx([10.0, 5.0, -10.0], abs=1e-12)
-    assert _has(f, "note: body 1 (Coupled): not a buoy (its motion is a coupling program's); "
-                   "its point 2 is a fixed end at the body's initial pose")
+    # body 1 is coupled, at (10, 0, 0) turned 90 deg in yaw: a vessel the host moves, in
+    # MoorDyn's absolute pose, its point (5, 0, -10) at (10, 5, -10) at that pose
+    assert lines["line1"]["end"] == {"kind": "vessel", "vessel": "body1",
+                                     "position": [5.0, 0.0, -10.0]}
+    assert conv.data["vessels"] == {"body1": {"reference_point": [0.0, 0.0, 0.0],
+                                              "rotation": "xyz",
+                                              "initial_pose": [10.0, 0.0, 0.0, 0.0, 0.0, 90.0]}}
+    assert _has(f, "note: body 1 (Coupled): the vessel body1, moved by a host")
+    assert _has(f, "not supported: the mass 1e+06 kg and volume 1e3 m^3 of coupled body 1")
+    from tetherdyn.model.compile_lines import compile_line
+
+    held = compile_line(validate_case(conv.data), 0).end
+    assert held.position_at(0.0) == pytest.approx([10.0, 5.0, -10.0], abs=1e-12)
     # body 2, free, is the buoy: a sphere of its volume
     assert lines["line3"]["end"] == {"kind": "buoy", "point": "fairlead_3"}
     assert _has(f, "note: body 2 (Free) is the buoy: a sphere of its volume 2 m^3")
@@ -465,17 +472,24 @@ def _roundtrip(conv_data: dict[str, Any], tmp_path: Path, stem: str) -> dict[str
 
 
 def _coupled_by_order(data: dict) -> dict:
-    """``data`` with its coupled points renamed c0, c1, ... in the order they first appear.
+    """``data`` with its coupled points renamed c0, c1, ... and its vessels v0, v1, ... in the
+    order they first appear.
 
-    A deck's points are numbered, so a coupled point's name is its ID in the deck it was read
-    from (``point<ID>``), and the deck written numbers the points anew: which ends share a
-    coupled point is what a round trip keeps."""
+    A deck's points and bodies are numbered, so a coupled point's or a vessel's name is its ID
+    in the deck it was read from (``point<ID>``, ``body<ID>``), and the deck written numbers
+    them anew: which ends share a point or a vessel is what a round trip keeps."""
     names: dict[str, str] = {}
+    vessels: dict[str, str] = {}
     for ln in data["lines"]:
         for which in ("start", "end"):
             if ln[which]["kind"] == "coupled":
                 name = names.setdefault(ln[which]["point"], f"c{len(names)}")
                 ln[which] = {**ln[which], "point": name}
+            if ln[which]["kind"] == "vessel":
+                name = vessels.setdefault(ln[which]["vessel"], f"v{len(vessels)}")
+                ln[which] = {**ln[which], "vessel": name}
+    if "vessels" in data:
+        data["vessels"] = {vessels[k]: v for k, v in data["vessels"].items()}
     return data
 
 
@@ -497,7 +511,8 @@ def test_round_trip_with_force_ends_bodies_and_curves(tmp_path):
     text = FULL_V2.replace("poly   0.2  30   1e8", "poly   0.2  30   poly_ea.txt")
     first = deck_to_case(parse_deck(text, source=str(tmp_path / "full.dat")),
                          base_dir=tmp_path).data
-    second = _roundtrip(first, tmp_path, "full")
+    second = _coupled_by_order(_roundtrip(first, tmp_path, "full"))
+    first = _coupled_by_order(first)
     for d in (first, second):
         d.pop("description")
     _approx_equal(first, second)

@@ -268,3 +268,31 @@ def test_a_step_that_does_not_converge_is_reported_with_time_and_line(tmp_path: 
     assert np.all(np.isfinite(f))
     (ev,) = recorded.events
     assert (ev.time, ev.kind) == (0.5, "quasi_static_restart") and "line leg" in ev.message
+
+
+def test_a_vessel_the_host_moves_needs_its_pose(tmp_path: Path) -> None:
+    legs = """
+  - {name: leg, line_type: chain, length: 120, n_points: 11,
+     start: {kind: anchor, position: [-100, 0, -50]},
+     end: {kind: vessel, vessel: ship, position: [0, 0, 0]}}
+vessels:
+  ship: {initial_pose: [0, 0, 0, 0, 0, 0]}
+"""
+    m = Mooring.from_file(_case(tmp_path, legs))
+    assert m.points == () and m.bodies == ("ship",)
+    none = np.zeros((0, 3))
+    f0 = m.init(none)  # at the initial pose
+    assert f0.shape == (0, 3) and m.body_forces().shape == (1, 6)
+    with pytest.raises(InputError, match=r"^body_pose: None: an array \(1, 6\): the poses at "
+                                         r"t \+ dt of the vessels the host moves \(ship\)"):
+        m.step(none, none, 0.0, 0.5)
+    with pytest.raises(InputError, match=r"^body_pose: 'an array of shape \(1, 3\)': an array "
+                                         r"of shape \(1, 6\), or 6 numbers"):
+        m.step(none, none, 0.0, 0.5, body_pose=np.zeros((1, 3)))
+    m.step(none, none, 0.0, 0.5, body_pose=[[1.0, 0.0, 0.0, 0.0, 0.0, 0.0]])
+    # the line pulls its end, (1, 0, 0) at this pose, and the body about its reference point
+    # (1, 0, 0) too: no moment
+    f = m.body_forces()[0]
+    np.testing.assert_array_equal(f[0:3], m.end_forces()[0, 1])
+    np.testing.assert_allclose(f[3:6], 0.0, atol=1e-9 * np.linalg.norm(f[0:3]))
+    np.testing.assert_allclose(m.state().lines[0].position[-1], [1.0, 0.0, 0.0], atol=1e-12)

@@ -26,7 +26,9 @@ m/s^2, rho = 1025 kg/m^3, kBot = 3e6 Pa/m, cBot = 3e5 Pa s/m.
 
 Ends: a Fixed point is an ``anchor`` on the seabed, else ``fixed``; a Coupled point is a
 ``coupled`` end named ``point<ID>`` (the host moves it through :class:`tetherdyn.Mooring`); a
-point on a coupled or fixed body, or a rod end, is ``fixed`` at its initial position; a free
+point on a Coupled body a ``vessel`` end on the vessel ``body<ID>`` the host moves (MoorDyn's
+absolute pose: reference point at the origin, rotations x-y-z); a point on a fixed body, or a
+rod end, is ``fixed`` at its initial position; a free
 point at one line's end is a ``force`` end, its buoyancy less its weight; a free point joining
 lines is held ``fixed`` at its initial position (a case's lines do not join), said so. The
 deck's only free body becomes the buoy when it can (:mod:`tetherdyn.io.moordyn_body`), its
@@ -281,6 +283,7 @@ class _Ends(_FromDeck):
         self.buoy: Body | None = None  # the free body that is the buoy
         self.buoy_points: dict[str, tuple[float, float, float]] = {}
         self.blocked: dict[int, list[str]] = {}  # free body -> why it is not the buoy
+        self.vessels: dict[str, dict[str, Any]] = {}  # coupled bodies, as vessels
 
     def choose_buoy(self) -> None:
         """The deck's free body becomes the buoy if it can (:mod:`tetherdyn.io.moordyn_body`)."""
@@ -331,6 +334,13 @@ class _Ends(_FromDeck):
             self.bodies.setdefault(b.id, [])
             if str(p.id) not in self.bodies[b.id]:
                 self.bodies[b.id].append(str(p.id))
+            if b.kind == "coupled":  # a vessel the host moves, in MoorDyn's absolute pose
+                name = coupled_body_name(b.id)
+                self.vessels[name] = {"reference_point": [0.0, 0.0, 0.0], "rotation": "xyz",
+                                      "initial_pose": [*map(float, b.position),
+                                                       *map(float, b.angles)]}
+                return {"kind": "vessel", "vessel": name,
+                        "position": [float(x) for x in p.position]}
             return self.fixed(b.to_global(p.position))
         return self.free_end(p)
 
@@ -389,6 +399,19 @@ class _Ends(_FromDeck):
                 self.add("not supported", f"body {b.id} (Free, mass {b.mass:g} kg): not a buoy, "
                                           f"as {'; '.join(self.blocked.get(b.id, []))}; {on} "
                                           "(where `tetherdyn statics` would hold a buoy)")
+            elif coupled_body_name(b.id) in self.vessels:
+                self.add("note", f"body {b.id} ({b.attachment}): the vessel "
+                                 f"{coupled_body_name(b.id)}, moved by a host through "
+                                 "tetherdyn.Mooring (its pose as MoorDyn's: absolute, rotations "
+                                 "x-y-z); its points are ends of kind vessel, held at its initial "
+                                 "pose by statics and runs without a host")
+                volume = number(b.rest[2]) if len(b.rest) > 2 else 0.0
+                if b.mass or volume:
+                    self.add("not supported", f"the mass {b.mass:g} kg and volume "
+                                              f"{b.rest[2] if len(b.rest) > 2 else 0} m^3 of "
+                                              f"coupled body {b.id}: MoorDyn adds its weight "
+                                              "and buoyancy to the coupled force; "
+                                              "tetherdyn's body forces are the lines' only")
             else:
                 self.add("note", f"body {b.id} ({b.attachment}): not a buoy (its motion is a "
                                  f"coupling program's); {on}")
@@ -410,6 +433,11 @@ class _Ends(_FromDeck):
 def coupled_point_name(point_id: int) -> str:
     """The name of the coupled point a deck's Coupled point ``point_id`` becomes."""
     return f"point{point_id}"
+
+
+def coupled_body_name(body_id: int) -> str:
+    """The name of the vessel a deck's Coupled body ``body_id`` becomes."""
+    return f"body{body_id}"
 
 
 def coupled_point_order(deck: Deck) -> list[str]:
@@ -494,6 +522,8 @@ def deck_to_case(deck: Deck, base_dir: str | Path | None = None,
         data["description"] = title[:1000]
     data.update({"environment": env, "line_types": {k: v for k, v in types.items() if v},
                  "lines": lines})
+    if m.vessels:
+        data["vessels"] = m.vessels
     if m.buoy is not None:
         pairs: list[tuple[BodyFindingKind, str]] = []
         data["buoy"] = body_buoy(m.buoy, m.buoy_points, pairs)

@@ -203,6 +203,8 @@ def case_to_deck(case: Case, curve_name: Callable[[str], str] | None = None) -> 
     radius = 0.0 if case.buoy is None else 0.5 * getattr(case.buoy.shape, "diameter", 0.0)
     body_points: dict[str, str] = {}  # attachment point -> its point's ID
     coupled_points: dict[str, str] = {}  # coupled point -> its point's ID
+    vessels: dict[str, Body] = {}  # a vessel the host moves, in MoorDyn's form -> its body
+    vessel_points: dict[tuple[str, tuple[float, float, float]], str] = {}  # (vessel, point): ID
     points: list[Point] = []
     rows: list[DeckLine] = []
     moving: list[str] = []
@@ -221,6 +223,10 @@ def case_to_deck(case: Case, curve_name: Callable[[str], str] | None = None) -> 
             assert p0 is not None  # not a force end
             pos = (float(p0[0]), float(p0[1]), float(p0[2]))
             kind = "Fixed"
+            if isinstance(end, VesselEnd) and _moordyn_body(case, end.vessel):
+                ids[-1] = _vessel_point(case, end, vessels, vessel_points,
+                                        1 if body is None else 2, points)
+                continue
             if isinstance(end, CoupledEnd):
                 if end.point in coupled_points:  # one point per coupled point
                     ids[-1] = coupled_points[end.point]
@@ -273,7 +279,8 @@ def case_to_deck(case: Case, curve_name: Callable[[str], str] | None = None) -> 
                                     "is flat (or a bathymetry file)"))
     title = " ".join((case.description or case.name or "tetherdyn case").split())
     deck = Deck(version=2, title=(title.replace("---", "--"),), line_types=tuple(types),
-                bodies=() if body is None else (body,), points=tuple(points),
+                bodies=(() if body is None else (body,)) + tuple(vessels.values()),
+                points=tuple(points),
                 lines=tuple(rows), options=tuple(options))
     return CaseDeck(deck, curves, tuple(findings))
 
@@ -342,6 +349,40 @@ def _free_point(pid: int, force: tuple[float, float, float], other: Any, length:
                                     f"{mass:g} kg and volume {volume:g} m^3 (its weight or "
                                     f"buoyancy is the force), starting at {vector_text(pos)}"))
     return Point(pid, "Free", "free", None, pos, mass, volume, 0.0, 0.0)
+
+
+def _moordyn_body(case: Case, name: str) -> bool:
+    """Whether vessel ``name`` is one a MoorDyn deck holds as a Coupled body: moved by the host,
+    its pose absolute (reference point at the origin) and its rotations x-y-z, as MoorDyn's."""
+    v = case.vessels.get(name)
+    return (v is not None and v.hosted and v.rotation == "xyz"
+            and all(c == 0.0 for c in v.reference_point))
+
+
+def _vessel_point(case: Case, end: Any, vessels: dict[str, Body],
+                  vessel_points: dict[tuple[str, tuple[float, float, float]], str],
+                  first_body: int, points: list[Point]) -> str:
+    """The ID of the point of the vessel end ``end`` on its Coupled body, both made on first
+    use (one point per point of the vessel; the body numbered from ``first_body``)."""
+    b = vessels.get(end.vessel)
+    if b is None:
+        b = vessels[end.vessel] = _coupled_body(case, end.vessel, first_body + len(vessels))
+    pos = (float(end.position[0]), float(end.position[1]), float(end.position[2]))
+    key = (end.vessel, pos)
+    if key not in vessel_points:
+        vessel_points[key] = str(len(points) + 1)
+        points.append(Point(len(points) + 1, f"Body{b.id}", "body", b.id, pos, 0.0, 0.0, 0.0,
+                            0.0))
+    return vessel_points[key]
+
+
+def _coupled_body(case: Case, name: str, body_id: int) -> Body:
+    """The Coupled body of vessel ``name`` (:func:`_moordyn_body`) at its initial pose: no mass
+    or volume of its own (a vessel has none)."""
+    pose = case.vessels[name].initial_pose
+    angles = tuple(math.degrees(a) for a in pose[3:6])
+    return Body(body_id, "Coupled", "coupled", (pose[0], pose[1], pose[2]),
+                angles, 0.0, ("0", "0", "0", "0", "0"))  # type: ignore[arg-type]
 
 
 def _buoy_body(case: Case, findings: list[Finding]) -> Body | None:

@@ -17,6 +17,12 @@ are arrays (n_coupled, 3) in the order of :attr:`Mooring.points`: for a MoorDyn 
 order (its POINTS section), else the order the points first appear along ``lines``. The other
 ends keep what the case gives them (anchors, prescribed motions, force ends).
 
+**Vessels the host moves** (``vessels`` without a motion table; a MoorDyn deck's Coupled
+bodies) are :attr:`Mooring.bodies`: ``init`` and ``step`` take their poses ``body_pose``
+(n_bodies, 6) [x, y, z (m), roll, pitch, yaw (rad)] and rates ``body_rate``, and
+:meth:`Mooring.body_forces` gives the force and moment of the lines on each (MoorDyn's 6
+coupled degrees of freedom of a body, passed apart from the points').
+
 **Force** on a coupled point [N]: the force the lines exert on it, :math:`+\\mathbf T(0)` of a
 line that starts there, :math:`-\\mathbf T(L)` of one that ends there (the lines' ends are
 massless: no end-node weight or inertia is included, unlike MoorDyn's lumped end node).
@@ -74,15 +80,18 @@ from tetherdyn.enums import event_name
 from tetherdyn.errors import ConvergenceError, InputError
 from tetherdyn.io.case import build_environment, load_case
 from tetherdyn.io.mooring_records import LineSnapshot, MooringRun, MooringState, MooringStepError
+from tetherdyn.kinematics.rigid_path import body_points
 from tetherdyn.model.case import Case
 from tetherdyn.model.compile import compile_solver
 from tetherdyn.model.compile_lines import (
     BuoyAttachedEnd,
     CompiledLine,
     CoupledPointEnd,
+    VesselPointEnd,
     compile_lines,
     compile_seabed,
     coupled_point_names,
+    hosted_vessel_names,
 )
 
 __all__ = ["LineSnapshot", "Mooring", "MooringRun", "MooringState", "MooringStepError"]
@@ -100,7 +109,7 @@ TIME_SLACK = 1e-6
 FAILURES = ("no_convergence", "non_finite", "quasi_static_restart")
 
 #: The host's values a checkpoint keeps with the lines' arrays.
-HostValues = namedtuple("HostValues", "time r v n_steps")
+HostValues = namedtuple("HostValues", "time r v pose rate n_steps")
 #: The arrays of one line the step kernel reads and writes.
 LineArrays = namedtuple("LineArrays", "props state work")
 
@@ -110,8 +119,11 @@ class _Line:
     """A line of the mooring: its compiled form and how each end is driven."""
 
     spec: CompiledLine
-    slots: tuple[int, int]  # coupled point of (start, end), -1: driven by the case
+    slots: tuple[int, int]  # coupled point of (start, end), -1: not on one
     drives: tuple[EndDrive, EndDrive]
+    bodies: tuple[int, int] = (-1, -1)  # vessel the host moves of (start, end), -1: not on one
+    rests: tuple[NDArray[np.float64], NDArray[np.float64]] = field(
+        default_factory=lambda: (np.zeros(3), np.zeros(3)))  # their positions at zero pose
     prep: PreparedLine | None = None
     val: tuple[NDArray[np.float64], NDArray[np.float64]] = field(
         default_factory=lambda: (np.zeros(3), np.zeros(3)))  # the end values of a step
@@ -132,19 +144,20 @@ def _coupled_order(case: Case) -> list[str]:
     return names
 
 
-def _points(name: str, value: ArrayLike, n: int, points: tuple[str, ...]) -> NDArray[np.float64]:
-    """``value`` as a finite (n, 3) array; InputError naming ``name`` otherwise."""
+def _points(name: str, value: ArrayLike, n: int, points: tuple[str, ...], width: int = 3,
+            what: str = "coupled point") -> NDArray[np.float64]:
+    """``value`` as a finite (n, width) array; InputError naming ``name`` otherwise."""
     try:
         a = np.array(value, dtype=np.float64)
     except (TypeError, ValueError):
-        raise InputError(name, value, f"numbers: an array ({n}, 3) [SI]") from None
-    if a.shape == (3 * n,):
-        a = a.reshape(n, 3)
-    if a.shape != (n, 3):
+        raise InputError(name, value, f"numbers: an array ({n}, {width}) [SI]") from None
+    if a.shape == (width * n,):
+        a = a.reshape(n, width)
+    if a.shape != (n, width):
         listed = ", ".join(points) if points else "none"
         raise InputError(name, f"an array of shape {a.shape}",
-                         f"an array of shape ({n}, 3), or {3 * n} numbers in MoorDyn's order: "
-                         f"one row per coupled point ({listed})")
+                         f"an array of shape ({n}, {width}), or {width * n} numbers in "
+                         f"MoorDyn's order: one row per {what} ({listed})")
     if not np.all(np.isfinite(a)):
         raise InputError(name, a, "finite numbers (no NaN or infinity)")
     return a
@@ -203,10 +216,18 @@ class Mooring:
         self._env = kernel_env(build_environment(case))
         self._seabed = compile_seabed(case)
         self.points = tuple(_coupled_order(case))
+        self.bodies = tuple(hosted_vessel_names(case))
         slot = {name: i for i, name in enumerate(self.points)}
+        body = {name: i for i, name in enumerate(self.bodies)}
+        self._frames = [(np.array(case.vessels[b].reference_point, dtype=float),
+                         case.vessels[b].rotation) for b in self.bodies]
         self._lines: list[_Line] = []
         for i, cl in enumerate(compile_lines(case)):
             slots = []
+            on_body = [body[e.vessel] if isinstance(e, VesselPointEnd) else -1
+                       for e in (cl.start, cl.end)]
+            rests = tuple(np.array(e.rest, dtype=float) if isinstance(e, VesselPointEnd)
+                          else np.zeros(3) for e in (cl.start, cl.end))
             for which, end in (("start", cl.start), ("end", cl.end)):
                 if isinstance(end, BuoyAttachedEnd):
                     raise InputError(f"lines[{i}].{which}.kind", "buoy",
@@ -216,12 +237,15 @@ class Mooring:
                 slots.append(slot[end.point] if isinstance(end, CoupledPointEnd) else -1)
             drives = (encode_end(cl.start, f"lines[{i}].start"),
                       encode_end(cl.end, f"lines[{i}].end"))
-            self._lines.append(_Line(cl, (slots[0], slots[1]), drives))
+            self._lines.append(_Line(cl, (slots[0], slots[1]), drives,
+                                     (on_body[0], on_body[1]), (rests[0], rests[1])))
         self.line_names = tuple(ln.spec.name for ln in self._lines)
         self.events: list[LineEvent] = []
-        n = len(self.points)
+        n, nb = len(self.points), len(self.bodies)
         self._host = HostValues(np.zeros(1), np.zeros((n, 3)), np.zeros((n, 3)),
-                                np.zeros(1, np.int64))
+                                np.zeros((nb, 6)), np.zeros((nb, 6)), np.zeros(1, np.int64))
+        self._pose0 = np.array([case.vessels[b].initial_pose for b in self.bodies],
+                               dtype=float).reshape(nb, 6)
         self._r0 = np.zeros((n, 3))
         self._laid_dt: float | None = None
         self._state = "created"
@@ -286,8 +310,11 @@ class Mooring:
             raise InputError(call, "before init()", "init(r, v) first: it solves the static "
                              "state the steps start from")
 
-    def init(self, r: ArrayLike, v: ArrayLike | None = None) -> NDArray[np.float64]:
-        """Solve the statics with the coupled points at ``r``; the forces on them.
+    def init(self, r: ArrayLike, v: ArrayLike | None = None, *,
+             body_pose: ArrayLike | None = None,
+             body_rate: ArrayLike | None = None) -> NDArray[np.float64]:
+        """Solve the statics with the coupled points at ``r`` (and the vessels the host moves
+        at ``body_pose``); the forces on the points (:meth:`body_forces`: on the vessels).
 
         Parameters
         ----------
@@ -296,6 +323,10 @@ class Mooring:
         v : array_like, optional
             Their velocities [m/s], same shape (the start of the first step's Hermite curve;
             the statics is at rest). Default zero.
+        body_pose, body_rate : array_like, optional
+            Poses [x, y, z (m), roll, pitch, yaw (rad)] of the vessels the host moves
+            (:attr:`bodies`), (n_bodies, 6), and their rates of change [m/s, rad/s]; default:
+            each vessel's ``initial_pose``, at rest.
 
         Returns
         -------
@@ -313,22 +344,50 @@ class Mooring:
         n = len(self.points)
         r = _points("r", r, n, self.points)
         v = np.zeros((n, 3)) if v is None else _points("v", v, n, self.points)
+        pose, rate = self._poses(body_pose, body_rate, self._pose0)
         self._r0[:] = r
-        self._lay_out(self._dt if self._dt is not None else PROVISIONAL_DT, r)
+        self._pose0[:] = pose
+        self._lay_out(self._dt if self._dt is not None else PROVISIONAL_DT, r, pose)
         self._host.time[0] = 0.0
         self._host.r[:] = r
         self._host.v[:] = v
+        self._host.pose[:] = pose
+        self._host.rate[:] = rate
         self._host.n_steps[0] = 0
         self.events.clear()
         self._state = "ready"
         return self.forces()
 
-    def _lay_out(self, dt: float, r: NDArray[np.float64]) -> None:
-        """Compile every line for time step ``dt``, at rest in statics with the points at r."""
+    def _poses(self, pose: ArrayLike | None, rate: ArrayLike | None,
+               default: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """The vessels' poses and rates as (n_bodies, 6) arrays (``default`` pose, at rest)."""
+        nb = len(self.bodies)
+        q = default.copy() if pose is None else _points("body_pose", pose, nb, self.bodies, 6,
+                                                        "vessel the host moves")
+        w = np.zeros((nb, 6)) if rate is None else _points("body_rate", rate, nb, self.bodies,
+                                                           6, "vessel the host moves")
+        return q, w
+
+    def _end_position(self, ln: _Line, k: int, r: NDArray[np.float64],
+                      pose: NDArray[np.float64]) -> NDArray[np.float64] | None:
+        """Where the host puts end ``k`` of line ``ln`` [m] (``None``: the case drives it)."""
+        if ln.slots[k] >= 0:
+            return r[ln.slots[k]]
+        b = ln.bodies[k]
+        if b >= 0:
+            ref, order = self._frames[b]
+            return body_points(pose[b], ref, ln.rests[k], order)[0]
+        return None
+
+    def _lay_out(self, dt: float, r: NDArray[np.float64], pose: NDArray[np.float64]) -> None:
+        """Compile every line for time step ``dt``, at rest in statics with the points at r
+        and the vessels at ``pose``."""
         for ln in self._lines:
             cl = ln.spec
-            ends = [ExternalEnd(r[s]) if s >= 0 else e
-                    for e, s in zip((cl.start, cl.end), ln.slots, strict=True)]
+            ends = []
+            for k, e in enumerate((cl.start, cl.end)):
+                at = self._end_position(ln, k, r, pose)
+                ends.append(e if at is None else ExternalEnd(at))
             try:
                 ln.prep = prepare_line(cl.line_type, cl.length, self._env, ends[0], ends[1], dt,
                                        cl.n_points, self._alpha, self._seabed,
@@ -337,7 +396,9 @@ class Mooring:
                 raise ConvergenceError(f"line {cl.name}: {exc}") from None
         self._laid_dt = dt
 
-    def step(self, r: ArrayLike, v: ArrayLike, t: float, dt: float) -> NDArray[np.float64]:
+    def step(self, r: ArrayLike, v: ArrayLike, t: float, dt: float, *,
+             body_pose: ArrayLike | None = None,
+             body_rate: ArrayLike | None = None) -> NDArray[np.float64]:
         """Advance from ``t`` to ``t + dt``, the coupled points reaching ``r`` with velocity
         ``v``; the forces on them at t + dt.
 
@@ -349,11 +410,16 @@ class Mooring:
             Start of the step [s]: the time the mooring has reached (:attr:`time`).
         dt : float
             Host step [s] > 0: a whole multiple of the lines' time step (:attr:`dt`).
+        body_pose, body_rate : array_like
+            Poses and their rates at t + dt of the vessels the host moves (:attr:`bodies`),
+            (n_bodies, 6) [m, rad; m/s, rad/s]: required when there are such vessels (the
+            rates: default zero).
 
         Returns
         -------
         ndarray
-            Force of the lines on each coupled point at t + dt [N], (n_coupled, 3).
+            Force of the lines on each coupled point at t + dt [N], (n_coupled, 3)
+            (:meth:`body_forces`: on the vessels).
 
         Raises
         ------
@@ -368,6 +434,11 @@ class Mooring:
         n = len(self.points)
         r1 = _points("r", r, n, self.points)
         v1 = _points("v", v, n, self.points)
+        if self.bodies and body_pose is None:
+            raise InputError("body_pose", None, f"an array ({len(self.bodies)}, 6): the poses "
+                             f"at t + dt of the vessels the host moves "
+                             f"({', '.join(self.bodies)})")
+        q1, w1 = self._poses(body_pose, body_rate, self._host.pose)
         if not _positive(dt):
             raise InputError("dt", dt, "a time step > 0 [s]")
         dt = float(dt)
@@ -382,38 +453,43 @@ class Mooring:
         if self._dt is None:
             self._dt = dt
         if self._laid_dt != self._dt:
-            self._lay_out(self._dt, self._r0)
+            self._lay_out(self._dt, self._r0, self._pose0)
         n_sub = max(1, round(dt / self._dt))
         if abs(n_sub * self._dt - dt) > 1e-9 * dt:
             raise InputError("dt", dt, f"a whole multiple of the lines' time step, "
                              f"{self._dt:.17g} s (Mooring.from_file(..., dt=...) or the case's "
                              "solver.time_step sets it)")
         r0, v0 = self._host.r.copy(), self._host.v.copy()
+        q0, w0 = self._host.pose.copy(), self._host.rate.copy()
         h = dt / n_sub
         failures: list[tuple[float, str, str, float]] = []
         for j in range(1, n_sub + 1):
             t_new = float(t) + j * h if j < n_sub else float(t) + dt
             pos = _hermite(j / n_sub, dt, r0, v0, r1, v1)
+            pose = _hermite(j / n_sub, dt, q0, w0, q1, w1)
             for ln in self._lines:
-                self._step_line(ln, pos, t_new, h, failures)
+                self._step_line(ln, pos, pose, t_new, h, failures)
         self._host.time[0] = float(t) + dt
         self._host.r[:] = r1
         self._host.v[:] = v1
+        self._host.pose[:] = q1
+        self._host.rate[:] = w1
         self._host.n_steps[0] += 1
         if failures and self.on_failure == "raise":
             raise MooringStepError(failures)
         return self.forces()
 
-    def _step_line(self, ln: _Line, pos: NDArray[np.float64], t_new: float, h: float,
+    def _step_line(self, ln: _Line, pos: NDArray[np.float64], pose: NDArray[np.float64],
+                   t_new: float, h: float,
                    failures: list[tuple[float, str, str, float]]) -> None:
         """One line step of line ``ln`` to ``t_new`` (:func:`~tetherdyn.cable.step.line_step`)."""
         prep = ln.prep
         assert prep is not None
         bcs = []
         for k in range(2):
-            val, slot = ln.val[k], ln.slots[k]
-            if slot >= 0:
-                val[:] = pos[slot]
+            val, at = ln.val[k], self._end_position(ln, k, pos, pose)
+            if at is not None:
+                val[:] = at
                 bcs.append(0)
             else:
                 d = ln.drives[k]
@@ -432,9 +508,9 @@ class Mooring:
         if st not in (DAMPED, LUMPED) and kind == "no_convergence":
             where = float(worst_place(prep.props, self._env, prep.state, prep.work, t_new, h,
                                       self._alpha, bcs[0], ln.val[0], bcs[1], ln.val[1]))
-        at = f", s = {where:.6g} m" if math.isfinite(where) else ""
+        place = f", s = {where:.6g} m" if math.isfinite(where) else ""
         self.events.append(LineEvent(t_new, where, kind, f"{kind} of line {name} at t = "
-                                     f"{t_new:.6g} s{at} (scaled residual {res:.3g})"))
+                                     f"{t_new:.6g} s{place} (scaled residual {res:.3g})"))
         if kind in FAILURES:
             failures.append((t_new, name, kind, float(res)))
 
@@ -468,8 +544,9 @@ class Mooring:
         ends = np.empty((n + 1, len(self._lines), 2, 3))
         ends[0] = self.end_forces()
         r, still = self._host.r.copy(), np.zeros_like(self._host.r)
+        pose = self._host.pose.copy()
         for k in range(1, n + 1):
-            self.step(r, still, self.time, self._dt)
+            self.step(r, still, self.time, self._dt, body_pose=pose)
             ends[k] = self.end_forces()
         return MooringRun(times, self.line_names, ends)
 
@@ -485,6 +562,28 @@ class Mooring:
             y = ln.prep.state.ynode
             out[i, 0] = y[0, 3:6]
             out[i, 1] = -y[-1, 3:6]
+        return out
+
+    def body_forces(self) -> NDArray[np.float64]:
+        """Force and moment of the lines on each vessel the host moves, about its reference
+        point where the pose puts it, global axes [N, N m], (n_bodies, 6):
+        :math:`\\mathbf F = \\sum_i \\mathbf f_i`,
+        :math:`\\mathbf M = \\sum_i (\\mathbf r_i - \\mathbf c - \\mathbf d) \\times \\mathbf f_i`
+        over the line ends on it (MoorDyn's coupled-body force, without its bodies' own
+        weight and inertia)."""
+        self._require("body_forces", ("ready",))
+        out = np.zeros((len(self.bodies), 6))
+        ends = self.end_forces()
+        for i, ln in enumerate(self._lines):
+            assert ln.prep is not None
+            y = ln.prep.state.ynode
+            for k, node in ((0, 0), (1, -1)):
+                b = ln.bodies[k]
+                if b < 0:
+                    continue
+                ref = self._frames[b][0] + self._host.pose[b, 0:3]
+                out[b, 0:3] += ends[i, k]
+                out[b, 3:6] += np.cross(y[node, 0:3] - ref, ends[i, k])
         return out
 
     def forces(self) -> NDArray[np.float64]:
@@ -525,7 +624,8 @@ class Mooring:
                 ln.spec.name, props.sub_s[k].copy(), st.ynode[k, 0:3].copy(),
                 st.hist[2 * ns + k, 3:6].copy(), np.linalg.norm(st.ynode[k, 3:6], axis=1)))
         return MooringState(self.time, self.points, self._host.r.copy(), self._host.v.copy(),
-                            self.forces(), tuple(lines))
+                            self.forces(), tuple(lines), self.bodies, self._host.pose.copy(),
+                            self.body_forces())
 
     # -- checkpoints ----------------------------------------------------------------------------
 
@@ -534,7 +634,7 @@ class Mooring:
         for ln in self._lines:
             assert ln.prep is not None
             legs.append(LineArrays(ln.prep.props, ln.prep.state, ln.prep.work))
-        return kernel_state(self._host, legs, r0=self._r0)
+        return kernel_state(self._host, legs, r0=self._r0, pose0=self._pose0)
 
     def _digest(self) -> str:
         parts: list[Any] = [self._env, np.array([self._laid_dt or 0.0, self._alpha, self._tol,
@@ -569,7 +669,7 @@ class Mooring:
             raise InputError("saved", type(saved).__name__, "a checkpoint of Mooring."
                              "checkpoint() or Mooring.load")
         if self._laid_dt != self._dt and self._dt is not None:
-            self._lay_out(self._dt, self._r0)
+            self._lay_out(self._dt, self._r0, self._pose0)
         restore(self._live(), self._digest(), saved)
         self.events.clear()
 
@@ -610,11 +710,12 @@ class Mooring:
             m = cls.from_file(meta["source"], dt=meta["dt"], on_failure=meta["on_failure"])
         else:
             m = cls.from_case(case, dt=meta["dt"], on_failure=meta["on_failure"])
-        r0 = state.get("run.r0")
-        if r0 is None or r0.shape != (len(m.points), 3):
+        r0, pose0 = state.get("run.r0"), state.get("run.pose0")
+        if (r0 is None or r0.shape != (len(m.points), 3) or pose0 is None
+                or pose0.shape != (len(m.bodies), 6)):
             raise InputError("path", str(path), "a saved mooring of this case (its coupled "
                              "points differ)")
-        m.init(r0)
+        m.init(r0, body_pose=pose0)
         m.restore(KernelCheckpoint(state, meta["digest"]))
         return m
 

@@ -3,7 +3,7 @@ time level, a run alone, and the error of a step that did not converge."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import NDArray
@@ -63,6 +63,11 @@ class MooringState:
         forces of the lines on them [N], (n_coupled, 3).
     lines : tuple of LineSnapshot
         Every line.
+    bodies : tuple of str
+        Names of the vessels the host moves.
+    body_pose, body_force : ndarray
+        Their poses [m, rad] and the force and moment of the lines on them [N, N m],
+        (n_bodies, 6) (:meth:`Mooring.body_forces`).
     """
 
     time: float
@@ -71,6 +76,9 @@ class MooringState:
     velocity: NDArray[np.float64]
     force: NDArray[np.float64]
     lines: tuple[LineSnapshot, ...]
+    bodies: tuple[str, ...] = ()
+    body_pose: NDArray[np.float64] = field(default_factory=lambda: np.zeros((0, 6)))
+    body_force: NDArray[np.float64] = field(default_factory=lambda: np.zeros((0, 6)))
 
 
 @dataclass(frozen=True)

@@ -2,12 +2,18 @@
 
 A pose is the displacement ``d = (x, y, z)`` [m] of the body's reference point from where it
 rests, ``c``, and the Tait-Bryan angles (roll, pitch, yaw) [rad] of its rotation about that
-point, ``A = R_z(yaw) R_y(pitch) R_x(roll)`` (:mod:`tetherdyn.kinematics.orientation`; the
-body axes are the global axes at rest). A point of the body at ``p0`` at rest is at
+point, in one of two orders (the body axes are the global axes at rest):
+
+* ``"zyx"``: ``A = R_z(yaw) R_y(pitch) R_x(roll)`` (:mod:`tetherdyn.kinematics.orientation`,
+  a case's ``buoy.initial_orientation``; ship motions);
+* ``"xyz"``: ``A = R_x(roll) R_y(pitch) R_z(yaw)`` (MoorDyn-C's bodies).
+
+A point of the body at ``p0`` at rest is at
 
 .. math:: \\mathbf r(t) = \\mathbf c + \\mathbf d(t) + A(t)\\,(\\mathbf p_0 - \\mathbf c)
 
-(thesis 3.12: a point fixed in a rigid body, :func:`tetherdyn.kinematics.points.point_position`).
+(thesis 3.12: a point fixed in a rigid body, as :func:`tetherdyn.kinematics.points.point_position`;
+here on arrays of poses, in either order).
 Between the table's rows the pose is interpolated linearly, each of the six columns on its own
 (angles as given: a yaw through 180 deg is not wrapped); the paths are evaluated at the times
 asked for, so a line stepped at those times sees points exactly on the rigid body.
@@ -19,10 +25,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from tetherdyn.errors import InputError
-from tetherdyn.kinematics.orientation import from_tait_bryan
-from tetherdyn.kinematics.points import point_position
 
-__all__ = ["pose_at", "rigid_point_paths", "sample_times"]
+__all__ = ["ORDERS", "body_points", "pose_at", "rigid_point_paths", "rotation_matrices",
+           "sample_times"]
 
 
 def pose_at(times: NDArray[np.float64], poses: NDArray[np.float64],
@@ -46,8 +51,40 @@ def sample_times(times: NDArray[np.float64], step: float | None) -> NDArray[np.f
     return both[keep]
 
 
+#: The rotation orders of a pose's angles.
+ORDERS = ("zyx", "xyz")
+
+
+def rotation_matrices(angles: ArrayLike, order: str = "zyx") -> NDArray[np.float64]:
+    """Rotation matrices (n, 3, 3) of roll, pitch, yaw [rad], (n, 3), in ``order``."""
+    if order not in ORDERS:
+        raise InputError("rotation", order, f"one of {', '.join(ORDERS)}")
+    a = np.asarray(angles, dtype=np.float64).reshape(-1, 3)
+    out = np.empty((a.shape[0], 3, 3))
+    for i, (roll, pitch, yaw) in enumerate(a):
+        cr, sr = np.cos(roll), np.sin(roll)
+        cp, sp = np.cos(pitch), np.sin(pitch)
+        cy, sy = np.cos(yaw), np.sin(yaw)
+        rx = np.array([[1.0, 0.0, 0.0], [0.0, cr, -sr], [0.0, sr, cr]])
+        ry = np.array([[cp, 0.0, sp], [0.0, 1.0, 0.0], [-sp, 0.0, cp]])
+        rz = np.array([[cy, -sy, 0.0], [sy, cy, 0.0], [0.0, 0.0, 1.0]])
+        out[i] = rz @ ry @ rx if order == "zyx" else rx @ ry @ rz
+    return out
+
+
+def body_points(pose: ArrayLike, reference: ArrayLike, points: ArrayLike,
+                order: str = "zyx") -> NDArray[np.float64]:
+    """Global positions of body points at one pose [m], (m, 3): ``c + d + A (p0 - c)``."""
+    q = np.asarray(pose, dtype=np.float64).reshape(6)
+    c = np.asarray(reference, dtype=np.float64).reshape(3)
+    p0 = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    a = rotation_matrices(q[3:6], order)[0]
+    return c + q[0:3] + (p0 - c) @ a.T
+
+
 def rigid_point_paths(times: ArrayLike, poses: ArrayLike, reference: ArrayLike,
-                      points: ArrayLike, at: ArrayLike) -> NDArray[np.float64]:
+                      points: ArrayLike, at: ArrayLike, order: str = "zyx"
+                      ) -> NDArray[np.float64]:
     """Global positions of body points at the times ``at`` [m], (n, m, 3).
 
     Parameters
@@ -62,6 +99,8 @@ def rigid_point_paths(times: ArrayLike, poses: ArrayLike, reference: ArrayLike,
         The points at rest, p0 [m], (m, 3).
     at : array_like
         Times of the paths [s], (n,).
+    order : {"zyx", "xyz"}, optional
+        Order of the rotations (module docstring).
     """
     t = np.asarray(times, dtype=np.float64)
     q = np.asarray(poses, dtype=np.float64)
@@ -71,11 +110,5 @@ def rigid_point_paths(times: ArrayLike, poses: ArrayLike, reference: ArrayLike,
         raise InputError("poses", f"{q.shape} at {t.size} times",
                          "poses (k, 6) at k strictly increasing times")
     pose = pose_at(t, q, np.asarray(at, dtype=np.float64).ravel())
-    out = np.empty((pose.shape[0], p0.shape[0], 3))
-    arms = p0 - c
-    for i, (dx, dy, dz, roll, pitch, yaw) in enumerate(pose):
-        e = np.array(from_tait_bryan(roll, pitch, yaw))
-        r = (c[0] + dx, c[1] + dy, c[2] + dz)
-        for j, s in enumerate(arms):
-            out[i, j] = point_position(r, e, (s[0], s[1], s[2]))
-    return out
+    rot = rotation_matrices(pose[:, 3:6], order)
+    return c + pose[:, None, 0:3] + np.einsum("nij,mj->nmi", rot, p0 - c)

@@ -99,6 +99,32 @@ class CoupledPointEnd(ExternalEnd):
     point: str = ""
 
 
+@dataclass(frozen=True, eq=False)
+class VesselPointEnd(ExternalEnd):
+    """A line end on a vessel the host moves (``kind: vessel`` on a vessel without a table):
+    an :class:`~tetherdyn.cable.ExternalEnd` at its position at the vessel's initial pose.
+
+    Attributes
+    ----------
+    position : ndarray
+        Global position at the initial pose [m], (3,).
+    vessel : str
+        The vessel's name in ``vessels``.
+    rest : tuple of float
+        The end's position at the vessel's zero pose [m] (``kind: vessel``'s ``position``).
+    """
+
+    vessel: str = ""
+    rest: tuple[float, float, float] = (0.0, 0.0, 0.0)
+
+
+def hosted_vessel_names(case: Case) -> list[str]:
+    """Names of the vessels the host moves that carry line ends, in the order of ``vessels``."""
+    used = {e.vessel for spec in case.lines for e in (spec.start, spec.end)
+            if isinstance(e, VesselEnd)}
+    return [n for n, v in case.vessels.items() if v.hosted and n in used]
+
+
 def coupled_point_names(case: Case) -> list[str]:
     """Names of the case's coupled points (``kind: coupled`` ends), in the order they first
     appear along ``lines`` (each line's start before its end)."""
@@ -181,26 +207,32 @@ def _buoy_end(spec: BuoyEnd, case: Case, field: str) -> BuoyAttachedEnd:
     return BuoyAttachedEnd(pos, attachment=names.index(spec.point), point=spec.point)
 
 
-def vessel_path(spec: VesselEnd, case: Case, field: str) -> TabulatedMotion:
+def vessel_path(spec: VesselEnd, case: Case, field: str) -> TabulatedMotion | VesselPointEnd:
     """The path of a ``kind: vessel`` end (:mod:`tetherdyn.kinematics.rigid_path`): its
     positions at the vessel table's times and at every multiple of ``solver.time_step`` within
     them, linear in between (held outside), so a line stepped at that step reads the end on
-    the rigid body exactly.
+    the rigid body exactly; on a vessel the host moves, a :class:`VesselPointEnd` at the
+    initial pose.
 
     Raises
     ------
     tetherdyn.errors.InputError
         Unknown vessel (with a suggestion), or a position of the path below the seabed.
     """
-    from tetherdyn.kinematics.rigid_path import rigid_point_paths, sample_times
+    from tetherdyn.kinematics.rigid_path import body_points, rigid_point_paths, sample_times
 
     if spec.vessel not in case.vessels:
         raise unknown_name(f"{field}.vessel", spec.vessel, list(case.vessels), "vessel",
                            "vessels")
     v = case.vessels[spec.vessel]
     times, poses = v.arrays()
-    at = sample_times(times, case.solver.time_step)
-    path = rigid_point_paths(times, poses, v.reference_point, [spec.position], at)[:, 0, :]
+    if v.hosted:
+        at = times
+        path = body_points(poses[0], v.reference_point, [spec.position], v.rotation)
+    else:
+        at = sample_times(times, case.solver.time_step)
+        path = rigid_point_paths(times, poses, v.reference_point, [spec.position], at,
+                                 v.rotation)[:, 0, :]
     zb = np.array([seabed_z(case, float(x)) for x in path[:, 0]])
     low = np.flatnonzero(path[:, 2] < zb - 1e-9 * np.maximum(1.0, np.abs(zb)))
     if low.size:
@@ -209,6 +241,9 @@ def vessel_path(spec: VesselEnd, case: Case, field: str) -> TabulatedMotion:
                          f"a point the vessel {spec.vessel!r} takes below the seabed: at "
                          f"t = {at[k]:.6g} s it is at z = {path[k, 2]:.6g} m, below "
                          f"z = {zb[k]:.6g} m there")
+    if v.hosted:
+        rest = (float(spec.position[0]), float(spec.position[1]), float(spec.position[2]))
+        return VesselPointEnd(path[0], vessel=spec.vessel, rest=rest)
     return TabulatedMotion(at, path)
 
 

@@ -12,6 +12,7 @@ the body turns about it by ``R_z(yaw) R_y(pitch) R_x(roll)``.
 from __future__ import annotations
 
 import csv
+from typing import Literal
 
 import numpy as np
 from pydantic import Field, PrivateAttr, ValidationInfo, model_validator
@@ -46,13 +47,15 @@ def _header(file: str, info: ValidationInfo) -> list[str]:
 
 
 class VesselSpec(Spec):
-    """A rigid body (a vessel) moving as a table prescribes, carrying line ends of
-    ``kind: vessel``.
+    """A rigid body (a vessel) carrying line ends of ``kind: vessel``, moved by a table or by
+    a host program.
 
-    Give either ``table`` or ``file``. Each row is a pose: the displacement (x, y, z) of the
-    reference point from ``reference_point`` and, optionally, the rotation about it by roll,
-    pitch and yaw (z-y-x: R_z(yaw) R_y(pitch) R_x(roll); bare numbers in degrees). Poses are
-    interpolated linearly in time and held outside the table.
+    Give ``table`` or ``file`` for a prescribed motion; neither, and the host moves it through
+    ``tetherdyn.Mooring`` (its 6-DOF pose at each step; statics and runs without a host hold it
+    at ``initial_pose``). Each row is a pose: the displacement (x, y, z) of the reference point
+    from ``reference_point`` and the rotation about it by roll, pitch and yaw (bare numbers in
+    degrees) in the order ``rotation`` names. Poses are interpolated linearly in time and held
+    outside the table.
     """
 
     table: list[tuple[Time, Length, Length, Length, Angle, Angle, Angle]] | None = Field(
@@ -66,13 +69,30 @@ class VesselSpec(Spec):
     reference_point: Point3 = Field(
         (0.0, 0.0, 0.0), description="Where the reference point rests (zero pose): the point "
                                      "x, y, z displace and roll, pitch, yaw turn about.")
+    rotation: Literal["zyx", "xyz"] = Field(
+        "zyx", description="Order of the rotations: zyx, R_z(yaw) R_y(pitch) R_x(roll) (as "
+                           "buoy.initial_orientation; ship motions), or xyz, R_x(roll) "
+                           "R_y(pitch) R_z(yaw) (MoorDyn's bodies).")
+    initial_pose: tuple[Length, Length, Length, Angle, Angle, Angle] = Field(
+        (0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+        description="Pose [x, y, z, roll, pitch, yaw] of a vessel the host moves (no table or "
+                    "file) where statics and runs without a host hold it.")
     _arrays: tuple[np.ndarray, np.ndarray] | None = PrivateAttr(None)
 
     @model_validator(mode="after")
     def _read_and_check(self, info: ValidationInfo) -> VesselSpec:
-        if (self.table is None) == (self.file is None):
+        if self.table is not None and self.file is not None:
             raise PydanticCustomError("cross_field", "{msg}", {
-                "path": "table", "msg": "give exactly one of table or file"})
+                "path": "file", "msg": "give at most one of table or file (neither: the host "
+                                       "moves the vessel)"})
+        if self.table is None and self.file is None:
+            self._arrays = (np.zeros(1), np.array([self.initial_pose], dtype=float))
+            return self
+        if any(v != 0.0 for v in self.initial_pose):
+            raise PydanticCustomError("cross_field", "{msg}", {
+                "path": "initial_pose", "msg": "only for a vessel the host moves (no table or "
+                                               "file: the table's first row is the pose at "
+                                               "t = 0)"})
         poses = np.zeros((0, 6))
         if self.table is not None:
             arr = np.array(self.table, dtype=float).reshape(-1, 7)
@@ -106,7 +126,13 @@ class VesselSpec(Spec):
         self._arrays = (t, poses)
         return self
 
+    @property
+    def hosted(self) -> bool:
+        """Whether the host moves the vessel (no table or file)."""
+        return self.table is None and self.file is None
+
     def arrays(self) -> tuple[np.ndarray, np.ndarray]:
-        """Times [s] (k,) and poses [x, y, z (m), roll, pitch, yaw (rad)] (k, 6)."""
+        """Times [s] (k,) and poses [x, y, z (m), roll, pitch, yaw (rad)] (k, 6); a vessel the
+        host moves: its initial pose at t = 0."""
         assert self._arrays is not None
         return self._arrays
