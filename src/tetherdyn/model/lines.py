@@ -21,7 +21,7 @@ from pydantic_core import PydanticCustomError
 
 from tetherdyn.errors import InputError
 from tetherdyn.model.spec import Spec, StrictInt, physics_error
-from tetherdyn.model.tables import read_columns
+from tetherdyn.model.tables import file_columns
 from tetherdyn.model.units import (
     FORCE,
     LENGTH,
@@ -118,13 +118,9 @@ class TableLawSpec(Spec):
         else:
             assert self.file is not None
             unit = (self.units or {}).get("tension")
-            try:
-                cols = read_columns(self.file, info, {self.strain_column: None,
-                                                      self.tension_column: FORCE},
-                                    {self.tension_column: unit} if unit else None)
-            except PydanticCustomError as exc:
-                raise PydanticCustomError("cross_field", "{msg}",
-                                          {"path": "file", "msg": exc.message()}) from None
+            cols = file_columns(self.file, info, {self.strain_column: None,
+                                                  self.tension_column: FORCE},
+                                {self.tension_column: unit} if unit else None)
             e, t = cols[self.strain_column], cols[self.tension_column]
         try:
             TableLaw(e, t)
@@ -224,11 +220,7 @@ class TabulatedEnd(Spec):
         else:
             assert self.file is not None
             dims = {"t": TIME, "x": LENGTH, "y": LENGTH, "z": LENGTH}
-            try:
-                cols = read_columns(self.file, info, dims, self.units)  # type: ignore[arg-type]
-            except PydanticCustomError as exc:
-                raise PydanticCustomError("cross_field", "{msg}",
-                                          {"path": "file", "msg": exc.message()}) from None
+            cols = file_columns(self.file, info, dims, self.units)  # type: ignore[arg-type]
             t, pos = cols["t"], np.column_stack([cols["x"], cols["y"], cols["z"]])
             where = "file"
         if t.size < 1 or np.any(np.diff(t) <= 0.0):

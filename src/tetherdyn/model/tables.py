@@ -99,3 +99,30 @@ def read_columns(file: str, info: ValidationInfo, columns: dict[str, Dimension |
         raise PydanticCustomError("file_read", "{path}: {n} data rows; at least {m} are needed",
                                   {"path": path.name, "n": n, "m": min_rows})
     return out
+
+
+def file_columns(file: str, info: ValidationInfo, columns: dict[str, Dimension | None],
+                 units: dict[str, str] | None = None) -> dict[str, np.ndarray]:
+    """:func:`read_columns`, its problem reported as one of the section's ``file`` key (a
+    ``cross_field`` error at the path ``file``)."""
+    try:
+        return read_columns(file, info, columns, units)
+    except PydanticCustomError as exc:
+        raise PydanticCustomError("cross_field", "{msg}",
+                                  {"path": "file", "msg": exc.message()}) from None
+
+
+def header_of(file: str, info: ValidationInfo) -> list[str]:
+    """The column names of a CSV file's header row (empty if it cannot be read: then
+    :func:`read_columns` reports why)."""
+    path = resolve_path(file, info.context)
+    if not file_exists(path):
+        return []
+    try:
+        with path.open(newline="", encoding="utf-8") as fh:
+            for row in csv.reader(ln for ln in fh if not ln.lstrip().startswith("#")):
+                if row and any(c.strip() for c in row):
+                    return [c.strip() for c in row]
+    except (OSError, UnicodeDecodeError):
+        return []
+    return []

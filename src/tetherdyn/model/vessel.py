@@ -11,16 +11,14 @@ the body turns about it by ``R_z(yaw) R_y(pitch) R_x(roll)``.
 
 from __future__ import annotations
 
-import csv
 from typing import Literal
 
 import numpy as np
 from pydantic import Field, PrivateAttr, ValidationInfo, model_validator
 from pydantic_core import PydanticCustomError
 
-from tetherdyn.model.environment import file_exists, resolve_path
 from tetherdyn.model.spec import Spec
-from tetherdyn.model.tables import read_columns
+from tetherdyn.model.tables import file_columns, header_of
 from tetherdyn.model.units import ANGLE, LENGTH, TIME, Angle, Length, Point3, Time
 
 __all__ = ["ANGLE_COLUMNS", "POSITION_COLUMNS", "VesselSpec"]
@@ -28,22 +26,6 @@ __all__ = ["ANGLE_COLUMNS", "POSITION_COLUMNS", "VesselSpec"]
 #: Columns of a vessel's motion file: always t, x, y, z; roll, pitch, yaw all or none.
 POSITION_COLUMNS = ("t", "x", "y", "z")
 ANGLE_COLUMNS = ("roll", "pitch", "yaw")
-
-
-def _header(file: str, info: ValidationInfo) -> list[str]:
-    """The column names of a CSV file's header row (empty if it cannot be read: the reader
-    reports why)."""
-    path = resolve_path(file, info.context)
-    if not file_exists(path):
-        return []
-    try:
-        with path.open(newline="", encoding="utf-8") as fh:
-            for row in csv.reader(ln for ln in fh if not ln.lstrip().startswith("#")):
-                if row and any(c.strip() for c in row):
-                    return [c.strip() for c in row]
-    except (OSError, UnicodeDecodeError):
-        return []
-    return []
 
 
 class VesselSpec(Spec):
@@ -100,7 +82,7 @@ class VesselSpec(Spec):
             where = "table"
         else:
             assert self.file is not None
-            header = _header(self.file, info)
+            header = header_of(self.file, info)
             angles = [c for c in ANGLE_COLUMNS if c in header]
             if angles and len(angles) < 3:
                 missing = [c for c in ANGLE_COLUMNS if c not in header]
@@ -110,11 +92,7 @@ class VesselSpec(Spec):
                                            "or none"})
             dims = {c: TIME if c == "t" else LENGTH for c in POSITION_COLUMNS}
             dims.update({c: ANGLE for c in angles})
-            try:
-                cols = read_columns(self.file, info, dims, self.units)  # type: ignore[arg-type]
-            except PydanticCustomError as exc:
-                raise PydanticCustomError("cross_field", "{msg}",
-                                          {"path": "file", "msg": exc.message()}) from None
+            cols = file_columns(self.file, info, dims, self.units)  # type: ignore[arg-type]
             t = cols["t"]
             zero = np.zeros_like(t)
             poses = np.column_stack([cols[c] for c in POSITION_COLUMNS[1:]]
