@@ -39,11 +39,11 @@ Hermite curve through ``(r, v)`` at t and at t + dt (at n = 1 only ``r`` enters:
 velocities follow from the time scheme).
 
 **Trouble.** A line step whose dynamics does not converge, even with the retries of
-:func:`~tetherdyn.cable.step.line_step` (:data:`FAILURES`: the best iterate accepted, a
-non-finite start, or a quasi-static restart), raises :class:`MooringStepError` naming the time
-and the line, after every line has taken the step (``on_failure="record"``: it is kept in
-:attr:`Mooring.events` instead). Steps a retry took as valid steps (``damped_step``,
-``lumped_step``) are kept in the events too.
+:func:`~tetherdyn.cable.step.line_step` (:data:`tetherdyn.io.mooring_lines.FAILURES`: the best
+iterate accepted, a non-finite start, or a quasi-static restart), raises
+:class:`MooringStepError` naming the time and the line, after every line has taken the step
+(``on_failure="record"``: it is kept in :attr:`Mooring.events` instead). Steps a retry took
+as valid steps (``damped_step``, ``lumped_step``) are kept in the events too.
 
 **Checkpoints** hold every array the lines carry from step to step
 (:func:`tetherdyn.coupling.checkpoint.kernel_state`), so a restored mooring continues bit for
@@ -55,7 +55,6 @@ from __future__ import annotations
 import json
 import math
 from collections import namedtuple
-from dataclasses import dataclass, field
 from numbers import Real
 from pathlib import Path
 from typing import Any, Literal
@@ -63,12 +62,7 @@ from typing import Any, Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from tetherdyn.cable.ends import EndDrive, ExternalEnd, encode_end, end_condition
-from tetherdyn.cable.events import CONVERGED, DAMPED, LUMPED, line_event
 from tetherdyn.cable.results import LineEvent
-from tetherdyn.cable.simulate import PreparedLine, prepare_line
-from tetherdyn.cable.statics import kernel_env
-from tetherdyn.cable.step import line_step, worst_place
 from tetherdyn.coupling.checkpoint import (
     KernelCheckpoint,
     inputs_digest,
@@ -76,23 +70,11 @@ from tetherdyn.coupling.checkpoint import (
     restore,
     snapshot,
 )
-from tetherdyn.enums import event_name
-from tetherdyn.errors import ConvergenceError, InputError
-from tetherdyn.io.case import build_environment, load_case
+from tetherdyn.errors import InputError
+from tetherdyn.io.case import load_case
+from tetherdyn.io.mooring_lines import MooringLines
 from tetherdyn.io.mooring_records import LineSnapshot, MooringRun, MooringState, MooringStepError
-from tetherdyn.kinematics.rigid_path import body_points
 from tetherdyn.model.case import Case
-from tetherdyn.model.compile import compile_solver
-from tetherdyn.model.compile_lines import (
-    BuoyAttachedEnd,
-    CompiledLine,
-    CoupledPointEnd,
-    VesselPointEnd,
-    compile_lines,
-    compile_seabed,
-    coupled_point_names,
-    hosted_vessel_names,
-)
 
 __all__ = ["LineSnapshot", "Mooring", "MooringRun", "MooringState", "MooringStepError"]
 
@@ -103,45 +85,8 @@ PROVISIONAL_DT = 0.1
 #: that time (sums of steps round off) [-].
 TIME_SLACK = 1e-6
 
-#: Line events of a step whose dynamics did not converge (:class:`MooringStepError`): the
-#: best iterate accepted, a non-finite start, or the line restarted from its static
-#: equilibrium at the new time (its dynamics lost at that step).
-FAILURES = ("no_convergence", "non_finite", "quasi_static_restart")
-
 #: The host's values a checkpoint keeps with the lines' arrays.
 HostValues = namedtuple("HostValues", "time r v pose rate n_steps")
-#: The arrays of one line the step kernel reads and writes.
-LineArrays = namedtuple("LineArrays", "props state work")
-
-
-@dataclass
-class _Line:
-    """A line of the mooring: its compiled form and how each end is driven."""
-
-    spec: CompiledLine
-    slots: tuple[int, int]  # coupled point of (start, end), -1: not on one
-    drives: tuple[EndDrive, EndDrive]
-    bodies: tuple[int, int] = (-1, -1)  # vessel the host moves of (start, end), -1: not on one
-    rests: tuple[NDArray[np.float64], NDArray[np.float64]] = field(
-        default_factory=lambda: (np.zeros(3), np.zeros(3)))  # their positions at zero pose
-    prep: PreparedLine | None = None
-    val: tuple[NDArray[np.float64], NDArray[np.float64]] = field(
-        default_factory=lambda: (np.zeros(3), np.zeros(3)))  # the end values of a step
-
-
-def _coupled_order(case: Case) -> list[str]:
-    """The coupled points' order: MoorDyn's for a deck (its POINTS section), else the case's."""
-    names = coupled_point_names(case)
-    src = case.source
-    if src is not None:
-        from tetherdyn.io.moordyn_deck import is_moordyn_deck, read_deck
-
-        if Path(src).is_file() and is_moordyn_deck(Path(src)):
-            from tetherdyn.io.moordyn_case import coupled_point_order
-
-            order = [n for n in coupled_point_order(read_deck(Path(src))) if n in names]
-            return order + [n for n in names if n not in order]
-    return names
 
 
 def _points(name: str, value: ArrayLike, n: int, points: tuple[str, ...], width: int = 3,
@@ -207,47 +152,17 @@ class Mooring:
             raise InputError("on_failure", on_failure, "'raise' or 'record'")
         self.case = case
         self.on_failure = on_failure
-        settings = compile_solver(case)
-        self._alpha = float(settings.alpha)
-        self._scheme = None if settings.line_scheme == "auto" else settings.line_scheme
-        self._tol, self._max_iter = float(settings.tolerance), int(settings.max_iterations)
-        self._n_segments = settings.n_segments
-        self._dt = float(dt) if dt is not None else settings.time_step
-        self._env = kernel_env(build_environment(case))
-        self._seabed = compile_seabed(case)
-        self.points = tuple(_coupled_order(case))
-        self.bodies = tuple(hosted_vessel_names(case))
-        slot = {name: i for i, name in enumerate(self.points)}
-        body = {name: i for i, name in enumerate(self.bodies)}
-        self._frames = [(np.array(case.vessels[b].reference_point, dtype=float),
-                         case.vessels[b].rotation) for b in self.bodies]
-        self._lines: list[_Line] = []
-        for i, cl in enumerate(compile_lines(case)):
-            slots = []
-            on_body = [body[e.vessel] if isinstance(e, VesselPointEnd) else -1
-                       for e in (cl.start, cl.end)]
-            rests = tuple(np.array(e.rest, dtype=float) if isinstance(e, VesselPointEnd)
-                          else np.zeros(3) for e in (cl.start, cl.end))
-            for which, end in (("start", cl.start), ("end", cl.end)):
-                if isinstance(end, BuoyAttachedEnd):
-                    raise InputError(f"lines[{i}].{which}.kind", "buoy",
-                                     "an end a Mooring drives: coupled (moved by the host), "
-                                     "anchor, fixed, sinusoidal, tabulated or force (a buoy "
-                                     "end is a coupled run's: tetherdyn run)")
-                slots.append(slot[end.point] if isinstance(end, CoupledPointEnd) else -1)
-            drives = (encode_end(cl.start, f"lines[{i}].start"),
-                      encode_end(cl.end, f"lines[{i}].end"))
-            self._lines.append(_Line(cl, (slots[0], slots[1]), drives,
-                                     (on_body[0], on_body[1]), (rests[0], rests[1])))
-        self.line_names = tuple(ln.spec.name for ln in self._lines)
+        self._lines = MooringLines(case)
+        self._dt = float(dt) if dt is not None else self._lines.time_step
+        self.points = self._lines.points
+        self.bodies = self._lines.bodies
+        self.line_names = self._lines.names
         self.events: list[LineEvent] = []
         n, nb = len(self.points), len(self.bodies)
         self._host = HostValues(np.zeros(1), np.zeros((n, 3)), np.zeros((n, 3)),
                                 np.zeros((nb, 6)), np.zeros((nb, 6)), np.zeros(1, np.int64))
-        self._pose0 = np.array([case.vessels[b].initial_pose for b in self.bodies],
-                               dtype=float).reshape(nb, 6)
+        self._pose0 = self._lines.initial_pose.copy()
         self._r0 = np.zeros((n, 3))
-        self._laid_dt: float | None = None
         self._state = "created"
 
     # -- construction ---------------------------------------------------------------------
@@ -347,7 +262,7 @@ class Mooring:
         pose, rate = self._poses(body_pose, body_rate, self._pose0)
         self._r0[:] = r
         self._pose0[:] = pose
-        self._lay_out(self._dt if self._dt is not None else PROVISIONAL_DT, r, pose)
+        self._lines.lay_out(self._dt if self._dt is not None else PROVISIONAL_DT, r, pose)
         self._host.time[0] = 0.0
         self._host.r[:] = r
         self._host.v[:] = v
@@ -367,34 +282,6 @@ class Mooring:
         w = np.zeros((nb, 6)) if rate is None else _points("body_rate", rate, nb, self.bodies,
                                                            6, "vessel the host moves")
         return q, w
-
-    def _end_position(self, ln: _Line, k: int, r: NDArray[np.float64],
-                      pose: NDArray[np.float64]) -> NDArray[np.float64] | None:
-        """Where the host puts end ``k`` of line ``ln`` [m] (``None``: the case drives it)."""
-        if ln.slots[k] >= 0:
-            return r[ln.slots[k]]
-        b = ln.bodies[k]
-        if b >= 0:
-            ref, order = self._frames[b]
-            return body_points(pose[b], ref, ln.rests[k], order)[0]
-        return None
-
-    def _lay_out(self, dt: float, r: NDArray[np.float64], pose: NDArray[np.float64]) -> None:
-        """Compile every line for time step ``dt``, at rest in statics with the points at r
-        and the vessels at ``pose``."""
-        for ln in self._lines:
-            cl = ln.spec
-            ends = []
-            for k, e in enumerate((cl.start, cl.end)):
-                at = self._end_position(ln, k, r, pose)
-                ends.append(e if at is None else ExternalEnd(at))
-            try:
-                ln.prep = prepare_line(cl.line_type, cl.length, self._env, ends[0], ends[1], dt,
-                                       cl.n_points, self._alpha, self._seabed,
-                                       n_segments=self._n_segments, scheme=self._scheme)
-            except ConvergenceError as exc:
-                raise ConvergenceError(f"line {cl.name}: {exc}") from None
-        self._laid_dt = dt
 
     def step(self, r: ArrayLike, v: ArrayLike, t: float, dt: float, *,
              body_pose: ArrayLike | None = None,
@@ -452,8 +339,8 @@ class Mooring:
                              "each step starts where the last one ended)")
         if self._dt is None:
             self._dt = dt
-        if self._laid_dt != self._dt:
-            self._lay_out(self._dt, self._r0, self._pose0)
+        if self._lines.laid_dt != self._dt:
+            self._lines.lay_out(self._dt, self._r0, self._pose0)
         n_sub = max(1, round(dt / self._dt))
         if abs(n_sub * self._dt - dt) > 1e-9 * dt:
             raise InputError("dt", dt, f"a whole multiple of the lines' time step, "
@@ -467,8 +354,7 @@ class Mooring:
             t_new = float(t) + j * h if j < n_sub else float(t) + dt
             pos = _hermite(j / n_sub, dt, r0, v0, r1, v1)
             pose = _hermite(j / n_sub, dt, q0, w0, q1, w1)
-            for ln in self._lines:
-                self._step_line(ln, pos, pose, t_new, h, failures)
+            self._lines.advance(pos, pose, t_new, h, self.events, failures)
         self._host.time[0] = float(t) + dt
         self._host.r[:] = r1
         self._host.v[:] = v1
@@ -478,41 +364,6 @@ class Mooring:
         if failures and self.on_failure == "raise":
             raise MooringStepError(failures)
         return self.forces()
-
-    def _step_line(self, ln: _Line, pos: NDArray[np.float64], pose: NDArray[np.float64],
-                   t_new: float, h: float,
-                   failures: list[tuple[float, str, str, float]]) -> None:
-        """One line step of line ``ln`` to ``t_new`` (:func:`~tetherdyn.cable.step.line_step`)."""
-        prep = ln.prep
-        assert prep is not None
-        bcs = []
-        for k in range(2):
-            val, at = ln.val[k], self._end_position(ln, k, pos, pose)
-            if at is not None:
-                val[:] = at
-                bcs.append(0)
-            else:
-                d = ln.drives[k]
-                bc, x, y, z = end_condition(d.code, d.par, d.table, t_new)
-                val[0], val[1], val[2] = x, y, z
-                bcs.append(int(bc))
-        st, _, res = line_step(prep.props, self._env, prep.state, prep.work, t_new, h,
-                               self._alpha, bcs[0], ln.val[0], bcs[1], ln.val[1], self._tol,
-                               self._max_iter)
-        st = int(st)
-        if st == CONVERGED:
-            return
-        kind = event_name(int(line_event(st)), line_run=True)
-        name = ln.spec.name
-        where = math.nan
-        if st not in (DAMPED, LUMPED) and kind == "no_convergence":
-            where = float(worst_place(prep.props, self._env, prep.state, prep.work, t_new, h,
-                                      self._alpha, bcs[0], ln.val[0], bcs[1], ln.val[1]))
-        place = f", s = {where:.6g} m" if math.isfinite(where) else ""
-        self.events.append(LineEvent(t_new, where, kind, f"{kind} of line {name} at t = "
-                                     f"{t_new:.6g} s{place} (scaled residual {res:.3g})"))
-        if kind in FAILURES:
-            failures.append((t_new, name, kind, float(res)))
 
     def run(self, duration: float) -> MooringRun:
         """Step on alone for ``duration`` [s] in steps of the lines' time step: ends of
@@ -541,7 +392,7 @@ class Mooring:
                              "case's solver.time_step (run has no host step to take it from)")
         n = int(round(float(duration) / self._dt))
         times = self.time + self._dt * np.arange(n + 1)
-        ends = np.empty((n + 1, len(self._lines), 2, 3))
+        ends = np.empty((n + 1, len(self.line_names), 2, 3))
         ends[0] = self.end_forces()
         r, still = self._host.r.copy(), np.zeros_like(self._host.r)
         pose = self._host.pose.copy()
@@ -556,91 +407,43 @@ class Mooring:
         """Force of each line on what holds its start and its end [N], (n_lines, 2, 3):
         :math:`+\\mathbf T(0)` and :math:`-\\mathbf T(L)`."""
         self._require("end_forces", ("ready",))
-        out = np.empty((len(self._lines), 2, 3))
-        for i, ln in enumerate(self._lines):
-            assert ln.prep is not None
-            y = ln.prep.state.ynode
-            out[i, 0] = y[0, 3:6]
-            out[i, 1] = -y[-1, 3:6]
-        return out
+        return self._lines.end_forces()
 
     def body_forces(self) -> NDArray[np.float64]:
         """Force and moment of the lines on each vessel the host moves, about its reference
-        point where the pose puts it, global axes [N, N m], (n_bodies, 6):
-        :math:`\\mathbf F = \\sum_i \\mathbf f_i`,
-        :math:`\\mathbf M = \\sum_i (\\mathbf r_i - \\mathbf c - \\mathbf d) \\times \\mathbf f_i`
-        over the line ends on it (MoorDyn's coupled-body force, without its bodies' own
-        weight and inertia)."""
+        point where the pose puts it, global axes [N, N m], (n_bodies, 6) (MoorDyn's
+        coupled-body force, without the body's own weight and inertia;
+        :meth:`~tetherdyn.io.mooring_lines.MooringLines.body_forces`)."""
         self._require("body_forces", ("ready",))
-        out = np.zeros((len(self.bodies), 6))
-        ends = self.end_forces()
-        for i, ln in enumerate(self._lines):
-            assert ln.prep is not None
-            y = ln.prep.state.ynode
-            for k, node in ((0, 0), (1, -1)):
-                b = ln.bodies[k]
-                if b < 0:
-                    continue
-                ref = self._frames[b][0] + self._host.pose[b, 0:3]
-                out[b, 0:3] += ends[i, k]
-                out[b, 3:6] += np.cross(y[node, 0:3] - ref, ends[i, k])
-        return out
+        return self._lines.body_forces(self._host.pose)
 
     def forces(self) -> NDArray[np.float64]:
         """Force of the lines on each coupled point at the last time level [N], (n_coupled, 3):
         the sum over the lines that end there."""
         self._require("forces", ("ready",))
-        f = np.zeros((len(self.points), 3))
-        for ln in self._lines:
-            assert ln.prep is not None
-            y = ln.prep.state.ynode
-            if ln.slots[0] >= 0:
-                f[ln.slots[0]] += y[0, 3:6]
-            if ln.slots[1] >= 0:
-                f[ln.slots[1]] -= y[-1, 3:6]
-        return f
+        return self._lines.point_forces()
 
     def tensions(self) -> NDArray[np.float64]:
         """Tension magnitude at each line's start and end [N], (n_lines, 2), in the order of
         :attr:`line_names`."""
         self._require("tensions", ("ready",))
-        out = np.empty((len(self._lines), 2))
-        for i, ln in enumerate(self._lines):
-            assert ln.prep is not None
-            y = ln.prep.state.ynode
-            out[i] = np.linalg.norm(y[0, 3:6]), np.linalg.norm(y[-1, 3:6])
-        return out
+        return self._lines.tensions()
 
     def state(self) -> MooringState:
-        """The mooring at its last time level: coupled points and every line's shape."""
+        """The mooring at its last time level: coupled points, vessels and every line's
+        shape."""
         self._require("state", ("ready",))
-        lines = []
-        for ln in self._lines:
-            assert ln.prep is not None
-            props, st = ln.prep.props, ln.prep.state
-            k = props.outn
-            ns = st.ynode.shape[0] - 1
-            lines.append(LineSnapshot(
-                ln.spec.name, props.sub_s[k].copy(), st.ynode[k, 0:3].copy(),
-                st.hist[2 * ns + k, 3:6].copy(), np.linalg.norm(st.ynode[k, 3:6], axis=1)))
         return MooringState(self.time, self.points, self._host.r.copy(), self._host.v.copy(),
-                            self.forces(), tuple(lines), self.bodies, self._host.pose.copy(),
-                            self.body_forces())
+                            self.forces(), self._lines.snapshots(), self.bodies,
+                            self._host.pose.copy(), self.body_forces())
 
     # -- checkpoints ----------------------------------------------------------------------------
 
     def _live(self) -> dict[str, NDArray[Any]]:
-        legs = []
-        for ln in self._lines:
-            assert ln.prep is not None
-            legs.append(LineArrays(ln.prep.props, ln.prep.state, ln.prep.work))
-        return kernel_state(self._host, legs, r0=self._r0, pose0=self._pose0)
+        return kernel_state(self._host, self._lines.arrays(), r0=self._r0, pose0=self._pose0)
 
     def _digest(self) -> str:
-        parts: list[Any] = [self._env, np.array([self._laid_dt or 0.0, self._alpha, self._tol,
-                                                 self._max_iter]), "|".join(self.points)]
-        parts += [ln.prep.props for ln in self._lines if ln.prep is not None]
-        return inputs_digest(*parts)
+        return inputs_digest(*self._lines.digest_parts())
 
     def checkpoint(self) -> KernelCheckpoint:
         """A copy of everything the mooring carries from step to step (for :meth:`restore`).
@@ -649,7 +452,7 @@ class Mooring:
         docstring's time step).
         """
         self._require("checkpoint", ("ready",))
-        if self._laid_dt != self._dt:
+        if self._lines.laid_dt != self._dt:
             raise InputError("checkpoint", "before the first step",
                              "a Mooring whose time step is set (Mooring.from_file(..., dt=...), "
                              "solver.time_step, or a first step)")
@@ -668,8 +471,8 @@ class Mooring:
         if not isinstance(saved, KernelCheckpoint):
             raise InputError("saved", type(saved).__name__, "a checkpoint of Mooring."
                              "checkpoint() or Mooring.load")
-        if self._laid_dt != self._dt and self._dt is not None:
-            self._lay_out(self._dt, self._r0, self._pose0)
+        if self._lines.laid_dt != self._dt and self._dt is not None:
+            self._lines.lay_out(self._dt, self._r0, self._pose0)
         restore(self._live(), self._digest(), saved)
         self.events.clear()
 
@@ -721,6 +524,5 @@ class Mooring:
 
     def close(self) -> None:
         """Release the lines' arrays; the mooring takes no further calls."""
-        for ln in self._lines:
-            ln.prep = None
+        self._lines.release()
         self._state = "closed"
