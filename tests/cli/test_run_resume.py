@@ -68,6 +68,11 @@ def _copy(files: dict[str, Path], name: str, tmp_path: Path) -> Path:
 def _same_as_full(path: Path, files: dict[str, Path]) -> None:
     ds, ref = open_result(path), open_result(files["full"])
     assert ds.attrs["status"] == "complete" and ds.sizes["time"] == 301
+    # the history (CF 2.6.2) has the interrupted run's line and the resume's, oldest first
+    history = ds.attrs.pop("history").splitlines()
+    ref.attrs.pop("history")
+    assert len(history) == 2
+    assert ": tetherdyn run " in history[1] and "--resume" in history[1]
     # every variable and attribute as the uninterrupted run wrote them (identical: bit for bit)
     xr.testing.assert_identical(ds, ref)
 

@@ -10,8 +10,10 @@ from tests._peers import results_synthetic as S
 
 from tetherdyn.model.result import VARIABLES, VARIABLES_ATTRIBUTES, assemble
 
-#: UDUNITS strings the results may use (the brief's list plus rad s-2 and N).
-UDUNITS = {"m", "m s-1", "m s-2", "rad", "rad s-1", "rad s-2", "N", "1", "s"}
+#: UDUNITS strings the results may use (the brief's list plus rad s-2 and N), and the CF form
+#: of seconds from a reference date (CF section 4.4) that the time axes take.
+UDUNITS = {"m", "m s-1", "m s-2", "rad", "rad s-1", "rad s-2", "N", "1", "s",
+           "seconds since 1970-01-01 00:00:00"}
 
 
 def test_every_table_entry_has_units_long_name_and_known_dims() -> None:

@@ -1,8 +1,16 @@
-"""``tetherdyn check CASE``: validate a case and print it resolved in SI."""
+"""``tetherdyn check CASE [--case-file FILE]``: validate a case and print it resolved in SI.
+
+CASE may be a case file, a MoorDyn input file, a bundled example's name or a result file of
+``tetherdyn run`` (its case). ``--case-file`` also writes the resolved case as a case file,
+each quantity with its SI unit (the text a result file stores in its ``case`` attribute:
+:func:`tetherdyn.io.stored_case.case_text`), so ``tetherdyn check out.nc --case-file case.yaml``
+extracts the case of a result.
+"""
 
 from __future__ import annotations
 
 from functools import cache
+from pathlib import Path
 from typing import Annotated, Any
 
 import typer
@@ -32,14 +40,28 @@ def _dumper() -> Any:
 def check(
     case: Annotated[str, typer.Argument(help=CASE_HELP)],
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="Print nothing on success.")] = False,
+    case_file: Annotated[Path | None, typer.Option(
+        "--case-file", help="Also write the resolved case as a case file (each quantity with "
+                            "its SI unit) to this file.")] = None,
 ) -> None:
     """Validate CASE (schema, units, ranges, wave model) and print it resolved in SI."""
     import yaml
 
     from tetherdyn.io.case import build_environment
+    from tetherdyn.io.outputs import check_output, prepare_folder
+    from tetherdyn.io.runner import case_inputs
+    from tetherdyn.io.stored_case import case_text
 
     c = load(case)
     build_environment(c)  # the physics checks its own inputs (e.g. breaking waves)
+    if case_file is not None:
+        # replaced if it exists (as statics -o), never the case read
+        check_output(case_file, option="--case-file", overwrite=True, hint="",
+                     inputs=case_inputs(c))
+        prepare_folder(case_file, "--case-file")
+        case_file.write_text(case_text(c), encoding="utf-8")
+        if not quiet:
+            echo_err(f"wrote {case_file}")
     if quiet:
         return
     name = c.name or (c.source.stem if c.source else "case")

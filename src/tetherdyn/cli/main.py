@@ -122,10 +122,13 @@ def make_app() -> typer.Typer:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line with ``argv`` (default: ``sys.argv[1:]``); return the exit code."""
+    import sys
+
+    from tetherdyn.io.provenance import command_scope
     from tetherdyn.io.signals import StopRequested, exit_code, signal_label, stop_signals
 
     try:
-        with stop_signals():
+        with stop_signals(), command_scope(sys.argv[1:] if argv is None else argv):
             return _main(argv)
     except StopRequested as exc:
         echo_err(f"tetherdyn: stopped by {signal_label(exc.signum)}")

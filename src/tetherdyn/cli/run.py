@@ -320,7 +320,12 @@ def _run(case: str, output: Path | None, csv_out: Path | None, duration: str | N
         prepare_folder,
         same_file,
     )
-    from tetherdyn.io.runner import DurationRoundedWarning, case_inputs, plan_time
+    from tetherdyn.io.runner import (
+        DurationRoundedWarning,
+        case_inputs,
+        plan_time,
+        stored_defaults,
+    )
     from tetherdyn.io.runner import run as run_case
     from tetherdyn.model.units import TIME
 
@@ -329,6 +334,7 @@ def _run(case: str, output: Path | None, csv_out: Path | None, duration: str | N
     step = quantity_option(dt, TIME, c.units, "--dt") if dt is not None else None
     t_end = (quantity_option(duration, TIME, c.units, "--duration") if duration is not None
              else None)
+    step, t_end = stored_defaults(c, step, t_end)  # a result file: its run's
     window = plan_time(c, step, t_end, names=("--dt", "--duration"), by="`tetherdyn run`")
     out = output if output is not None else default_output(c, case)
     inputs = case_inputs(c)

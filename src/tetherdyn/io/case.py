@@ -12,6 +12,8 @@
 * A MoorDyn input file (v1 or v2, recognised by its ``--- LINE TYPES ---`` header) given to
   :func:`load_case` is converted to a case in memory
   (:func:`tetherdyn.io.moordyn_case.load_deck_case`), what has no equivalent logged by name.
+* A result file of ``tetherdyn run`` (NetCDF) given to :func:`load_case` gives the case it was
+  run with (its ``case`` attribute: :func:`tetherdyn.io.stored_case.load_result_case`).
 """
 
 from __future__ import annotations
@@ -113,7 +115,8 @@ def load_case(path: str | Path) -> Case:
 
     ``path`` is resolved by :func:`resolve_case_path` (``"osu_sphere_test5"`` names the bundled
     example when no such file exists here); see :func:`validate_case` for the checks. A MoorDyn
-    input file is read as a case (:func:`tetherdyn.io.moordyn_case.load_deck_case`).
+    input file is read as a case (:func:`tetherdyn.io.moordyn_case.load_deck_case`), and a result
+    file as the case it was run with (:func:`tetherdyn.io.stored_case.load_result_case`).
 
     Raises
     ------
@@ -125,6 +128,10 @@ def load_case(path: str | Path) -> Case:
         from tetherdyn.io.moordyn_case import load_deck_case
 
         return load_deck_case(p)
+    from tetherdyn.io.stored_case import is_result_file, load_result_case
+
+    if is_result_file(p):
+        return load_result_case(p)
     data = read_case_data(p)
     case = validate_case(data, base_dir=p.resolve().parent, source=str(p))
     return case.with_source(p)

@@ -23,7 +23,8 @@ __all__ = ["column_names", "series_columns", "to_csv"]
 
 def series_columns(ds: Any) -> list[tuple[str, np.ndarray]]:
     """``[(header, values (n,))]`` of every time series of ``ds``, ``time`` first."""
-    cols: list[tuple[str, np.ndarray]] = [(f"time ({ds['time'].attrs.get('units', 's')})",
+    # seconds from the start of the run (the NetCDF's CF units add a placeholder date)
+    cols: list[tuple[str, np.ndarray]] = [("time (s)",
                                            np.asarray(ds["time"].values, dtype=np.float64))]
     for name, var in ds.data_vars.items():
         if not var.dims or var.dims[0] != "time":

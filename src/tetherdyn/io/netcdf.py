@@ -18,7 +18,9 @@ in the group ``checkpoint`` in the same two flushes (:mod:`tetherdyn.io.checkpoi
 status is still ``"running"`` comes from a run that did not end: it is reported with a warning
 and ``ds.attrs["status"] == "interrupted"``.
 
-No wall-clock time is written: the same input gives a byte-identical file.
+The writer adds no wall-clock time of its own: the same chunks and attributes give a
+byte-identical file (a run's attributes carry the date of its ``history`` line:
+:mod:`tetherdyn.io.provenance`).
 """
 
 from __future__ import annotations
@@ -56,7 +58,7 @@ from tetherdyn.model.result import (
 )
 
 __all__ = ["COMPLETE_UNCONVERGED", "STATUSES", "ResultWriter", "InterruptedResultWarning",
-           "open_result", "write_dataset"]
+           "has_netcdf_signature", "open_result", "write_dataset"]
 
 #: Status of a run that reached its end with steps accepted without convergence.
 COMPLETE_UNCONVERGED = "complete_unconverged"
@@ -229,6 +231,13 @@ class ResultWriter:
 
     # -- public --------------------------------------------------------------------------
 
+    def append_history(self, line: str) -> None:
+        """Add ``line`` to the global attribute ``history`` (CF 2.6.2: a line per program that
+        wrote the file, oldest first)."""
+        nc = self._nc
+        old = str(nc.getncattr("history")) if "history" in nc.ncattrs() else ""
+        nc.setncattr("history", f"{old}\n{line}" if old else line)
+
     @property
     def n_steps(self) -> int:
         """Time records written so far."""
@@ -300,7 +309,7 @@ def open_result(path: str | Path) -> Any:
     except (OSError, RuntimeError):  # locked by its writer, or caught mid-write
         if not p.is_file():
             raise
-        if not _has_netcdf_signature(p):
+        if not has_netcdf_signature(p):
             raise OSError(f"{p}: not a NetCDF file (it starts with neither the HDF5 nor the "
                           "classic NetCDF signature)") from None
         out = _load_live_copy(p)
@@ -329,7 +338,7 @@ LIVE_COPY_ATTEMPTS, LIVE_COPY_PAUSE = 5, 0.2
 HDF5_SIGNATURE, CDF_SIGNATURE = b"\x89HDF\r\n\x1a\n", b"CDF"
 
 
-def _has_netcdf_signature(p: Path) -> bool:
+def has_netcdf_signature(p: Path) -> bool:
     """Whether the file starts like a NetCDF file (HDF5 superblock or classic header)."""
     with p.open("rb") as f:
         head = f.read(2048 + len(HDF5_SIGNATURE))

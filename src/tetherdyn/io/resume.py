@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import contextlib
 import json
-import re
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -29,11 +28,11 @@ from typing import Any
 
 import numpy as np
 
-from tetherdyn.io.case import load_case, validate_case
+from tetherdyn.io.case import load_case
 from tetherdyn.io.checkpoint import SavedCheckpoint, read_checkpoint
 from tetherdyn.io.errors import CaseError
-from tetherdyn.io.runner import CaseRun, _release, _run_locked, case_text, plan_time
-from tetherdyn.io.yaml_strict import parse_case_text
+from tetherdyn.io.runner import CaseRun, _release, _run_locked, plan_time
+from tetherdyn.io.stored_case import case_from_text, case_text
 from tetherdyn.model.case import Case
 from tetherdyn.model.result import COMPLETE, FAILED, INTERRUPTED, RUNNING
 
@@ -43,8 +42,6 @@ __all__ = ["ResultInfo", "ResumePoint", "case_from_text", "check_resumable", "in
 #: Global attributes every tetherdyn result has (:func:`tetherdyn.model.result.
 #: global_attributes`).
 REQUIRED = ("tetherdyn_version", "case", "case_sha256", "settings", "status")
-#: A key of the stored case with its SI unit: ``"depth [m]"``.
-_ANNOTATED = re.compile(r"^(?P<name>[^\[\]]+) \[(?P<unit>[^\[\]]+)\]$")
 
 
 @dataclass(frozen=True)
@@ -105,52 +102,6 @@ def inspect_result(path: str | Path) -> ResultInfo:
     return ResultInfo(p, attrs, str(attrs["status"]), checkpoint)
 
 
-def _with_units(value: Any, unit: str | None) -> Any:
-    """A stored value as the case file writes it: numbers with their SI unit (``"3.4 m"``),
-    lists element by element (a tuple of mixed units ``"m, rad"`` unit by unit)."""
-    if isinstance(value, dict):
-        return _unannotated(value, unit)
-    if isinstance(value, list):
-        units = [u.strip() for u in unit.split(",")] if unit and "," in unit else None
-        return [_with_units(x, units[i] if units and i < len(units) else unit)
-                for i, x in enumerate(value)]
-    if (unit and unit != "-" and isinstance(value, int | float)
-            and not isinstance(value, bool)):
-        return f"{value!r} {unit}"
-    return value
-
-
-def _unannotated(data: dict[str, Any], unit: str | None = None) -> dict[str, Any]:
-    out: dict[str, Any] = {}
-    for key, value in data.items():
-        m = _ANNOTATED.match(str(key))
-        if m:
-            out[m.group("name")] = _with_units(value, m.group("unit"))
-        else:
-            out[key] = _with_units(value, unit)
-    return out
-
-
-def case_from_text(text: str, base_dir: str | Path | None = None,
-                   source: str | None = None) -> Case:
-    """The case whose resolved text (:func:`tetherdyn.io.runner.case_text`, the ``case``
-    attribute of a result file) is ``text``: every quantity given with its SI unit.
-
-    Raises
-    ------
-    CaseError
-        The text is not a case, or the case it gives resolves to another text.
-    """
-    data = parse_case_text(text, source=source)
-    if not isinstance(data, dict):
-        raise CaseError([f"{source or 'case'}: the stored case is not a mapping"])
-    c = validate_case(_unannotated(data), base_dir=base_dir, source=source)
-    if case_text(c) != text:
-        raise CaseError([f"{source or 'case'}: the stored case cannot be rebuilt exactly; "
-                         "give the case file as well (tetherdyn run CASE --resume FILE)"])
-    return c
-
-
 def _first_difference(a: str, b: str) -> str:
     for i, (x, y) in enumerate(zip(a.splitlines(), b.splitlines(), strict=False), 1):
         if x != y:
@@ -197,10 +148,11 @@ class ResumePoint:
 
     def check(self, attrs: dict[str, Any]) -> None:
         """CaseError unless the global attributes this run would write (``attrs``) are the
-        file's: the same case, settings and version."""
+        file's: the same case, settings and versions (the ``history`` apart, which the
+        resumed run extends)."""
         path = self.info.path
         for key, value in attrs.items():
-            if key == "status":
+            if key in ("status", "history"):
                 continue
             have = self.info.attrs.get(key)
             if have is None or str(have) != str(value):
@@ -238,10 +190,14 @@ class ResumePoint:
         return Restart(KernelCheckpoint(state, cp.digest), tuple(events))
 
     def writer(self) -> Any:
-        """The :class:`tetherdyn.io.netcdf.ResultWriter` that continues the file."""
+        """The :class:`tetherdyn.io.netcdf.ResultWriter` that continues the file, its
+        ``history`` extended by this command's line."""
         from tetherdyn.io.netcdf import ResultWriter
+        from tetherdyn.io.provenance import history_line
 
-        return ResultWriter.reopen(self.info.path, self.checkpoint)
+        writer = ResultWriter.reopen(self.info.path, self.checkpoint)
+        writer.append_history(history_line())
+        return writer
 
 
 def _nothing_to_do(info: ResultInfo) -> CaseRun:

@@ -39,12 +39,15 @@ from typing import Any
 from tetherdyn.errors import ConvergenceError, InputError
 from tetherdyn.io.case import build_environment, load_case
 from tetherdyn.io.errors import CaseError
+from tetherdyn.io.provenance import provenance_attributes
+from tetherdyn.io.stored_case import case_text, stored_window
 from tetherdyn.model.case import Case
 from tetherdyn.model.result import COMPLETE, FAILED, INTERRUPTED, global_attributes
 from tetherdyn.model.units import TIME, to_si
 
 __all__ = ["DEFAULT_SNAPSHOTS", "DURATION_ROUNDING", "CaseRun", "DurationRoundedWarning",
-           "TimeWindow", "case_inputs", "case_text", "plan_time", "run", "time_window"]
+           "TimeWindow", "case_inputs", "case_text", "plan_time", "run", "stored_defaults",
+           "time_window"]
 
 #: Line shapes stored over a run when the case gives no output interval.
 DEFAULT_SNAPSHOTS = 100
@@ -115,14 +118,6 @@ class CaseRun:
         from tetherdyn.io.netcdf import COMPLETE_UNCONVERGED
 
         return self.status in (COMPLETE, COMPLETE_UNCONVERGED)
-
-
-def case_text(case: Case) -> str:
-    """The resolved case (SI) as YAML, for the result file's ``case`` attribute."""
-    import yaml
-
-    return yaml.safe_dump(case.resolved_with_units(), sort_keys=False, allow_unicode=True,
-                          width=100)
 
 
 def case_inputs(case: Case) -> list[tuple[str, Path]]:
@@ -228,6 +223,18 @@ def time_window(case: Case, time_step: float | None = None, duration: float | No
     return w.time_step, w.duration
 
 
+def stored_defaults(case: Case, time_step: float | None,
+                    duration: float | None) -> tuple[float | None, float | None]:
+    """``time_step`` and ``duration`` [s], each that is ``None`` taken from the run that wrote
+    the case's source when it is a result file (:func:`tetherdyn.io.stored_case.stored_window`),
+    so that a result file run again reproduces its run."""
+    stored = stored_window(case.source) if case.source is not None else None
+    if stored is None:
+        return time_step, duration
+    return (stored[0] if time_step is None else time_step,
+            stored[1] if duration is None else duration)
+
+
 def _start_up_error(exc: BaseException, source: str | None) -> CaseError:
     """An input or statics error found before the first step, as a :class:`CaseError`."""
     if isinstance(exc, CaseError):
@@ -259,9 +266,10 @@ def run(
     ----------
     case : Case, str or Path
         A validated case (:func:`tetherdyn.io.case.load_case`), or a case file's path or a
-        bundled example's name, loaded first.
+        bundled example's name, loaded first; or a result file, whose run is made again.
     duration, time_step : float or str, optional
-        Simulated time and time step, overriding ``solver.duration`` and ``solver.time_step``:
+        Simulated time and time step, overriding ``solver.duration`` and ``solver.time_step``
+        (for a case read from a result file, the time step and duration of its run):
         seconds, or a string with units (``"2 min"``). A duration that is not a whole number
         of steps is rounded to the nearest when that changes it by at most 1 % (with a
         warning), else it is an error.
@@ -296,8 +304,9 @@ def run(
 
     with stop_signals() as stop, contextlib.ExitStack() as stack:
         c = case if isinstance(case, Case) else load_case(case)
-        window = plan_time(c, _seconds(time_step, "time_step", c),
-                           _seconds(duration, "duration", c))
+        step, t_end = stored_defaults(c, _seconds(time_step, "time_step", c),
+                                      _seconds(duration, "duration", c))
+        window = plan_time(c, step, t_end)
         if window.note:
             warnings.warn(window.note, DurationRoundedWarning, stacklevel=3)
         if output is None:
@@ -400,7 +409,8 @@ def _prepare(c: Case, window: TimeWindow) -> tuple[Any, dict[str, Any], Any, flo
     if window.note:
         settings["duration_requested"] = window.requested
     attrs = global_attributes(case_text(c), name=name,
-                              extra={"settings": json.dumps(settings, sort_keys=True)})
+                              extra={"settings": json.dumps(settings, sort_keys=True),
+                                     **provenance_attributes()})
     return prep, attrs, result_layout(prep.system), shape_interval
 
 

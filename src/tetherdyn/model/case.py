@@ -19,7 +19,7 @@ from pydantic import Field, PrivateAttr
 from tetherdyn.model.buoy import BuoySection
 from tetherdyn.model.environment import EnvironmentSpec
 from tetherdyn.model.lines import LineSpec, LineTypeSpec
-from tetherdyn.model.resolve import annotated, resolved
+from tetherdyn.model.resolve import annotated, as_case_file, resolved
 from tetherdyn.model.solver import OutputSpec, SolverSpec
 from tetherdyn.model.spec import Spec
 from tetherdyn.model.units import UNIT_SYSTEMS
@@ -111,3 +111,8 @@ class Case(Spec):
     def resolved_with_units(self) -> dict[str, Any]:
         """As :meth:`resolved`, with each quantity's SI unit in its key (``"depth [m]"``)."""
         return annotated(self)
+
+    def resolved_as_case_file(self) -> dict[str, Any]:
+        """As :meth:`resolved`, as a case file: each quantity a string with its SI unit
+        (``depth: 3.4 m``), read back to the same SI floats bit for bit."""
+        return as_case_file(self)

@@ -1,6 +1,8 @@
 """The resolved (SI) form of a validated spec, as plain data.
 
-Used by ``tetherdyn check`` and, later, for the ``input`` attribute of results.
+Used by ``tetherdyn check`` (:func:`annotated`: the unit of each quantity in its key) and for the
+``case`` attribute of results (:func:`as_case_file`: a case file, each quantity a string with
+its SI unit).
 """
 
 from __future__ import annotations
@@ -83,3 +85,83 @@ def annotated(spec: BaseModel) -> dict[str, Any]:
         else:
             out[key] = _plain(value)
     return out
+
+
+def as_case_file(spec: BaseModel) -> dict[str, Any]:
+    """As :func:`resolved`, each quantity written with its SI unit (``depth: "3.4 m"``): a case
+    file, read back to the same SI floats bit for bit (the factors to SI are 1).
+
+    Dimensionless numbers, integers, names and flags stay as they are; angles carry ``rad``
+    (a bare angle would be read in degrees).
+    """
+    out: dict[str, Any] = {}
+    fields = sorted(type(spec).model_fields.items(), key=lambda kv: kv[0] != "kind")
+    for name, info in fields:
+        if info.exclude:
+            continue
+        value = getattr(spec, name)
+        d = dimension_of(list(info.metadata))
+        out[name] = _quantity(value, d) if d is not None else _with_units(value, info.annotation)
+    return out
+
+
+def _quantity(value: Any, d: Dimension) -> Any:
+    """A number of dimension ``d`` with its SI unit; containers element by element."""
+    if isinstance(value, BaseModel):
+        return as_case_file(value)
+    if isinstance(value, list | tuple):
+        return [_quantity(x, d) for x in value]
+    if isinstance(value, dict):
+        return {k: _quantity(x, d) for k, x in value.items()}
+    if isinstance(value, int | float) and not isinstance(value, bool) and d.display != "-":
+        return f"{float(value)!r} {d.display}"
+    return _plain(value)
+
+
+def _fits(value: Any, annotation: Any) -> bool:
+    """Whether ``value`` can be of the (union member) type ``annotation``."""
+    origin = typing.get_origin(annotation)
+    if origin is typing.Annotated:
+        return _fits(value, typing.get_args(annotation)[0])
+    if origin is typing.Literal:
+        return value in typing.get_args(annotation)
+    if origin in (list, tuple):
+        return isinstance(value, list | tuple)
+    if origin is dict:
+        return isinstance(value, dict)
+    if origin in (typing.Union, types.UnionType):
+        return any(_fits(value, a) for a in typing.get_args(annotation))
+    if annotation is type(None):
+        return value is None
+    if isinstance(annotation, type):
+        if annotation is float:
+            return isinstance(value, int | float) and not isinstance(value, bool)
+        return isinstance(value, annotation)
+    return True
+
+
+def _with_units(value: Any, annotation: Any) -> Any:
+    """``value`` of type ``annotation`` with the SI unit of each quantity in it."""
+    if value is None:
+        return None
+    if isinstance(value, BaseModel):
+        return as_case_file(value)
+    origin = typing.get_origin(annotation)
+    args = typing.get_args(annotation)
+    if origin is typing.Annotated:
+        d = dimension_of(list(args[1:]))
+        return _quantity(value, d) if d is not None else _with_units(value, args[0])
+    if origin in (typing.Union, types.UnionType):
+        for a in args:
+            if _fits(value, a):
+                return _with_units(value, a)
+        return _plain(value)
+    if origin is list and isinstance(value, list | tuple):
+        return [_with_units(x, args[0]) for x in value]
+    if origin is tuple and isinstance(value, list | tuple):
+        if len(args) == 2 and args[1] is Ellipsis:
+            return [_with_units(x, args[0]) for x in value]
+        return [_with_units(x, a) for x, a in zip(value, args, strict=False)]
+    if origin is dict and isinstance(value, dict):
+        return {k: _with_units(x, args[1]) for k, x in value.items()}
+    return _plain(value)

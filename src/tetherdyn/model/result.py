@@ -29,6 +29,7 @@ from typing import Any
 
 import numpy as np
 
+from tetherdyn.enums import LineStatus
 from tetherdyn.kinematics.euler_parameters import rotate
 from tetherdyn.kinematics.orientation import rotation_vectors_into, tait_bryan_into
 
@@ -78,7 +79,11 @@ COUPLING_NOT_CONVERGED = "coupling_not_converged"
 
 @dataclass(frozen=True)
 class VariableSpec:
-    """Metadata of one output variable."""
+    """Metadata of one output variable.
+
+    ``flags`` lists the codes of a status variable with their meanings (CF section 3.5:
+    ``flag_values``, ``flag_meanings``).
+    """
 
     dims: tuple[str, ...]
     long_name: str
@@ -86,15 +91,32 @@ class VariableSpec:
     dtype: str = "f8"
     standard_name: str | None = None
     comment: str | None = None
+    flags: tuple[tuple[int, str], ...] = ()
 
-    def attrs(self) -> dict[str, str]:
-        """The variable's CF attributes."""
-        out = {"long_name": self.long_name, "units": self.units}
+    def attrs(self) -> dict[str, Any]:
+        """The variable's CF attributes (``flag_values`` in the variable's dtype)."""
+        out: dict[str, Any] = {"long_name": self.long_name, "units": self.units}
         if self.standard_name:
             out["standard_name"] = self.standard_name
         if self.comment:
             out["comment"] = self.comment
+        if self.flags:
+            out["flag_values"] = np.array([v for v, _ in self.flags], dtype=self.dtype)
+            out["flag_meanings"] = " ".join(m for _, m in self.flags)
         return out
+
+
+#: CF units of the time axes: seconds from the start of the run. CF (section 4.4) asks a time
+#: coordinate for a reference date; a run has none, so the date is the Unix epoch, a placeholder
+#: (``xarray.open_dataset(path, decode_times=False)`` keeps the seconds).
+TIME_UNITS = "seconds since 1970-01-01 00:00:00"
+#: What the time axes' ``comment`` says of them.
+TIME_COMMENT = ("seconds from the start of the run (t = 0: the initial state); the reference "
+                "date of the units is a placeholder: a run has no calendar date")
+#: Codes of ``line_status`` (:class:`tetherdyn.enums.LineStatus`) and their meanings.
+LINE_STATUS_FLAGS = tuple((int(s), s.name.lower()) for s in LineStatus)
+#: Codes of ``not_converged``.
+NOT_CONVERGED_FLAGS = ((0, "converged"), (1, "accepted_without_convergence"))
 
 
 T = ("time",)
@@ -103,13 +125,14 @@ _V = VariableSpec
 #: Every variable a result may hold (coordinates first).
 VARIABLES: dict[str, VariableSpec] = {
     # coordinates
-    "time": _V(T, "simulated time", "s", comment="seconds from the start of the run"),
+    "time": _V(T, "simulated time", TIME_UNITS, standard_name="time", comment=TIME_COMMENT),
     "component": _V(("component",), "vector component in earth-fixed axes", "1", "str"),
     "euler_parameter": _V(("euler_parameter",), "Euler parameter index", "1", "str"),
     "leg": _V(("leg",), "name of the mooring line", "1", "str"),
     "end": _V(("end",), "line end: start (s = 0) or terminal (s = L)", "1", "str"),
     "node": _V(("node",), "output point index along the line, from the start", "1", "i4"),
-    "shape_time": _V(("shape_time",), "time of the line-shape snapshot", "s"),
+    "shape_time": _V(("shape_time",), "time of the line-shape snapshot", TIME_UNITS,
+                     standard_name="time", comment=TIME_COMMENT),
     # buoy motions
     "surge": _V(T, "surge displacement of G from its initial position", "m",
                 standard_name="platform_surge_fore"),
@@ -160,7 +183,7 @@ VARIABLES: dict[str, VariableSpec] = {
     "coupling_iterations": _V(T, "buoy-line coupling iterations in the step", "1", "i4"),
     "coupling_error": _V(T, "last relative change of the coupling iteration", "1"),
     "not_converged": _V(T, "1 if the step was accepted without coupling convergence", "1",
-                        "i1"),
+                        "i1", flags=NOT_CONVERGED_FLAGS),
     "buoy_corrector_iterations": _V(T, "buoy corrector passes in the step", "1", "i4"),
     "buoy_unconverged_substeps": _V(T, "buoy sub-steps whose corrector hit its limit", "1",
                                     "i4"),
@@ -168,7 +191,7 @@ VARIABLES: dict[str, VariableSpec] = {
                           "i4"),
     "line_residual": _V(("time", "leg"), "scaled residual of the line's last solve", "1"),
     "line_status": _V(("time", "leg"), "line solver status of the last solve (0 converged)",
-                      "1", "i4"),
+                      "1", "i4", flags=LINE_STATUS_FLAGS),
     # static per-leg description
     "leg_start_kind": _V(("leg",), "kind of the line's start attachment", "1", "str"),
     "leg_terminal_kind": _V(("leg",), "kind of the line's terminal attachment", "1", "str"),
@@ -197,7 +220,7 @@ VARIABLES: dict[str, VariableSpec] = {
 }
 
 #: ``{name: {"long_name", "units", ...}}`` of every variable (capytaine style).
-VARIABLES_ATTRIBUTES: dict[str, dict[str, str]] = {k: v.attrs() for k, v in VARIABLES.items()}
+VARIABLES_ATTRIBUTES: dict[str, dict[str, Any]] = {k: v.attrs() for k, v in VARIABLES.items()}
 
 #: Dimensions that grow during a run (unlimited in NetCDF).
 GROWING_DIMS = ("time", "shape_time", "event")

@@ -42,7 +42,7 @@ def test_cases_are_stacked_padded_and_summarized(tmp_path: Path):
     assert w.add((0, 0), long, "complete", "done", 121) == "complete"
     assert w.add((1, 2), short, "failed", "stopped", 41) == "failed"
     w.close("failed")
-    with xr.open_dataset(out) as ds:
+    with xr.open_dataset(out, decode_times=False) as ds:
         ds = ds.load()
     assert ds["a.x"].attrs["units"] == "m" and ds["a.x"].attrs["given"] == '["1 m", "2 m"]'
     assert ds["a.y"].dtype == np.int64 and "units" not in ds["a.y"].attrs
@@ -82,7 +82,7 @@ def test_a_case_off_the_shared_time_axis_is_failed(tmp_path: Path):
     status = w.add((0, 1), _result(tmp_path, "b", 60, dt=0.04), "complete", "", 61)
     w.close("failed")
     assert status == "failed"
-    with xr.open_dataset(tmp_path / "s.nc") as ds:
+    with xr.open_dataset(tmp_path / "s.nc", decode_times=False) as ds:
         assert "its time coordinate differs" in str(ds["case_message"].values[0, 1])
         assert np.isnan(ds["heave"].values[0, 1]).all()
 
@@ -93,7 +93,7 @@ def test_time_axes_of_their_own_when_the_cases_differ(tmp_path: Path):
     w.add((0, 0), a, "complete", "", 61)
     w.add((0, 1), b, "complete", "", 76)
     w.close("complete")
-    with xr.open_dataset(tmp_path / "s.nc") as ds:
+    with xr.open_dataset(tmp_path / "s.nc", decode_times=False) as ds:
         assert "time" not in ds.coords
         assert ds["case_time"].dims == ("a.x", "a.y", "time")
         np.testing.assert_array_equal(ds["case_time"].values[0, 1], b["time"].values)

@@ -1,0 +1,167 @@
+"""A result file is a case file, and CF-clean (issue 24, part 5).
+
+References: a re-run's bit-for-bit equality with the first run (every variable); the CF
+conventions 1.11 (section 4.4: a time coordinate's units are ``<unit> since <date>`` and its
+standard name is ``time``; 2.6.2: ``history`` is an audit trail of the programs that wrote the
+file; 3.5: ``flag_values`` and ``flag_meanings`` of a status variable, one word per value), and
+the IOOS compliance checker's CF 1.11 suite where it is installed.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from datetime import UTC, datetime, timedelta
+from importlib.metadata import version
+from pathlib import Path
+from typing import Any
+
+import netCDF4
+import numpy as np
+import pytest
+import xarray as xr
+
+from tetherdyn.cli.main import main
+from tetherdyn.enums import LineStatus
+from tetherdyn.io.case import load_case
+from tetherdyn.io.netcdf import open_result
+from tetherdyn.io.stored_case import case_text
+
+CASE = "osu_sphere_test5"
+QUIET = ["--no-progress", "--no-summary"]
+#: ISO 8601 UTC date and time to the second, then the command (CF 2.6.2's audit trail line).
+HISTORY_LINE = re.compile(r"^(\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ): (.+)$")
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Any]:
+    """``first``: a short run of a bundled case; ``again``: ``first`` run again as the case."""
+    d = tmp_path_factory.mktemp("rerun")
+    first, again = d / "first.nc", d / "again.nc"
+    started = datetime.now(tz=UTC).replace(microsecond=0)
+    assert main(["run", CASE, "--duration", "0.66 s", "-o", str(first), *QUIET]) == 0
+    assert main(["run", str(first), "-o", str(again), *QUIET]) == 0
+    return {"first": first, "again": again, "started": started}
+
+
+def test_a_result_run_again_gives_the_same_numbers_bit_for_bit(runs) -> None:
+    a, b = open_result(runs["first"]), open_result(runs["again"])
+    assert a.sizes["time"] == b.sizes["time"] == 11  # t = 0 and 10 steps of 0.066 s
+    assert set(a.variables) == set(b.variables)
+    for name in a.variables:
+        x, y = a[name].values, b[name].values
+        assert x.dtype == y.dtype and x.shape == y.shape, name
+        if x.dtype.kind == "f":  # bit for bit: the same float64 bytes, NaN padding included
+            assert x.tobytes() == y.tobytes(), name
+        else:
+            assert (x == y).all(), name
+        assert a[name].attrs.keys() == b[name].attrs.keys(), name
+    # the same case, settings (time step, duration) and versions; only the history differs
+    for key in a.attrs.keys() - {"history"}:
+        assert str(a.attrs[key]) == str(b.attrs[key]), key
+
+
+def test_the_stored_case_is_a_case_file(runs, tmp_path: Path, capsys) -> None:
+    text = netCDF4.Dataset(runs["first"]).getncattr("case")
+    assert "[m]" not in text  # units with the values, not in the keys
+    extracted = tmp_path / "case.yaml"
+    extracted.write_text(text)
+    assert main(["check", "-q", str(extracted)]) == 0
+    assert case_text(load_case(extracted)) == text
+    assert case_text(load_case(CASE)) == text  # the bundled case, resolved
+    # the result file itself, where a case is expected
+    assert main(["check", "-q", str(runs["first"])]) == 0
+    assert main(["statics", str(runs["first"])]) == 0
+    assert "line 'tether'" in capsys.readouterr().out
+
+
+def test_check_writes_the_case_of_a_result(runs, tmp_path: Path) -> None:
+    out = tmp_path / "extracted.yaml"
+    assert main(["check", "-q", str(runs["first"]), "--case-file", str(out)]) == 0
+    assert out.read_text() == netCDF4.Dataset(runs["first"]).getncattr("case")
+
+
+def test_a_netcdf_file_that_is_not_a_result_is_not_a_case(tmp_path: Path, capsys) -> None:
+    other = tmp_path / "other.nc"
+    xr.Dataset({"x": ("t", np.arange(3.0))}).to_netcdf(other)
+    assert main(["check", str(other)]) == 2
+    assert "not a tetherdyn result (no global attribute 'case')" in capsys.readouterr().err
+
+
+def test_time_is_a_cf_time_coordinate(runs) -> None:
+    with netCDF4.Dataset(runs["first"]) as nc:
+        t = nc.variables["time"]
+        assert t.standard_name == "time" and t.axis == "T"
+        assert re.fullmatch(r"seconds since \d{4}-\d\d-\d\d \d\d:\d\d:\d\d", t.units)
+        assert nc.variables["shape_time"].units == t.units
+        seconds = t[:].data
+    # 10 steps of 0.066 s from t = 0 (the step is not exact in binary: rounding only)
+    np.testing.assert_allclose(seconds, 0.066 * np.arange(11), rtol=0, atol=1e-15)
+    with xr.open_dataset(runs["first"], decode_times=False) as ds:
+        np.testing.assert_array_equal(ds["time"].values, seconds)  # plain seconds, as before
+    with xr.open_dataset(runs["first"]) as ds:  # CF decoding: the reference date plus seconds
+        ref = np.datetime64(t.units.split(" since ")[1].replace(" ", "T"), "ns")
+        got = (ds["time"].values - ref) / np.timedelta64(1, "s")
+        np.testing.assert_allclose(got, seconds, rtol=0, atol=1e-6)  # ns resolution
+
+
+def test_history_has_the_command_and_the_date(runs) -> None:
+    for key, command in (("first", f"tetherdyn run {CASE} --duration '0.66 s' -o "
+                                   f"{runs['first']} --no-progress --no-summary"),
+                         ("again", f"tetherdyn run {runs['first']} -o {runs['again']} "
+                                   "--no-progress --no-summary")):
+        history = netCDF4.Dataset(runs[key]).getncattr("history")
+        m = HISTORY_LINE.fullmatch(history)
+        assert m and m.group(2) == command, history
+        when = datetime.strptime(m.group(1), "%Y-%m-%dT%H:%M:%SZ").replace(tzinfo=UTC)
+        assert runs["started"] <= when <= datetime.now(tz=UTC) + timedelta(seconds=1)
+
+
+def test_source_date_epoch_sets_the_date(monkeypatch) -> None:
+    from tetherdyn.io.provenance import history_line
+
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", "86400")  # one day after 1970-01-01 00:00 UTC
+    assert history_line("x") == "1970-01-02T00:00:00Z: x"
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", "tomorrow")
+    with pytest.raises(ValueError, match="SOURCE_DATE_EPOCH: 'tomorrow'"):
+        history_line("x")
+
+
+def test_status_variables_carry_their_codes(runs) -> None:
+    with netCDF4.Dataset(runs["first"]) as nc:
+        for name, codes in (("line_status", {s.value: s.name.lower() for s in LineStatus}),
+                            ("not_converged", {0: "converged",
+                                               1: "accepted_without_convergence"})):
+            v = nc.variables[name]
+            values, meanings = list(v.flag_values), v.flag_meanings.split()
+            assert v.flag_values.dtype == v.dtype, name  # CF 3.5: the variable's type
+            assert dict(zip(values, meanings, strict=True)) == codes, name
+            assert set(np.unique(v[:])) <= set(values), name
+
+
+def test_dependency_versions_are_recorded(runs) -> None:
+    got = json.loads(netCDF4.Dataset(runs["first"]).getncattr("dependency_versions"))
+    for name in ("numpy", "numba", "scipy", "xarray", "netCDF4", "pydantic"):
+        assert got[name] == version(name), name
+    assert got["netcdf-c"] == netCDF4.__netcdf4libversion__
+    assert got["hdf5"] == netCDF4.__hdf5libversion__
+
+
+def test_the_cf_checker_passes_the_file(runs, tmp_path: Path, capsys) -> None:
+    pytest.importorskip("compliance_checker")
+    from compliance_checker.runner import CheckSuite, ComplianceChecker
+
+    CheckSuite.load_all_available_checkers()
+    report = tmp_path / "cf.json"
+    passed, errors = ComplianceChecker.run_checker(
+        str(runs["first"]), ["cf:1.11"], verbose=0, criteria="strict",
+        output_filename=str(report), output_format="json")
+    results = json.loads(report.read_text())["cf:1.11"]
+    assert passed, results
+    assert results["scored_points"] == results["possible_points"], results
+    # the checker's own exceptions (it prints them): its monotonicity check subtracts the
+    # values of every coordinate and fails on our string label coordinates (component, leg,
+    # end); it scores nothing for them
+    raised = [ln for ln in capsys.readouterr().err.splitlines() if ln.startswith("cf:")]
+    assert all("check_coordinate_variables_strict_monotonicity" in ln for ln in raised), raised
+    assert bool(raised) == errors
