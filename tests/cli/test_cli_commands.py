@@ -126,5 +126,6 @@ def test_example_list_and_copy(tmp_path: Path, capsys):
 
 
 def test_unknown_example_name_suggests(capsys):
-    assert main(["check", "osu_sphere_test6"]) == 2
+    # a near miss of a bundled name (one letter off) gets the closest name
+    assert main(["check", "osu_sphere_tst5"]) == 2
     assert "did you mean 'osu_sphere_test5'?" in capsys.readouterr().err
