@@ -102,7 +102,7 @@ class CoupledRun:
     n_unconverged : coupling steps accepted without meeting ``coupling_tol``
     initial_residual : (6,) net force [N] and moment about G [N m] on the buoy at rest at t = 0
         (zero for a static-equilibrium start)
-    status : 0 completed, 1 non-finite buoy state, 2 singular mass matrix
+    status : 0 completed, 1 non-finite buoy state, 2 singular mass matrix, 3 runaway
     message : str
     settings : dict of the numerical settings used
     event_counts : dict of the number of events of each kind

@@ -11,10 +11,13 @@ re-solved at the attachment points' small-angle positions (kernel and equations:
 (:data:`tetherdyn.coupling.results.CHUNK_KEYS`), so the results layer is shared; it returns a
 :class:`~tetherdyn.coupling.simulate.CoupledSummary`. :func:`simulate_small_angle` collects the
 chunks into a :class:`~tetherdyn.coupling.results.CoupledRun`. Chunk keys that belong to the
-large-angle loop are reused as follows: ``quaternion`` is the exact rotation of theta,
-``omega_body`` and the rotational part of ``acceleration`` are theta' and theta'' in body
-axes; ``buoy_corrector_iterations`` holds the number of Jacobian evaluations of the step and
-``buoy_unconverged_substeps`` is 1 if the step was retried with the damped Newton (0 otherwise).
+large-angle loop are reused as follows: ``quaternion`` is the attitude of theta the loads use
+(:func:`~tetherdyn.kinematics.orientation.from_small_angle`: a spin theta_z about the body axis,
+then the tilt; its rotation vector n phi is theta to first order, and equals theta when the
+yaw or the tilt is zero), ``omega_body`` and the rotational part of ``acceleration`` are theta'
+and theta'' in body axes; ``buoy_corrector_iterations`` holds the number of Jacobian
+evaluations of the step and ``buoy_unconverged_substeps`` is 1 if the step was retried with the
+damped Newton (0 otherwise).
 
 Multi-leg: any number of legs, several per attachment point; the legs are independent given the
 buoy's X, so each Newton evaluation solves them one after the other and the 6x6 system sums
@@ -73,9 +76,7 @@ from tetherdyn.coupling.simulate import CoupledSummary, _initial_buoy_state, sum
 from tetherdyn.coupling.system import CoupledSystem
 from tetherdyn.errors import InputError
 from tetherdyn.kinematics.euler_parameters import rotate
-from tetherdyn.kinematics.orientation import (
-    to_rotation_vector,
-)
+from tetherdyn.kinematics.orientation import small_angle_attitudes_into, to_small_angle
 from tetherdyn.waves.field import G, PackedEnv
 
 __all__ = ["MAX_ROTATION", "SMALL_ANGLE_LIMIT", "run_small_angle",
@@ -116,7 +117,7 @@ def _prepare(system: CoupledSystem, dt: float, line: LineSolverOptions, initial:
     y = _initial_buoy_state(system, initial)
     x0 = np.zeros(6)
     x0[0:3] = y[I_R:I_R + 3]
-    x0[3:6] = to_rotation_vector(y[I_P:I_P + 4])
+    x0[3:6] = to_small_angle(y[I_P:I_P + 4])
     v0 = np.zeros(6)
     v0[0:3] = y[I_V:I_V + 3]
     v0[3:6] = rotate(y[I_P:I_P + 4], y[I_W], y[I_W + 1], y[I_W + 2])
@@ -205,18 +206,14 @@ def small_angle_jacobians(system: CoupledSystem, dt: float, *, alpha: float = 0.
 
 
 def _to_chunk(out: SmallAngleRows, m: int, n_legs: int) -> dict:
-    th = out.x[:m, 3:6]
-    phi = np.linalg.norm(th, axis=1)
-    safe = np.where(phi > 0.0, phi, 1.0)
-    n = th / safe[:, None]
     q = np.empty((m, 4))
-    q[:, 0] = np.cos(0.5 * phi)
-    q[:, 1:] = n * np.sin(0.5 * phi)[:, None]
+    small_angle_attitudes_into(np.ascontiguousarray(out.x[:m, 3:6]), q)
+    e0, e = q[:, 0:1], q[:, 1:4]
 
     def to_body(w: NDArray[np.float64]) -> NDArray[np.float64]:
-        c, s = np.cos(phi)[:, None], np.sin(phi)[:, None]
-        nd = np.sum(n * w, axis=1)[:, None]
-        return w * c - s * np.cross(n, w) + (1.0 - c) * nd * n
+        # A^T w = w - 2 e0 (e x w) + 2 e x (e x w) for the unit quaternion (e0, e)
+        c = np.cross(e, w)
+        return w - 2.0 * e0 * c + 2.0 * np.cross(e, c)
 
     acc = np.empty((m, 6))
     acc[:, 0:3] = out.a[:m, 0:3]
@@ -364,7 +361,8 @@ def simulate_small_angle(
         relaxation, retry, runaway bound, shape interval, block size, the legs' layout);
         default ``SmallAngleOptions()``.
     initial : array_like (13,) or object with ``buoy_state``, optional
-        Initial buoy state (r, p, v, omega'); p is converted to the rotation vector.
+        Initial buoy state (r, p, v, omega'); p is split into the spin and the tilt of theta
+        (:func:`~tetherdyn.kinematics.orientation.to_small_angle`).
     on_chunk : callable or None, optional
         Called with each block's arrays (:func:`tetherdyn.coupling.run_coupled` format).
 

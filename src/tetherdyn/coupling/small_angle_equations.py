@@ -5,10 +5,16 @@ end forces, see :mod:`tetherdyn.coupling.small_angle_kernel`) and its Jacobian d
 
 **Load evaluation.** The tether kinematics are the formulation's linearized ones (2.19,
 A.9: point and moment arm :math:`s' + \\theta\\times s'`), but the buoy's own loads are evaluated
-with the exact rotation matrix of :math:`\\theta` (Rodrigues): the hydrostatic and wetted-volume
-kernels need an orthonormal body axis (with :math:`I + \\tilde\\theta` the axis is not a unit
-vector and the immersion would be wrong to second order, a spurious heave force). The angular
-velocity is :math:`\\dot\\theta` and the gyroscopic term is dropped (both exact to first order).
+with an orthonormal attitude: the hydrostatic and wetted-volume kernels need a unit body axis
+(with :math:`I + \\tilde\\theta` the axis is not a unit vector and the immersion would be wrong
+to second order, a spurious heave force). That attitude is
+:func:`tetherdyn.kinematics.orientation.from_small_angle`, a spin :math:`\\theta_z` about the
+body axis followed by the tilt :math:`(\\theta_x, \\theta_y, 0)`: :math:`I + \\tilde\\theta` to
+first order, with the body axis independent of :math:`\\theta_z` as in the linearized
+kinematics. (The exact rotation of :math:`\\theta` tilts the axis sideways by
+:math:`\\tfrac12\\theta_y\\theta_z`; in a head sea that gave the yaw of the sphere a negative
+mean stiffness and the run diverged, ``docs/theory/small-angle.md``.) The angular velocity is
+:math:`\\dot\\theta` and the gyroscopic term is dropped (both exact to first order).
 
 **Newton (2.37-2.45).** Eliminating the three recombination coefficients of the thesis's 6x6
 system (2.39) leaves the same Newton step on X with the Jacobian
@@ -25,7 +31,8 @@ stiffness :math:`K_j = \\partial F_j/\\partial r_L` that enters J. ``jac_mode``:
   with its end moved by :math:`\\pm\\delta` along x, y, z from the same snapshot (the numerical
   counterpart of the three homogeneous solutions: only the public line step is used), and the
   turning of the global mass matrix with theta, :math:`\\partial (M_g X'')/\\partial\\theta_k
-  = E_k M_g X'' - M_g E_k X''` (E_k = diag(e_k~, e_k~), first order in theta).
+  = E_k M_g X'' - M_g E_k X''` (E_k = diag(n_k~, n_k~) with n_k = e_x, e_y for the tilt, first
+  order in theta, and the body axis for the spin theta_z).
   Neglected: the gradients of the wave kinematics and of the added mass with immersion.
 * ``JAC_FD`` (1): forward differences of R in the six components of X, every evaluation
   re-solving the legs from the same snapshot.
@@ -51,7 +58,7 @@ from tetherdyn.buoy.loads import total_loads_into
 from tetherdyn.cable.rhs import copy_history
 from tetherdyn.cable.step import line_step
 from tetherdyn.kinematics.euler_parameters import rotation_matrix_into
-from tetherdyn.kinematics.orientation import from_rotation_vector
+from tetherdyn.kinematics.orientation import from_small_angle
 from tetherdyn.waves.field import DEPTH, RHO, G, fluid_kinematics
 
 JAC_ANALYTIC, JAC_FD = 0, 1
@@ -64,8 +71,9 @@ FD_REL = 1e-6
 
 @njit
 def rotation_of(th0, th1, th2, pbuf, rot):
-    """Exact rotation matrix of the rotation vector theta [rad] into ``rot`` (3, 3)."""
-    q0, q1, q2, q3 = from_rotation_vector(th0, th1, th2)
+    """Rotation matrix of the attitude of theta [rad] (a spin about the body axis, then a tilt:
+    :func:`~tetherdyn.kinematics.orientation.from_small_angle`) into ``rot`` (3, 3)."""
+    q0, q1, q2, q3 = from_small_angle(th0, th1, th2)
     pbuf[0], pbuf[1], pbuf[2], pbuf[3] = q0, q1, q2, q3
     rotation_matrix_into(pbuf, rot)
 
@@ -120,12 +128,13 @@ def solve_leg(leg, env, anchor, px, py, pz, t1, dt, alpha, tol, max_iter, first,
 def buoy_terms(bp, body, env, x, v, t, ws):
     """External loads (ws.loads, 6) and mass + added-mass matrix (ws.mass, 6x6) at (x, v, t).
 
-    The matrix is :math:`T (M_{rb} + A) T^T`, T = diag(R, R) with R the exact rotation of
-    theta: rigid-body inertia about G and added mass (A.3-A.5) are given in body axes and the
-    equations are written in global axes. (Taking body = global axes, exact to first order,
-    leaves a second-order coupling of the tilt with the anisotropic added mass: a mean heave
-    set-down and a second harmonic, 1 % of the range on the spar in 1.9 degree waves against
-    the large-angle loop, 2.6-12 % of the sphere's pitch range at 3-10 degrees.)
+    The matrix is :math:`T (M_{rb} + A) T^T`, T = diag(R, R) with R the attitude of theta
+    (:func:`rotation_of`): rigid-body inertia about G and added mass (A.3-A.5) are given in
+    body axes and the equations are written in global axes. (Taking body = global axes, exact
+    to first order, leaves a second-order coupling of the tilt with the anisotropic added mass:
+    a mean heave set-down and a second harmonic, 1 % of the range on the spar in 1.9 degree
+    waves against the large-angle loop, 2.6-12 % of the sphere's pitch range at 3-10
+    degrees.)
 
     ``body``: ``[M, I_G (9, row-major)]``. Returns the wetted volume [m^3].
     """
@@ -279,21 +288,20 @@ def _buoy_jacobian(bp, env, x, v, t1, adt, mt, jac, rot):
 
 
 @njit
-def _cross_e(k, v0, v1, v2):
-    """e_k x v for the unit vector e_k (k = 0, 1, 2)."""
-    if k == 0:
-        return 0.0, -v2, v1
-    if k == 1:
-        return v2, 0.0, -v0
-    return -v1, v0, 0.0
+def _cross_n(n, v0, v1, v2):
+    """n x v for the unit vector ``n`` (3-tuple)."""
+    return n[1] * v2 - n[2] * v1, n[2] * v0 - n[0] * v2, n[0] * v1 - n[1] * v0
 
 
 @njit
-def _rotated_mass_jacobian(mt, a, jac):
+def _rotated_mass_jacobian(mt, a, rot, jac):
     """Add d(M_g a)/dtheta to ``jac``: the global mass matrix M_g = T M_b T^T turns with theta.
 
-    With R(theta + d) = (I + d~) R(theta) to first order, dM_g/dtheta_k = E_k M_g - M_g E_k
-    (E_k = diag(e_k~, e_k~)), so column 3 + k gains E_k (M_g a) - M_g (E_k a).
+    A change d of the tilt turns the body as R -> (I + d~) R to first order in theta; a change
+    d of the spin theta_z as R -> R (I + d e_z~) = (I + d (R e_z)~) R. So dM_g/dtheta_k =
+    E_k M_g - M_g E_k with E_k = diag(n_k~, n_k~), n_k = e_x, e_y and the body axis R e_z:
+    column 3 + k gains E_k (M_g a) - M_g (E_k a) (nothing from the spin for an axisymmetric
+    M_b).
     """
     f = np.empty(6)
     for i in range(6):
@@ -303,10 +311,16 @@ def _rotated_mass_jacobian(mt, a, jac):
         f[i] = s
     ea = np.empty(6)
     for k in range(3):
-        c0, c1, c2 = _cross_e(k, f[0], f[1], f[2])
-        c3, c4, c5 = _cross_e(k, f[3], f[4], f[5])
-        ea[0], ea[1], ea[2] = _cross_e(k, a[0], a[1], a[2])
-        ea[3], ea[4], ea[5] = _cross_e(k, a[3], a[4], a[5])
+        if k == 0:
+            n = (1.0, 0.0, 0.0)
+        elif k == 1:
+            n = (0.0, 1.0, 0.0)
+        else:
+            n = (rot[0, 2], rot[1, 2], rot[2, 2])
+        c0, c1, c2 = _cross_n(n, f[0], f[1], f[2])
+        c3, c4, c5 = _cross_n(n, f[3], f[4], f[5])
+        ea[0], ea[1], ea[2] = _cross_n(n, a[0], a[1], a[2])
+        ea[3], ea[4], ea[5] = _cross_n(n, a[3], a[4], a[5])
         col = (c0, c1, c2, c3, c4, c5)
         for i in range(6):
             s = 0.0
@@ -356,7 +370,7 @@ def jacobian(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, a
     newmark(x, xn, vn, an, adt, gam, v, a)
     buoy_terms(bp, body, env, x, v, t1, ws)
     _buoy_jacobian(bp, env, x, v, t1, adt, ws.mass, jac, ws.rot)
-    _rotated_mass_jacobian(ws.mass, a, jac)
+    _rotated_mass_jacobian(ws.mass, a, ws.rot, jac)
     # ... and the legs' end stiffness K = dF/dr_L, three re-solves each
     for i in range(n_legs):
         j = leg_att[i]

@@ -22,7 +22,8 @@ of every leg (2.35-2.36):
     \\qquad F_j = -T_j(L)\\big|_{r_L = x_G + s'_j + \\theta\\times s'_j}
 
 with :math:`\\mathcal M` the mass plus added-mass matrix about G (A.3), given in body axes and
-turned to global axes with the exact rotation of theta, :math:`F_{ext}` weight, buoyancy with
+turned to global axes with the attitude of theta (a spin about the body axis, then the tilt:
+:func:`tetherdyn.kinematics.orientation.from_small_angle`), :math:`F_{ext}` weight, buoyancy with
 its righting moment, Froude-Krylov and fluid inertia, drag, concentrated and wind loads
 (:func:`tetherdyn.buoy.loads.total_loads_into`),
 and :math:`T_j(L)` the end tension of leg j solved by :func:`tetherdyn.cable.step.line_step`

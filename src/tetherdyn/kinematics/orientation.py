@@ -20,6 +20,7 @@ import math
 import numpy as np
 
 from tetherdyn._jit import njit
+from tetherdyn.kinematics.euler_parameters import multiply
 
 
 @njit
@@ -57,6 +58,48 @@ def from_rotation_vector(rx, ry, rz):
         return 1.0, 0.0, 0.0, 0.0
     s = math.sin(0.5 * phi) / phi
     return math.cos(0.5 * phi), rx * s, ry * s, rz * s
+
+
+@njit
+def from_small_angle(rx, ry, rz):
+    """Attitude of the small-angle rotation vector theta [rad]: a spin, then a tilt (tuple of 4).
+
+    .. math:: p(\\theta) = p_{rv}(\\theta_x, \\theta_y, 0)\\; p_{rv}(0, 0, \\theta_z)
+
+    (:math:`p_{rv}` the Euler parameters of a rotation vector, 3.3-3.4): the body is turned by
+    :math:`\\theta_z` about its own axis z', then tilted about the horizontal axis of
+    :math:`(\\theta_x, \\theta_y, 0)`. To first order :math:`A = I + \\tilde\\theta`, the
+    linearized kinematics of the small-angle formulation (thesis 2.19), and the body axis
+    :math:`A e_z = p_{rv}(\\theta_x, \\theta_y, 0)\\, e_z` does not depend on
+    :math:`\\theta_z`, as the linearized axis :math:`e_z + \\theta\\times e_z` does not. The
+    exact rotation of :math:`\\theta` would tilt the axis sideways by
+    :math:`\\tfrac12(\\theta_x\\theta_z, \\theta_y\\theta_z)`, a yaw-pitch coupling the
+    linearized equations do not have (``docs/theory/small-angle.md``, the small-angle runaway).
+    """
+    tilt = from_rotation_vector(rx, ry, 0.0)
+    return multiply(tilt, (math.cos(0.5 * rz), 0.0, 0.0, math.sin(0.5 * rz)))
+
+
+@njit
+def to_small_angle(p):
+    """Small-angle rotation vector theta [rad] of the Euler parameters p, the inverse of
+    :func:`from_small_angle` (swing-twist split about the body axis z'): a tuple of 3 floats.
+
+    The spin is :math:`\\theta_z = 2\\,\\mathrm{atan2}(e_3, e_0)` (p taken with
+    :math:`e_0 \\ge 0`); the tilt :math:`(\\theta_x, \\theta_y)` is the rotation vector of
+    :math:`p\\, (\\cos\\tfrac{\\theta_z}{2}, 0, 0, -\\sin\\tfrac{\\theta_z}{2})`. Undefined for
+    a tilt of 180 degrees (:math:`e_0 = e_3 = 0`), where the rotation vector of p is returned.
+    """
+    e0, e1, e2, e3 = p[0], p[1], p[2], p[3]
+    if e0 < 0.0:
+        e0, e1, e2, e3 = -e0, -e1, -e2, -e3
+    c = math.sqrt(e0 * e0 + e3 * e3)
+    if c < 1e-300:
+        return to_rotation_vector(p)
+    c0, c3 = e0 / c, e3 / c
+    swing = multiply((e0, e1, e2, e3), (c0, 0.0, 0.0, -c3))
+    sx, sy, _ = to_rotation_vector(swing)
+    return sx, sy, 2.0 * math.atan2(c3, c0)
 
 
 @njit
@@ -127,6 +170,15 @@ def rotation_vectors_into(quats, out):
     """Rotation vectors (3.9-3.10) of every row of ``quats`` (n, 4) into ``out`` (n, 3) [rad]."""
     for i in range(quats.shape[0]):
         out[i, 0], out[i, 1], out[i, 2] = to_rotation_vector(quats[i])
+
+
+@njit
+def small_angle_attitudes_into(theta, out):
+    """Attitudes (:func:`from_small_angle`) of every row of ``theta`` (n, 3) [rad] into ``out``
+    (n, 4) [-]."""
+    for i in range(theta.shape[0]):
+        out[i, 0], out[i, 1], out[i, 2], out[i, 3] = from_small_angle(theta[i, 0], theta[i, 1],
+                                                                      theta[i, 2])
 
 
 @njit

@@ -43,7 +43,7 @@ def test_chunks_have_the_large_angle_format_and_join_to_one_run():
         assert joined.shape == getattr(one, key).shape, key
         # blocking carries the whole state between kernel calls: identical to the last bit
         np.testing.assert_array_equal(joined, getattr(one, key), err_msg=key)
-    # the quaternion is the exact rotation of theta (unit norm to round-off)
+    # the quaternion is the attitude of theta, a rotation (unit norm to round-off)
     np.testing.assert_allclose(np.linalg.norm(one.quaternion, axis=1), 1.0, rtol=1e-14)
 
 
