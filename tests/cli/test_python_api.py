@@ -46,6 +46,15 @@ def test_public_names_agree_and_resolve():
         assert name in dir(tetherdyn)
 
 
+def test_the_names_a_script_needs_are_at_the_top():
+    # issue 24, part 6: the case API, the host-code API, one line, and the result types
+    for name in ("load_case", "run", "resume", "open_result", "Mooring", "simulate_line",
+                 "solve_line_statics", "simulate_buoy", "simulate_coupled", "CaseRun",
+                 "LineRun", "LineStatics", "BuoyRun", "CoupledRun"):
+        assert name in tetherdyn.__all__, name
+    assert isinstance(tetherdyn.CaseRun, type) and isinstance(tetherdyn.Mooring, type)
+
+
 def test_unknown_name_is_an_attribute_error():
     with pytest.raises(AttributeError, match="no attribute 'simulate_everything'"):
         tetherdyn.simulate_everything  # noqa: B018

@@ -42,7 +42,8 @@ def test_run_writes_a_complete_result_and_csv(tmp_path: Path, capsys) -> None:
     assert float(t0.min()) > 0.0
     with csv_out.open() as f:
         head = next(csv.reader(f))
-    assert "heave (m)" in head and "tension[tether,terminal] (N)" in head
+    # the case is in US units: so is its CSV (tests/cli/test_run_units.py)
+    assert "heave (ft)" in head and "tension[tether,terminal] (lbf)" in head
     printed = capsys.readouterr().out
     assert "solver health" in printed and "tether.terminal" in printed
 

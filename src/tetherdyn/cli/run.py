@@ -21,6 +21,9 @@ after a kill) from its last committed block, appending to the file
 (it must resolve to the stored one); the time step and duration are the file's. A file whose
 run reached its end has nothing to resume (exit code 0, with a message).
 
+The summary and the CSV are in the case's unit system (``units: US``: ft, lbf, slug), or in
+the one ``--units SI|US`` names (:mod:`tetherdyn.io.result_units`); the NetCDF file is SI.
+
 Exit codes (:data:`EXIT_CODES`): 0 complete, every step converged; 1 the run failed (a
 numerical failure: the file holds the steps up to it, status ``failed``; or the output is
 being written by another run); 2 invalid input (case file, options, an output that exists or
@@ -254,6 +257,9 @@ def run(
         "--resume", help="Continue the interrupted run of this results file from its last "
                          "completed block, appending to it (CASE, if given, must be the "
                          "file's case).")] = None,
+    units: Annotated[str | None, typer.Option(
+        "--units", help="Unit system of the summary and the CSV: SI or US (default: the "
+                        "case's own). The NetCDF file is always SI.")] = None,
 ) -> None:
     """Run the coupled buoy-mooring simulation of CASE, writing results as it goes."""
     from tetherdyn.errors import InputError
@@ -265,15 +271,15 @@ def run(
         try:
             if resume is not None:
                 code = _resume(resume, case, output, csv_out, (duration, dt), force,
-                               (progress, summary), state)
+                               (progress, summary, units), state)
             elif case is None:
                 from tetherdyn.io.errors import CaseError
 
                 raise CaseError(["CASE: required: a case file or a bundled example's name "
                                  "(or --resume FILE to continue an interrupted run)"])
             else:
-                code = _run(case, output, csv_out, duration, dt, force, progress, summary,
-                            state)
+                code = _run(case, output, csv_out, (duration, dt), force,
+                            (progress, summary, units), state)
         except StopRequested as exc:
             echo_err(f"tetherdyn run: stopped by {signal_label(exc.signum)} "
                      + _stopped_where(state))
@@ -304,9 +310,10 @@ def _stopped_where(state: dict[str, Any]) -> str:
         f" ({out} untouched)" if out is not None and Path(out).exists() else "")
 
 
-def _run(case: str, output: Path | None, csv_out: Path | None, duration: str | None,
-         dt: str | None, force: bool, progress: bool, summary: bool,
-         state: dict[str, Any]) -> int:
+# lint budget: the command's options, passed through from run()
+def _run(case: str, output: Path | None, csv_out: Path | None,
+         window_options: tuple[str | None, str | None], force: bool,
+         show: tuple[bool, bool, str | None], state: dict[str, Any]) -> int:
     """The ``run`` command; returns its exit code."""
     import contextlib
     import warnings
@@ -320,6 +327,7 @@ def _run(case: str, output: Path | None, csv_out: Path | None, duration: str | N
         prepare_folder,
         same_file,
     )
+    from tetherdyn.io.result_units import unit_system_option
     from tetherdyn.io.runner import (
         DurationRoundedWarning,
         case_inputs,
@@ -330,7 +338,10 @@ def _run(case: str, output: Path | None, csv_out: Path | None, duration: str | N
     from tetherdyn.model.units import TIME
 
     started = time.perf_counter()
+    duration, dt = window_options
+    progress, summary, units = show
     c = load(case)
+    system = unit_system_option(units, c.units)
     step = quantity_option(dt, TIME, c.units, "--dt") if dt is not None else None
     t_end = (quantity_option(duration, TIME, c.units, "--duration") if duration is not None
              else None)
@@ -369,7 +380,7 @@ def _run(case: str, output: Path | None, csv_out: Path | None, duration: str | N
             result = run_case(c, duration=window.requested, time_step=window.time_step,
                               output=out, on_chunk=chunk, overwrite=force)
         state["result"] = result
-        return _report(result, out, csv_out, force, summary)
+        return _report(result, out, csv_out, force, summary, system)
 
 
 def _stored_formulation(info: Any) -> str | None:
@@ -385,8 +396,8 @@ def _stored_formulation(info: Any) -> str | None:
 
 # lint budget: the command's options, passed through from run()
 def _resume(path: Path, case: str | None, output: Path | None, csv_out: Path | None,
-            window: tuple[str | None, str | None], force: bool, show: tuple[bool, bool],
-            state: dict[str, Any]) -> int:
+            window: tuple[str | None, str | None], force: bool,
+            show: tuple[bool, bool, str | None], state: dict[str, Any]) -> int:
     """``run --resume``: continue the run of ``path``; returns the exit code."""
     import contextlib
     import json
@@ -395,6 +406,7 @@ def _resume(path: Path, case: str | None, output: Path | None, csv_out: Path | N
     from tetherdyn.io.errors import CaseError
     from tetherdyn.io.netcdf import COMPLETE_UNCONVERGED
     from tetherdyn.io.outputs import OutputLock, check_output, prepare_folder, same_file
+    from tetherdyn.io.result_units import case_unit_system, unit_system_option
     from tetherdyn.io.resume import check_resumable, inspect_result
     from tetherdyn.io.resume import resume as resume_run
     from tetherdyn.model.result import COMPLETE
@@ -412,7 +424,8 @@ def _resume(path: Path, case: str | None, output: Path | None, csv_out: Path | N
                  "reached its end, nothing to resume")
         return EXIT_OK
     check_resumable(info)  # a CaseError: failed, or no checkpoint
-    progress, summary = show
+    progress, summary, units = show
+    system = unit_system_option(units, case_unit_system(info.attrs))
     settings = json.loads(str(info.attrs["settings"]))
     with contextlib.ExitStack() as stack:
         if csv_out is not None:
@@ -443,19 +456,22 @@ def _resume(path: Path, case: str | None, output: Path | None, csv_out: Path | N
         if result.nothing_to_do:  # another run finished it meanwhile
             echo_err(f"{path}: {result.message}")
             return EXIT_OK
-        return _report(result, path, csv_out, force, summary)
+        return _report(result, path, csv_out, force, summary, system)
 
 
-def _report(result: Any, out: Path, csv_out: Path | None, force: bool, summary: bool) -> int:
-    """Print how a run ended, write its CSV and summary; returns the exit code."""
+def _report(result: Any, out: Path, csv_out: Path | None, force: bool, summary: bool,
+            system: str = "SI") -> int:
+    """Print how a run ended, write its CSV and summary (in unit ``system``); returns the
+    exit code."""
     from tetherdyn.io.csv_export import to_csv
     from tetherdyn.io.netcdf import COMPLETE_UNCONVERGED
+    from tetherdyn.io.result_units import in_units
     from tetherdyn.io.signals import exit_code, signal_label
     from tetherdyn.model.result import COMPLETE, FAILED, INTERRUPTED
 
     typer.echo(f"{out}: {result.status}, {result.n_steps} steps. {result.message}"
                .rstrip(), err=True)
-    ds = result.dataset
+    ds = in_units(result.dataset, system) if result.n_steps else result.dataset
     if result.status == INTERRUPTED:
         t = float(ds["time"][-1]) if "time" in ds and ds.sizes.get("time", 0) else 0.0
         code = exit_code(result.stop_signal)

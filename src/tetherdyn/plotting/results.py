@@ -3,7 +3,9 @@
 :func:`save_result_figures` writes the three figures an engineer looks at first:
 
 * ``<stem>_time_histories.png``: stacked panels of heave, surge, pitch and the tension at both
-  ends of every leg, against time, each labelled with its units;
+  ends of every leg, against time, each labelled with its units (the variables' ``units``
+  attributes: SI, or US after :func:`tetherdyn.io.result_units.in_units`; rotations in
+  degrees);
 * ``<stem>_line_shapes.png``: x-z elevation of every leg at a few snapshot times;
 * ``<stem>_spectra.png``: Welch spectra (:func:`tetherdyn.analysis.spectra.welch_spectrum`,
   thesis 4.7) of heave, surge, pitch and the terminal-end tensions.
@@ -23,9 +25,21 @@ from tetherdyn.analysis.spectra import welch_spectrum
 __all__ = ["plot_time_histories", "plot_line_shapes", "plot_spectra", "save_result_figures"]
 
 _DEG = 180.0 / np.pi
-#: (variable, label, scale): rotations shown in degrees.
-_MOTIONS = (("heave", "heave [m]", 1.0), ("surge", "surge [m]", 1.0),
-            ("pitch", "pitch [deg]", _DEG))
+#: (variable, scale): rotations shown in degrees.
+_MOTIONS = (("heave", 1.0), ("surge", 1.0), ("pitch", _DEG))
+
+
+def _units(ds: Any, name: str) -> str:
+    """The unit a figure shows ``name`` in: its ``units`` attribute (``m``, ``ft`` after
+    :func:`tetherdyn.io.result_units.in_units`), rotations in degrees."""
+    units = str(ds[name].attrs.get("units", "")) if name in ds.variables else ""
+    return "deg" if units == "rad" else units
+
+
+def _motions(ds: Any) -> list[tuple[str, str, float]]:
+    """``(variable, unit, scale)`` of the motions ``ds`` has."""
+    return [(name, _units(ds, name), scale) for name, scale in _MOTIONS
+            if name in ds.data_vars]
 
 
 def _title(ds: Any) -> str:
@@ -38,15 +52,15 @@ def plot_time_histories(ds: Any, path: str | Path, *, dpi: int = 110) -> Path:
     """Stacked time histories: heave, surge, pitch, then the tensions of every leg end."""
     from matplotlib.figure import Figure
 
-    motions = [m for m in _MOTIONS if m[0] in ds.data_vars]
+    motions = _motions(ds)
     has_t = "tension" in ds.data_vars and ds.sizes.get("leg", 0) > 0
     n = len(motions) + (2 if has_t else 0)
     fig = Figure(figsize=(9.0, 2.0 * max(n, 1) + 0.8), layout="constrained")
     axes: Any = np.atleast_1d(fig.subplots(max(n, 1), 1, sharex=True, squeeze=False)[:, 0])
     t = ds["time"].values
-    for ax, (name, label, scale) in zip(axes, motions, strict=False):
+    for ax, (name, unit, scale) in zip(axes, motions, strict=False):
         ax.plot(t, ds[name].values * scale, lw=1.0)
-        ax.set_ylabel(label)
+        ax.set_ylabel(f"{name} [{unit}]")
     if has_t:
         units = ds["tension"].attrs.get("units", "N")
         for ax, end in zip(axes[len(motions):], ("terminal", "start"), strict=True):
@@ -101,8 +115,9 @@ def plot_line_shapes(ds: Any, path: str | Path, *, n_snapshots: int = 5,
         ax.text(0.5, 0.5, "no line shapes in this result", ha="center", va="center",
                 transform=ax.transAxes)
     ax.axhline(0.0, color="tab:blue", lw=0.8, ls="--")  # still-water level
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("z [m] (up from the still-water level)")
+    length = _units(ds, "shape_position") or "m"
+    ax.set_xlabel(f"x [{length}]")
+    ax.set_ylabel(f"z [{length}] (up from the still-water level)")
     ax.set_aspect("equal", adjustable="datalim")
     ax.grid(True, alpha=0.3)
     fig.suptitle(_title(ds) + ": line shapes (x-z elevation)")
@@ -124,13 +139,11 @@ def plot_spectra(ds: Any, path: str | Path, *, dpi: int = 110) -> Path:
     t = ds["time"].values
     dt = float(np.median(np.diff(t))) if t.size > 1 else 1.0
     series: list[tuple[str, str, np.ndarray]] = []
-    for name, label, scale in _MOTIONS:
-        if name in ds.data_vars:
-            unit = label.split("[")[1].rstrip("]")
-            series.append((name, unit, ds[name].values * scale))
+    for name, unit, scale in _motions(ds):
+        series.append((name, unit, ds[name].values * scale))
     if "tension" in ds.data_vars:
         for leg in ds["leg"].values:
-            series.append((f"tension {leg} (terminal)", "N",
+            series.append((f"tension {leg} (terminal)", _units(ds, "tension"),
                            ds["tension"].sel(leg=leg, end="terminal").values))
     fig = Figure(figsize=(9.0, 2.2 * max(len(series), 1) + 0.8), layout="constrained")
     axes: Any = fig.subplots(max(len(series), 1), 1, squeeze=False)[:, 0]
