@@ -75,6 +75,33 @@ def test_the_stored_case_is_a_case_file(runs, tmp_path: Path, capsys) -> None:
     assert "line 'tether'" in capsys.readouterr().out
 
 
+def test_python_runs_a_result_file_again(runs) -> None:
+    import tetherdyn
+
+    case = tetherdyn.load_case(runs["first"])
+    assert case.source == runs["first"].resolve() and case.solver.duration == 99.0  # the case's
+    result = tetherdyn.run(runs["first"])  # the run's time step and duration, not the case's
+    assert result.n_steps == 11
+    ref = open_result(runs["first"])
+    for name in ("heave", "pitch", "tension", "shape_position"):
+        assert result.dataset[name].values.tobytes() == ref[name].values.tobytes(), name
+
+
+def test_an_older_result_with_units_in_the_keys_is_read(runs, tmp_path: Path) -> None:
+    import shutil
+
+    import yaml
+
+    older = tmp_path / "older.nc"
+    shutil.copyfile(runs["first"], older)
+    annotated = yaml.safe_dump(load_case(CASE).resolved_with_units(), sort_keys=False,
+                               allow_unicode=True, width=100)
+    assert "depth [m]:" in annotated
+    with netCDF4.Dataset(older, "a") as nc:
+        nc.setncattr("case", annotated)  # what files written before the change hold
+    assert case_text(load_case(older)) == case_text(load_case(CASE))
+
+
 def test_check_writes_the_case_of_a_result(runs, tmp_path: Path) -> None:
     out = tmp_path / "extracted.yaml"
     assert main(["check", "-q", str(runs["first"]), "--case-file", str(out)]) == 0

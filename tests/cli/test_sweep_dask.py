@@ -78,6 +78,8 @@ def test_grid_equals_the_six_runs_one_by_one(loopback_dask: LoopbackCluster, tmp
                 got = here[name].values[tuple(slice(0, n) for n in var.shape)]
                 assert _same(got, var.values), (height, c, name)
             own = tetherdyn.open_result(out.parent / str(here["case_file"].values))
+            # the same numbers and attributes; the history says which process wrote each
+            assert own.attrs.pop("history") and alone.attrs.pop("history")
             assert own.identical(alone), (height, c)
             std = float(here["heave_summary"].sel(statistic="std"))
             assert std == float(np.std(alone["heave"].values))
