@@ -8,6 +8,12 @@
 # final prediction of this test. Its small-angle run (4.4.1) and its first large-angle run used
 # table 4.2's C_A62 = -0.579, C_A66 = 1.164: osu_disc_test60_table42.yaml.
 #
+# The thesis's parametric study (4.4.2, figure 4.18: the pitch error against C_A62 with C_A66
+# held) is a sweep of this case over C_A62 (`C_A26` here), C_A66 held at 0.1434:
+#   tetherdyn sweep osu_disc_test60 --vary "buoy.added_mass.C_A26=-0.6:1.0:9" -o disc_ca62.nc
+# (docs/validation/thesis-cases.md, "The tuned coefficients"; the measured pitch the thesis's
+# error needs is not available, so the sweep gives the predicted pitch per value).
+#
 # Values from the thesis's tables and text carry their source; assumed values (not in the
 # thesis, or given only as figures) are marked ASSUMED with the reason.
 #

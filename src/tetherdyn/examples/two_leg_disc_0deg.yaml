@@ -32,7 +32,7 @@
 # - the seabed: a soft elastic foundation, 100 lbf/ft^2 (a leg rests 0.07 ft deep: a stiffer bed
 #   needs finer integration where the leg rests), no friction.
 # - the wave: regular Airy wave H = 4 ft, T = 8 s (table 5.1 gives no wave; the thesis only says
-#   its length is long enough for zero-frequency added mass: here 330 ft, 41 buoy diameters),
+#   its length is long enough for zero-frequency added mass: here 316 ft, 40 buoy diameters),
 #   with the thesis's 30 s ramp from rest (4.2.1).
 #
 # - the legs' time scheme: BDF2 (`solver.line_scheme: bdf2`) instead of the thesis's
@@ -67,7 +67,7 @@ environment:
   waves:
     kind: airy                 # ASSUMED: regular linear wave (table 5.1 gives none)
     height: 4.0                # ft (ASSUMED)
-    period: 8.0                # s (ASSUMED): length 330 ft in 100 ft of water
+    period: 8.0                # s (ASSUMED): length 316 ft in 100 ft of water
     heading: 0                 # deg: towards +x, across the legs' plane (thesis: along x2)
     ramp: 30 s                 # thesis 4.2.1: 30 s amplitude ramp from rest
     stretching: wheeler        # ASSUMED

@@ -34,7 +34,7 @@
 # - the seabed: a soft elastic foundation, 100 lbf/ft^2 (a leg rests 0.07 ft deep: a stiffer bed
 #   needs finer integration where the leg rests), no friction.
 # - the wave: regular Airy wave H = 4 ft, T = 8 s (table 5.1 gives no wave; the thesis only says
-#   its length is long enough for zero-frequency added mass: here 330 ft, 41 buoy diameters),
+#   its length is long enough for zero-frequency added mass: here 316 ft, 40 buoy diameters),
 #   with the thesis's 30 s ramp from rest (4.2.1).
 #
 name: two_leg_disc_90deg
@@ -51,7 +51,7 @@ environment:
   waves:
     kind: airy                 # ASSUMED: regular linear wave (table 5.1 gives none)
     height: 4.0                # ft (ASSUMED)
-    period: 8.0                # s (ASSUMED): length 330 ft in 100 ft of water
+    period: 8.0                # s (ASSUMED): length 316 ft in 100 ft of water
     heading: 90                # deg: towards +y, along the legs' plane (thesis: along x3)
     ramp: 30 s                 # thesis 4.2.1: 30 s amplitude ramp from rest
     stretching: wheeler        # ASSUMED
