@@ -23,13 +23,25 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
+from numpy.typing import NDArray
 
 from tetherdyn.coupling.results import CoupledRun
 
-__all__ = ["ErrorEstimate", "estimate_error", "richardson_pair"]
+__all__ = ["ErrorEstimate", "RunArrays", "estimate_error", "richardson_pair"]
+
+
+class RunArrays(Protocol):
+    """What the pair compares of a run (a :class:`~tetherdyn.coupling.results.CoupledRun`, or
+    a result file's arrays): times [s] (n,), positions of G [m] (n, 3), Euler parameters
+    (n, 4), end tension vectors [N] (n, n_legs, 2, 3)."""
+
+    time: NDArray[np.float64]
+    position: NDArray[np.float64]
+    quaternion: NDArray[np.float64]
+    tension: NDArray[np.float64]
 
 
 @dataclass(frozen=True)
@@ -89,7 +101,7 @@ def _rotation_angles(qa: np.ndarray, qb: np.ndarray) -> np.ndarray:
     return 2.0 * np.arccos(np.clip(dot, 0.0, 1.0))
 
 
-def richardson_pair(fine: CoupledRun, coarse: CoupledRun) -> ErrorEstimate:
+def richardson_pair(fine: RunArrays, coarse: CoupledRun) -> ErrorEstimate:
     """The :class:`ErrorEstimate` of ``fine`` (steps dt) from ``coarse`` (the same run at 2 dt),
     compared at their common times (every second row of ``fine``)."""
     m = min(coarse.time.size, (fine.time.size + 1) // 2)

@@ -382,6 +382,15 @@ def _load_live_copy(p: Path) -> Any:
                   "after the run's next flush or when it ends") from last
 
 
+def update_attributes(path: str | Path, attrs: Mapping[str, Any]) -> None:
+    """Set global attributes of a closed result file (a summary computed after its run)."""
+    import netCDF4
+
+    with netCDF4.Dataset(Path(path), "a") as nc:
+        for key, value in attrs.items():
+            nc.setncattr(key, value)
+
+
 def write_dataset(ds: Any, path: str | Path) -> Path:
     """Write an in-memory result Dataset (e.g. from :func:`tetherdyn.model.result.assemble`)."""
     p = Path(path)

@@ -492,6 +492,13 @@ def _run_locked(c: Case, window: TimeWindow, out: Path,
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")  # the status is in the result
             ds = open_result(out)
+        if prep.settings.error_estimate and summ is not None and int(summ.status) == 0:
+            from tetherdyn.io.run_error import add_error_estimate
+
+            message = add_error_estimate(prep, ds, out, message, stop)
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                ds = open_result(out)
     return CaseRun(ds, status, message, stream.n_steps, out if kept else None,
                    n_unconverged=health.n_unconverged if health is not None else 0,
                    n_fallback=health.n_fallback if health is not None else 0,

@@ -263,6 +263,8 @@ class SolverSettings:
         Static start guess, ``"catenary"`` or ``"straight"`` (the cable API takes the name).
     runaway_margin : float or None
         Factor of the runaway bound (:mod:`tetherdyn.coupling.runaway`; ``None``: no check).
+    error_estimate : bool
+        Also run at 2 dt and report the differences (:mod:`tetherdyn.io.run_error`).
     """
 
     time_step: float | None
@@ -283,6 +285,7 @@ class SolverSettings:
     statics_max_iterations: int
     statics_guess: str
     runaway_margin: float | None = 10.0
+    error_estimate: bool = False
 
 
 def compile_solver(case: Case) -> SolverSettings:
@@ -297,4 +300,5 @@ def compile_solver(case: Case) -> SolverSettings:
         initial_state=s.initial_state,
         formulation=FORMULATION[s.formulation], buoy_scheme=BUOY_SCHEME[s.buoy_scheme],
         statics_tolerance=s.statics.tolerance, statics_max_iterations=s.statics.max_iterations,
-        statics_guess=s.statics.guess, runaway_margin=s.runaway_margin)
+        statics_guess=s.statics.guess, runaway_margin=s.runaway_margin,
+        error_estimate=s.error_estimate)

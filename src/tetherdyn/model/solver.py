@@ -58,6 +58,12 @@ class SolverSpec(Spec):
     n_segments: Annotated[PositiveInt, Field(le=10_000)] | None = Field(
         None, description="Shooting segments per line (1 = single shooting). Default: chosen "
                           "from the line's stiffness and the time step.")
+    error_estimate: bool = Field(
+        False, description="Also run the case at twice the time step and report the largest "
+                           "differences of the buoy's position and orientation and of the end "
+                           "tensions (a Richardson pair: the run's time-step error is about a "
+                           "third of them; docs/theory/coupling.md, \"Error estimate\"); costs "
+                           "half the run again.")
     runaway_margin: bounded(Dimensionless, Range(gt=1.0, le=1e6)) | None = Field(  # type: ignore[valid-type]
         10.0, description="The run stops as a runaway when the buoy moves faster than this "
                           "factor times the speed its sea, wind and loads can drive (plus 3 "

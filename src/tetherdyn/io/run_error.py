@@ -1,0 +1,57 @@
+"""The time-step error estimate of a case's run (``solver.error_estimate``), added to its file.
+
+After a run completes, :func:`add_error_estimate` runs the same case at twice the time step (in
+memory, no file) and compares the two at the times they share
+(:func:`tetherdyn.coupling.error_estimate.richardson_pair`): the largest differences of the
+position of G [m], of the orientation [rad] and of the end tensions [N] go to the file's
+attributes ``error_estimate_*`` and to its status message (docs/outputs.md).
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from pathlib import Path
+from types import SimpleNamespace
+from typing import Any
+
+__all__ = ["add_error_estimate"]
+
+
+def _fine_run(ds: Any) -> SimpleNamespace:
+    """The arrays of a result dataset that the Richardson pair compares."""
+    return SimpleNamespace(time=ds["time"].values, position=ds["position"].values,
+                           quaternion=ds["quaternion"].values,
+                           tension=ds["tension_vector"].values)
+
+
+def add_error_estimate(prep: Any, ds: Any, out: Path, message: str, stop: Any) -> str:
+    """Run ``prep`` (:class:`tetherdyn.model.simulation.PreparedRun`) at twice the step of the
+    completed result ``ds`` written to ``out``, write the estimate's attributes and the status
+    message into ``out``, and return the new message (with why, if no estimate was made)."""
+    from tetherdyn.coupling.error_estimate import richardson_pair
+    from tetherdyn.coupling.scaffold import collect_run
+    from tetherdyn.errors import ConvergenceError, InputError
+    from tetherdyn.io.netcdf import update_attributes
+    from tetherdyn.io.signals import StopRequested
+    from tetherdyn.model.simulation import coupled_runner
+
+    fine = _fine_run(ds)
+    n = fine.time.size - 1
+    if n < 2:
+        return f"{message}; no error estimate: fewer than 2 steps"
+    dt = float(fine.time[1] - fine.time[0])
+    options = replace(prep.options, shape_interval=(n // 2) * 2.0 * dt)
+    try:
+        with stop.interruptible():
+            coarse = collect_run(coupled_runner(prep.settings), prep.system, 2.0 * dt,
+                                 (n // 2) * 2.0 * dt, options, prep.initial, None)
+    except (StopRequested, KeyboardInterrupt):
+        text = f"{message}; error estimate interrupted"
+    except (InputError, ConvergenceError, ValueError, ArithmeticError) as exc:
+        text = f"{message}; no error estimate: the run at 2 dt failed ({exc})"
+    else:
+        est = richardson_pair(fine, coarse)
+        text = f"{message}; {est.describe()}"
+        update_attributes(out, est.attributes())
+    update_attributes(out, {"status_message": text})
+    return text
