@@ -35,7 +35,11 @@ def _imported_top_levels() -> set[str]:
 
 def test_every_imported_package_is_declared() -> None:
     runtime = {_name(r) for r in PROJECT["dependencies"]}
-    optional = {_name(r) for extra in PROJECT["optional-dependencies"].values() for r in extra}
+    # a feature's own extra (``bem``: capytaine, imported only by that feature) may hold an
+    # import; the test, lint and dev extras are tools and may not
+    tools = {"test", "lint", "dev"}
+    optional = {_name(r) for name, extra in PROJECT["optional-dependencies"].items()
+                if name not in tools for r in extra}
     dists = packages_distributions()
     undeclared = {}
     for mod in _imported_top_levels():

@@ -31,9 +31,14 @@ the energy) covers only the estimate of W_0 (offsets up to 36 R). In calm water,
 equilibrium, the bound is a small speed: motion beyond it is energy that grew with no input
 (an unstable scheme or model), caught long before it overflows.
 
-The check runs on every block of output rows (:func:`first_runaway`), so a runaway stops the
-run after the block in which it starts (status runaway; an event ``buoy_speed_runaway`` or
-``buoy_spin_runaway`` with the first time and the value); the rows before are kept.
+The check runs on every block of output rows (:func:`first_runaway`); the run ends at the
+first row beyond the bound, which is kept with the rows before it, and the rows the block
+computed after it are dropped (loop status runaway; an event ``buoy_speed_runaway`` or
+``buoy_spin_runaway`` with that row's time and value).
+
+The linear-wave bound is the particle speed at the still-water level; with ``extrapolation``
+or no stretching the speed above it under a crest is larger by at most a factor
+:math:`e^{k\\eta}` per component, which the margin covers for non-breaking seas.
 """
 
 from __future__ import annotations

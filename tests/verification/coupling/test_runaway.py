@@ -90,7 +90,9 @@ def test_energy_growth_with_no_input_stops_the_run(offset_sphere):
     # 0.12 m/s measured), well inside the bound, which starts from that energy
     lin_speed = np.linalg.norm(lin.velocity, axis=1).max()
     assert lin_speed < bounds.speed / 10.0
-    # the parabolic run grew by more than the bound's factor before it stopped
+    # the parabolic run grew by more than the bound's factor before it stopped: at 1.03 per
+    # step (dt 0.2 s) a factor 10 in speed takes ln 10 / ln 1.03 = 78 steps, 15.6 s, so a stop
+    # before 8 s would be a false alarm on the decay's first oscillations
     assert para.time[-1] > 8.0 and speed.max() > 10.0 * lin_speed
 
 
