@@ -1,6 +1,8 @@
 """The lines of a host-stepped mooring (:class:`tetherdyn.io.mooring.Mooring`) and how each end
 is driven: by the host (a coupled point, a point of a vessel the host moves) or by the case (an
-anchor, a prescribed motion, a vessel's motion table, a force).
+anchor, a prescribed motion, a vessel's motion table, a force). An end on a vessel with a motion
+table is put on the rigid body at each step's own time (the table's pose interpolated there,
+:func:`tetherdyn.kinematics.rigid_path.pose_at`), whatever the mooring's time step.
 
 Every line is compiled for the mooring's time step (:func:`tetherdyn.cable.simulate.
 prepare_line`) and advanced by :func:`tetherdyn.cable.step.line_step`, the step that
@@ -29,13 +31,14 @@ from tetherdyn.enums import event_name
 from tetherdyn.errors import ConvergenceError, InputError
 from tetherdyn.io.case import build_environment
 from tetherdyn.io.mooring_records import LineSnapshot
-from tetherdyn.kinematics.rigid_path import body_points
+from tetherdyn.kinematics.rigid_path import body_points, pose_at
 from tetherdyn.model.case import Case
 from tetherdyn.model.compile import compile_solver
 from tetherdyn.model.compile_lines import (
     BuoyAttachedEnd,
     CompiledLine,
     CoupledPointEnd,
+    VesselPathEnd,
     VesselPointEnd,
     compile_lines,
     compile_seabed,
@@ -64,6 +67,7 @@ class _Line:
     bodies: tuple[int, int] = (-1, -1)  # vessel the host moves of (start, end), -1: not on one
     rests: tuple[NDArray[np.float64], NDArray[np.float64]] = field(
         default_factory=lambda: (np.zeros(3), np.zeros(3)))  # their positions at zero pose
+    tabled: tuple[str, str] = ("", "")  # vessel with a motion table of (start, end), "": none
     prep: PreparedLine | None = None
     val: tuple[NDArray[np.float64], NDArray[np.float64]] = field(
         default_factory=lambda: (np.zeros(3), np.zeros(3)))  # the end values of a step
@@ -111,13 +115,19 @@ class MooringLines:
                         case.vessels[b].rotation) for b in self.bodies]
         self.initial_pose = np.array([case.vessels[b].initial_pose for b in self.bodies],
                                      dtype=float).reshape(len(self.bodies), 6)
+        # the vessels with a motion table: times, poses, reference point, rotation order
+        self.tables = {n: (*v.arrays(), np.array(v.reference_point, dtype=float), v.rotation)
+                       for n, v in case.vessels.items() if not v.hosted}
         self.lines: list[_Line] = []
         for i, cl in enumerate(compile_lines(case)):
             slots = []
             on_body = [body[e.vessel] if isinstance(e, VesselPointEnd) else -1
                        for e in (cl.start, cl.end)]
-            rests = tuple(np.array(e.rest, dtype=float) if isinstance(e, VesselPointEnd)
+            rests = tuple(np.array(e.rest, dtype=float)
+                          if isinstance(e, VesselPointEnd | VesselPathEnd)
                           else np.zeros(3) for e in (cl.start, cl.end))
+            tabled = tuple(e.vessel if isinstance(e, VesselPathEnd) else ""
+                           for e in (cl.start, cl.end))
             for which, end in (("start", cl.start), ("end", cl.end)):
                 if isinstance(end, BuoyAttachedEnd):
                     raise InputError(f"lines[{i}].{which}.kind", "buoy",
@@ -128,19 +138,28 @@ class MooringLines:
             drives = (encode_end(cl.start, f"lines[{i}].start"),
                       encode_end(cl.end, f"lines[{i}].end"))
             self.lines.append(_Line(cl, (slots[0], slots[1]), drives,
-                                    (on_body[0], on_body[1]), (rests[0], rests[1])))
+                                    (on_body[0], on_body[1]), (rests[0], rests[1]),
+                                    tabled=(tabled[0], tabled[1])))
         self.names = tuple(ln.spec.name for ln in self.lines)
         self.laid_dt: float | None = None
 
     def end_position(self, ln: _Line, k: int, r: NDArray[np.float64],
-                     pose: NDArray[np.float64]) -> NDArray[np.float64] | None:
-        """Where the host puts end ``k`` of line ``ln`` [m] (``None``: the case drives it)."""
+                     pose: NDArray[np.float64], t: float) -> NDArray[np.float64] | None:
+        """Where end ``k`` of line ``ln`` is at time ``t`` [m] when the host or a vessel's
+        motion table puts it (``None``: the end's own drive, :func:`~tetherdyn.cable.ends.
+        end_condition`): a coupled point at ``r``, a point of a vessel the host moves at its
+        ``pose``, a point of a vessel with a table on the rigid body at the table's pose at t
+        (exact at any t, not the chords between the compiled path's samples)."""
         if ln.slots[k] >= 0:
             return r[ln.slots[k]]
         b = ln.bodies[k]
         if b >= 0:
             ref, order = self.frames[b]
             return body_points(pose[b], ref, ln.rests[k], order)[0]
+        if ln.tabled[k]:
+            times, poses, ref, order = self.tables[ln.tabled[k]]
+            q = pose_at(times, poses, np.array([t]))[0]
+            return body_points(q, ref, ln.rests[k], order)[0]
         return None
 
     def lay_out(self, dt: float, r: NDArray[np.float64], pose: NDArray[np.float64]) -> None:
@@ -156,7 +175,7 @@ class MooringLines:
             cl = ln.spec
             ends = []
             for k, e in enumerate((cl.start, cl.end)):
-                at = self.end_position(ln, k, r, pose)
+                at = self.end_position(ln, k, r, pose, 0.0)
                 ends.append(e if at is None else ExternalEnd(at))
             try:
                 ln.prep = prepare_line(cl.line_type, cl.length, self.env, ends[0], ends[1], dt,
@@ -182,7 +201,7 @@ class MooringLines:
         assert prep is not None
         bcs = []
         for k in range(2):
-            val, at = ln.val[k], self.end_position(ln, k, r, pose)
+            val, at = ln.val[k], self.end_position(ln, k, r, pose, t_new)
             if at is not None:
                 val[:] = at
                 bcs.append(0)

@@ -118,6 +118,29 @@ class VesselPointEnd(ExternalEnd):
     rest: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
 
+@dataclass(frozen=True, eq=False)
+class VesselPathEnd(TabulatedMotion):
+    """A line end on a vessel with a motion table (``kind: vessel``): a
+    :class:`~tetherdyn.cable.TabulatedMotion` through the end's positions at the table's times
+    and at every multiple of ``solver.time_step`` within them (for :meth:`position_at` and the
+    seabed check), which records which vessel and point it is, so that a stepper puts the end
+    on the rigid body at any time (:meth:`tetherdyn.io.mooring_lines.MooringLines.
+    end_position`: the table's pose at that time).
+
+    Attributes
+    ----------
+    times, positions : ndarray
+        The sampled path [s], (n,), [m], (n, 3).
+    vessel : str
+        The vessel's name in ``vessels``.
+    rest : tuple of float
+        The end's position at the vessel's zero pose [m] (``kind: vessel``'s ``position``).
+    """
+
+    vessel: str = ""
+    rest: tuple[float, float, float] = (0.0, 0.0, 0.0)
+
+
 def hosted_vessel_names(case: Case) -> list[str]:
     """Names of the vessels the host moves that carry line ends, in the order of ``vessels``."""
     used = {e.vessel for spec in case.lines for e in (spec.start, spec.end)
@@ -207,12 +230,13 @@ def _buoy_end(spec: BuoyEnd, case: Case, field: str) -> BuoyAttachedEnd:
     return BuoyAttachedEnd(pos, attachment=names.index(spec.point), point=spec.point)
 
 
-def vessel_path(spec: VesselEnd, case: Case, field: str) -> TabulatedMotion | VesselPointEnd:
-    """The path of a ``kind: vessel`` end (:mod:`tetherdyn.kinematics.rigid_path`): its
-    positions at the vessel table's times and at every multiple of ``solver.time_step`` within
-    them, linear in between (held outside), so a line stepped at that step reads the end on
-    the rigid body exactly; on a vessel the host moves, a :class:`VesselPointEnd` at the
-    initial pose.
+def vessel_path(spec: VesselEnd, case: Case, field: str) -> VesselPathEnd | VesselPointEnd:
+    """The path of a ``kind: vessel`` end (:mod:`tetherdyn.kinematics.rigid_path`): a
+    :class:`VesselPathEnd` through its positions at the vessel table's times and at every
+    multiple of ``solver.time_step`` within them, linear in between (held outside); a stepper
+    (:class:`tetherdyn.io.mooring_lines.MooringLines`) evaluates the end on the rigid body at
+    each step's own time instead, whatever the step. On a vessel the host moves, a
+    :class:`VesselPointEnd` at the initial pose.
 
     Raises
     ------
@@ -241,10 +265,10 @@ def vessel_path(spec: VesselEnd, case: Case, field: str) -> TabulatedMotion | Ve
                          f"a point the vessel {spec.vessel!r} takes below the seabed: at "
                          f"t = {at[k]:.6g} s it is at z = {path[k, 2]:.6g} m, below "
                          f"z = {zb[k]:.6g} m there")
+    rest = (float(spec.position[0]), float(spec.position[1]), float(spec.position[2]))
     if v.hosted:
-        rest = (float(spec.position[0]), float(spec.position[1]), float(spec.position[2]))
         return VesselPointEnd(path[0], vessel=spec.vessel, rest=rest)
-    return TabulatedMotion(at, path)
+    return VesselPathEnd(at, path, vessel=spec.vessel, rest=rest)
 
 
 def compile_end(spec: Any, case: Case, field: str) -> End:

@@ -98,7 +98,11 @@ class VesselSpec(Spec):
             poses = np.column_stack([cols[c] for c in POSITION_COLUMNS[1:]]
                                     + [cols.get(c, zero) for c in ANGLE_COLUMNS])
             where = "file"
-        if t.size < 1 or np.any(np.diff(t) <= 0.0):
+        if t.size < 1:
+            raise PydanticCustomError("cross_field", "{msg}", {
+                "path": where, "msg": "at least one row [t, x, y, z, roll, pitch, yaw] (no "
+                                      "table or file: the host moves the vessel)"})
+        if np.any(np.diff(t) <= 0.0):
             raise PydanticCustomError("cross_field", "{msg}", {
                 "path": where, "msg": "times must be strictly increasing"})
         self._arrays = (t, poses)

@@ -23,12 +23,13 @@ FAIRLEADS = [(15.0, -2.0, -8.0), (0.0, 6.66, -8.0), (0.0, -10.66, -8.0)]  # at r
 ANCHORS = [(300.0, -2.0, -100.0), (-145.0, 257.8, -100.0), (-145.0, -261.8, -100.0)]
 
 
-def _case(tmp_path: Path, motion: str, time_step: float = 0.5) -> Path:
+def _case(tmp_path: Path, motion: str, time_step: float | None = 0.5) -> Path:
     lines = "\n".join(
         f"  - {{name: leg{i}, line_type: chain, length: 320, n_points: 21,\n"
         f"     start: {{kind: anchor, position: {list(a)}}},\n"
         f"     end: {{kind: vessel, vessel: ship, position: {list(f)}}}}}"
         for i, (a, f) in enumerate(zip(ANCHORS, FAIRLEADS, strict=True)))
+    solver = "" if time_step is None else f"solver: {{time_step: {time_step}}}\n"
     p = tmp_path / "vessel.yaml"
     p.write_text(f"""units: SI
 environment: {{depth: 100, water_density: 1025, gravity: 9.81,
@@ -42,8 +43,7 @@ vessels:
 {motion}
 lines:
 {lines}
-solver: {{time_step: {time_step}}}
-""")
+{solver}""")
     return p
 
 
@@ -123,6 +123,41 @@ def test_vessel_input_errors_name_the_key(tmp_path: Path) -> None:
     with pytest.raises(CaseError, match=r"lines\[0\]\.end\.vessel: 'shp': unknown vessel; "
                                         r"did you mean 'ship'\? \(vessels: ship\)"):
         load_case(tmp_path / "typo.yaml")
+    with pytest.raises(CaseError, match=r"vessels\.ship\.table: at least one row"):
+        load_case(_case(tmp_path, "    table: []"))
     sink = _case(tmp_path, "    table: [[0, 0, 0, 0, 0, 0, 0], [10, 0, 0, -95, 0, 0, 0]]")
     with pytest.raises(CaseError, match=r"lines\[0\]\.end\.position: .*below the seabed"):
         load_case(sink)
+
+
+@pytest.mark.parametrize(("time_step", "dt"), [(2.5, 0.4), (None, 0.3)])
+def test_a_fairlead_stays_on_the_body_at_any_time_step(tmp_path: Path, time_step: float | None,
+                                                       dt: float) -> None:
+    # the yaw 0 -> 20 deg in 10 s of two table rows, the lines stepped at a dt that is not
+    # solver.time_step (2.5 s, whose multiples are the compiled path's samples) or with no
+    # solver.time_step at all (the step from the first host step; the path: the two rows).
+    # The step times (0.4, 0.8, ...; 0.3, 0.6, ...) fall between the rows and between the
+    # samples, where the chords of the samples leave the circle (by up to 10 (1 - cos 2.5 deg)
+    # = 9.5 mm); past t = 10 s the pose is held. A rigid rotation keeps the 10 m radius and
+    # turns the arm by the yaw: to the rounding of the rotation (1e-12 m; 1e-9 m bounds it).
+    path = _case(tmp_path, "    table: [[0, 0, 0, 0, 0, 0, 0], [10, 0, 0, 0, 0, 0, 20]]",
+                 time_step=time_step)
+    m = Mooring.from_file(path, dt=dt if time_step is not None else None)
+    m.init(np.zeros((0, 3)))
+    c = np.array(REF)
+    arm = np.array(FAIRLEADS[0]) - c
+    assert math.hypot(*arm[:2]) == 10.0
+    t, steps, checked = 0.0, 0, 0
+    while t < 12.0:
+        m.step(np.zeros((0, 3)), np.zeros((0, 3)), t, dt)
+        t, steps = m.time, steps + 1
+        yaw = math.radians(20.0) * min(t, 10.0) / 10.0
+        end = m.state().lines[0].position[-1]
+        assert math.hypot(*(end[:2] - c[:2])) == pytest.approx(10.0, abs=1e-9)
+        expect = c + np.array([arm[0] * math.cos(yaw) - arm[1] * math.sin(yaw),
+                               arm[0] * math.sin(yaw) + arm[1] * math.cos(yaw), arm[2]])
+        np.testing.assert_allclose(end, expect, rtol=0, atol=1e-9)
+        checked += not math.isclose(t / 2.5, round(t / 2.5), abs_tol=1e-9)
+    # every step but one (t = 10 s; 7.5 s) falls between the samples
+    assert m.dt == dt and steps >= 30 and checked == steps - 1
+    assert m.events == []
