@@ -15,6 +15,7 @@ import math
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 
 from tetherdyn.cli.main import main
@@ -677,3 +678,91 @@ def test_one_coupled_point_at_two_positions_is_refused():
                                         r"position of coupled point 'fairlead' as "
                                         r"lines\[0\]\.end\.position gives it"):
         validate_case(_two_legs_on_one_point([0.0, 0.0, -49.0]))
+
+
+#: A vessel the host moves in tetherdyn's own form (z-y-x rotations, a reference point off the
+#: origin, a turned initial pose): two fairleads, one shared by two lines, one by a third.
+_VESSEL_CASE = {
+    "units": "SI", "environment": {"depth": 100.0, "water_density": 1025.0, "gravity": 9.81},
+    "line_types": {"chain": {"diameter": 0.09, "mass_per_length": 77.7, "cdn": 1.2, "cdt": 0.4,
+                             "can": 1.0, "law": {"kind": "elastic", "ea": 3.84e8}}},
+    "vessels": {"ship": {"reference_point": [1.0, 2.0, -3.0],
+                         "initial_pose": [4.0, -1.0, 0.5, 5.0, -8.0, 30.0]}},
+    "lines": [{"name": f"line{i + 1}", "line_type": "chain", "length": 320.0, "n_points": 21,
+               "start": {"kind": "anchor", "position": a},
+               "end": {"kind": "vessel", "vessel": "ship", "position": f}}
+              for i, (a, f) in enumerate([([300.0, 0.0, -100.0], [11.0, 2.0, -10.0]),
+                                          ([-150.0, 260.0, -100.0], [11.0, 2.0, -10.0]),
+                                          ([-150.0, -260.0, -100.0], [-9.0, 2.0, -10.0])])]}
+
+
+def _fairleads(case) -> list:
+    from tetherdyn.model.compile_lines import compile_lines, end_position0
+
+    return [end_position0(cl.end) for cl in compile_lines(case)]
+
+
+def test_a_vessel_the_host_moves_is_written_as_a_coupled_body(tmp_path):
+    case = validate_case(_VESSEL_CASE)
+    out = case_to_deck(case)
+    deck = out.deck
+    # one Coupled body at the reference point where the initial pose puts it, its two points
+    # on it (no Coupled points): deck -> case -> deck keeps the body
+    assert [(b.id, b.attachment) for b in deck.bodies] == [(1, "Coupled")]
+    assert deck.bodies[0].position == (5.0, 1.0, -2.5)
+    assert [p.attachment for p in deck.points] == ["Fixed", "Body1", "Fixed", "Fixed", "Body1"]
+    assert [p.position for p in deck.points if p.body == 1] == [(10.0, 0.0, -7.0),
+                                                                (-10.0, 0.0, -7.0)]
+    assert [(ln.end_a, ln.end_b) for ln in deck.lines] == [("1", "2"), ("3", "2"), ("4", "5")]
+    assert _has(out.findings, "note: the vessel ship: Coupled body 1, its pose MoorDyn's",
+                "reference point (1, 2, -3)", "rotations x-y-z")
+    first = deck_to_case(parse_deck(out.text())).data
+    assert first["vessels"]["body1"]["rotation"] == "xyz"
+    assert all(ln["end"]["vessel"] == "body1" for ln in first["lines"])
+    # the same fairleads at the initial pose: the z-y-x angles re-expressed as x-y-z ones
+    # (scipy's, to rounding: 1e-9 m on 10 m arms)
+    for a, b in zip(_fairleads(case), _fairleads(validate_case(first)), strict=True):
+        np.testing.assert_allclose(b, a, rtol=0, atol=1e-9)
+    # and in MoorDyn's form the round trip case -> deck -> case is exact (but for the name
+    # of the deck file read, and the title)
+    second = _coupled_by_order(_roundtrip(first, tmp_path, "vessel"))
+    first = _coupled_by_order(first)
+    for d in (first, second):
+        d.pop("description")
+        d.pop("name", None)
+    _approx_equal(first, second)
+
+
+def test_a_vessel_with_a_motion_table_is_a_coupled_body_at_t0():
+    data = {**_VESSEL_CASE, "vessels": {"ship": {
+        "reference_point": [1.0, 2.0, -3.0],
+        "table": [[-1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0], [1.0, 8.0, -2.0, 1.0, 0.0, 0.0, 0.0]]}}}
+    out = case_to_deck(validate_case(data))
+    # the table's pose at t = 0, halfway between its rows: displaced (4, -1, 0.5), not turned
+    assert [(b.attachment, b.position, b.angles) for b in out.deck.bodies] == [
+        ("Coupled", (5.0, 1.0, -2.5), (0.0, 0.0, 0.0))]
+    assert _has(out.findings, "not supported: the motion table of vessel ship: not written")
+    assert not _has(out.findings, "moving ends")
+
+
+def test_moordyn_places_the_written_body_points_as_tetherdyn(tmp_path):
+    moordyn = pytest.importorskip("moordyn")
+    from tests._peers.cable_peers import _quiet
+
+    case = validate_case(_VESSEL_CASE)
+    out = case_to_deck(case)
+    path = tmp_path / "vessel.dat"
+    path.write_text(out.text())
+    body = out.deck.bodies[0]
+    dof = [*body.position, *(math.radians(a) for a in body.angles)]
+    with _quiet():
+        system = moordyn.Create(str(path))
+        assert system is not None
+        assert moordyn.Init(system, dof, [0.0] * 6) == 0
+        placed = [moordyn.GetPointPos(moordyn.GetPoint(system, p.id))
+                  for p in out.deck.points if p.body == 1]
+        moordyn.Close(system)
+    # MoorDyn's R_x R_y R_z of the written angles puts the points where tetherdyn's z-y-x
+    # pose of the case puts the fairleads: rounding of the angle conversion, 1e-9 m
+    expect = _fairleads(case)
+    np.testing.assert_allclose(placed, [expect[0], expect[2]], rtol=0, atol=1e-9)

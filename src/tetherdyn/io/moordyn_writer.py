@@ -10,7 +10,11 @@ not MoorDyn's (m - rho pi d^2/4) g, the horizontal part of a force end, a seabed
 
 Ends become points one each: anchors and fixed ends ``Fixed``; moving ends and buoy ends
 ``Coupled`` at their t = 0 positions (a MoorDyn driver moves them); a force end a ``Free``
-point whose mass (or volume) gives the vertical force, started at a guess. The seabed's
+point whose mass (or volume) gives the vertical force, started at a guess. A vessel (moved by
+the host, or by a motion table that is not written) becomes a ``Coupled`` body at its pose at
+t = 0 with its ends' points attached (``Body<N>``), in MoorDyn's form: the body's origin at the
+vessel's reference point, the points relative to it, the angles x-y-z (a vessel's z-y-x angles
+re-expressed), as :mod:`tetherdyn.io.moordyn_case` reads it back. The seabed's
 stiffness and damping per unit length become ``kBot = stiffness / d`` and ``cBot = damping /
 d`` with d the largest line diameter, as the reader multiplies them back. ``dtM`` is a tenth
 of the shortest node period (:func:`moordyn_time_step`), since MoorDyn-C's default step from
@@ -166,7 +170,8 @@ def case_to_deck(case: Case, curve_name: Callable[[str], str] | None = None) -> 
     Line types, their lines, every end as its own point (anchors and fixed ends ``Fixed``;
     coupled ends one ``Coupled`` point per coupled point; moving ends and buoy ends
     ``Coupled`` at their t = 0 positions; a force end a ``Free``
-    point whose mass or volume gives the vertical force), and the options WtrDpth, rho, g,
+    point whose mass or volume gives the vertical force; vessel ends points of the vessel's
+    ``Coupled`` body, one per point of the vessel), and the options WtrDpth, rho, g,
     kBot = stiffness / d, cBot = damping / d (d the largest diameter of the line types, as
     :func:`deck_to_case` reads them back) and FrictionCoefficient. ``curve_name(type)`` names
     the EA curve file of a table or polynomial law (default ``<type>_EA.dat``).
@@ -223,9 +228,9 @@ def case_to_deck(case: Case, curve_name: Callable[[str], str] | None = None) -> 
             assert p0 is not None  # not a force end
             pos = (float(p0[0]), float(p0[1]), float(p0[2]))
             kind = "Fixed"
-            if isinstance(end, VesselEnd) and _moordyn_body(case, end.vessel):
+            if isinstance(end, VesselEnd):  # a point of the vessel's Coupled body
                 ids[-1] = _vessel_point(case, end, vessels, vessel_points,
-                                        1 if body is None else 2, points)
+                                        1 if body is None else 2, points, findings)
                 continue
             if isinstance(end, CoupledEnd):
                 if end.point in coupled_points:  # one point per coupled point
@@ -233,7 +238,7 @@ def case_to_deck(case: Case, curve_name: Callable[[str], str] | None = None) -> 
                     continue
                 coupled_points[end.point] = str(pid)
                 kind = "Coupled"
-            elif isinstance(end, SinusoidalEnd | TabulatedEnd | VesselEnd):
+            elif isinstance(end, SinusoidalEnd | TabulatedEnd):
                 kind = "Coupled"
                 moving.append(f"{spec.name} {which} ({end.kind})")
             elif isinstance(end, BuoyEnd) and body is not None:
@@ -351,23 +356,48 @@ def _free_point(pid: int, force: tuple[float, float, float], other: Any, length:
     return Point(pid, "Free", "free", None, pos, mass, volume, 0.0, 0.0)
 
 
-def _moordyn_body(case: Case, name: str) -> bool:
-    """Whether vessel ``name`` is one a MoorDyn deck holds as a Coupled body: moved by the host,
-    its pose absolute (reference point at the origin) and its rotations x-y-z, as MoorDyn's."""
-    v = case.vessels.get(name)
-    return (v is not None and v.hosted and v.rotation == "xyz"
-            and all(c == 0.0 for c in v.reference_point))
+def _vessel_frame(case: Case, name: str) -> tuple[tuple[float, float, float],
+                                                  tuple[float, float, float], bool]:
+    """The Coupled body of vessel ``name`` at t = 0 (its initial pose; with a motion table, the
+    table's pose at t = 0): MoorDyn's body origin, the reference point where that pose puts it
+    [m], its angles r0, p0, y0 [deg] (R = R_x R_y R_z), and whether the vessel is already in
+    MoorDyn's form (reference point at the origin, rotations x-y-z: written as it is)."""
+    import numpy as np
+
+    from tetherdyn.kinematics.rigid_path import pose_at, rotation_matrices
+
+    v = case.vessels[name]
+    times, poses = v.arrays()
+    q = pose_at(times, poses, np.array([0.0]))[0]
+    c = v.reference_point
+    origin = (float(c[0] + q[0]), float(c[1] + q[1]), float(c[2] + q[2]))
+    as_is = v.rotation == "xyz" and all(x == 0.0 for x in c)
+    if v.rotation == "xyz":
+        angles = (math.degrees(q[3]), math.degrees(q[4]), math.degrees(q[5]))
+    elif not any(q[3:6]):
+        angles = (0.0, 0.0, 0.0)
+    else:
+        from scipy.spatial.transform import Rotation
+
+        a0 = rotation_matrices(q[3:6], v.rotation)[0]
+        rx, ry, rz = Rotation.from_matrix(a0).as_euler("XYZ", degrees=True)
+        angles = (float(rx), float(ry), float(rz))
+    return origin, angles, as_is
 
 
 def _vessel_point(case: Case, end: Any, vessels: dict[str, Body],
                   vessel_points: dict[tuple[str, tuple[float, float, float]], str],
-                  first_body: int, points: list[Point]) -> str:
+                  first_body: int, points: list[Point], findings: list[Finding]) -> str:
     """The ID of the point of the vessel end ``end`` on its Coupled body, both made on first
-    use (one point per point of the vessel; the body numbered from ``first_body``)."""
+    use (one point per point of the vessel; the body numbered from ``first_body``). The
+    point's body-frame position is its position at rest less the vessel's reference point."""
     b = vessels.get(end.vessel)
     if b is None:
-        b = vessels[end.vessel] = _coupled_body(case, end.vessel, first_body + len(vessels))
-    pos = (float(end.position[0]), float(end.position[1]), float(end.position[2]))
+        b = vessels[end.vessel] = _coupled_body(case, end.vessel, first_body + len(vessels),
+                                                findings)
+    c = case.vessels[end.vessel].reference_point
+    pos = (float(end.position[0]) - c[0], float(end.position[1]) - c[1],
+           float(end.position[2]) - c[2])
     key = (end.vessel, pos)
     if key not in vessel_points:
         vessel_points[key] = str(len(points) + 1)
@@ -376,13 +406,30 @@ def _vessel_point(case: Case, end: Any, vessels: dict[str, Body],
     return vessel_points[key]
 
 
-def _coupled_body(case: Case, name: str, body_id: int) -> Body:
-    """The Coupled body of vessel ``name`` (:func:`_moordyn_body`) at its initial pose: no mass
-    or volume of its own (a vessel has none)."""
-    pose = case.vessels[name].initial_pose
-    angles = tuple(math.degrees(a) for a in pose[3:6])
-    return Body(body_id, "Coupled", "coupled", (pose[0], pose[1], pose[2]),
-                angles, 0.0, ("0", "0", "0", "0", "0"))  # type: ignore[arg-type]
+def _coupled_body(case: Case, name: str, body_id: int, findings: list[Finding]) -> Body:
+    """The Coupled body of vessel ``name`` at t = 0 (:func:`_vessel_frame`): no mass or volume
+    of its own (a vessel has none). A vessel not in MoorDyn's form, or with a motion table, is
+    said in a finding: what a host then passes, and that the table is not written."""
+    v = case.vessels[name]
+    origin, angles, as_is = _vessel_frame(case, name)
+    if not as_is:
+        parts = []
+        if any(x != 0.0 for x in v.reference_point):
+            parts.append(f"the body's origin at the reference point "
+                         f"{vector_text(v.reference_point)}, its points relative to it")
+        if v.rotation != "xyz":
+            parts.append(f"rotations x-y-z, R_x(r0) R_y(p0) R_z(y0), where the vessel's are "
+                         f"z-y-x (at t = 0: r0, p0, y0 = "
+                         f"{', '.join(f'{a + 0.0:.6g}' for a in angles)} deg)")
+        findings.append(Finding("note", f"the vessel {name}: Coupled body {body_id}, its pose "
+                                        f"MoorDyn's (absolute; {'; '.join(parts)}): a host "
+                                        "passes the body's pose so"))
+    if not v.hosted:
+        findings.append(Finding("not supported", f"the motion table of vessel {name}: not "
+                                                 f"written; Coupled body {body_id} at its pose "
+                                                 "at t = 0 (the motion is the coupling "
+                                                 "program's)"))
+    return Body(body_id, "Coupled", "coupled", origin, angles, 0.0, ("0", "0", "0", "0", "0"))
 
 
 def _buoy_body(case: Case, findings: list[Finding]) -> Body | None:
