@@ -4,7 +4,8 @@ CASE may be a case file, a MoorDyn input file, a bundled example's name or a res
 ``tetherdyn run`` (its case). ``--case-file`` also writes the resolved case as a case file,
 each quantity with its SI unit (the text a result file stores in its ``case`` attribute:
 :func:`tetherdyn.io.stored_case.case_text`), so ``tetherdyn check out.nc --case-file case.yaml``
-extracts the case of a result.
+extracts the case of a result. Its file paths (a wave record, a table file) are written
+absolute, so the case written works wherever it is put.
 """
 
 from __future__ import annotations

@@ -13,8 +13,9 @@ kernels are deterministic, so the file ends as the uninterrupted run's would, bi
 A file whose run reached its end (``complete``, ``complete_unconverged``) has nothing to
 resume; a ``failed`` run would fail again at the same step and is refused, as is a file that is
 not a tetherdyn result or holds no checkpoint (a run stopped before its first block was
-committed, or written by a tetherdyn without resume). Relative paths of the stored case (a wave
-record) resolve against the current folder, or the given case file's.
+committed, or written by a tetherdyn without resume). The file paths of the stored case (a wave
+record) are absolute; a relative one (a file written before they were) resolves against the
+current folder, or the given case file's.
 """
 
 from __future__ import annotations
@@ -116,7 +117,7 @@ def _case_for(info: ResultInfo, case: Case | str | Path | None) -> Case:
         return case_from_text(stored, base_dir=Path.cwd(), source=f"{info.path} (case)")
     c = case if isinstance(case, Case) else load_case(case)
     given = case_text(c)
-    if given != stored:
+    if stored not in (given, case_text(c, relative=True)):  # relative: an older file's paths
         name = str(c.source) if c.source is not None else "the case given"
         raise CaseError([f"{name}: differs from the case {info.path} was written with "
                          f"({_first_difference(stored, given)}); give the same case, or none "
@@ -132,9 +133,26 @@ class ResumePoint:
     ----------
     info : ResultInfo
         The file as read before the run (its checkpoint not ``None``).
+    case : Case, optional
+        The case resumed (a file written before the file paths were stored absolute holds
+        them as the case gave them: that text is the same case).
     """
 
     info: ResultInfo
+
+    case: Case | None = None
+
+    def _older_form(self, key: str, have: Any) -> bool:
+        """Whether the file's ``case`` (or ``case_sha256``) is :attr:`case` with its file paths
+        as its case file gave them: a file written before the runs wrote them absolute."""
+        if self.case is None or key not in ("case", "case_sha256"):
+            return False
+        import hashlib
+
+        text = case_text(self.case, relative=True)
+        if key == "case_sha256":
+            return str(have) == hashlib.sha256(text.encode("utf-8")).hexdigest()
+        return str(have) == text
 
     @property
     def checkpoint(self) -> SavedCheckpoint:
@@ -155,7 +173,7 @@ class ResumePoint:
             if key in ("status", "history"):
                 continue
             have = self.info.attrs.get(key)
-            if have is None or str(have) != str(value):
+            if have is None or (str(have) != str(value) and not self._older_form(key, have)):
                 shown = str(have)[:80] if have is not None else "none"
                 raise CaseError([f"{path}: its {key} ({shown!r}) is not this run's "
                                  f"({str(value)[:80]!r}): it was written by another version "
@@ -261,10 +279,12 @@ def resume(path: str | Path, *, case: Case | str | Path | None = None,
     """
     from tetherdyn.io.netcdf import COMPLETE_UNCONVERGED
     from tetherdyn.io.outputs import OutputLock
+    from tetherdyn.io.provenance import source_date
     from tetherdyn.io.signals import stop_signals
 
     out = Path(path)
     with stop_signals() as stop, contextlib.ExitStack() as stack:
+        source_date()  # the history's date: a bad SOURCE_DATE_EPOCH before anything runs
         info = inspect_result(out)
         if info.status in (COMPLETE, COMPLETE_UNCONVERGED):
             return _nothing_to_do(info)
@@ -281,4 +301,4 @@ def resume(path: str | Path, *, case: Case | str | Path | None = None,
         window = plan_time(c, float(settings["time_step"]),
                            float(settings.get("duration_requested", settings["duration"])))
         return _run_locked(c, window, out, on_chunk, stop, kept=True, overwrite=False,
-                           resume=ResumePoint(info))
+                           resume=ResumePoint(info, c))

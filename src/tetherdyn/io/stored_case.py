@@ -11,6 +11,9 @@ a case file too: ``tetherdyn run out.nc``, ``tetherdyn check out.nc`` and ``teth
 out.nc`` read their case from it (:func:`tetherdyn.io.case.load_case`), and ``tetherdyn run
 out.nc -o again.nc`` takes the time step and duration of ``out.nc``'s run (the attribute
 ``settings``, :func:`stored_window`), so ``again.nc`` holds the same numbers, bit for bit.
+The file paths of the stored case (a wave record, a vessel or end table, the results file) are
+absolute, resolved against the folder of the case file that was run: the result reads the
+same files from any folder.
 
 Files written before the ``case`` attribute was a case file carry the unit in the key
 (``depth [m]: 3.44``, as ``tetherdyn check`` prints it); they are read too.
@@ -39,10 +42,11 @@ def _dump(data: Any) -> str:
     return yaml.safe_dump(data, sort_keys=False, allow_unicode=True, width=100)
 
 
-def case_text(case: Case) -> str:
-    """The resolved case as a case file (YAML, every quantity with its SI unit): the result
-    file's ``case`` attribute."""
-    return _dump(case.resolved_as_case_file())
+def case_text(case: Case, *, relative: bool = False) -> str:
+    """The resolved case as a case file (YAML, every quantity with its SI unit, every file path
+    absolute): the result file's ``case`` attribute. ``relative``: the file paths as the case
+    gives them (how results written before the paths were made absolute hold them)."""
+    return _dump(case.resolved_as_case_file(relative=relative))
 
 
 def is_result_file(path: str | Path) -> bool:
@@ -111,7 +115,9 @@ def case_from_text(text: str, base_dir: str | Path | None = None,
         raise CaseError([f"{source or 'case'}: the stored case is not a mapping"])
     older = _has_annotated_keys(data)
     c = validate_case(_unannotated(data) if older else data, base_dir=base_dir, source=source)
-    again = _dump(c.resolved_with_units()) if older else case_text(c)
+    # the paths as the text gives them: absolute in results of this version, relative in
+    # older ones
+    again = _dump(c.resolved_with_units()) if older else case_text(c, relative=True)
     if again != text:
         raise CaseError([f"{source or 'case'}: the stored case cannot be rebuilt exactly; "
                          "give the case file as well (tetherdyn run CASE --resume FILE)"])
@@ -133,8 +139,12 @@ def _attributes(path: Path) -> dict[str, Any]:
 
 
 def load_result_case(path: str | Path) -> Case:
-    """The case a result file was run with (its ``case`` attribute), relative paths (a wave
-    record) resolved against the result file's folder.
+    """The case a result file was run with (its ``case`` attribute).
+
+    Its file paths (a wave record, a table file) are absolute: the run wrote them resolved
+    against its case file's folder, so the result reads the same files wherever it is moved
+    to or run from, never one of the same name beside it. A relative path (a result written
+    before the paths were made absolute) resolves against the result file's folder.
 
     Raises
     ------

@@ -112,7 +112,10 @@ class Case(Spec):
         """As :meth:`resolved`, with each quantity's SI unit in its key (``"depth [m]"``)."""
         return annotated(self)
 
-    def resolved_as_case_file(self) -> dict[str, Any]:
+    def resolved_as_case_file(self, *, relative: bool = False) -> dict[str, Any]:
         """As :meth:`resolved`, as a case file: each quantity a string with its SI unit
-        (``depth: 3.4 m``), read back to the same SI floats bit for bit."""
-        return as_case_file(self)
+        (``depth: 3.4 m``), read back to the same SI floats bit for bit; each file path (a
+        wave record, a table file) absolute, resolved against :attr:`base_dir`, so the case
+        reads the same files wherever it is put (``relative``: the paths as the case gives
+        them)."""
+        return as_case_file(self, None if relative else self.base_dir)

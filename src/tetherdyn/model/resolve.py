@@ -2,13 +2,14 @@
 
 Used by ``tetherdyn check`` (:func:`annotated`: the unit of each quantity in its key) and for the
 ``case`` attribute of results (:func:`as_case_file`: a case file, each quantity a string with
-its SI unit).
+its SI unit, each file path absolute).
 """
 
 from __future__ import annotations
 
 import types
 import typing
+from pathlib import Path
 from typing import Any
 
 from pydantic import BaseModel
@@ -87,32 +88,52 @@ def annotated(spec: BaseModel) -> dict[str, Any]:
     return out
 
 
-def as_case_file(spec: BaseModel) -> dict[str, Any]:
+#: Fields of the specs that hold a file path relative to the case file's folder (a wave record,
+#: a table file, a capytaine cache, the results file).
+PATH_FIELDS = frozenset({"file", "cache_file"})
+
+
+def absolute_path(file: str, base_dir: Path) -> str:
+    """``file`` made absolute against ``base_dir`` unless it is (``~`` expanded, symbolic links
+    resolved), as :func:`tetherdyn.model.environment.resolve_path` reads it."""
+    p = Path(file).expanduser()
+    return str((p if p.is_absolute() else base_dir / p).resolve())
+
+
+def as_case_file(spec: BaseModel, base_dir: str | Path | None = None) -> dict[str, Any]:
     """As :func:`resolved`, each quantity written with its SI unit (``depth: "3.4 m"``): a case
     file, read back to the same SI floats bit for bit (the factors to SI are 1).
 
     Dimensionless numbers, integers, names and flags stay as they are; angles carry ``rad``
-    (a bare angle would be read in degrees).
+    (a bare angle would be read in degrees). With ``base_dir``, the file paths
+    (:data:`PATH_FIELDS`) are written absolute, relative ones resolved against it (the case
+    file's folder), so that the text reads the same files wherever it is put; without, as the
+    case gives them.
     """
+    base = Path(base_dir) if base_dir is not None else None
     out: dict[str, Any] = {}
     fields = sorted(type(spec).model_fields.items(), key=lambda kv: kv[0] != "kind")
     for name, info in fields:
         if info.exclude:
             continue
         value = getattr(spec, name)
+        if name in PATH_FIELDS and isinstance(value, str) and base is not None:
+            out[name] = absolute_path(value, base)
+            continue
         d = dimension_of(list(info.metadata))
-        out[name] = _quantity(value, d) if d is not None else _with_units(value, info.annotation)
+        out[name] = (_quantity(value, d, base) if d is not None
+                     else _with_units(value, info.annotation, base))
     return out
 
 
-def _quantity(value: Any, d: Dimension) -> Any:
+def _quantity(value: Any, d: Dimension, base: Path | None = None) -> Any:
     """A number of dimension ``d`` with its SI unit; containers element by element."""
     if isinstance(value, BaseModel):
-        return as_case_file(value)
+        return as_case_file(value, base)
     if isinstance(value, list | tuple):
-        return [_quantity(x, d) for x in value]
+        return [_quantity(x, d, base) for x in value]
     if isinstance(value, dict):
-        return {k: _quantity(x, d) for k, x in value.items()}
+        return {k: _quantity(x, d, base) for k, x in value.items()}
     if isinstance(value, int | float) and not isinstance(value, bool) and d.display != "-":
         return f"{float(value)!r} {d.display}"
     return _plain(value)
@@ -140,28 +161,29 @@ def _fits(value: Any, annotation: Any) -> bool:
     return True
 
 
-def _with_units(value: Any, annotation: Any) -> Any:
-    """``value`` of type ``annotation`` with the SI unit of each quantity in it."""
+def _with_units(value: Any, annotation: Any, base: Path | None = None) -> Any:
+    """``value`` of type ``annotation`` with the SI unit of each quantity in it (file paths
+    absolute against ``base`` if given, :func:`as_case_file`)."""
     if value is None:
         return None
     if isinstance(value, BaseModel):
-        return as_case_file(value)
+        return as_case_file(value, base)
     origin = typing.get_origin(annotation)
     args = typing.get_args(annotation)
     if origin is typing.Annotated:
         d = dimension_of(list(args[1:]))
-        return _quantity(value, d) if d is not None else _with_units(value, args[0])
+        return _quantity(value, d, base) if d is not None else _with_units(value, args[0], base)
     if origin in (typing.Union, types.UnionType):
         for a in args:
             if _fits(value, a):
-                return _with_units(value, a)
+                return _with_units(value, a, base)
         return _plain(value)
     if origin is list and isinstance(value, list | tuple):
-        return [_with_units(x, args[0]) for x in value]
+        return [_with_units(x, args[0], base) for x in value]
     if origin is tuple and isinstance(value, list | tuple):
         if len(args) == 2 and args[1] is Ellipsis:
-            return [_with_units(x, args[0]) for x in value]
-        return [_with_units(x, a) for x, a in zip(value, args, strict=False)]
+            return [_with_units(x, args[0], base) for x in value]
+        return [_with_units(x, a, base) for x, a in zip(value, args, strict=False)]
     if origin is dict and isinstance(value, dict):
-        return {k: _with_units(x, args[1]) for k, x in value.items()}
+        return {k: _with_units(x, args[1], base) for k, x in value.items()}
     return _plain(value)
