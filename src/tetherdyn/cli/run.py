@@ -264,11 +264,13 @@ def run(
     """Run the coupled buoy-mooring simulation of CASE, writing results as it goes."""
     from tetherdyn.errors import InputError
     from tetherdyn.io.outputs import OutputBusyError
+    from tetherdyn.io.provenance import source_date
     from tetherdyn.io.signals import StopRequested, signal_label, stop_signals
 
     state: dict[str, Any] = {"out": None, "chunks": 0, "result": None}
     with stop_signals():
         try:
+            source_date()  # the history's date: a bad SOURCE_DATE_EPOCH is an input error
             if resume is not None:
                 code = _resume(resume, case, output, csv_out, (duration, dt), force,
                                (progress, summary, units), state)

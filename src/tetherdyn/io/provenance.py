@@ -7,7 +7,9 @@ appends its own line. The command is the one :func:`tetherdyn.cli.main.main` was
 (:func:`command_scope`), else the process's (``sys.argv``: a Python script that calls
 ``tetherdyn.run``). The date is the current UTC time to the second, or, when the environment
 variable ``SOURCE_DATE_EPOCH`` is set (the reproducible-builds convention: seconds since
-1970-01-01 UTC), that time, so that the same run can give a byte-identical file.
+1970-01-01 UTC), that time, so that the same run can give a byte-identical file; a value that
+is not a whole number of seconds is an input error (:func:`source_date`), which ``tetherdyn
+run`` reports before the run starts.
 
 ``dependency_versions`` (JSON) gives the versions of Python and of the packages and C
 libraries whose code computes or writes the numbers (:data:`DEPENDENCIES`): a result is
@@ -26,7 +28,7 @@ from contextvars import ContextVar
 from datetime import UTC, datetime
 
 __all__ = ["DEPENDENCIES", "command_line", "command_scope", "dependency_versions",
-           "history_line", "provenance_attributes"]
+           "history_line", "provenance_attributes", "source_date"]
 
 #: Distributions whose versions a result records (their import names may differ).
 DEPENDENCIES = ("numpy", "numba", "llvmlite", "scipy", "xarray", "netCDF4", "pydantic", "pint",
@@ -55,16 +57,34 @@ def command_line() -> str:
     return shlex.join(argv)
 
 
+def source_date() -> datetime | None:
+    """The UTC time ``SOURCE_DATE_EPOCH`` gives, ``None`` if it is not set (or empty).
+
+    Raises
+    ------
+    CaseError
+        Its value is not a whole number of seconds since 1970-01-01 UTC that the system can
+        date (the message names the variable and the value): an input error, exit code 2 of
+        ``tetherdyn run``, which checks it before the run starts.
+    """
+    from tetherdyn.io.errors import CaseError
+
+    raw = os.environ.get("SOURCE_DATE_EPOCH", "")
+    epoch = raw.strip()
+    if not epoch:
+        return None
+    try:
+        return datetime.fromtimestamp(int(epoch), tz=UTC)
+    except (ValueError, OverflowError, OSError):
+        raise CaseError([f"the environment variable SOURCE_DATE_EPOCH: {raw!r}: expected a "
+                         "whole number of seconds since 1970-01-01 UTC (the date of the "
+                         "result's history), or unset it"]) from None
+
+
 def _now() -> datetime:
     """The UTC time of the history line: ``SOURCE_DATE_EPOCH`` if set, else now."""
-    epoch = os.environ.get("SOURCE_DATE_EPOCH", "").strip()
-    if epoch:
-        try:
-            return datetime.fromtimestamp(int(epoch), tz=UTC)
-        except (ValueError, OverflowError, OSError):
-            raise ValueError(f"SOURCE_DATE_EPOCH: {epoch!r}: expected a whole number of "
-                             "seconds since 1970-01-01 UTC") from None
-    return datetime.now(tz=UTC)
+    when = source_date()
+    return when if when is not None else datetime.now(tz=UTC)
 
 
 def history_line(command: str | None = None) -> str:

@@ -39,7 +39,7 @@ from typing import Any
 from tetherdyn.errors import ConvergenceError, InputError
 from tetherdyn.io.case import build_environment, load_case
 from tetherdyn.io.errors import CaseError
-from tetherdyn.io.provenance import provenance_attributes
+from tetherdyn.io.provenance import provenance_attributes, source_date
 from tetherdyn.io.stored_case import case_text, stored_window
 from tetherdyn.model.case import Case
 from tetherdyn.model.result import COMPLETE, FAILED, INTERRUPTED, global_attributes
@@ -292,7 +292,8 @@ def run(
     CaseError
         Invalid input: the case has no buoy, a line cannot be coupled, no time step or
         duration, the static equilibrium it starts from did not converge, or ``output``
-        exists (without ``overwrite``), is an input of the run or cannot be written.
+        exists (without ``overwrite``), is an input of the run or cannot be written; the
+        environment variable ``SOURCE_DATE_EPOCH`` is not a whole number of seconds.
     tetherdyn.io.outputs.OutputBusyError
         Another run is writing ``output``.
     tetherdyn.io.signals.StopRequested
@@ -303,6 +304,7 @@ def run(
     from tetherdyn.io.signals import stop_signals
 
     with stop_signals() as stop, contextlib.ExitStack() as stack:
+        source_date()  # the history's date: a bad SOURCE_DATE_EPOCH before the start-up
         c = case if isinstance(case, Case) else load_case(case)
         step, t_end = stored_defaults(c, _seconds(time_step, "time_step", c),
                                       _seconds(duration, "duration", c))
