@@ -24,6 +24,7 @@ import xarray as xr
 from tetherdyn.cli.main import main
 from tetherdyn.enums import LineStatus
 from tetherdyn.io.case import load_case
+from tetherdyn.io.errors import CaseError
 from tetherdyn.io.netcdf import open_result
 from tetherdyn.io.stored_case import case_text
 
@@ -39,9 +40,30 @@ def runs(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Any]:
     d = tmp_path_factory.mktemp("rerun")
     first, again = d / "first.nc", d / "again.nc"
     started = datetime.now(tz=UTC).replace(microsecond=0)
-    assert main(["run", CASE, "--duration", "0.66 s", "-o", str(first), *QUIET]) == 0
-    assert main(["run", str(first), "-o", str(again), *QUIET]) == 0
+    with pytest.MonkeyPatch.context() as mp:  # the history's date is the clock's, not a set one
+        mp.delenv("SOURCE_DATE_EPOCH", raising=False)
+        assert main(["run", CASE, "--duration", "0.66 s", "-o", str(first), *QUIET]) == 0
+        assert main(["run", str(first), "-o", str(again), *QUIET]) == 0
     return {"first": first, "again": again, "started": started}
+
+
+def _attribute(path: Path, name: str) -> str:
+    """Global attribute ``name`` of ``path``, the file closed again."""
+    with netCDF4.Dataset(path) as nc:
+        return str(nc.getncattr(name))
+
+
+def _same_data(a_path: Path, b_path: Path) -> None:
+    """Every variable of the two results equal, floats bit for bit (NaN padding included)."""
+    with open_result(a_path) as a, open_result(b_path) as b:
+        assert set(a.variables) == set(b.variables)
+        for name in a.variables:
+            x, y = a[name].values, b[name].values
+            assert x.dtype == y.dtype and x.shape == y.shape, name
+            if x.dtype.kind == "f":
+                assert x.tobytes() == y.tobytes(), name
+            else:
+                assert (x == y).all(), name
 
 
 def test_a_result_run_again_gives_the_same_numbers_bit_for_bit(runs) -> None:
@@ -62,7 +84,7 @@ def test_a_result_run_again_gives_the_same_numbers_bit_for_bit(runs) -> None:
 
 
 def test_the_stored_case_is_a_case_file(runs, tmp_path: Path, capsys) -> None:
-    text = netCDF4.Dataset(runs["first"]).getncattr("case")
+    text = _attribute(runs["first"], "case")
     assert "[m]" not in text  # units with the values, not in the keys
     extracted = tmp_path / "case.yaml"
     extracted.write_text(text)
@@ -105,7 +127,7 @@ def test_an_older_result_with_units_in_the_keys_is_read(runs, tmp_path: Path) ->
 def test_check_writes_the_case_of_a_result(runs, tmp_path: Path) -> None:
     out = tmp_path / "extracted.yaml"
     assert main(["check", "-q", str(runs["first"]), "--case-file", str(out)]) == 0
-    assert out.read_text() == netCDF4.Dataset(runs["first"]).getncattr("case")
+    assert out.read_text() == _attribute(runs["first"], "case")
 
 
 def test_a_netcdf_file_that_is_not_a_result_is_not_a_case(tmp_path: Path, capsys) -> None:
@@ -137,7 +159,7 @@ def test_history_has_the_command_and_the_date(runs) -> None:
                                    f"{runs['first']} --no-progress --no-summary"),
                          ("again", f"tetherdyn run {runs['first']} -o {runs['again']} "
                                    "--no-progress --no-summary")):
-        history = netCDF4.Dataset(runs[key]).getncattr("history")
+        history = _attribute(runs[key], "history")
         m = HISTORY_LINE.fullmatch(history)
         assert m and m.group(2) == command, history
         when = datetime.strptime(m.group(1), "%Y-%m-%dT%H:%M:%SZ").replace(tzinfo=UTC)
@@ -150,7 +172,7 @@ def test_source_date_epoch_sets_the_date(monkeypatch) -> None:
     monkeypatch.setenv("SOURCE_DATE_EPOCH", "86400")  # one day after 1970-01-01 00:00 UTC
     assert history_line("x") == "1970-01-02T00:00:00Z: x"
     monkeypatch.setenv("SOURCE_DATE_EPOCH", "tomorrow")
-    with pytest.raises(ValueError, match="SOURCE_DATE_EPOCH: 'tomorrow'"):
+    with pytest.raises(CaseError, match="SOURCE_DATE_EPOCH: 'tomorrow'"):
         history_line("x")
 
 
@@ -167,7 +189,7 @@ def test_status_variables_carry_their_codes(runs) -> None:
 
 
 def test_dependency_versions_are_recorded(runs) -> None:
-    got = json.loads(netCDF4.Dataset(runs["first"]).getncattr("dependency_versions"))
+    got = json.loads(_attribute(runs["first"], "dependency_versions"))
     for name in ("numpy", "numba", "scipy", "xarray", "netCDF4", "pydantic"):
         assert got[name] == version(name), name
     assert got["netcdf-c"] == netCDF4.__netcdf4libversion__
@@ -192,3 +214,100 @@ def test_the_cf_checker_passes_the_file(runs, tmp_path: Path, capsys) -> None:
     raised = [ln for ln in capsys.readouterr().err.splitlines() if ln.startswith("cf:")]
     assert all("check_coordinate_variables_strict_monotonicity" in ln for ln in raised), raised
     assert bool(raised) == errors
+
+
+def _record_case(folder: Path) -> Path:
+    """The bundled sphere case with the bundled record's sea (``record_example``), in
+    ``folder`` with ``record_example.csv`` beside it, referred to by a relative path."""
+    import shutil
+
+    import yaml
+
+    from tetherdyn.io.case import example_path
+
+    folder.mkdir(parents=True)
+    shutil.copyfile(example_path("record_example").with_suffix(".csv"),
+                    folder / "record_example.csv")
+    data = yaml.safe_load(example_path(CASE).read_text())
+    record = yaml.safe_load(example_path("record_example").read_text())
+    assert record["environment"]["waves"]["file"] == "record_example.csv"  # relative
+    data["environment"]["waves"] = record["environment"]["waves"]
+    data["name"] = "sphere_record"
+    case = folder / "sphere_record.yaml"
+    case.write_text(yaml.safe_dump(data, sort_keys=False))
+    return case
+
+
+def test_a_result_reads_its_files_from_any_folder(tmp_path: Path, monkeypatch) -> None:
+    cases, results, third = tmp_path / "cases", tmp_path / "out", tmp_path / "third"
+    case = _record_case(cases)
+    third.mkdir()
+    monkeypatch.delenv("SOURCE_DATE_EPOCH", raising=False)
+    monkeypatch.chdir(tmp_path)
+    first = results / "x.nc"
+    assert main(["run", "cases/sphere_record.yaml", "--duration", "0.66 s", "-o", "out/x.nc",
+                 *QUIET]) == 0
+    stored = _attribute(first, "case")
+    record = (cases / "record_example.csv").resolve()
+    assert f"file: {record}\n" in stored  # absolute, resolved against the case's folder
+    # a decoy of the same name beside the result: the record with every elevation halved
+    decoy = results / "record_example.csv"
+    decoy.write_text("\n".join(
+        ln if ln.startswith("#") or "," not in ln or not ln[0].isdigit()
+        else f"{ln.split(',')[0]},{0.5 * float(ln.split(',')[1])!r}"
+        for ln in record.read_text().splitlines()) + "\n")
+    assert decoy.read_text() != record.read_text()
+    monkeypatch.chdir(third)  # neither the case's folder nor the result's
+    assert main(["run", str(first), "-o", "again.nc", *QUIET]) == 0
+    _same_data(first, third / "again.nc")  # the record, not the decoy
+    assert _attribute(third / "again.nc", "case") == stored
+    # the case a result gives (check --case-file) works wherever it is put
+    extracted = third / "sub" / "case.yaml"
+    assert main(["check", "-q", str(first), "--case-file", str(extracted)]) == 0
+    assert extracted.read_text() == stored
+    assert main(["run", str(extracted), "--duration", "0.66 s", "-o", "from_extracted.nc",
+                 *QUIET]) == 0  # a case file: its own duration unless told (the result's)
+    _same_data(first, third / "from_extracted.nc")
+    # the decoy is a valid record that changes the run: had it been read, the data would differ
+    assert main(["run", str(_decoy_case(case, decoy)), "--duration", "0.66 s", "-o",
+                 "decoy.nc", *QUIET]) == 0
+    with open_result(first) as a, open_result(third / "decoy.nc") as b:
+        assert a["heave"].values.tobytes() != b["heave"].values.tobytes()
+
+
+def _decoy_case(case: Path, decoy: Path) -> Path:
+    """``case`` with its record replaced by ``decoy`` (an absolute path), beside it."""
+    import yaml
+
+    data = yaml.safe_load(case.read_text())
+    data["environment"]["waves"]["file"] = str(decoy)
+    out = case.with_name("decoy.yaml")
+    out.write_text(yaml.safe_dump(data, sort_keys=False))
+    return out
+
+
+def test_a_bad_source_date_epoch_is_an_input_error(tmp_path: Path, monkeypatch, capsys) -> None:
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", "tomorrow")
+    out = tmp_path / "x.nc"
+    assert main(["run", CASE, "--duration", "0.66 s", "-o", str(out), *QUIET]) == 2
+    err = capsys.readouterr().err
+    assert "SOURCE_DATE_EPOCH: 'tomorrow'" in err and "whole number of seconds" in err, err
+    assert "the run failed" not in err and not out.exists()  # refused before the run
+
+
+def test_every_file_field_is_written_absolute() -> None:
+    """Every spec field that holds a path relative to the case file is one the stored case
+    makes absolute (:data:`tetherdyn.model.resolve.PATH_FIELDS`)."""
+    import tetherdyn.model.case  # noqa: F401  (every section's specs defined)
+    from tetherdyn.model.resolve import PATH_FIELDS
+    from tetherdyn.model.spec import Spec
+
+    def subclasses(cls: type) -> set[type]:
+        out = set(cls.__subclasses__())
+        return out.union(*(subclasses(c) for c in out)) if out else out
+
+    found = {(cls.__name__, name) for cls in subclasses(Spec)
+             for name, info in cls.model_fields.items()
+             if "relative to the case" in (info.description or "")}
+    assert {name for _, name in found} <= PATH_FIELDS, found
+    assert len(found) >= 6, found  # the record, two tables, a vessel's, the cache, the output
