@@ -77,8 +77,10 @@ def in_units(ds: Any, system: str) -> Any:
     """A copy of the result Dataset ``ds`` in ``system`` (``SI``: ``ds`` itself, unchanged).
 
     Every floating-point variable whose ``units`` is in :data:`US_UNITS` is divided by the SI
-    value of its US unit and gets that unit; the others are kept as they are. The attribute
-    ``unit_system`` of the copy says which system it is in.
+    value of its US unit and gets that unit; the others are kept as they are: ``event_value``
+    (unit ``1``, its meaning per ``event_kind``: a tension in N, a speed in m/s) and the event
+    and status messages stay SI (docs/outputs.md). The attribute ``unit_system`` of the copy
+    says which system it is in.
     """
     if system == "SI":
         return ds
