@@ -373,3 +373,18 @@ def stage_positions(props, k, y, kk):
     p2y = y[1] + h * (A21 * kk[1] + A22 * kk[7])
     p2z = y[2] + h * (A21 * kk[2] + A22 * kk[8])
     return p1x, p1y, p1z, p2x, p2y, p2z
+
+
+@njit
+def stage_tensions(props, k, y, kk):
+    """Tension magnitudes [N] at the two stage points of substep k (for the strain history of
+    internal damping, :func:`tetherdyn.cable.rhs.commit_strain`)."""
+    h = props.sub_s[k + 1] - props.sub_s[k]
+    t1 = 0.0
+    t2 = 0.0
+    for c in range(3, 6):
+        a = y[c] + h * (A11 * kk[c] + A12 * kk[6 + c])
+        b = y[c] + h * (A21 * kk[c] + A22 * kk[6 + c])
+        t1 += a * a
+        t2 += b * b
+    return math.sqrt(t1), math.sqrt(t2)

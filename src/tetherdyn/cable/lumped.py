@@ -31,7 +31,10 @@ substep length. Each link is **slack or stretched by the law**, a complementarit
 
 written as :math:`\\phi(a, b) = a + b - \\sqrt{a^2 + b^2 + 2\\mu^2} = 0` with
 :math:`a = T/T_{ref}` (the Fischer-Burmeister function, smoothed by :data:`MU_FB`;
-:math:`\\varepsilon(T)` the line's strain law, :math:`EA_0` its slope at zero). Ends: a position
+:math:`\\varepsilon(T)` the line's strain law, :math:`EA_0` its slope at zero; with
+internal damping BA the damped law of :func:`tetherdyn.cable.rhs.damped_strain`, linear in T,
+with the mean strain predictor of the link's two stage points: the fallback keeps the
+damping). Ends: a position
 condition fixes the end node; a force condition balances the end half-link. The unknowns are the
 node positions and the link tensions, ordered r_0, T_0, r_1, ..., r_S (half band width 6, solved
 by :mod:`tetherdyn.cable.banded`); Newton's matrix is exact except for the loads' dependence on
@@ -60,10 +63,14 @@ from tetherdyn.cable.banded import KL, W, band_solve
 from tetherdyn.cable.collocation import SQ3_6
 from tetherdyn.cable.rhs import (
     BED_NODAL,
+    H_PE,
     I_BED,
+    P_BA,
+    P_EA,
     P_LREF,
     P_TFLOOR,
     P_TREF,
+    commit_strain,
     last_damping_share,
     line_rhs,
     newmark_va,
@@ -120,13 +127,26 @@ def _node_tension(fseg, r, k, floor, out):
 
 
 @njit
-def _link_row(rp, ip, table, r, tl, k, h, ks, tref, smooth):
+def _link_strain(rp, ip, table, hist, adt, k, t):
+    """Strain [-] of link k at tension ``t`` >= 0 [N] and its slope d eps/dT [1/N]: the law's,
+    or with internal damping the damped law of :func:`tetherdyn.cable.rhs.damped_strain` with
+    the mean strain predictor of the substep's two stage points (the link spans the substep)."""
+    ba = rp[P_BA]
+    if ba > 0.0:
+        keff = rp[P_EA] + ba / adt
+        pe = 0.5 * (hist[2 * k, H_PE] + hist[2 * k + 1, H_PE])
+        return (t + ba * pe / adt) / keff, 1.0 / keff
+    return strain_slope(rp, ip, table, t)
+
+
+@njit
+def _link_row(rp, ip, table, hist, adt, r, tl, k, h, ks, tref, smooth):
     """Complementarity residual of link k (``smooth``: Fischer-Burmeister, else min(a, b)) and
     its derivatives: (phi, dphi/dT T_ref, c, e_k) with dphi/dr_{k+1} = -c e_k = -dphi/dr_k."""
     dx, dy, dz = r[k + 1, 0] - r[k, 0], r[k + 1, 1] - r[k, 1], r[k + 1, 2] - r[k, 2]
     ln = math.sqrt(dx * dx + dy * dy + dz * dz)
     e = (dx / ln, dy / ln, dz / ln) if ln > 0.0 else (0.0, 0.0, 0.0)
-    eps, deps = strain_slope(rp, ip, table, tl[k])  # tl >= 0: the Newton projects it
+    eps, deps = _link_strain(rp, ip, table, hist, adt, k, tl[k])  # tl >= 0: projected
     a = tl[k] / tref
     b = (1.0 + eps - ln / h) * ks
     if not smooth:
@@ -205,8 +225,8 @@ def _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, f, a, jac,
     ks = 1.0 / (strain_slope(rp, ip, table, 0.0)[1] * tref)
     for k in range(ns):
         row = 4 * k + 3
-        phi, dt, cr, e = _link_row(rp, ip, table, r, tl, k, sub_s[k + 1] - sub_s[k], ks, tref,
-                                   smooth)
+        phi, dt, cr, e = _link_row(rp, ip, table, hist, adt, r, tl, k, sub_s[k + 1] - sub_s[k],
+                                   ks, tref, smooth)
         f[row] = phi
         if jac:
             a[row, KL] = dt
@@ -382,7 +402,7 @@ def _newton(props, env, state, work, t, adt, gam, bc0, v0, bc1, v1, tol, smooth)
 def _commit(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, ynode, yprev, yseg, work,  # noqa: PLR0913
             lw):
     """Advance the state to the converged lumped step: nodes, stage points, history, guesses."""
-    sub_s, seg = props.sub_s, props.seg
+    sub_s, seg, rp = props.sub_s, props.seg, props.rp
     fseg, g = lw.link_force, lw.node_load
     ns = ynode.shape[0] - 1
     _assemble(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, lw.resid, lw.band, False, lw,
@@ -409,12 +429,18 @@ def _commit(props, env, hist, adt, gam, t, bc0, v0, bc1, v1, r, tl, ynode, yprev
              r[k, 2] + C2 * (r[k + 1, 2] - r[k, 2]))
         commit_row(hist, 2 * k, p[0], p[1], p[2], adt, gam, 1)
         commit_row(hist, 2 * k + 1, q[0], q[1], q[2], adt, gam, 1)
+        if rp[P_BA] > 0.0:
+            commit_strain(rp, props.ip, props.table, hist, 2 * k, tl[k], adt, 1)
+            commit_strain(rp, props.ip, props.table, hist, 2 * k + 1, tl[k], adt, 1)
         for c in range(6):
             sl = (ynode[k + 1, c] - ynode[k, c]) / h
             slopes[k, c] = sl
             slopes[k, 6 + c] = sl
     for k in range(ns + 1):
         commit_row(hist, 2 * ns + k, r[k, 0], r[k, 1], r[k, 2], adt, gam, 1)
+        if rp[P_BA] > 0.0:
+            tk = math.sqrt(ynode[k, 3] ** 2 + ynode[k, 4] ** 2 + ynode[k, 5] ** 2)
+            commit_strain(rp, props.ip, props.table, hist, 2 * ns + k, tk, adt, 1)
     for j in range(yseg.shape[0]):
         for c in range(6):
             yseg[j, c] = ynode[seg[j], c]

@@ -26,7 +26,10 @@
 The estimate is :math:`\\lambda^2 = [m_{eff}/(\\alpha\\Delta t)^2 + c_b/(\\alpha\\Delta t) + k_b]
 /T` (transverse waves, :math:`m_{eff} = m + \\rho A C_{An}`, tension T; seabed foundation terms
 only in intervals in or near contact), together with the axial :math:`\\lambda^2 = (m + \\rho A
-C_{At})/(EA (\\alpha\\Delta t)^2)`; in statics only the foundation term remains. The cost of one
+C_{At})/(EA_\\tau (\\alpha\\Delta t)^2)`, with :math:`EA_\\tau = EA + B_A/(\\alpha\\Delta t)`
+the stiffness of the time-discrete law of internal damping
+(:func:`tetherdyn.cable.rhs.damped_strain`; EA without); in statics only the foundation term
+remains. The cost of one
 Newton iteration is proportional to the number of substeps (each needs its stage Jacobians)
 and hardly depends on the number of segments, so the automatic choice
 always takes at least one segment per interval (the box-scheme limit that MODEL.md found robust
@@ -57,6 +60,7 @@ from tetherdyn.cable.rhs import (
     P_A3T,
     P_A4N,
     P_A4T,
+    P_BA,
     P_BEDDEPTH,
     P_C1,
     P_C2,
@@ -150,6 +154,7 @@ def line_arrays(
         ip[I_LAW] = StrainLaw.TABLE
         table = np.ascontiguousarray(np.column_stack((law.strain, law.tension)))
         rp[P_EA] = law.tangent_stiffness()
+    rp[P_BA] = line_type.ba
     if seabed is not None:
         ip[I_BED] = BED_NODAL if seabed.contact == "nodal" else BED_DISTRIBUTED
         rp[P_KBED], rp[P_CBED] = seabed.stiffness, seabed.damping
@@ -206,7 +211,7 @@ def growth_rates(
         adt = alpha * dt
         meff = rp[P_M] + rp[P_A4N]
         lam2 = lam2 + meff / adt**2 + np.where(bed, rp[P_CBED] / adt, 0.0)
-        lam_ax2 = (rp[P_M] + rp[P_A4T]) / (rp[P_EA] * adt**2)
+        lam_ax2 = (rp[P_M] + rp[P_A4T]) / ((rp[P_EA] + rp[P_BA] / adt) * adt**2)
         return np.sqrt(np.maximum(lam2 / t, lam_ax2))
     return np.sqrt(lam2 / t)
 

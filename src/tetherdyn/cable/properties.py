@@ -207,6 +207,12 @@ class LineType:
         Submerged weight per unit unstretched length w [N/m]. ``None``: computed at solve time
         from the environment as :math:`w = (m - \\rho \\pi d^2/4) g`. May be zero or negative
         (a buoyant line).
+    ba : float, optional
+        Internal (structural) axial damping :math:`B_A` [N s], >= 0 (default 0: none), MoorDyn's
+        BA: the tension is :math:`T = EA\\,\\varepsilon + B_A\\,\\dot\\varepsilon` in dynamics
+        (Kelvin-Voigt; statics has no rate). Elastic law only. MoorDyn's negative BA, a damping
+        ratio of its segments' axial modes, depends on its segment length: the deck converter
+        turns it into N s (:mod:`tetherdyn.io.moordyn_case`). docs/theory/cable.md, section 15.
     """
 
     diameter: float
@@ -217,6 +223,7 @@ class LineType:
     cat: float = 0.0
     law: Law = field(default_factory=lambda: ElasticLaw(1e9))
     weight_per_length: float | None = None
+    ba: float = 0.0
 
     def __post_init__(self) -> None:
         _pos("line_type.diameter", self.diameter)
@@ -229,6 +236,22 @@ class LineType:
         if self.weight_per_length is not None and not math.isfinite(float(self.weight_per_length)):
             raise InputError("line_type.weight_per_length", self.weight_per_length,
                              "a finite weight [N/m] or None")
+        self._check_damping()
+
+    def _check_damping(self) -> None:
+        """BA: finite, >= 0 [N s], and only with the elastic law."""
+        ba = float(self.ba)
+        if not math.isfinite(ba) or ba < 0.0:
+            why = (" (MoorDyn's negative BA is a damping ratio of its segments' axial modes: "
+                   "give BA in N s, or convert the MoorDyn deck, which turns it into N s)"
+                   if math.isfinite(ba) else "")
+            raise InputError("line_type.ba", self.ba,
+                             "a finite internal damping >= 0 [N s]" + why)
+        if ba > 0.0 and not isinstance(self.law, ElasticLaw):
+            raise InputError("line_type.ba", self.ba,
+                             "0 with a polynomial or table law: internal damping is "
+                             "implemented for the elastic law only")
+        object.__setattr__(self, "ba", ba)
 
     def weight(self, rho: float, g: float) -> float:
         """Submerged weight per unit unstretched length w [N/m] in fluid of density ``rho``."""

@@ -67,7 +67,9 @@ P_A1, P_A2, P_A3N, P_A4N, P_A3T, P_A4T = 4, 5, 6, 7, 8, 9
 P_EA, P_C1, P_C2, P_C3, P_EMAX = 10, 11, 12, 13, 14
 P_KBED, P_CBED, P_MU, P_VREF, P_TANSLOPE, P_BEDDEPTH = 15, 16, 17, 18, 19, 20
 P_TFLOOR, P_LREF, P_TREF, P_TSLACK, P_DAMPDEPTH = 21, 22, 23, 24, 25
-N_RP = 26
+#: Internal axial damping BA [N s] of the elastic law (:func:`damped_strain`; 0: none).
+P_BA = 26
+N_RP = 27
 # ---- integer properties ip[...] -----------------------------------------------------------
 I_LAW, I_NINT, I_NSUB, I_NSEG, I_BED = 0, 1, 2, 3, 4
 I_SCHEME = 5
@@ -81,8 +83,12 @@ BED_NONE, BED_DISTRIBUTED, BED_NODAL = 0, 1, 2
 #: level before, r^(n-1), v^(n-1) (for BDF2); H_SUP the seabed's distributed support of the
 #: nodal contact model at the point for the step [N/m] (:func:`nodal_support`); from H_FLUID
 #: the point's memo of the local expansion of the sea (:mod:`tetherdyn.waves.local_expansion`).
+#: With internal damping (``rp[P_BA] > 0``, :func:`damped_strain`): the strain eps^n, its rate
+#: deps^n/dt [1/s], the strain of the level before eps^(n-1) and the step's strain predictor
+#: P_eps (:func:`set_predictors`) at H_EPS, H_EPSD, H_EPSM, H_PE (zero without damping).
 H_P, H_Q, H_RM, H_VM, H_SUP = 9, 12, 15, 18, 21
-H_FLUID = 22
+H_EPS, H_EPSD, H_EPSM, H_PE = 22, 23, 24, 25
+H_FLUID = 26
 N_HIST = H_FLUID + MEMO_WIDTH
 _Z9 = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 
@@ -177,6 +183,52 @@ def strain(rp, ip, table, t):
     lo, hi = table_segment(table, t)
     f = (t - table[lo, 1]) / (table[hi, 1] - table[lo, 1])
     return table[lo, 0] + f * (table[hi, 0] - table[lo, 0])
+
+
+@njit
+def damped_strain(rp, hist, e, adt, t):
+    """Strain eps^(n+1) [-] at evaluation point ``e`` of the elastic law with internal damping
+    (Kelvin-Voigt, MoorDyn's BA) at tension magnitude ``t`` [N], and its slope d eps/dT [1/N].
+
+    The law :math:`T = EA\\,\\varepsilon + B_A\\,\\dot\\varepsilon` with the strain rate
+    discretized as the velocities are (:func:`newmark_va`), :math:`\\dot\\varepsilon^{n+1} =
+    (\\varepsilon^{n+1} - P_\\varepsilon)/\\tau` (predictor :math:`P_\\varepsilon` in
+    ``hist[e, H_PE]``, :func:`set_predictors`; ``adt`` = tau [s]), stays linear in T:
+
+    .. math:: \\varepsilon^{n+1} = \\frac{T + B_A P_\\varepsilon/\\tau}{EA + B_A/\\tau}.
+
+    Dynamics only; statics has no rate (:func:`strain`). docs/theory/cable.md, section 15.
+    """
+    ba = rp[P_BA]
+    keff = rp[P_EA] + ba / adt
+    return (t + ba * hist[e, H_PE] / adt) / keff, 1.0 / keff
+
+
+@njit
+def point_strain(rp, ip, table, hist, e, dynamic, adt, t):
+    """Strain [-] at evaluation point ``e``: :func:`damped_strain` in dynamics with internal
+    damping, else the law's :func:`strain` at tension magnitude ``t`` [N]."""
+    if dynamic != 0 and rp[P_BA] > 0.0:
+        return damped_strain(rp, hist, e, adt, t)[0]
+    return strain(rp, ip, table, t)
+
+
+@njit
+def commit_strain(rp, ip, table, hist, e, t, adt, mode):
+    """Advance the strain history of point ``e`` (internal damping only) at tension magnitude
+    ``t`` [N]: ``mode`` 1 a time step (:func:`damped_strain`; the strain rate from the step's
+    relation, the level before kept for BDF2), 2 at rest (the law's static strain, rate 0)."""
+    if mode == 1:
+        eps = damped_strain(rp, hist, e, adt, t)[0]
+        rate = (eps - hist[e, H_PE]) / adt
+        hist[e, H_EPSM] = hist[e, H_EPS]
+    else:
+        eps = strain(rp, ip, table, t)
+        rate = 0.0
+        hist[e, H_EPSM] = eps
+        hist[e, H_PE] = eps
+    hist[e, H_EPS] = eps
+    hist[e, H_EPSD] = rate
 
 
 @njit
@@ -326,6 +378,10 @@ def set_predictors(hist, adt, gam, scheme):
     L-stable: it damps the modes the step does not resolve (spectral radius 0 at infinite
     frequency) where the trapezoidal rule (alpha = 1/2) keeps them undamped (Hairer & Wanner,
     *Solving ODEs II*, sec. V.1; for structural dynamics e.g. Dong, 2010).
+
+    The strain predictor of internal damping (:func:`damped_strain`) follows the same rule as
+    P: :math:`P_\\varepsilon = \\varepsilon^n + \\tau\\gamma\\dot\\varepsilon^n`, or
+    :math:`(4\\varepsilon^n - \\varepsilon^{n-1})/3` for BDF2 (zero without damping).
     """
     for e in range(hist.shape[0]):
         for c in range(3):
@@ -335,6 +391,10 @@ def set_predictors(hist, adt, gam, scheme):
             else:
                 hist[e, H_P + c] = hist[e, c] + adt * gam * hist[e, 3 + c]
                 hist[e, H_Q + c] = hist[e, 3 + c] + adt * gam * hist[e, 6 + c]
+        if scheme == 1:
+            hist[e, H_PE] = (4.0 * hist[e, H_EPS] - hist[e, H_EPSM]) / 3.0
+        else:
+            hist[e, H_PE] = hist[e, H_EPS] + adt * gam * hist[e, H_EPSD]
 
 
 @njit
@@ -368,7 +428,7 @@ def line_rhs(rp, ip, table, env, hist, e, dynamic, adt, gam, t, rx, ry, rz, tx, 
     """
     tm = math.sqrt(tx * tx + ty * ty + tz * tz)
     den = max(tm, rp[P_TFLOOR])
-    eps = strain(rp, ip, table, tm)
+    eps = point_strain(rp, ip, table, hist, e, dynamic, adt, tm)
     s1 = 1.0 + eps
     f1 = s1 / den
     if dynamic != 0:

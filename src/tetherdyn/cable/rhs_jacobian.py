@@ -8,7 +8,9 @@ extra right-hand sides, each with a wave-field evaluation). Notation as in :mod:
 :math:`T = |\\mathbf T|`, :math:`\\mathbf e = \\mathbf T / T`,
 :math:`\\mathsf P = \\mathsf I - \\mathbf e\\mathbf e^\\top`, :math:`\\mathsf E =
 \\mathbf e\\mathbf e^\\top`, :math:`D = \\max(T, T_f)`, :math:`s_1 = 1 + \\varepsilon(T)`,
-:math:`\\varepsilon' = d\\varepsilon/dT` [1/N] of the law, :math:`\\tau` = ``adt`` [s].
+:math:`\\varepsilon' = d\\varepsilon/dT` [1/N] of the law (in dynamics with internal damping
+:math:`1/(EA + B_A/\\tau)`, :func:`~tetherdyn.cable.rhs.damped_strain`: the strain depends on
+T alone there too), :math:`\\tau` = ``adt`` [s].
 
 **Tangent.** :math:`d\\mathbf r/ds = (s_1/D)\\,\\mathbf T`, so
 :math:`\\partial/\\partial\\mathbf r = 0` and
@@ -100,6 +102,7 @@ from tetherdyn.cable.rhs import (
     P_A3T,
     P_A4N,
     P_A4T,
+    P_BA,
     P_BEDDEPTH,
     P_C1,
     P_C2,
@@ -114,6 +117,7 @@ from tetherdyn.cable.rhs import (
     P_TFLOOR,
     P_VREF,
     P_W,
+    damped_strain,
     damping_ramp,
     newmark_va,
     nodal_support,
@@ -350,10 +354,13 @@ def line_rhs_jacobian(rp, ip, table, env, hist, e, dynamic, adt, gam, t, rx, ry,
     tm = math.sqrt(tx * tx + ty * ty + tz * tz)
     tf = rp[P_TFLOOR]
     den = max(tm, tf)
-    eps, deps = strain_slope(rp, ip, table, tm)
+    dyn = dynamic != 0
+    if dyn and rp[P_BA] > 0.0:
+        eps, deps = damped_strain(rp, hist, e, adt, tm)
+    else:
+        eps, deps = strain_slope(rp, ip, table, tm)
     s1 = 1.0 + eps
     f1 = s1 / den
-    dyn = dynamic != 0
     if dyn:
         vx, vy, vz, ax, ay, az = newmark_va(hist, e, rx, ry, rz, adt, gam)
         qd = -1.0 / adt  # d q / d r (besides G)

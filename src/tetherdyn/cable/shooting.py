@@ -55,7 +55,7 @@ import numpy as np
 
 from tetherdyn._jit import njit
 from tetherdyn.cable.banded import KL, W, band_apply, band_solve
-from tetherdyn.cable.collocation import gauss_substep, stage_positions
+from tetherdyn.cable.collocation import gauss_substep, stage_positions, stage_tensions
 from tetherdyn.cable.events import CONVERGED, LINE_SEARCH, MAX_ITER, NON_FINITE, SINGULAR
 from tetherdyn.cable.rhs import (
     BED_NODAL,
@@ -67,6 +67,7 @@ from tetherdyn.cable.rhs import (
     I_BED,
     I_NSEG,
     I_NSUB,
+    P_BA,
     P_BEDDEPTH,
     P_CBED,
     P_DAMPDEPTH,
@@ -76,6 +77,7 @@ from tetherdyn.cable.rhs import (
     P_TFLOOR,
     P_TREF,
     P_W,
+    commit_strain,
     last_damping_share,
     newmark_va,
     seabed_force,
@@ -195,6 +197,7 @@ def shoot_segment(props, env, hist, j, dyn, adt, gam, t, y0, work, jac, rec, yno
             p1x, p1y, p1z, p2x, p2y, p2z = stage_positions(props, k, ya, cw.slopes[k])
             commit_row(hist, 2 * k, p1x, p1y, p1z, adt, gam, commit)
             commit_row(hist, 2 * k + 1, p2x, p2y, p2z, adt, gam, commit)
+            _commit_stage_strains(props, hist, k, ya, cw.slopes[k], adt, commit)
         if jac:
             for r in range(6):
                 for c in range(6):
@@ -208,6 +211,17 @@ def shoot_segment(props, env, hist, j, dyn, adt, gam, t, y0, work, jac, rec, yno
         for c in range(6):
             ya[c] = yb[c]
     return True
+
+
+@njit
+def _commit_stage_strains(props, hist, k, y, kk, adt, commit):
+    """Advance the strain history of the two stage points of substep k at their tensions
+    (:func:`~tetherdyn.cable.rhs.commit_strain`), with internal damping only."""
+    if props.rp[P_BA] <= 0.0:
+        return
+    t1, t2 = stage_tensions(props, k, y, kk)
+    commit_strain(props.rp, props.ip, props.table, hist, 2 * k, t1, adt, commit)
+    commit_strain(props.rp, props.ip, props.table, hist, 2 * k + 1, t2, adt, commit)
 
 
 @njit
@@ -790,7 +804,9 @@ def record_nodes(props, env, hist, dyn, adt, gam, t, y, ynode, work, commit):
     """Write the solution at every substep node into ynode (S+1, 6) from the segment values y.
 
     ``commit`` 0: nodes only; 1: also advance the Newmark history (stages and nodes) to this
-    time level; 2: also set the history to rest at this state (initial condition).
+    time level; 2: also set the history to rest at this state (initial condition). With
+    internal damping the strain history goes with it, at each point's tension
+    (:func:`~tetherdyn.cable.rhs.commit_strain`).
     """
     seg = props.seg
     m = y.shape[0] - 1
@@ -805,3 +821,7 @@ def record_nodes(props, env, hist, dyn, adt, gam, t, y, ynode, work, commit):
         for k in range(ns + 1):
             commit_row(hist, 2 * ns + k, ynode[k, 0], ynode[k, 1], ynode[k, 2], adt, gam,
                         commit)
+            if props.rp[P_BA] > 0.0:
+                tk = math.sqrt(ynode[k, 3] ** 2 + ynode[k, 4] ** 2 + ynode[k, 5] ** 2)
+                commit_strain(props.rp, props.ip, props.table, hist, 2 * ns + k, tk, adt,
+                              commit)

@@ -99,6 +99,7 @@ from tetherdyn.cable.events import (
 from tetherdyn.cable.lumped import lumped_step
 from tetherdyn.cable.rhs import (
     BED_NODAL,
+    H_EPSD,
     H_RM,
     I_BED,
     I_SCHEME,
@@ -329,6 +330,7 @@ def line_step(props, env, state, work, t_new, dt, alpha, bc0, val0, bc1, val1, t
         for i in range(hist.shape[0]):
             for c in range(3, 9):
                 hist[i, c] = 0.0
+            hist[i, H_EPSD] = 0.0
         return status, its, res
     for k in range(ynode.shape[0]):
         for c in range(6):

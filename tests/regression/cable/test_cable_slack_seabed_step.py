@@ -32,7 +32,7 @@ from pathlib import Path
 import numpy as np
 
 from tetherdyn.cable.events import LUMPED
-from tetherdyn.cable.rhs import H_SUP, new_history
+from tetherdyn.cable.rhs import H_SUP, N_RP, new_history
 from tetherdyn.cable.shooting import make_work
 from tetherdyn.cable.state import LineProps, LineState
 from tetherdyn.cable.step import line_step
@@ -43,7 +43,10 @@ DATA = Path(__file__).resolve().parent / "data" / "three_leg_leg1_447s.npz"
 
 def test_slack_chain_on_the_seabed_step_is_taken_by_the_lumped_fallback(three_leg_case):
     d = np.load(DATA)
-    props = LineProps(*(d[k] for k in LineProps._fields))
+    # the saved properties predate the internal damping P_BA (appended, 0: none)
+    saved = {k: d[k] for k in LineProps._fields}
+    saved["rp"] = np.concatenate((saved["rp"], np.zeros(N_RP - saved["rp"].size)))
+    props = LineProps(*(saved[k] for k in LineProps._fields))
     env = build_environment(three_leg_case).kernel
     hist = new_history(d["hist"].shape[0], memo=True)
     # the saved history predates the nodal contact's support column, H_SUP (zero here: the

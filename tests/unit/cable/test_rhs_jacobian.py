@@ -22,7 +22,17 @@ from tetherdyn.cable.properties import (
     Seabed,
     TableLaw,
 )
-from tetherdyn.cable.rhs import H_P, H_Q, P_LREF, P_TFLOOR, P_TREF, line_rhs, new_history
+from tetherdyn.cable.rhs import (
+    H_EPS,
+    H_P,
+    H_PE,
+    H_Q,
+    P_LREF,
+    P_TFLOOR,
+    P_TREF,
+    line_rhs,
+    new_history,
+)
 from tetherdyn.cable.rhs_jacobian import line_rhs_jacobian
 from tetherdyn.cable.state import LineProps
 from tetherdyn.current.profile import CurrentProfile
@@ -33,10 +43,16 @@ from tetherdyn.waves.specs import AiryWave
 RHO, G, DEPTH = 1025.0, 9.81, 50.0
 LAWS = {
     "elastic": ElasticLaw(5e8),
+    "elastic_damped": ElasticLaw(5e8),  # with internal damping BA (DAMPING)
     "polynomial": PolynomialLaw((1e8, 5e8, 2e9), max_strain=0.03),
     "table": TableLaw(np.array([0.002, 0.005, 0.01, 0.02]),
                       np.array([1e5, 3e5, 8e5, 2e6])),
 }
+
+
+#: Internal damping BA [N s] of a law entry (the others have none): BA / adt = 4e8 N at
+#: adt = 0.05 s, of the order of EA, so that the damped law is felt.
+DAMPING = {"elastic_damped": 2e7}
 
 
 def _env(kind: str):
@@ -49,7 +65,7 @@ def _env(kind: str):
 
 def _props(law_name: str, bed: bool):
     lt = LineType(diameter=0.12, mass_per_length=80.0, cdn=1.2, cdt=0.4, can=1.0, cat=0.3,
-                  law=LAWS[law_name])
+                  law=LAWS[law_name], ba=DAMPING.get(law_name, 0.0))
     # sloped seabed shallower than the water depth, so contact points are in the wave field
     # the distributed foundation: its force is part of the right-hand side
     seabed = Seabed(3e4, 3e3, friction=0.6, friction_velocity=0.3, slope=0.05,
@@ -108,6 +124,7 @@ def test_jacobian_matches_central_differences(law, sea, bed, dynamic):
         e = trial % 4
         hist[e, H_P:H_P + 3] = y[:3] - v * adt  # so that v = (r - P)/adt
         hist[e, H_Q:H_Q + 3] = v - a * adt
+        hist[e, H_PE] = rng.uniform(0.0, 3e-3)  # strain predictor of the damped law
         args = (rp, ip, table, env, hist, e, dynamic, adt, gam, t)
         f = line_rhs_jacobian(*args, *y, jout, 6, True)
         # same arithmetic as line_rhs: equal to round-off
@@ -167,3 +184,26 @@ def test_fd_stage_jacobian_agrees():
     # drag part (measured 7e-5 of the largest entry); 1e-3 bounds it
     assert err / ref < 1e-3
     assert math.isfinite(err)
+
+
+@pytest.mark.parametrize("law", ["elastic", "polynomial", "table"])
+def test_without_damping_the_strain_history_is_not_read(law):
+    """BA = 0: the right-hand side and its Jacobian are those of the law alone, bit for bit,
+    whatever the strain history holds (the code path of a line without internal damping)."""
+    rp, ip, table = _props(law, False)
+    env = _env("waves")
+    rng = np.random.default_rng(11)
+    adt, gam, t = 0.05, 1.0, 2.1
+    hist = new_history(1)
+    y, v, a = _state(rng, False, rp)
+    hist[0, H_P:H_P + 3] = y[:3] - v * adt
+    hist[0, H_Q:H_Q + 3] = v - a * adt
+    args = (rp, ip, table, env, hist, 0, 1, adt, gam, t)
+    f0 = line_rhs(*args, *y)
+    j0 = np.zeros((6, 6))
+    line_rhs_jacobian(*args, *y, j0, 0, True)
+    hist[0, H_EPS:H_PE + 1] = rng.uniform(0.0, 1e-2, 4)  # eps, rate, eps^(n-1), predictor
+    j1 = np.zeros((6, 6))
+    assert line_rhs(*args, *y) == f0
+    line_rhs_jacobian(*args, *y, j1, 0, True)
+    assert np.array_equal(j0, j1)
