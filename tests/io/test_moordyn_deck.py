@@ -314,15 +314,18 @@ def test_v2_chain_maps_onto_the_case_model():
     # kBot [Pa/m] and cBot [Pa s/m] act over d l: per unit length they are kBot d, cBot d
     assert env["seabed"] == {"stiffness": pytest.approx(3e6 * 0.09),
                              "damping": pytest.approx(3e5 * 0.09)}
+    # BA -1: MoorDyn's damping ratio of its segments, BA = zeta (L/N) sqrt(EA m) [N s]
+    ba = 1.0 * data["lines"][0]["length"] / 40 * math.sqrt(5e8 * 108.46)
     assert data["line_types"]["chain"] == {
         "diameter": 0.09, "mass_per_length": 108.46, "cdn": 2.4, "cdt": 0.4, "can": 1.0,
-        "cat": 0.5, "law": {"kind": "elastic", "ea": 5e8}}
+        "cat": 0.5, "law": {"kind": "elastic", "ea": 5e8}, "ba": pytest.approx(ba, rel=1e-14)}
     (ln,) = data["lines"]
     assert ln["n_points"] == 41  # NumSegs + 1 nodes
     assert ln["start"] == {"kind": "anchor", "position": [-220.0, 0.0, -100.0]}
     # the Coupled point 2: an end the host moves, named after the point's ID
     assert ln["end"] == {"kind": "coupled", "point": "point2", "position": [0.0, 0.0, -50.0]}
-    assert _has(conv.findings, "not supported: BA (internal damping) of line type chain: -1")
+    assert _has(conv.findings, "note: BA = -1 of line type chain (a damping ratio",
+                f"ba = {ba:.6g} N s")
     assert _has(conv.findings, "ignored: options dtM = 0.0005", "threshIC = 1e-5")
     assert _has(conv.findings, "ignored: OUTPUTS FairTen1, AnchTen1")
     assert _has(conv.findings, "note: point 2 (Coupled), coupled: ends of kind coupled")
@@ -340,7 +343,7 @@ def test_v1_clump_weight_joining_two_lines_is_reported_and_held():
     assert l1["end"] == l2["start"] == {"kind": "fixed", "position": [-40.0, 0.0, -10.0]}
     assert _has(conv.findings, "not supported: free point 3 (Connect, mass 16755 kg, volume "
                                "33.51 m^3) joining lines 1, 2")
-    assert _has(conv.findings, "not supported: BA (internal damping) of line type chain: -0.8")
+    assert _has(conv.findings, "note: BA = -0.8 of line type chain (a damping ratio")
     assert _has(conv.findings, "ignored: LineOutputs 'tp' of lines 1, 2")
     validate_case(conv.data)
 
@@ -374,7 +377,8 @@ def test_everything_without_an_equivalent_is_named():
         lines["line4"]["end"] == {"kind": "fixed", "position": [0.0, -100.0, -60.0]}
     assert _has(f, "not supported: rod 1 (type spar, Fixed): rods have no equivalent; line 4 "
                    "end B on it: fixed at the rod's initial end position")
-    assert _has(f, "not supported: BA (internal damping) of line type poly: 100000 N s")
+    assert conv.data["line_types"]["poly"]["ba"] == 1e5  # BA in N s, carried over
+    assert not _has(f, "BA (internal damping)")
     assert _has(f, "not supported: EI (bending stiffness) of line type poly: 10")
     assert _has(f, "not supported: Cl (VIV lift) of line type poly: 0.8")
     assert not _has(f, "of line type chain")  # BA 0, EI 0, Cl 0: nothing to say
@@ -519,6 +523,40 @@ def test_round_trip_with_force_ends_bodies_and_curves(tmp_path):
     _approx_equal(first, second)
 
 
+def test_negative_ba_becomes_newton_seconds_per_line():
+    # poly's lines 2 and 3 have segments of 6 m and 12 m: a damping ratio of MoorDyn's
+    # segments, BA = zeta (L/N) sqrt(EA m), is a different BA for each, so each gets a type
+    text = FULL_V2.replace("poly   0.2  30   1e8  1e5", "poly   0.2  30   1e8  -0.5")
+    conv = deck_to_case(parse_deck(text, source="full.dat"))
+    types, lines = conv.data["line_types"], {ln["name"]: ln for ln in conv.data["lines"]}
+    assert "poly" not in types
+    for name, seg in (("line2", 60.0 / 10), ("line3", 120.0 / 10)):
+        t = types[lines[name]["line_type"]]
+        assert t["ba"] == pytest.approx(0.5 * seg * math.sqrt(1e8 * 30.0), rel=1e-14)
+    assert lines["line2"]["line_type"] == "poly_line2"
+    assert _has(conv.findings, "note: BA = -0.5 of line type poly", "poly_line2, poly_line3")
+    validate_case(conv.data)
+
+
+def test_ba_with_a_curve_ea_is_reported(tmp_path):
+    (tmp_path / "poly_ea.txt").write_text("curve\nStrain Tension\n(-) (N)\n0 0\n0.01 1e6\n")
+    text = FULL_V2.replace("poly   0.2  30   1e8", "poly   0.2  30   poly_ea.txt")
+    conv = deck_to_case(parse_deck(text, source=str(tmp_path / "full.dat")), base_dir=tmp_path)
+    assert "ba" not in conv.data["line_types"]["poly"]
+    assert _has(conv.findings, "not supported: BA (internal damping) of line type poly: "
+                               "100000 N s; tetherdyn's internal damping is for the elastic law "
+                               "only")
+
+
+def test_ba_is_written_back_to_the_deck(tmp_path):
+    conv = deck_to_case(read_deck(CHAIN_V2), base_dir=DATA)
+    out = case_to_deck(validate_case(conv.data))
+    (t,) = out.deck.line_types
+    assert t.ba == pytest.approx(conv.data["line_types"]["chain"]["ba"], rel=1e-15)
+    back = deck_to_case(parse_deck(out.text(), source="back.dat")).data
+    assert back["line_types"]["chain"]["ba"] == t.ba
+
+
 def test_case_to_deck_of_the_bundled_examples(tmp_path):
     case = load_case("chain_catenary")
     out = case_to_deck(case)
@@ -571,11 +609,9 @@ def test_load_case_reads_a_deck_and_logs_its_findings(caplog):
     assert case.source == CHAIN_V2.resolve()
     assert case.name == "chain_catenary_v2"
     logged = [r.getMessage() for r in caplog.records if r.name == "tetherdyn.moordyn"]
-    assert logged[0] == (f"{CHAIN_V2}: MoorDyn v2 input file: 1 line type, 1 line; 1 not "
-                         "supported, 2 ignored, 1 note")
-    assert f"{CHAIN_V2}: not supported: BA (internal damping) of line type chain: -1 (minus " \
-           "the fraction of critical damping); tetherdyn's lines have no internal damping" \
-           in logged
+    assert logged[0] == (f"{CHAIN_V2}: MoorDyn v2 input file: 1 line type, 1 line; 2 ignored, "
+                         "2 notes")
+    assert any(m.startswith(f"{CHAIN_V2}: note: BA = -1 of line type chain") for m in logged)
 
 
 def test_a_converted_case_that_the_schema_refuses_names_the_deck(tmp_path):
@@ -594,8 +630,7 @@ def test_check_and_statics_accept_a_deck(capsys, caplog):
     assert "# tetherdyn check: chain_catenary_v2: OK" in out
     assert "stiffness [N/m^2]: 270000.0" in out
     # the findings go to the logger, which Python prints on stderr when nothing is configured
-    assert any("not supported: BA (internal damping) of line type chain" in r.getMessage()
-               for r in caplog.records)
+    assert any("note: BA = -1 of line type chain" in r.getMessage() for r in caplog.records)
 
 
 def test_findings_are_printed_on_stderr_by_the_command_line(tmp_path):
@@ -606,7 +641,7 @@ def test_findings_are_printed_on_stderr_by_the_command_line(tmp_path):
                        capture_output=True, text=True, timeout=300, check=False)
     assert p.returncode == 0, p.stderr
     assert p.stdout == ""
-    assert f"{CHAIN_V2}: not supported: BA (internal damping) of line type chain: -1" in p.stderr
+    assert f"{CHAIN_V2}: note: BA = -1 of line type chain" in p.stderr
 
 
 def test_convert_both_ways(tmp_path, capsys):
@@ -614,11 +649,11 @@ def test_convert_both_ways(tmp_path, capsys):
     assert main(["convert", str(CHAIN_V2), "-o", str(yaml_out)]) == 0
     out = capsys.readouterr()
     assert out.out.strip() == f"wrote {yaml_out}"
-    assert "not supported: BA (internal damping) of line type chain" in out.err
+    assert "note: BA = -1 of line type chain" in out.err
     text = yaml_out.read_text()
     assert text.startswith("# Converted by `tetherdyn convert` from the MoorDyn v2 input file "
                            "chain_catenary_v2.dat.")
-    assert "#   not supported: BA (internal damping) of line type chain" in text
+    assert "#   note: BA = -1 of line type chain" in text
     assert all(len(ln) <= 100 for ln in text.splitlines() if ln.startswith("#"))
     case = load_case(yaml_out)
     assert case.lines[0].n_points == 41

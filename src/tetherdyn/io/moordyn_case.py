@@ -8,9 +8,9 @@
   v2 deck (``tetherdyn convert``).
 
 Both directions list what has no equivalent, by name, as :class:`Finding` objects: ``not
-supported`` (physics the other side cannot express: internal damping BA, bending stiffness
-EI, rods, bodies that are not buoys, a buoy, waves), ``ignored`` (the other program's numerical
-and output settings) and ``note`` (a mapping that is a choice, e.g. a coupled point made a
+supported`` (physics the other side cannot express: bending stiffness EI, rods, bodies that
+are not buoys, a buoy, waves), ``ignored`` (the other program's numerical and output
+settings) and ``note`` (a mapping that is a choice, e.g. a coupled point made a
 fixed end). Nothing is dropped without a finding. :func:`load_deck_case` gives each one to the
 logger ``tetherdyn.moordyn`` (level WARNING, so that Python prints it on stderr when no logging
 is configured, as the case checks' warnings are).
@@ -18,7 +18,9 @@ is configured, as the case checks' warnings are).
 Conventions, MoorDyn -> tetherdyn (the table of ``docs/user-guide.md``, "MoorDyn input files"):
 MoorDyn's diameter is the volume-equivalent one, as tetherdyn's; ``Cd`` acts on the diameter
 and ``CdAx`` on the circumference pi d (MoorDyn-C's line model), as ``cdn`` and ``cdt`` do;
-``Ca``, ``CaAx`` are ``can``, ``cat``. The seabed: MoorDyn's ``kBot`` and ``cBot`` act per unit
+``Ca``, ``CaAx`` are ``can``, ``cat``; ``BA`` is ``ba`` [N s] (elastic law only), and a negative
+BA, MoorDyn's damping ratio of its segments' axial modes, becomes the N s it means for each line
+(:func:`ratio_damping`). The seabed: MoorDyn's ``kBot`` and ``cBot`` act per unit
 area (on d times the segment length), tetherdyn's ``seabed.stiffness`` and ``damping`` per unit
 length, so ``stiffness = kBot d`` and ``damping = cBot d`` (one seabed serves all the lines:
 with several diameters the largest is used, and said). Defaults are MoorDyn-C's: g = 9.80665
@@ -195,12 +197,17 @@ class _FromDeck:
         law = self.law(t)
         if law is None:
             return None
-        if not (isinstance(t.ba, float) and t.ba == 0.0):
-            what = (f"{t.ba:g} (minus the fraction of critical damping)"
-                    if isinstance(t.ba, float) and t.ba < 0 else
-                    f"{t.ba:g} N s" if isinstance(t.ba, float) else repr(t.ba))
+        out: dict[str, Any] = {}
+        if isinstance(t.ba, float) and t.ba > 0.0 and law["kind"] == "elastic":
+            out["ba"] = t.ba
+        elif not (isinstance(t.ba, float) and (t.ba == 0.0 or (t.ba < 0.0
+                                                              and law["kind"] == "elastic"))):
+            what = (f"{t.ba:g} N s" if isinstance(t.ba, float) and t.ba > 0.0 else
+                    f"{t.ba:g} (a damping ratio)" if isinstance(t.ba, float) else repr(t.ba))
+            why = ("tetherdyn's internal damping is for the elastic law only"
+                   if isinstance(t.ba, float) else "a damping curve has no equivalent")
             self.add("not supported", f"BA (internal damping) of line type {t.name}: {what}; "
-                                      "tetherdyn's lines have no internal damping")
+                                      f"{why}: the line type has none")
         if not (isinstance(t.ei, float) and t.ei == 0.0):
             self.add("not supported", f"EI (bending stiffness) of line type {t.name}: "
                                       f"{t.ei if isinstance(t.ei, str) else f'{t.ei:g}'}; "
@@ -209,7 +216,7 @@ class _FromDeck:
             self.add("not supported", f"Cl (VIV lift) of line type {t.name}: "
                                       f"{' '.join(t.viv)}")
         return {"diameter": t.diameter, "mass_per_length": t.mass_per_length, "cdn": t.cd,
-                "cdt": t.cdax, "can": t.ca, "cat": t.caax, "law": law}
+                "cdt": t.cdax, "can": t.ca, "cat": t.caax, "law": law, **out}
 
     def law(self, t: LineType) -> dict[str, Any] | None:
         if isinstance(t.ea, float):
@@ -472,10 +479,11 @@ def deck_to_case(deck: Deck, base_dir: str | Path | None = None,
     m.attach(deck.lines)
     m.choose_buoy()
     types: dict[str, dict[str, Any] | None] = {t.name: m.line_type(t) for t in deck.line_types}
+    line_type_of = _damping_ratios(m, deck, types)
     lines: list[dict[str, Any]] = []
     outputs: dict[str, list[str]] = {}
     for ln in deck.lines:
-        if types.get(ln.line_type) is None:
+        if types.get(line_type_of.get(ln.id, ln.line_type)) is None:
             m.add("not supported", f"line {ln.id}: its line type {ln.line_type} is not "
                                    "converted, so neither is the line")
             continue
@@ -495,7 +503,8 @@ def deck_to_case(deck: Deck, base_dir: str | Path | None = None,
                           "(tetherdyn: 3 to 10000 points)")
         if ln.outputs not in ("-", ""):
             outputs.setdefault(ln.outputs, []).append(str(ln.id))
-        lines.append({"name": f"line{ln.id}", "line_type": ln.line_type, "length": ln.length,
+        lines.append({"name": f"line{ln.id}", "line_type": line_type_of.get(ln.id, ln.line_type),
+                      "length": ln.length,
                       "n_points": n_points, "start": start, "end": end})
     m.report_objects()
     for flags, ids in outputs.items():
@@ -529,6 +538,49 @@ def deck_to_case(deck: Deck, base_dir: str | Path | None = None,
         data["buoy"] = body_buoy(m.buoy, m.buoy_points, pairs)
         m.findings += [Finding(k, t) for k, t in pairs]
     return DeckConversion(deck, data, tuple(m.findings))
+
+
+def ratio_damping(zeta: float, length: float, n_segments: int, ea: float,
+                  mass_per_length: float) -> float:
+    """MoorDyn's BA [N s] of a negative BA input, ``-zeta`` (a fraction of the critical damping
+    of one segment's axial mode): :math:`B_A = \\zeta\\,(L/N)\\sqrt{EA\\,m}` (MoorDyn-C's
+    ``Line::initialize``, with its material damping c = B_A/A), for a line of unstretched
+    length L [m], N segments, axial stiffness EA [N] and mass m [kg/m]."""
+    return zeta * length / n_segments * (ea * mass_per_length) ** 0.5
+
+
+def _damping_ratios(m: _FromDeck, deck: Deck,
+                    types: dict[str, dict[str, Any] | None]) -> dict[int, str]:
+    """Give the elastic line types with a negative BA (a damping ratio) their BA in N s
+    (:func:`ratio_damping`), per line: it depends on the line's segment length. A type whose
+    lines all get the same BA keeps its name; otherwise each line gets its own type,
+    ``<type>_line<ID>``, added to ``types``. Returns the line IDs whose type is renamed."""
+    renamed: dict[int, str] = {}
+    for t in deck.line_types:
+        spec = types.get(t.name)
+        if (spec is None or spec["law"]["kind"] != "elastic"
+                or not (isinstance(t.ba, float) and t.ba < 0.0)):
+            continue  # (BA with another law is reported by _FromDeck.line_type)
+        used = [ln for ln in deck.lines if ln.line_type == t.name]
+        ea, mass = spec["law"]["ea"], spec["mass_per_length"]
+        values = {ln.id: ratio_damping(-t.ba, ln.length, ln.n_segments, ea, mass) for ln in used}
+        distinct = sorted(set(values.values()))
+        if not used:
+            continue
+        if len(distinct) == 1:
+            spec["ba"] = distinct[0]
+            m.add("note", f"BA = {t.ba:g} of line type {t.name} (a damping ratio of MoorDyn's "
+                          f"segments): ba = {spec['ba']:.6g} N s from its lines' segment length")
+            continue
+        del types[t.name]
+        for ln in used:
+            name = f"{t.name}_line{ln.id}"
+            types[name] = {**spec, "ba": values[ln.id]}
+            renamed[ln.id] = name
+        m.add("note", f"BA = {t.ba:g} of line type {t.name} (a damping ratio of MoorDyn's "
+                      f"segments) gives its lines different BA: each has its own line type "
+                      f"({', '.join(renamed[ln.id] for ln in used)})")
+    return renamed
 
 
 def _seabed(m: _FromDeck, opts: dict[str, float], deck: Deck, used: set[str],

@@ -2,11 +2,12 @@
 (:func:`case_to_deck`).
 
 :func:`case_to_deck` is the inverse of :func:`tetherdyn.io.moordyn_case.deck_to_case` for what
-a deck can hold: the line types, the lines, their ends as points, the water depth, density,
-gravity and the seabed. Reading the deck back gives the same case (the round trip of
-``tests/io/test_moordyn_deck.py``) but for the line names (a deck numbers its lines) and what
-the findings name: a buoy, waves, a current, moving ends' motion, a submerged weight that is
-not MoorDyn's (m - rho pi d^2/4) g, the horizontal part of a force end, a seabed slope.
+a deck can hold: the line types (their internal damping ``ba`` as BA in N s), the lines, their
+ends as points, the water depth, density, gravity and the seabed. Reading the deck back gives
+the same case (the round trip of ``tests/io/test_moordyn_deck.py``) but for the line names (a
+deck numbers its lines) and what the findings name: a buoy, waves, a current, moving ends'
+motion, a submerged weight that is not MoorDyn's (m - rho pi d^2/4) g, the horizontal part of a
+force end, a seabed slope.
 
 Ends become points one each: anchors and fixed ends ``Fixed``; moving ends and buoy ends
 ``Coupled`` at their t = 0 positions (a MoorDyn driver moves them); a force end a ``Free``
@@ -201,7 +202,7 @@ def case_to_deck(case: Case, curve_name: Callable[[str], str] | None = None) -> 
                                     f"({t.weight_per_length:g} N/m): MoorDyn computes w = (m - "
                                     f"rho pi d^2/4) g = {w_mdyn:.7g} N/m"))
         ea = _deck_law(name, t.law, name_of, curves, findings)
-        types.append(LineType(_token(name), t.diameter, t.mass_per_length, ea, 0.0, 0.0,
+        types.append(LineType(_token(name), t.diameter, t.mass_per_length, ea, float(t.ba), 0.0,
                               cd=t.cdn, ca=t.can, cdax=t.cdt, caax=t.cat))
     compiled = compile_lines(case)
     body = _buoy_body(case, findings)

@@ -187,7 +187,8 @@ def compile_line_type(spec: LineTypeSpec, name: str = "") -> LineType:
     try:
         return LineType(diameter=spec.diameter, mass_per_length=spec.mass_per_length,
                         cdn=spec.cdn, cdt=spec.cdt, can=spec.can, cat=spec.cat,
-                        law=compile_law(spec.law), weight_per_length=spec.weight_per_length)
+                        law=compile_law(spec.law), weight_per_length=spec.weight_per_length,
+                        ba=spec.ba)
     except InputError as exc:
         sub = exc.field.removeprefix("line_type.")
         raise InputError(f"line_types.{name}.{sub}", exc.value, exc.allowed) from None

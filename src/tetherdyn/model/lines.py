@@ -26,6 +26,7 @@ from tetherdyn.model.units import (
     FORCE,
     LENGTH,
     TIME,
+    AxialDamping,
     Coefficient,
     Dimensionless,
     Force,
@@ -40,6 +41,10 @@ from tetherdyn.model.units import (
     bounded,
     vector3,
 )
+
+#: The bounds of ``ba``, as messages say them.
+BA_RANGE = ("must be >= 0 (N s; MoorDyn's negative BA is a damping ratio of its segments: "
+            "`tetherdyn convert` turns a deck's into N s)")
 
 # -- tension-strain laws -----------------------------------------------------------------
 
@@ -161,6 +166,18 @@ class LineTypeSpec(Spec):
     cat: Coefficient = Field(0.0, description="Tangential added-mass coefficient (the thesis "
                                               "used 0).")
     law: LawSpec = Field(description="Tension-strain law, by `kind`.")
+    ba: bounded(AxialDamping, Range(ge=0.0, text=BA_RANGE)) = Field(  # type: ignore[valid-type]
+        0.0, description="Internal (structural) axial damping BA (MoorDyn's BA): in dynamics "
+                         "the tension is EA eps + BA d(eps)/dt (Kelvin-Voigt); statics has no "
+                         "rate. Elastic law only. 0: none.")
+
+    @model_validator(mode="after")
+    def _damping_law(self) -> LineTypeSpec:
+        if self.ba > 0.0 and not isinstance(self.law, ElasticLawSpec):
+            raise PydanticCustomError("cross_field", "{msg}", {
+                "path": "ba", "msg": f"must be 0 with a {self.law.kind} law: internal damping "
+                                     "is implemented for the elastic law only"})
+        return self
 
 
 # -- line ends ---------------------------------------------------------------------------

@@ -516,6 +516,9 @@ FOUNDATION_STIFFNESS = Dimension(
 FOUNDATION_DAMPING = Dimension(
     "foundation damping (force per length of line per unit velocity)", "N*s/m**2",
     "lbf*s/ft**2", "'1e4 N*s/m^2', '200 lbf*s/ft^2'", "N*s/m^2")
+AXIAL_DAMPING = Dimension(
+    "axial damping (force per unit strain rate)", "N*s", "lbf*s", "'2e5 N*s', '4.5e4 lbf*s'",
+    "N*s")
 ANGLE = Dimension("angle", "rad", "deg", "'30 deg', '0.5 rad'", "rad")
 DIMENSIONLESS = Dimension("dimensionless number", "", "", "'1.2', '5 %'", "-")
 
@@ -679,6 +682,7 @@ Stiffness = quantity(STIFFNESS)
 Pressure = quantity(PRESSURE)
 FoundationStiffness = quantity(FOUNDATION_STIFFNESS)
 FoundationDamping = quantity(FOUNDATION_DAMPING)
+AxialDamping = quantity(AXIAL_DAMPING)
 Angle = quantity(ANGLE)
 Dimensionless = quantity(DIMENSIONLESS)
 
