@@ -9,8 +9,12 @@ the IOOS compliance checker's CF 1.11 suite where it is installed.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import re
+import subprocess
+import sys
+from collections.abc import Iterator
 from datetime import UTC, datetime, timedelta
 from importlib.metadata import version
 from pathlib import Path
@@ -47,9 +51,24 @@ def runs(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Any]:
     return {"first": first, "again": again, "started": started}
 
 
+@contextlib.contextmanager
+def _netcdf(path: Path, mode: str = "r") -> Iterator[netCDF4.Dataset]:
+    """``path`` opened with netCDF4, under xarray's netCDF-C/HDF5 lock, closed after.
+
+    netCDF-C and HDF5 are not thread-safe and netCDF4 releases the GIL in its calls: an xarray
+    file that another thread closes meanwhile (an earlier test's, finalised by the garbage
+    collector in a thread of rich or dask) crashed the pytest-xdist worker with a segmentation
+    fault. xarray takes this lock around every netCDF4 call it makes.
+    """
+    from xarray.backends.netCDF4_ import NETCDF4_PYTHON_LOCK
+
+    with NETCDF4_PYTHON_LOCK, netCDF4.Dataset(path, mode) as nc:
+        yield nc
+
+
 def _attribute(path: Path, name: str) -> str:
     """Global attribute ``name`` of ``path``, the file closed again."""
-    with netCDF4.Dataset(path) as nc:
+    with _netcdf(path) as nc:
         return str(nc.getncattr(name))
 
 
@@ -119,7 +138,7 @@ def test_an_older_result_with_units_in_the_keys_is_read(runs, tmp_path: Path) ->
     annotated = yaml.safe_dump(load_case(CASE).resolved_with_units(), sort_keys=False,
                                allow_unicode=True, width=100)
     assert "depth [m]:" in annotated
-    with netCDF4.Dataset(older, "a") as nc:
+    with _netcdf(older, "a") as nc:
         nc.setncattr("case", annotated)  # what files written before the change hold
     assert case_text(load_case(older)) == case_text(load_case(CASE))
 
@@ -138,7 +157,7 @@ def test_a_netcdf_file_that_is_not_a_result_is_not_a_case(tmp_path: Path, capsys
 
 
 def test_time_is_a_cf_time_coordinate(runs) -> None:
-    with netCDF4.Dataset(runs["first"]) as nc:
+    with _netcdf(runs["first"]) as nc:
         t = nc.variables["time"]
         assert t.standard_name == "time" and t.axis == "T"
         assert re.fullmatch(r"seconds since \d{4}-\d\d-\d\d \d\d:\d\d:\d\d", t.units)
@@ -177,7 +196,7 @@ def test_source_date_epoch_sets_the_date(monkeypatch) -> None:
 
 
 def test_status_variables_carry_their_codes(runs) -> None:
-    with netCDF4.Dataset(runs["first"]) as nc:
+    with _netcdf(runs["first"]) as nc:
         for name, codes in (("line_status", {s.value: s.name.lower() for s in LineStatus}),
                             ("not_converged", {0: "converged",
                                                1: "accepted_without_convergence"})):
@@ -196,22 +215,34 @@ def test_dependency_versions_are_recorded(runs) -> None:
     assert got["hdf5"] == netCDF4.__hdf5libversion__
 
 
-def test_the_cf_checker_passes_the_file(runs, tmp_path: Path, capsys) -> None:
-    pytest.importorskip("compliance_checker")
-    from compliance_checker.runner import CheckSuite, ComplianceChecker
+#: The IOOS checker's CF 1.11 suite on a file, in its own process: its netCDF4 calls take no
+#: lock, so they never run beside the test process's (see :func:`_netcdf`).
+CF_CHECK = """
+import sys
+from compliance_checker.runner import CheckSuite, ComplianceChecker
 
-    CheckSuite.load_all_available_checkers()
+CheckSuite.load_all_available_checkers()
+passed, errors = ComplianceChecker.run_checker(
+    sys.argv[1], ["cf:1.11"], verbose=0, criteria="strict", output_filename=sys.argv[2],
+    output_format="json")
+print(int(passed), int(errors))
+"""
+
+
+def test_the_cf_checker_passes_the_file(runs, tmp_path: Path) -> None:
+    pytest.importorskip("compliance_checker")
     report = tmp_path / "cf.json"
-    passed, errors = ComplianceChecker.run_checker(
-        str(runs["first"]), ["cf:1.11"], verbose=0, criteria="strict",
-        output_filename=str(report), output_format="json")
+    proc = subprocess.run([sys.executable, "-c", CF_CHECK, str(runs["first"]), str(report)],
+                          capture_output=True, text=True, timeout=600, check=False)
+    assert proc.returncode == 0, proc.stderr
+    passed, errors = (bool(int(x)) for x in proc.stdout.split()[-2:])
     results = json.loads(report.read_text())["cf:1.11"]
     assert passed, results
     assert results["scored_points"] == results["possible_points"], results
     # the checker's own exceptions (it prints them): its monotonicity check subtracts the
     # values of every coordinate and fails on our string label coordinates (component, leg,
     # end); it scores nothing for them
-    raised = [ln for ln in capsys.readouterr().err.splitlines() if ln.startswith("cf:")]
+    raised = [ln for ln in proc.stderr.splitlines() if ln.startswith("cf:")]
     assert all("check_coordinate_variables_strict_monotonicity" in ln for ln in raised), raised
     assert bool(raised) == errors
 
