@@ -342,3 +342,18 @@ def test_every_file_field_is_written_absolute() -> None:
              if "relative to the case" in (info.description or "")}
     assert {name for _, name in found} <= PATH_FIELDS, found
     assert len(found) >= 6, found  # the record, two tables, a vessel's, the cache, the output
+
+
+def test_an_older_result_with_relative_paths_is_read(runs, tmp_path: Path) -> None:
+    import shutil
+
+    case = _record_case(tmp_path / "cases")
+    older = tmp_path / "cases" / "older.nc"
+    shutil.copyfile(runs["first"], older)
+    relative = case_text(load_case(case), relative=True)
+    assert "file: record_example.csv\n" in relative  # as results written before hold it
+    with _netcdf(older, "a") as nc:
+        nc.setncattr("case", relative)
+    c = load_case(older)  # the relative path against the result's folder
+    assert c.environment.waves.path(c.base_dir) == (case.parent / "record_example.csv").resolve()
+    assert case_text(c) == case_text(load_case(case))  # written absolute again
