@@ -14,8 +14,8 @@ A file whose run reached its end (``complete``, ``complete_unconverged``) has no
 resume; a ``failed`` run would fail again at the same step and is refused, as is a file that is
 not a tetherdyn result or holds no checkpoint (a run stopped before its first block was
 committed, or written by a tetherdyn without resume). The file paths of the stored case (a wave
-record) are absolute; a relative one (a file written before they were) resolves against the
-current folder, or the given case file's.
+record) are absolute; a file written before they were holds them relative, and its case text
+is not this version's: it is refused, as files of other versions are.
 """
 
 from __future__ import annotations
@@ -117,7 +117,7 @@ def _case_for(info: ResultInfo, case: Case | str | Path | None) -> Case:
         return case_from_text(stored, base_dir=Path.cwd(), source=f"{info.path} (case)")
     c = case if isinstance(case, Case) else load_case(case)
     given = case_text(c)
-    if stored not in (given, case_text(c, relative=True)):  # relative: an older file's paths
+    if given != stored:
         name = str(c.source) if c.source is not None else "the case given"
         raise CaseError([f"{name}: differs from the case {info.path} was written with "
                          f"({_first_difference(stored, given)}); give the same case, or none "
@@ -133,26 +133,9 @@ class ResumePoint:
     ----------
     info : ResultInfo
         The file as read before the run (its checkpoint not ``None``).
-    case : Case, optional
-        The case resumed (a file written before the file paths were stored absolute holds
-        them as the case gave them: that text is the same case).
     """
 
     info: ResultInfo
-
-    case: Case | None = None
-
-    def _older_form(self, key: str, have: Any) -> bool:
-        """Whether the file's ``case`` (or ``case_sha256``) is :attr:`case` with its file paths
-        as its case file gave them: a file written before the runs wrote them absolute."""
-        if self.case is None or key not in ("case", "case_sha256"):
-            return False
-        import hashlib
-
-        text = case_text(self.case, relative=True)
-        if key == "case_sha256":
-            return str(have) == hashlib.sha256(text.encode("utf-8")).hexdigest()
-        return str(have) == text
 
     @property
     def checkpoint(self) -> SavedCheckpoint:
@@ -173,7 +156,7 @@ class ResumePoint:
             if key in ("status", "history"):
                 continue
             have = self.info.attrs.get(key)
-            if have is None or (str(have) != str(value) and not self._older_form(key, have)):
+            if have is None or str(have) != str(value):
                 shown = str(have)[:80] if have is not None else "none"
                 raise CaseError([f"{path}: its {key} ({shown!r}) is not this run's "
                                  f"({str(value)[:80]!r}): it was written by another version "
@@ -301,4 +284,4 @@ def resume(path: str | Path, *, case: Case | str | Path | None = None,
         window = plan_time(c, float(settings["time_step"]),
                            float(settings.get("duration_requested", settings["duration"])))
         return _run_locked(c, window, out, on_chunk, stop, kept=True, overwrite=False,
-                           resume=ResumePoint(info, c))
+                           resume=ResumePoint(info))
