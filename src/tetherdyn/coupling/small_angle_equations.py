@@ -13,8 +13,19 @@ body axis followed by the tilt :math:`(\\theta_x, \\theta_y, 0)`: :math:`I + \\t
 first order, with the body axis independent of :math:`\\theta_z` as in the linearized
 kinematics. (The exact rotation of :math:`\\theta` tilts the axis sideways by
 :math:`\\tfrac12\\theta_y\\theta_z`; in a head sea that gave the yaw of the sphere a negative
-mean stiffness and the run diverged, ``docs/theory/small-angle.md``.) The angular velocity is
-:math:`\\dot\\theta` and the gyroscopic term is dropped (both exact to first order).
+mean stiffness and the run diverged, ``docs/theory/small-angle.md``.)
+
+**Rates of that attitude.** The dynamics use the same attitude's angular velocity
+:math:`\\omega = B(\\theta)\\dot\\theta` (:func:`attitude_rate`: the spin rate turns the
+body about its own axis) and acceleration :math:`\\dot\\omega` in :math:`\\mathcal M
+[\\ddot x_G; \\dot\\omega]`, the drag and the rigid body's gyroscopic moment
+:math:`\\omega\\times I_g\\omega`; the moment rows are the generalized forces
+:math:`B^T(\\ldots)` of theta (:func:`project_moments`), so the equation of
+:math:`\\theta_z` is the moment about the body axis. B = I + O(theta): the same equations to
+first order (2.21-2.22, where omega = theta'). Taking omega = theta' instead made the yaw rate
+a turn about the global z axis, which for a pitched, elongated hull carries a transverse
+rotation of inertia :math:`(I_t - I_a)\\sin\\theta_y\\cos\\theta_y`: the spar's yaw and roll
+then grew from round-off in a head sea (``docs/theory/small-angle.md``, "The yaw of the spar").
 
 **Newton (2.37-2.45).** Eliminating the three recombination coefficients of the thesis's 6x6
 system (2.39) leaves the same Newton step on X with the Jacobian
@@ -96,6 +107,92 @@ def attachment_point(x, attach, j):
 
 
 @njit
+def _tilt_coefficients(tx, ty):
+    """(1 - cos phi) / phi^2, (phi - sin phi) / phi^3 and sin phi / phi of the tilt (tx, ty, 0)."""
+    p2 = tx * tx + ty * ty
+    if p2 < 1e-8:  # series: the next terms are below 1e-17
+        return 0.5 - p2 / 24.0, 1.0 / 6.0 - p2 / 120.0, 1.0 - p2 / 6.0
+    phi = math.sqrt(p2)
+    return (1.0 - math.cos(phi)) / p2, (phi - math.sin(phi)) / (p2 * phi), math.sin(phi) / phi
+
+
+@njit
+def attitude_rate(th0, th1, dth0, dth1, dth2):
+    """Angular velocity (global) [rad/s] of the attitude of theta at the rate theta' (tuple).
+
+    For the attitude :func:`rotation_of`, a spin :math:`\\theta_z` about the body axis, then
+    the tilt :math:`\\tau = (\\theta_x, \\theta_y, 0)`,
+
+    .. math:: \\omega = J(\\tau)\\,\\dot\\tau + \\dot\\theta_z\\, n(\\tau),\\qquad
+              J = I + \\frac{1 - \\cos\\phi}{\\phi^2}\\tilde\\tau
+              + \\frac{\\phi - \\sin\\phi}{\\phi^3}\\tilde\\tau^2,
+
+    :math:`\\phi = |\\tau|`, :math:`n = (\\theta_y, -\\theta_x, \\phi\\cot\\phi)\\,
+    \\sin\\phi/\\phi` the body axis (:math:`J` the rotation vector's kinematics, thesis
+    3.9-3.10 in differential form). It is :math:`\\dot\\theta` to first order (2.21): the
+    spin rate turns the body about its own axis, not about the global z.
+    """
+    c1, c2, sp = _tilt_coefficients(th0, th1)
+    # tau x u and tau x (tau x u), tau = (th0, th1, 0), u = (dth0, dth1, 0)
+    # tau x u = (0, 0, cz); tau x (tau x u) = (th1 cz, -th0 cz, 0)
+    cz = th0 * dth1 - th1 * dth0
+    wx = dth0 + c2 * th1 * cz
+    wy = dth1 - c2 * th0 * cz
+    wz = c1 * cz
+    nx, ny = th1 * sp, -th0 * sp
+    nz = math.cos(math.sqrt(th0 * th0 + th1 * th1))
+    return wx + dth2 * nx, wy + dth2 * ny, wz + dth2 * nz
+
+
+@njit
+def attitude_rates_into(x, v, a, vk, ak):
+    """Velocity and acceleration of the buoy with the attitude's angular rates, into vk, ak.
+
+    ``vk = (x_G', omega)``, ``ak = (x_G'', omega')`` [m/s, rad/s, m/s^2, rad/s^2] from the
+    Newmark rates ``v = X'``, ``a = X''`` (:func:`attitude_rate`); omega' is
+    :math:`B\\ddot\\theta + \\dot B\\dot\\theta` with :math:`B = \\partial\\omega/\\partial
+    \\dot\\theta`, its second term by a central difference of :math:`\\omega(\\theta,
+    \\dot\\theta)` along :math:`\\pm h\\dot\\theta` (:math:`h |\\dot\\theta| = 10^{-4}` rad,
+    relative error 1e-8).
+    """
+    th0, th1 = x[3], x[4]
+    for i in range(3):
+        vk[i] = v[i]
+        ak[i] = a[i]
+    w0, w1, w2 = attitude_rate(th0, th1, v[3], v[4], v[5])
+    vk[3], vk[4], vk[5] = w0, w1, w2
+    b0, b1, b2 = attitude_rate(th0, th1, a[3], a[4], a[5])
+    ak[3], ak[4], ak[5] = b0, b1, b2
+    vm = max(abs(v[3]), abs(v[4]))
+    if vm > 0.0:
+        h = 1e-4 / vm
+        p0, p1, p2 = attitude_rate(th0 + h * v[3], th1 + h * v[4], v[3], v[4], v[5])
+        m0, m1, m2 = attitude_rate(th0 - h * v[3], th1 - h * v[4], v[3], v[4], v[5])
+        ak[3] += (p0 - m0) / (2.0 * h)
+        ak[4] += (p1 - m1) / (2.0 * h)
+        ak[5] += (p2 - m2) / (2.0 * h)
+
+
+@njit
+def project_moments(x, rvec):
+    """Moment rows of R as generalized forces of theta: rows 3-5 <- B^T rows 3-5.
+
+    :math:`B = \\partial\\omega/\\partial\\dot\\theta` (:func:`attitude_rate`): a moment N
+    does the work :math:`N\\cdot\\omega = (B^T N)\\cdot\\dot\\theta`, so the equation of
+    :math:`\\theta_z` is the moment about the body axis. B = I at theta = 0 and
+    :math:`I + O(\\theta)`: first order unchanged.
+    """
+    th0, th1 = x[3], x[4]
+    r3, r4, r5 = rvec[3], rvec[4], rvec[5]
+    b0 = attitude_rate(th0, th1, 1.0, 0.0, 0.0)
+    b1 = attitude_rate(th0, th1, 0.0, 1.0, 0.0)
+    b2 = attitude_rate(th0, th1, 0.0, 0.0, 1.0)
+    rvec[3] = b0[0] * r3 + b0[1] * r4 + b0[2] * r5
+    rvec[4] = b1[0] * r3 + b1[1] * r4 + b1[2] * r5
+    rvec[5] = b2[0] * r3 + b2[1] * r4 + b2[2] * r5
+
+
+@njit
 def solve_leg(leg, env, anchor, px, py, pz, t1, dt, alpha, tol, max_iter, first, keep, val0,
               val1):
     """Solve one leg at t1 with its terminal end at (px, py, pz) from the step's snapshot.
@@ -128,6 +225,9 @@ def solve_leg(leg, env, anchor, px, py, pz, t1, dt, alpha, tol, max_iter, first,
 def buoy_terms(bp, body, env, x, v, t, ws):
     """External loads (ws.loads, 6) and mass + added-mass matrix (ws.mass, 6x6) at (x, v, t).
 
+    ``v = X'``; the loads see the attitude's angular velocity :func:`attitude_rate` (into
+    ``ws.omega``).
+
     The matrix is :math:`T (M_{rb} + A) T^T`, T = diag(R, R) with R the attitude of theta
     (:func:`rotation_of`): rigid-body inertia about G and added mass (A.3-A.5) are given in
     body axes and the equations are written in global axes. (Taking body = global axes, exact
@@ -140,7 +240,9 @@ def buoy_terms(bp, body, env, x, v, t, ws):
     """
     loads, mt, rot, pbuf, zf, out8 = ws.loads, ws.mass, ws.rot, ws.quat, ws.no_tether, ws.load_out
     rotation_of(x[3], x[4], x[5], pbuf, rot)
-    total_loads_into(bp, env, x[0:3], rot, v[0:3], v[3:6], t, zf, out8)
+    w = ws.omega
+    w[0], w[1], w[2] = attitude_rate(x[3], x[4], v[3], v[4], v[5])
+    total_loads_into(bp, env, x[0:3], rot, v[0:3], w, t, zf, out8)
     for i in range(6):
         loads[i] = out8[i]
     mb = ws.mass_body
@@ -169,15 +271,44 @@ def _subtract_tether(rvec, x, px, py, pz, fx, fy, fz):
 def _buoy_residual(bp, body, env, x, xn, vn, an, t1, dt, alpha, ws, rvec):
     """The buoy's part of R(X), M X'' - F_ext, into ``rvec`` (Newmark X', X'' into ``ws.vel``,
     ``ws.acc``)."""
-    v, a = ws.vel, ws.acc
+    v, a, vk, ak = ws.vel, ws.acc, ws.vel_kin, ws.acc_kin
     newmark(x, xn, vn, an, alpha * dt, (1.0 - alpha) / alpha, v, a)
     buoy_terms(bp, body, env, x, v, t1, ws)
+    attitude_rates_into(x, v, a, vk, ak)
     loads, mt = ws.loads, ws.mass
     for i in range(6):
         s = 0.0
         for j in range(6):
-            s += mt[i, j] * a[j]
+            s += mt[i, j] * ak[j]
         rvec[i] = s - loads[i]
+    _add_gyroscopic(body, ws.rot, vk, rvec)
+
+
+@njit
+def _add_gyroscopic(body, rot, vk, rvec):
+    """Add the rigid body's gyroscopic moment :math:`\\omega\\times I_g\\omega` to rows 3-5.
+
+    .. math:: \\frac{d}{dt}(I_g\\,\\omega) = I_g\\dot\\omega + \\omega\\times I_g\\omega,
+              \\qquad I_g = R\\,I_G\\,R^T
+
+    (the term the large-angle loop carries in body axes, :mod:`tetherdyn.buoy.rigid_body`;
+    its added mass has none, the Munk terms being neglected there too). Second order in the
+    small angles, as the turning of :math:`I_g` with theta it pairs with.
+    """
+    wx, wy, wz = vk[3], vk[4], vk[5]
+    # h = R I_G R^T w: body-axes rate, inertia, back to global
+    b0 = rot[0, 0] * wx + rot[1, 0] * wy + rot[2, 0] * wz
+    b1 = rot[0, 1] * wx + rot[1, 1] * wy + rot[2, 1] * wz
+    b2 = rot[0, 2] * wx + rot[1, 2] * wy + rot[2, 2] * wz
+    i0 = body[1] * b0 + body[2] * b1 + body[3] * b2
+    i1 = body[4] * b0 + body[5] * b1 + body[6] * b2
+    i2 = body[7] * b0 + body[8] * b1 + body[9] * b2
+    hx = rot[0, 0] * i0 + rot[0, 1] * i1 + rot[0, 2] * i2
+    hy = rot[1, 0] * i0 + rot[1, 1] * i1 + rot[1, 2] * i2
+    hz = rot[2, 0] * i0 + rot[2, 1] * i1 + rot[2, 2] * i2
+    rvec[3] += wy * hz - wz * hy
+    rvec[4] += wz * hx - wx * hz
+    rvec[5] += wx * hy - wy * hx
 
 
 # lint budget: compiled kernel: arrays and scalars passed flat as the inner loop uses them
@@ -200,6 +331,7 @@ def residual(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, a
         lst[i] = st
         force[i, 0], force[i, 1], force[i, 2] = fx, fy, fz
         _subtract_tether(rvec, x, px, py, pz, fx, fy, fz)
+    project_moments(x, rvec)
     m = 0.0
     for i in range(6):
         sc = fref if i < 3 else fref * size
@@ -218,11 +350,20 @@ def _skew_into(sx, sy, sz, out):
 
 
 @njit
-def _buoy_jacobian(bp, env, x, v, t1, adt, mt, jac, rot):
-    """Analytic buoy part of dR/dX: inertia, hydrostatic stiffness, drag damping (appendix B)."""
+def _buoy_jacobian(bp, env, x, v, t1, adt, mt, jac, rot, bm):
+    """Analytic buoy part of dR/dX: inertia, hydrostatic stiffness, drag damping (appendix B).
+
+    ``v`` holds the attitude's angular velocity (:func:`attitude_rates_into`), ``bm`` (3, 3)
+    B = d omega / d theta' (:func:`rate_matrix_into`): the rates and accelerations of theta
+    enter as B theta', B theta''.
+    """
     for i in range(6):
-        for j in range(6):
+        for j in range(3):
             jac[i, j] = mt[i, j] / (adt * adt)
+            s = 0.0
+            for k in range(3):
+                s += mt[i, 3 + k] * bm[k, j]
+            jac[i, 3 + j] = s / (adt * adt)
     ipar, rpar, prof = bp.ipar, bp.rpar, bp.prof
     kind, sr, keel = ipar[0], rpar[8:11], rpar[7]
     rho, g = env.rpar[RHO], env.rpar[G]
@@ -276,7 +417,8 @@ def _buoy_jacobian(bp, env, x, v, t1, adt, mt, jac, rot):
             dfx[i, j] = -d[i, j]
             s = 0.0
             for k in range(3):
-                s += d[i, k] * bs[k, j]
+                for m in range(3):
+                    s += d[i, k] * bs[k, m] * bm[m, j]
             dfx[i, 3 + j] = s
     for i in range(3):
         for j in range(6):
@@ -364,13 +506,17 @@ def jacobian(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, a
             for i in range(6):
                 jac[i, k] = (r1[i] - r0[i]) / h
         return bad
-    # analytic: the buoy's own terms ...
+    # analytic: the unprojected residual (for the turning of B^T), the buoy's own terms ...
+    _buoy_residual(bp, body, env, x, xn, vn, an, t1, dt, alpha, ws, r0)
     v, a = ws.vel, ws.acc
     gam = (1.0 - alpha) / alpha
     newmark(x, xn, vn, an, adt, gam, v, a)
     buoy_terms(bp, body, env, x, v, t1, ws)
-    _buoy_jacobian(bp, env, x, v, t1, adt, ws.mass, jac, ws.rot)
-    _rotated_mass_jacobian(ws.mass, a, ws.rot, jac)
+    attitude_rates_into(x, v, a, ws.vel_kin, ws.acc_kin)
+    bm = np.empty((3, 3))
+    rate_matrix_into(x, bm)
+    _buoy_jacobian(bp, env, x, ws.vel_kin, t1, adt, ws.mass, jac, ws.rot, bm)
+    _rotated_mass_jacobian(ws.mass, ws.acc_kin, ws.rot, jac)
     # ... and the legs' end stiffness K = dF/dr_L, three re-solves each
     for i in range(n_legs):
         j = leg_att[i]
@@ -381,6 +527,7 @@ def jacobian(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, a
         if st != 0:
             bad += 1
         force[i, 0], force[i, 1], force[i, 2] = fx, fy, fz
+        _subtract_tether(r0, x, px, py, pz, fx, fy, fz)
         h = FD_REL * size
         for c in range(3):
             qx, qy, qz = px, py, pz
@@ -417,7 +564,80 @@ def jacobian(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, a
                 jac[r, 3 + c] += ks
                 jac[3 + r, c] -= ak_
                 jac[3 + r, 3 + c] -= -aks + fs
+    _project_jacobian(x, jac, r0, r1)
+    _rate_jacobian(body, x, v, adt, ws.mass, ws.rot, jac)
     return bad
+
+
+@njit
+def _quadratic_rate_terms(body, x, v, mt, rot, out):
+    """The terms of R quadratic in theta' (``v``): :math:`\\mathcal M [0; \\dot B\\dot\\theta]
+    + [0; \\omega\\times I_g\\omega]`, rows 3-5 projected (:func:`project_moments`), into
+    ``out`` (6,)."""
+    vk = np.empty(6)
+    ak = np.empty(6)
+    zero = np.zeros(6)
+    attitude_rates_into(x, v, zero, vk, ak)  # X'' = 0: ak = (0, B' theta')
+    for i in range(6):
+        s = 0.0
+        for j in range(6):
+            s += mt[i, j] * ak[j]
+        out[i] = s
+    _add_gyroscopic(body, rot, vk, out)
+    project_moments(x, out)
+
+
+@njit
+def _rate_jacobian(body, x, v, adt, mt, rot, jac):
+    """Add d/dX of the terms quadratic in theta' (:func:`_quadratic_rate_terms`; theta' =
+    (theta - theta_n) / (alpha dt) - ...): central differences in theta' (1e-4 rad/s, exact
+    for a quadratic)."""
+    vp = np.empty(6)
+    qp = np.empty(6)
+    qm = np.empty(6)
+    e = 1e-4
+    for k in range(3):
+        vp[:] = v
+        vp[3 + k] += e
+        _quadratic_rate_terms(body, x, vp, mt, rot, qp)
+        vp[3 + k] -= 2.0 * e
+        _quadratic_rate_terms(body, x, vp, mt, rot, qm)
+        for i in range(6):
+            jac[i, 3 + k] += (qp[i] - qm[i]) / (2.0 * e * adt)
+
+
+@njit
+def _project_jacobian(x, jac, rvec, work):
+    """The analytic J of the projected residual (:func:`project_moments`): rows 3-5 <- B^T
+    rows 3-5, plus the turning of B^T with the tilt applied to the unprojected residual
+    ``rvec`` (central differences, 1e-6 rad; ``work`` (6,) scratch). The turning of B in
+    B theta'' is left out (of order theta'' against 1/(alpha dt)^2)."""
+    b = np.empty((3, 3))
+    rate_matrix_into(x, b)
+    tmp = np.empty(3)
+    for c in range(6):
+        for k in range(3):
+            tmp[k] = b[0, k] * jac[3, c] + b[1, k] * jac[4, c] + b[2, k] * jac[5, c]
+        jac[3, c], jac[4, c], jac[5, c] = tmp[0], tmp[1], tmp[2]
+    h = 1e-6
+    xs = np.empty(6)
+    for k in range(2):  # B does not depend on the spin theta_z
+        for sgn in (1.0, -1.0):
+            xs[:] = x
+            xs[3 + k] += sgn * h
+            work[:] = rvec
+            project_moments(xs, work)
+            for i in range(3):
+                jac[3 + i, 3 + k] += sgn * work[3 + i] / (2.0 * h)
+
+
+@njit
+def rate_matrix_into(x, b):
+    """B = d omega / d theta' (3, 3) at theta = x[3:6] (:func:`attitude_rate`), into ``b``."""
+    for k in range(3):
+        u = attitude_rate(x[3], x[4], 1.0 if k == 0 else 0.0, 1.0 if k == 1 else 0.0,
+                          1.0 if k == 2 else 0.0)
+        b[0, k], b[1, k], b[2, k] = u[0], u[1], u[2]
 
 
 # lint budget: compiled kernel: arrays and scalars passed flat as the inner loop uses them
@@ -434,6 +654,7 @@ def _residual_nokeep(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, x
                                              alpha, FD_TOL, FD_MAXIT, False, False, val0, val1)
         lit[i] += its
         _subtract_tether(rvec, x, px, py, pz, fx, fy, fz)
+    project_moments(x, rvec)
 
 
 #: Scratch of the small-angle kernels for n legs: loads (6,) [N, N m], mass + added-mass
@@ -444,7 +665,7 @@ def _residual_nokeep(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, x
 #: forces at a perturbed state (n, 3) [N] and the body-axes added mass (6, 6).
 SmallAngleWork = namedtuple(
     "SmallAngleWork", "loads mass rot quat no_tether load_out vel acc val0 val1 res_base "
-    "res_trial x_trial kmat sk ak fk leg_force mass_body")
+    "res_trial x_trial kmat sk ak fk leg_force mass_body omega vel_kin acc_kin")
 
 
 def make_workspace(n_legs):
@@ -454,7 +675,7 @@ def make_workspace(n_legs):
                           np.zeros((n, 3)), np.zeros(8), np.zeros(6), np.zeros(6), np.zeros(3),
                           np.zeros(3), np.zeros(6), np.zeros(6), np.zeros(6), np.zeros((3, 3)),
                           np.zeros((3, 3)), np.zeros((3, 3)), np.zeros((3, 3)), np.zeros((n, 3)),
-                          np.zeros((6, 6)))
+                          np.zeros((6, 6)), np.zeros(3), np.zeros(6), np.zeros(6))
 
 
 make_workspace_jit = njit(make_workspace)

@@ -112,3 +112,47 @@ def test_seeded_yaw_turns_at_its_rate_in_the_head_sea(formulation: str) -> None:
     assert np.max(np.abs(pos[:, 1])) < 1e-4 * r_w, np.max(np.abs(pos[:, 1]))
     bound = np.max(np.abs(rv[:, 1])) * np.max(np.abs(rv[:, 2]))
     assert np.max(np.abs(rv[:, 0])) < bound, (np.max(np.abs(rv[:, 0])), bound)
+
+
+# The spar (OSU test 44): an elongated hull, transverse inertia 41 times the axial one. With
+# omega = theta' in the dynamics (the yaw rate a turn about the global z axis) its yaw grew from
+# round-off to 15 degrees in the 99 s case and a seeded yaw rate ran away; the dynamics now use
+# the attitude's own rates (docs/theory/small-angle.md, "The yaw of the spar in a head sea").
+SPAR = "osu_spar_test44"
+SPAR_OMEGA0 = 1e-4  # rad/s, seeded spin rate (body axis z')
+
+
+def _seeded_spar(formulation: str):
+    data = read_case_data(example_path(SPAR))
+    data["environment"]["waves"]["ramp"] = f"{RAMP} s"
+    data["solver"]["formulation"] = formulation
+    pr = prepare_run(validate_case(data, base_dir=example_path(SPAR).parent))
+    y0 = np.array(pr.initial.buoy_state, dtype=np.float64)
+    y0[10:13] = (0.0, 0.0, SPAR_OMEGA0)
+    simulate = simulate_small_angle if formulation == "small_angle" else simulate_coupled
+    run = simulate(pr.system, pr.settings.time_step, DURATION,
+                   replace(pr.options, shape_interval=DURATION), initial=y0)
+    assert run.success and run.n_unconverged == 0, run.message
+    return run
+
+
+# about 10 s warm (two 40 s runs of 606 steps): not marked slow
+@pytest.mark.parametrize("formulation", ["small_angle", "large_angle"])
+def test_spar_seeded_yaw_turns_at_its_rate_in_the_head_sea(formulation: str) -> None:
+    run = _seeded_spar(formulation)
+    t, rv, pos = run.time, run.rotation_vector, run.position
+    late = t >= DURATION - 15.0
+    # the premise: the spar pitches as in the 99 s case (10 degrees)
+    assert math.degrees(np.max(np.abs(rv[late, 1]))) > 8.0
+    # spin conservation, yaw = omega_0 t; 5 % as for the sphere (the rotation vector's yaw
+    # of a spinning body pitched by 0.18 rad differs from the spin angle at second order,
+    # 0.18^2 = 3 %)
+    n = t > 1.0
+    ratio = rv[n, 2] / (SPAR_OMEGA0 * t[n])
+    assert np.all(np.abs(ratio - 1.0) < 0.05), (ratio.min(), ratio.max())
+    # nothing leaves the waves' plane: sway below 1e-4 r_w, roll below the rotation vector's
+    # cross term of a yawed, pitching body (as for the sphere)
+    r_w = 6.35 / 2 * 0.0254  # spar radius [m] (case file)
+    assert np.max(np.abs(pos[:, 1])) < 1e-4 * r_w, np.max(np.abs(pos[:, 1]))
+    bound = np.max(np.abs(rv[:, 1])) * np.max(np.abs(rv[:, 2]))
+    assert np.max(np.abs(rv[:, 0])) < bound, (np.max(np.abs(rv[:, 0])), bound)
