@@ -1,6 +1,8 @@
 """Figures of docs/theory/small-angle.md, "The yaw of the sphere in a head sea".
 
-Run: ``python benchmarks/small_angle_yaw.py [--growth-only]``.
+Run: ``python benchmarks/small_angle_yaw.py [--growth-only | --spar]``
+(``--spar``: the spar's yaw row along its orbit, docs/theory/small-angle.md, "The yaw of the
+spar in a head sea"; :func:`spar_terms`).
 
 1. Yaw stiffness along the pitching orbit (skipped with ``--growth-only``). The bundled
    ``osu_sphere_test5`` run small-angle with a 10 s ramp for 45 s, undisturbed (the motion
@@ -112,7 +114,86 @@ def growth() -> None:
               f"{len(t) - 1} steps")
 
 
+def spar_terms() -> None:
+    """The spar's yaw row along its pitching orbit, with omega = theta' and with the fix.
+
+    ``osu_spar_test44`` small-angle, 10 s ramp, 30 s; at every step from 15 s the buoy's
+    residual without the tether is differentiated (1e-6) in theta_z, theta_z', theta_z'' and
+    theta_x, theta_x''. "omega = theta'": M [x''; theta''] - N(omega = theta'), the yaw row
+    (global z), the dynamics before the fix; "attitude rates": the residual as the kernels
+    form it now (omega of the attitude, gyroscopic moment, rows B^T).
+    """
+    from tetherdyn.buoy.added_mass import added_mass_body, rotate_6x6
+    from tetherdyn.buoy.loads import total_loads_into
+    from tetherdyn.buoy.params import pack_buoy
+    from tetherdyn.buoy.time_loop import B_ADDED, body_array
+    from tetherdyn.coupling import small_angle_equations as E
+    from tetherdyn.kinematics.euler_parameters import rotation_matrix_into
+    from tetherdyn.kinematics.orientation import to_small_angle
+    from tetherdyn.waves.field import RHO
+
+    path = example_path("osu_spar_test44")
+    data = read_case_data(path)
+    data["environment"]["waves"]["ramp"] = "10 s"
+    data["solver"]["formulation"] = "small_angle"
+    pr = prepare_run(validate_case(data, base_dir=path.parent))
+    r = run(pr, 30.0)
+    bp = pack_buoy(pr.system.buoy).bp
+    body = body_array(bp)[:B_ADDED].copy()
+    env = pr.system.kernel_env
+    ws = E.make_workspace(1)
+    zf = np.zeros((bp.attach.shape[0], 3))
+    out8, mb, mt = np.zeros(8), np.zeros((6, 6)), np.zeros((6, 6))
+
+    def theta_prime_row(x, v, a, t):
+        E.rotation_of(x[3], x[4], x[5], ws.quat, ws.rot)
+        total_loads_into(bp, env, x[0:3], ws.rot, v[0:3], v[3:6], t, zf, out8)
+        added_mass_body(bp, env.rpar[RHO], out8[6], mb)
+        for i in range(3):
+            mb[i, i] += body[0]
+            mb[3 + i, 3:6] += body[1 + 3 * i:4 + 3 * i]
+        rotate_6x6(mb, ws.rot, mt)
+        return (mt @ a)[5] - out8[5]
+
+    def attitude_row(x, v, a, t):
+        E.buoy_terms(bp, body, env, x, v, t, ws)
+        E.attitude_rates_into(x, v, a, ws.vel_kin, ws.acc_kin)
+        rv = ws.mass @ ws.acc_kin - ws.loads
+        E._add_gyroscopic(body, ws.rot, ws.vel_kin, rv)
+        E.project_moments(x, rv)
+        return rv[5]
+
+    wiggles = {"theta_z": (0, 5), "theta_z'": (1, 5), "theta_z''": (2, 5), "theta_x": (0, 3),
+               "theta_x''": (2, 3)}
+    res = {f: {w: [] for w in wiggles} for f in ("omega = theta'", "attitude rates")}
+    rot = np.zeros((3, 3))
+    for i in np.nonzero(r.time >= 15.0)[0]:
+        rotation_matrix_into(np.ascontiguousarray(r.quaternion[i]), rot)
+        x = np.concatenate([r.position[i], to_small_angle(r.quaternion[i])])
+        v = np.concatenate([r.velocity[i], rot @ r.omega_body[i]])
+        a = np.concatenate([r.acceleration[i, 0:3], rot @ r.acceleration[i, 3:6]])
+        t = float(r.time[i])
+        for form, fun in (("omega = theta'", theta_prime_row), ("attitude rates", attitude_row)):
+            base = fun(x, v, a, t)
+            for w, (which, k) in wiggles.items():
+                st = [x.copy(), v.copy(), a.copy()]
+                st[which][k] += 1e-6
+                res[form][w].append((fun(*st, t) - base) / 1e-6)
+    print(f"spar: I_a {body[9]:.4f}, I_t {body[1]:.4f} kg m^2; pitch amplitude "
+          f"{np.degrees(np.abs(r.rotation_vector[r.time >= 15.0, 1]).max()):.2f} deg, "
+          f"max |yaw| {np.abs(r.rotation_vector[:, 2]).max():.1e} rad")
+    for form, d in res.items():
+        print(form)
+        for w, vals in d.items():
+            vals = np.array(vals)
+            print(f"  dR_z/d{w:10s} mean {vals.mean(): .3e}, range {vals.min(): .3e} .. "
+                  f"{vals.max(): .3e}")
+
+
 if __name__ == "__main__":
+    if "--spar" in sys.argv:
+        spar_terms()
+        sys.exit()
     if "--growth-only" not in sys.argv:
         yaw_stiffness()
     growth()

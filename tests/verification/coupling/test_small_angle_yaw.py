@@ -146,12 +146,14 @@ def test_spar_seeded_yaw_turns_at_its_rate_in_the_head_sea(formulation: str) -> 
     assert math.degrees(np.max(np.abs(rv[late, 1]))) > 8.0
     # spin conservation, yaw = omega_0 t; 5 % as for the sphere (the rotation vector's yaw
     # of a spinning body pitched by 0.18 rad differs from the spin angle at second order,
-    # 0.18^2 = 3 %)
+    # 0.18^2 = 3 %; measured 0.995-1.000 small angle, 0.997-1.000 large angle; before the fix
+    # the small-angle ratio reached -16)
     n = t > 1.0
     ratio = rv[n, 2] / (SPAR_OMEGA0 * t[n])
     assert np.all(np.abs(ratio - 1.0) < 0.05), (ratio.min(), ratio.max())
-    # nothing leaves the waves' plane: sway below 1e-4 r_w, roll below the rotation vector's
-    # cross term of a yawed, pitching body (as for the sphere)
+    # nothing leaves the waves' plane: sway below 1e-4 r_w (measured 6e-6 r_w in both), roll
+    # below the rotation vector's cross term of a yawed, pitching body, as for the sphere
+    # (measured 0.43 of the bound in both)
     r_w = 6.35 / 2 * 0.0254  # spar radius [m] (case file)
     assert np.max(np.abs(pos[:, 1])) < 1e-4 * r_w, np.max(np.abs(pos[:, 1]))
     bound = np.max(np.abs(rv[:, 1])) * np.max(np.abs(rv[:, 2]))
