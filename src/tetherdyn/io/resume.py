@@ -33,7 +33,7 @@ from tetherdyn.io.case import load_case
 from tetherdyn.io.checkpoint import SavedCheckpoint, read_checkpoint
 from tetherdyn.io.errors import CaseError
 from tetherdyn.io.runner import CaseRun, _release, _run_locked, plan_time
-from tetherdyn.io.stored_case import case_from_text, case_text
+from tetherdyn.io.stored_case import case_from_text, case_text, open_netcdf
 from tetherdyn.model.case import Case
 from tetherdyn.model.result import COMPLETE, FAILED, INTERRUPTED, RUNNING
 
@@ -77,17 +77,11 @@ def inspect_result(path: str | Path) -> ResultInfo:
         The file does not exist, is not a NetCDF file or not a tetherdyn result (the message
         names the path).
     """
-    import netCDF4
-
     p = Path(path)
     if not p.is_file():
         what = "a directory, not a result file" if p.is_dir() else "file not found"
         raise CaseError([f"{p}: {what}"])
-    try:
-        nc = netCDF4.Dataset(p, "r")
-    except OSError as exc:
-        raise CaseError([f"{p}: not a tetherdyn result file (not a NetCDF file: "
-                         f"{exc.strerror or exc})"]) from None
+    nc = open_netcdf(p)
     try:
         attrs = {k: nc.getncattr(k) for k in nc.ncattrs()}
         missing = [k for k in REQUIRED if k not in attrs]

@@ -124,14 +124,20 @@ def case_from_text(text: str, base_dir: str | Path | None = None,
     return c
 
 
-def _attributes(path: Path) -> dict[str, Any]:
+def open_netcdf(path: Path) -> Any:
+    """``path`` opened for reading with netCDF4; a :class:`CaseError` naming it if it is not a
+    NetCDF file."""
     import netCDF4
 
     try:
-        nc = netCDF4.Dataset(path, "r")
+        return netCDF4.Dataset(path, "r")
     except OSError as exc:
         raise CaseError([f"{path}: not a tetherdyn result file (not a NetCDF file: "
                          f"{exc.strerror or exc})"]) from None
+
+
+def _attributes(path: Path) -> dict[str, Any]:
+    nc = open_netcdf(path)
     try:
         return {k: nc.getncattr(k) for k in nc.ncattrs()}
     finally:

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import types
 import typing
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -64,14 +65,17 @@ def _label(d: list[Dimension] | Dimension) -> str:
     return ", ".join(x.display for x in d)
 
 
+def _fields(spec: BaseModel) -> Iterator[tuple[str, Any, Any]]:
+    """The written fields of a spec, ``kind`` first: (name, field info, value)."""
+    for name, info in sorted(type(spec).model_fields.items(), key=lambda kv: kv[0] != "kind"):
+        if not info.exclude:
+            yield name, info, getattr(spec, name)
+
+
 def annotated(spec: BaseModel) -> dict[str, Any]:
     """As :func:`resolved`, with the SI unit of each quantity in its key (``"depth [m]"``)."""
     out: dict[str, Any] = {}
-    fields = sorted(type(spec).model_fields.items(), key=lambda kv: kv[0] != "kind")
-    for name, info in fields:
-        if info.exclude:
-            continue
-        value = getattr(spec, name)
+    for name, info, value in _fields(spec):
         d = dimension_of(list(info.metadata))
         if d is None:
             d = _dims(info.annotation)  # type: ignore[assignment]
@@ -112,11 +116,7 @@ def as_case_file(spec: BaseModel, base_dir: str | Path | None = None) -> dict[st
     """
     base = Path(base_dir) if base_dir is not None else None
     out: dict[str, Any] = {}
-    fields = sorted(type(spec).model_fields.items(), key=lambda kv: kv[0] != "kind")
-    for name, info in fields:
-        if info.exclude:
-            continue
-        value = getattr(spec, name)
+    for name, info, value in _fields(spec):
         if name in PATH_FIELDS and isinstance(value, str) and base is not None:
             out[name] = absolute_path(value, base)
             continue
