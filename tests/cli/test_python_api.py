@@ -79,9 +79,6 @@ def test_run_reports_input_errors():
         tetherdyn.run("osu_sphere_test5", duration="3 m")
     (msg,) = info.value.messages
     assert msg.startswith("duration: '3 m': ")
-    with pytest.raises(tetherdyn.CaseError) as info:  # lines only: nothing to couple
-        tetherdyn.run("chain_catenary")
-    assert info.value.messages == ["buoy: None: a buoy section (the coupled run needs a buoy)"]
 
 
 def test_command_line_keeps_its_option_names(tmp_path: Path, capsys):

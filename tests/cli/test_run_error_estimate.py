@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 import yaml
 
+from tetherdyn import Mooring
 from tetherdyn.cli.main import main
 from tetherdyn.coupling import simulate_coupled
 from tetherdyn.io.case import example_path, load_case
@@ -39,3 +40,26 @@ def test_error_estimate_is_written_and_is_the_pairs(tmp_path: Path, capsys) -> N
     assert ds.attrs["error_estimate_position"] == pytest.approx(expected, rel=1e-12)
     assert ds.attrs["error_estimate_coarse_step"] == pytest.approx(0.132)
     assert 0.0 < ds.attrs["error_estimate_tension_relative"] < 1.0
+
+
+def test_a_run_of_lines_alone_has_the_tensions_estimate(tmp_path: Path, capsys) -> None:
+    data = yaml.safe_load(example_path("chain_catenary").read_text())
+    data["solver"]["error_estimate"] = True
+    case = tmp_path / "chain.yaml"
+    case.write_text(yaml.safe_dump(data, sort_keys=False))
+    out = tmp_path / "chain.nc"
+    assert main(["run", str(case), "-o", str(out), "--duration", "2 s", "--no-progress",
+                 "--no-summary"]) == 0
+    printed = " ".join(capsys.readouterr().err.split())
+    assert "error estimate (Richardson pair at dt = 0.2 s, up to t = 2 s): end tension" in printed
+    ds = open_result(out)
+    assert "error_estimate_position" not in ds.attrs  # no buoy
+    # the same pair by hand through the coupling API: the lines at 2 dt over the same time
+    m = Mooring.from_file(str(case), dt=0.2, on_failure="record")
+    m.init(m.case_points())
+    coarse = m.run(2.0).tension
+    fine = ds["tension"].values[::2]
+    assert ds.attrs["error_estimate_tension"] == pytest.approx(
+        float(np.max(np.abs(fine - coarse))), rel=1e-12)
+    assert ds.attrs["error_estimate_tension_relative"] == pytest.approx(
+        ds.attrs["error_estimate_tension"] / float(ds["tension"].max()), rel=1e-12)

@@ -39,7 +39,8 @@ class Kernel:
     minutes: float
 
 
-#: Formulation (``solver.formulation``) -> the kernels a coupled run compiles, in call order:
+#: Formulation (``solver.formulation``; ``lines`` for a case without a buoy) -> the kernels a
+#: run compiles, in call order:
 #: the line shooting of the initial statics (with the kernels it calls), then the coupled time
 #: loop. Compile times in CPU minutes (Numba compiles on one core, so about the wall time of
 #: an idle machine), measured on ``osu_sphere_test5`` with an empty ``NUMBA_CACHE_DIR``: the
@@ -52,6 +53,10 @@ KERNELS: dict[str, tuple[Kernel, ...]] = {
     "small_angle": (Kernel("tetherdyn.cable.shooting", "solve_bvp", 1.15),
                     Kernel("tetherdyn.coupling.small_angle_kernel", "run_block_small_angle",
                            1.8)),
+    # lines without a buoy (the Mooring's line step): ``tetherdyn run chain_catenary
+    # --duration "1 s"`` with an empty cache took 92 CPU s, the statics' solve_bvp included
+    "lines": (Kernel("tetherdyn.cable.shooting", "solve_bvp", 1.15),
+              Kernel("tetherdyn.cable.step", "line_step", 0.4)),
 }
 
 

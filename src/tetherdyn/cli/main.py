@@ -33,7 +33,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
                        "in SI."),
     "statics": ("statics", "Static equilibrium of each line: end forces, touchdown, shape (buoy "
                            "held at its initial position)."),
-    "run": ("run", "Run the coupled buoy-mooring simulation of CASE, writing results as it "
+    "run": ("run", "Run CASE, a buoy on its mooring or lines alone, writing results as it "
                    "goes."),
     "sweep": ("sweep", "Run CASE for every combination of varied values on Dask, stacked into "
                        "one file."),

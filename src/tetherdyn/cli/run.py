@@ -1,5 +1,6 @@
-"""``tetherdyn run CASE -o out.nc [--csv out.csv] [--force]``: a coupled time-domain run;
-``tetherdyn run --resume out.nc [CASE]``: the rest of an interrupted one.
+"""``tetherdyn run CASE -o out.nc [--csv out.csv] [--force]``: a coupled time-domain run, or
+of lines alone for a case without a buoy; ``tetherdyn run --resume out.nc [CASE]``: the rest of
+an interrupted coupled run.
 
 The run is :func:`tetherdyn.io.runner.run` (``tetherdyn.run`` in Python): the case is compiled
 (:func:`tetherdyn.model.system.compile_system`), the coupled loop
@@ -261,7 +262,7 @@ def run(
         "--units", help="Unit system of the summary and the CSV: SI or US (default: the "
                         "case's own). The NetCDF file is always SI.")] = None,
 ) -> None:
-    """Run the coupled buoy-mooring simulation of CASE, writing results as it goes."""
+    """Run CASE, a buoy on its mooring or lines alone, writing results as it goes."""
     from tetherdyn.errors import InputError
     from tetherdyn.io.outputs import OutputBusyError
     from tetherdyn.io.provenance import source_date
@@ -367,7 +368,7 @@ def _run(case: str, output: Path | None, csv_out: Path | None,
             echo_err(f"note: {window.note}")
         state["out"] = out
         clock = RunClock(window.duration, window.time_step, started)
-        notice = compile_notice(c.solver.formulation)
+        notice = compile_notice("lines" if c.buoy is None else c.solver.formulation)
         if notice is not None:
             echo_err(notice)
             clock.compiling = True

@@ -30,18 +30,30 @@ from numpy.typing import NDArray
 
 from tetherdyn.coupling.results import CoupledRun
 
-__all__ = ["ErrorEstimate", "RunArrays", "estimate_error", "richardson_pair"]
+__all__ = ["CoarseRun", "ErrorEstimate", "RunArrays", "estimate_error", "richardson_pair"]
 
 
 class RunArrays(Protocol):
     """What the pair compares of a run (a :class:`~tetherdyn.coupling.results.CoupledRun`, or
     a result file's arrays): times [s] (n,), positions of G [m] (n, 3), Euler parameters
-    (n, 4), end tension vectors [N] (n, n_legs, 2, 3)."""
+    (n, 4), end tension vectors [N] (n, n_legs, 2, 3); no position and Euler parameters
+    (``None``) for lines without a buoy."""
 
-    time: NDArray[np.float64]
-    position: NDArray[np.float64]
-    quaternion: NDArray[np.float64]
-    tension: NDArray[np.float64]
+    @property
+    def time(self) -> NDArray[np.float64]: ...
+    @property
+    def position(self) -> NDArray[np.float64] | None: ...
+    @property
+    def quaternion(self) -> NDArray[np.float64] | None: ...
+    @property
+    def tension(self) -> NDArray[np.float64]: ...
+
+
+class CoarseRun(RunArrays, Protocol):
+    """The run at 2 dt: its arrays and its status (0: complete)."""
+
+    @property
+    def status(self) -> int: ...
 
 
 @dataclass(frozen=True)
@@ -78,20 +90,25 @@ class ErrorEstimate:
         """One line for a run's summary (SI)."""
         rel = ("" if math.isnan(self.tension_relative)
                else f" ({100.0 * self.tension_relative:.3g} % of the largest)")
+        buoy = ("" if math.isnan(self.position) else f"position {self.position:.3g} m, "
+                f"rotation {math.degrees(self.rotation):.3g} deg, ")
         text = (f"error estimate (Richardson pair at dt = {self.coarse_step:.6g} s, up to "
-                f"t = {self.compared_until:.6g} s): position {self.position:.3g} m, rotation "
-                f"{math.degrees(self.rotation):.3g} deg, end tension {self.tension:.4g} N{rel}")
+                f"t = {self.compared_until:.6g} s): {buoy}end tension {self.tension:.4g} N{rel}")
         if self.coarse_status != 0:
             text += "; the coarse run stopped early"
         return text
 
     def attributes(self) -> dict[str, float]:
-        """The estimate as result-file attributes (SI, units in the names' docs)."""
-        return {"error_estimate_position": self.position,
-                "error_estimate_rotation": self.rotation,
-                "error_estimate_tension": self.tension,
-                "error_estimate_tension_relative": self.tension_relative,
-                "error_estimate_coarse_step": self.coarse_step}
+        """The estimate as result-file attributes (SI, units in the names' docs); without a
+        buoy, no position and rotation."""
+        out = {"error_estimate_position": self.position,
+               "error_estimate_rotation": self.rotation,
+               "error_estimate_tension": self.tension,
+               "error_estimate_tension_relative": self.tension_relative,
+               "error_estimate_coarse_step": self.coarse_step}
+        if math.isnan(self.position):
+            del out["error_estimate_position"], out["error_estimate_rotation"]
+        return out
 
 
 def _rotation_angles(qa: np.ndarray, qb: np.ndarray) -> np.ndarray:
@@ -101,13 +118,16 @@ def _rotation_angles(qa: np.ndarray, qb: np.ndarray) -> np.ndarray:
     return 2.0 * np.arccos(np.clip(dot, 0.0, 1.0))
 
 
-def richardson_pair(fine: RunArrays, coarse: CoupledRun) -> ErrorEstimate:
+def richardson_pair(fine: RunArrays, coarse: CoarseRun | CoupledRun) -> ErrorEstimate:
     """The :class:`ErrorEstimate` of ``fine`` (steps dt) from ``coarse`` (the same run at 2 dt),
     compared at their common times (every second row of ``fine``)."""
     m = min(coarse.time.size, (fine.time.size + 1) // 2)
     f = slice(0, 2 * m - 1, 2)
-    dpos = float(np.max(np.linalg.norm(fine.position[f] - coarse.position[:m], axis=1)))
-    drot = float(np.max(_rotation_angles(fine.quaternion[f], coarse.quaternion[:m])))
+    dpos = drot = math.nan  # lines without a buoy
+    pf, qf, pc, qc = fine.position, fine.quaternion, coarse.position, coarse.quaternion
+    if pf is not None and qf is not None and pc is not None and qc is not None:
+        dpos = float(np.max(np.linalg.norm(pf[f] - pc[:m], axis=1)))
+        drot = float(np.max(_rotation_angles(qf[f], qc[:m])))
     if fine.tension.shape[1]:
         tf = np.linalg.norm(fine.tension[f], axis=-1)
         tc = np.linalg.norm(coarse.tension[:m], axis=-1)

@@ -429,6 +429,24 @@ class Mooring:
         self._require("tensions", ("ready",))
         return self._lines.tensions()
 
+    def case_points(self) -> NDArray[np.float64]:
+        """Where the case file puts the coupled points [m], (n_coupled, 3): their ends'
+        ``position`` (``init(m.case_points())`` starts from the case's own layout)."""
+        return self._lines.case_points()
+
+    def line_outcomes(self) -> tuple[NDArray[np.int32], NDArray[np.int32],
+                                     NDArray[np.float64]]:
+        """Of each line's last step, in the order of :attr:`line_names`: its status (0
+        converged; :class:`tetherdyn.enums.LineStatus`), its Newton iterations and its scaled
+        residual [-], arrays (n_lines,)."""
+        self._require("line_outcomes", ("ready",))
+        return self._lines.outcomes()
+
+    def snapshots(self) -> tuple[LineSnapshot, ...]:
+        """Every line at its output points at the last time level."""
+        self._require("snapshots", ("ready",))
+        return self._lines.snapshots()
+
     def state(self) -> MooringState:
         """The mooring at its last time level: coupled points, vessels and every line's
         shape."""

@@ -71,6 +71,7 @@ class _Line:
     prep: PreparedLine | None = None
     val: tuple[NDArray[np.float64], NDArray[np.float64]] = field(
         default_factory=lambda: (np.zeros(3), np.zeros(3)))  # the end values of a step
+    outcome: tuple[int, int, float] = (0, 0, 0.0)  # last step: status, iterations, residual
 
 
 def _coupled_order(case: Case) -> list[str]:
@@ -183,6 +184,7 @@ class MooringLines:
                                        n_segments=self.n_segments, scheme=self.scheme)
             except ConvergenceError as exc:
                 raise ConvergenceError(f"line {cl.name}: {exc}") from None
+            ln.outcome = (0, 0, 0.0)
         self.laid_dt = dt
 
     def advance(self, r: NDArray[np.float64], pose: NDArray[np.float64], t_new: float,
@@ -210,10 +212,11 @@ class MooringLines:
                 bc, x, y, z = end_condition(d.code, d.par, d.table, t_new)
                 val[0], val[1], val[2] = x, y, z
                 bcs.append(int(bc))
-        st, _, res = line_step(prep.props, self.env, prep.state, prep.work, t_new, h,
+        st, its, res = line_step(prep.props, self.env, prep.state, prep.work, t_new, h,
                                self.alpha, bcs[0], ln.val[0], bcs[1], ln.val[1], self.tol,
                                self.max_iter)
         st = int(st)
+        ln.outcome = (st, int(its), float(res))
         if st == CONVERGED:
             return
         kind = event_name(int(line_event(st)), line_run=True)
@@ -227,6 +230,25 @@ class MooringLines:
                                 f"{t_new:.6g} s{place} (scaled residual {res:.3g})"))
         if kind in FAILURES:
             failures.append((t_new, name, kind, float(res)))
+
+    def case_points(self) -> NDArray[np.float64]:
+        """Where the case puts each coupled point [m], (n_coupled, 3): its ends' ``position``
+        (where statics and runs without a host hold it)."""
+        out = np.zeros((len(self.points), 3))
+        for ln in self.lines:
+            for k, end in enumerate((ln.spec.start, ln.spec.end)):
+                if ln.slots[k] >= 0:
+                    assert isinstance(end, CoupledPointEnd)
+                    out[ln.slots[k]] = end.position
+        return out
+
+    def outcomes(self) -> tuple[NDArray[np.int32], NDArray[np.int32], NDArray[np.float64]]:
+        """Of each line's last step: its status (:class:`tetherdyn.enums.LineStatus`), Newton
+        iterations and scaled residual, (n_lines,) each (zeros before the first step)."""
+        rows = [ln.outcome for ln in self.lines]
+        return (np.array([r[0] for r in rows], dtype=np.int32),
+                np.array([r[1] for r in rows], dtype=np.int32),
+                np.array([r[2] for r in rows], dtype=np.float64))
 
     def _ynode(self, ln: _Line) -> NDArray[np.float64]:
         assert ln.prep is not None

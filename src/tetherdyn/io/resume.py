@@ -210,6 +210,14 @@ def _nothing_to_do(info: ResultInfo) -> CaseRun:
                    nothing_to_do=True)
 
 
+def _lines_alone(info: ResultInfo) -> bool:
+    """Whether the file is a run of lines without a buoy (its ``settings`` say ``run: lines``)."""
+    try:
+        return json.loads(str(info.attrs.get("settings", "{}"))).get("run") == "lines"
+    except (ValueError, AttributeError):
+        return False
+
+
 def check_resumable(info: ResultInfo) -> None:
     """CaseError unless the run of ``info`` can be resumed."""
     p = info.path
@@ -219,6 +227,10 @@ def check_resumable(info: ResultInfo) -> None:
                          "same step: run the case again with other settings"])
     if info.status not in (RUNNING, INTERRUPTED):
         raise CaseError([f"{p}: status {info.status!r}: not a run that can be resumed"])
+    if info.checkpoint is None and _lines_alone(info):
+        raise CaseError([f"{p}: a run of lines without a buoy keeps no checkpoint to resume "
+                         "from: run the case again (the steps in the file are kept until "
+                         "then)"])
     if info.checkpoint is None:
         raise CaseError([f"{p}: holds no checkpoint to resume from (the run stopped before "
                          "its first block of steps was committed, or the file was written by "

@@ -1,4 +1,4 @@
-"""A coupled run of a case, written to NetCDF as it goes and read back: :func:`run`.
+"""A run of a case, written to NetCDF as it goes and read back: :func:`run`.
 
 ``tetherdyn run`` and ``tetherdyn.run`` (Python) both go through :func:`run`: the case is
 compiled and its initial state found (:func:`tetherdyn.model.simulation.prepare_run`), the
@@ -6,7 +6,9 @@ coupled loop the case's ``solver.formulation`` selects runs block by block, ever
 appended to the NetCDF file as it comes (:class:`tetherdyn.io.netcdf.ResultWriter`), and the
 file is read back into memory (:func:`tetherdyn.io.netcdf.open_result`). Without an output file
 the run writes to a temporary one, removed once it has been read: the results are the same
-numbers either way.
+numbers either way. A case without a buoy is its lines alone, stepped by the case's
+:class:`tetherdyn.Mooring` (:mod:`tetherdyn.io.lines_run`) into a file of the same layout
+without the buoy's variables.
 
 The output file is never an input of the run, an existing one is replaced only with
 ``overwrite=True``, and it is locked while the run writes it (:mod:`tetherdyn.io.outputs`). The
@@ -51,6 +53,8 @@ __all__ = ["DEFAULT_SNAPSHOTS", "DURATION_ROUNDING", "CaseRun", "DurationRounded
 
 #: Line shapes stored over a run when the case gives no output interval.
 DEFAULT_SNAPSHOTS = 100
+#: The ``title`` of a result file of lines without a buoy.
+LINES_TITLE = "tetherdyn mooring lines simulation"
 #: Largest change of the simulated time, as a fraction of the duration asked, that rounding
 #: to a whole number of time steps may make (beyond it the duration is an input error).
 DURATION_ROUNDING = 0.01
@@ -260,7 +264,7 @@ def run(
     on_chunk: Callable[[dict[str, Any]], None] | None = None,
     overwrite: bool = False,
 ) -> CaseRun:
-    """Run the coupled buoy-mooring simulation of a case.
+    """Run the simulation of a case: the coupled buoy and mooring, or lines without a buoy.
 
     Parameters
     ----------
@@ -290,7 +294,7 @@ def run(
     Raises
     ------
     CaseError
-        Invalid input: the case has no buoy, a line cannot be coupled, no time step or
+        Invalid input: a line cannot be coupled (or, without a buoy, driven), no time step or
         duration, the static equilibrium it starts from did not converge, or ``output``
         exists (without ``overwrite``), is an input of the run or cannot be written; the
         environment variable ``SOURCE_DATE_EPOCH`` is not a whole number of seconds.
@@ -396,24 +400,30 @@ def _prepare(c: Case, window: TimeWindow) -> tuple[Any, dict[str, Any], Any, flo
 
     step, t_end = window.time_step, window.duration
     source = None if c.source is None else str(c.source)
-    env = build_environment(c)
     try:
-        prep = prepare_run(c, env)
+        if c.buoy is None:  # lines alone: the case's Mooring
+            from tetherdyn.io.lines_run import prepare_lines
+
+            prep: Any = prepare_lines(c, step)
+            options, layout = prep.settings_record(), prep.layout
+            title = {"title": LINES_TITLE}
+        else:
+            prep = prepare_run(c, build_environment(c))
+            options, layout, title = asdict(prep.options), result_layout(prep.system), {}
     except (InputError, ConvergenceError) as exc:
         raise _start_up_error(exc, source) from None
     interval = getattr(c.output, "interval", None) if c.output is not None else None
     shape_interval = float(interval) if interval else max(step, t_end / DEFAULT_SNAPSHOTS)
     name = c.name or (c.source.stem if c.source else "")
-    settings: dict[str, Any] = {"time_step": step, "duration": t_end,
-                                **asdict(prep.options),
+    settings: dict[str, Any] = {"time_step": step, "duration": t_end, **options,
                                 "shape_interval": shape_interval,
                                 "initial_state": prep.settings.initial_state}
     if window.note:
         settings["duration_requested"] = window.requested
     attrs = global_attributes(case_text(c), name=name,
-                              extra={"settings": json.dumps(settings, sort_keys=True),
+                              extra={**title, "settings": json.dumps(settings, sort_keys=True),
                                      **provenance_attributes()})
-    return prep, attrs, result_layout(prep.system), shape_interval
+    return prep, attrs, layout, shape_interval
 
 
 def _loop(c: Case, prep: Any, window: TimeWindow, shape_interval: float, stream: _Stream,
@@ -429,10 +439,15 @@ def _loop(c: Case, prep: Any, window: TimeWindow, shape_interval: float, stream:
     step = window.time_step
     try:
         with stream.stop.interruptible():
-            options = replace(prep.options, shape_interval=shape_interval)
-            summ = coupled_runner(prep.settings)(
-                prep.system, step, window.duration, options, initial=prep.initial,
-                on_chunk=stream.append, checkpoints=checkpoints, restart=restart)
+            if c.buoy is None:
+                from tetherdyn.io.lines_run import run_lines
+
+                summ: Any = run_lines(prep, window.duration, shape_interval, stream.append)
+            else:
+                options = replace(prep.options, shape_interval=shape_interval)
+                summ = coupled_runner(prep.settings)(
+                    prep.system, step, window.duration, options, initial=prep.initial,
+                    on_chunk=stream.append, checkpoints=checkpoints, restart=restart)
     except (StopRequested, KeyboardInterrupt) as exc:
         signum = exc.signum if isinstance(exc, StopRequested) else int(signal.SIGINT)
         return INTERRUPTED, f"interrupted by {signal_label(signum)}", signum, None

@@ -43,12 +43,12 @@ DOF = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 RUNNING, COMPLETE, INTERRUPTED, FAILED = "running", "complete", "interrupted", "failed"
 
 #: Keys of a chunk from the coupled loop (:data:`tetherdyn.coupling.results.CHUNK_KEYS`), with
-#: shapes (n = steps in the chunk, m = shape snapshots, L = legs, N = nodes). All but ``time``,
-#: ``position`` and ``quaternion`` are optional.
+#: shapes (n = steps in the chunk, m = shape snapshots, L = legs, N = nodes). All but ``time``
+#: are optional; ``position`` and ``quaternion`` come together (a buoy's run).
 CHUNK_KEYS: dict[str, str] = {
     "time": "(n,) [s]",
-    "position": "(n, 3) centre of gravity G, global [m]",
-    "quaternion": "(n, 4) Euler parameters e0..e3, body -> global [-]",
+    "position": "(n, 3) centre of gravity G, global [m] (none: a run of lines alone)",
+    "quaternion": "(n, 4) Euler parameters e0..e3, body -> global [-] (with position)",
     "velocity": "(n, 3) of G, global [m/s]",
     "omega_body": "(n, 3) angular velocity, body axes [rad/s]",
     "acceleration": "(n, 6) linear of G (global) [m/s2], angular (body axes) [rad/s2]",
@@ -348,33 +348,8 @@ def derive_chunk(chunk: Mapping[str, Any], layout: ResultLayout,
     t = np.asarray(chunk["time"], dtype=np.float64).reshape(-1)
     n, nl = t.size, layout.n_legs
     out: dict[str, np.ndarray] = {"time": t}
-    pos = _as(chunk["position"], (3,), "position")
-    q = _as(chunk["quaternion"], (4,), "quaternion")
-    d = pos - np.asarray(reference_position, dtype=np.float64)
-    out["position"], out["quaternion"] = pos, q
-    rv, tb = np.empty((n, 3)), np.empty((n, 3))
-    qc = np.ascontiguousarray(q)
-    rotation_vectors_into(qc, rv)
-    tait_bryan_into(qc, tb)
-    for i, (a, b) in enumerate((("surge", "roll"), ("sway", "pitch"), ("heave", "yaw"))):
-        out[a], out[b] = d[:, i], rv[:, i]
-        out[f"tait_bryan_{b}"] = tb[:, i]
-    if "velocity" in chunk:
-        v = _as(chunk["velocity"], (3,), "velocity")
-        for i, a in enumerate(("surge", "sway", "heave")):
-            out[f"{a}_velocity"] = v[:, i]
-    if "omega_body" in chunk:
-        wb = _as(chunk["omega_body"], (3,), "omega_body")
-        out["angular_velocity_body"] = wb
-        w = _global(qc, wb)
-        for i, b in enumerate(("roll", "pitch", "yaw")):
-            out[f"{b}_rate"] = w[:, i]
-    if "acceleration" in chunk:
-        acc = _as(chunk["acceleration"], (6,), "acceleration")
-        # d(A w')/dt = A dw'/dt + A (w' x w') = A dw'/dt: the global angular acceleration
-        alpha = _global(qc, np.ascontiguousarray(acc[:, 3:]))
-        for i, (a, b) in enumerate((("surge", "roll"), ("sway", "pitch"), ("heave", "yaw"))):
-            out[f"{a}_acceleration"], out[f"{b}_acceleration"] = acc[:, i], alpha[:, i]
+    if "position" in chunk:  # a run of lines alone has no buoy
+        out.update(_buoy_series(chunk, n, reference_position))
     if "wave_elevation" in chunk:
         out["wave_elevation"] = np.asarray(chunk["wave_elevation"], np.float64).reshape(n)
     if "tension" in chunk and nl:
@@ -402,6 +377,41 @@ def derive_chunk(chunk: Mapping[str, Any], layout: ResultLayout,
             k = np.where(np.abs(t[j] - te) < np.abs(t[i] - te), j, i)
             bad[k] = True
     out["not_converged"] = bad.astype(np.int8)
+    return out
+
+
+def _buoy_series(chunk: Mapping[str, Any], n: int,
+                 reference_position: np.ndarray) -> dict[str, np.ndarray]:
+    """The buoy's series of a chunk: its position, orientation and their rates
+    (:func:`derive_chunk`)."""
+    out: dict[str, np.ndarray] = {}
+    pos = _as(chunk["position"], (3,), "position")
+    q = _as(chunk["quaternion"], (4,), "quaternion")
+    d = pos - np.asarray(reference_position, dtype=np.float64)
+    out["position"], out["quaternion"] = pos, q
+    rv, tb = np.empty((n, 3)), np.empty((n, 3))
+    qc = np.ascontiguousarray(q)
+    rotation_vectors_into(qc, rv)
+    tait_bryan_into(qc, tb)
+    for i, (a, b) in enumerate((("surge", "roll"), ("sway", "pitch"), ("heave", "yaw"))):
+        out[a], out[b] = d[:, i], rv[:, i]
+        out[f"tait_bryan_{b}"] = tb[:, i]
+    if "velocity" in chunk:
+        v = _as(chunk["velocity"], (3,), "velocity")
+        for i, a in enumerate(("surge", "sway", "heave")):
+            out[f"{a}_velocity"] = v[:, i]
+    if "omega_body" in chunk:
+        wb = _as(chunk["omega_body"], (3,), "omega_body")
+        out["angular_velocity_body"] = wb
+        w = _global(qc, wb)
+        for i, b in enumerate(("roll", "pitch", "yaw")):
+            out[f"{b}_rate"] = w[:, i]
+    if "acceleration" in chunk:
+        acc = _as(chunk["acceleration"], (6,), "acceleration")
+        # d(A w')/dt = A dw'/dt + A (w' x w') = A dw'/dt: the global angular acceleration
+        alpha = _global(qc, np.ascontiguousarray(acc[:, 3:]))
+        for i, (a, b) in enumerate((("surge", "roll"), ("sway", "pitch"), ("heave", "yaw"))):
+            out[f"{a}_acceleration"], out[f"{b}_acceleration"] = acc[:, i], alpha[:, i]
     return out
 
 

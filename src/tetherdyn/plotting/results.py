@@ -72,7 +72,8 @@ def plot_time_histories(ds: Any, path: str | Path, *, dpi: int = 110) -> Path:
     for ax in axes:
         ax.grid(True, alpha=0.3)
     axes[-1].set_xlabel("time [s]")
-    fig.suptitle(_title(ds) + ": buoy motions and line tensions")
+    what = "buoy motions and line tensions" if motions else "line tensions"
+    fig.suptitle(f"{_title(ds)}: {what}")
     p = Path(path)
     fig.savefig(p, dpi=dpi)
     return p

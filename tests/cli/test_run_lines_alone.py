@@ -1,0 +1,109 @@
+"""``tetherdyn run`` of a case without a buoy: its lines alone, through :class:`tetherdyn.Mooring`
+(issue 24: the API is what the command line uses underneath).
+
+References: Irvine's elastic catenary with touchdown, worked example B (the bundled
+``chain_catenary``'s geometry; closed form H = 16 955.52 N, V = 64 768.75 N at the fairlead);
+a line held still in still water, which stays in its static equilibrium; and the coupling API
+:meth:`tetherdyn.Mooring.run` on the same case, whose numbers the file must hold bit for bit
+(one code path).
+"""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import tetherdyn
+from tetherdyn.cli.main import main
+from tetherdyn.io.netcdf import open_result, update_attributes
+
+QUIET = ["--no-progress"]
+#: Irvine's worked example B: horizontal and vertical fairlead tension [N].
+IRVINE_H, IRVINE_V = 16955.52, 64768.75
+
+
+@pytest.fixture(scope="module")
+def catenary(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """2 s (20 steps) of the bundled chain catenary, written by the command line."""
+    out = tmp_path_factory.mktemp("lines") / "chain.nc"
+    assert main(["run", "chain_catenary", "--duration", "2 s", "-o", str(out), *QUIET,
+                 "--no-summary"]) == 0
+    return out
+
+
+def test_the_file_starts_from_the_closed_form_catenary(catenary: Path) -> None:
+    ds = open_result(catenary)
+    assert ds.attrs["status"] == "complete"
+    assert ds.attrs["title"] == "tetherdyn mooring lines simulation"
+    assert list(ds["leg"].values) == ["chain"]
+    assert list(ds["leg_start_kind"].values) == ["anchor"]
+    assert list(ds["leg_terminal_kind"].values) == ["sinusoidal"]
+    # no buoy: none of its variables
+    assert not {"position", "quaternion", "surge", "heave"} & set(ds.data_vars)
+    fair = ds["tension_vector"].sel(end="terminal").isel(time=0, leg=0).values
+    # 5e-4: the seabed is an elastic foundation (1 mm deep under the chain's weight), not the
+    # closed form's rigid bed; docs/examples.md gives about 1e-4 for the difference
+    assert fair[0] == pytest.approx(IRVINE_H, rel=5e-4)
+    assert fair[2] == pytest.approx(IRVINE_V, rel=5e-4)
+    assert ds.sizes["time"] == 21 and float(ds["time"][-1]) == pytest.approx(2.0)
+    assert ds.sizes["shape_time"] >= 2  # t = 0 and the end at least
+
+
+def test_the_file_holds_the_mooring_apis_numbers_bit_for_bit(catenary: Path) -> None:
+    ds = open_result(catenary)
+    m = tetherdyn.Mooring.from_file("chain_catenary", dt=0.1, on_failure="record")
+    m.init(m.case_points())
+    api = m.run(2.0)
+    m.close()
+    np.testing.assert_array_equal(ds["time"].values, api.time)
+    np.testing.assert_array_equal(ds["tension"].values, api.tension)
+
+
+def test_a_line_held_still_stays_in_its_static_equilibrium(tmp_path: Path) -> None:
+    case = tmp_path / "still.yaml"
+    case.write_text("""\
+units: SI
+environment: {depth: 100, water_density: 1025, gravity: 9.81}
+line_types:
+  chain: {diameter: 0.09, mass_per_length: 77.7, cdn: 1.2, cdt: 0.4, can: 1.0,
+          law: {kind: elastic, ea: 3.84e8}}
+lines:
+  - {name: leg, line_type: chain, length: 120, n_points: 11,
+     start: {kind: anchor, position: [-100, 0, -50]},
+     end: {kind: coupled, point: fairlead, position: [0, 0, 0]}}
+solver: {time_step: 0.5, duration: 10}
+""")
+    out = tmp_path / "still.nc"
+    assert main(["run", str(case), "-o", str(out), *QUIET, "--no-summary"]) == 0
+    t = open_result(out)["tension"].values  # (time, leg, end)
+    # 1e-6 of the tension: the line's Newton tolerance on a state that should not move
+    np.testing.assert_allclose(t, np.broadcast_to(t[0], t.shape), rtol=1e-6)
+
+
+def test_the_summary_lists_the_tensions_and_no_motions(catenary: Path, capsys) -> None:
+    out = catenary.with_name("again.nc")
+    code = main(["run", "chain_catenary", "--duration", "0.5 s", "-o", str(out),
+                 "--csv", str(out.with_suffix(".csv")), *QUIET])
+    assert code == 0
+    text = capsys.readouterr().out
+    assert "tensions, statistics" in text and "motions" not in text
+    header = out.with_suffix(".csv").read_text().splitlines()[0]
+    assert header.startswith("time (s),") and "tension[chain,terminal] (N)" in header
+
+
+def test_a_lines_file_is_rerun_from_itself_and_not_resumed(catenary: Path, capsys) -> None:
+    again = catenary.with_name("rerun.nc")
+    assert main(["run", str(catenary), "-o", str(again), *QUIET, "--no-summary"]) == 0
+    a, b = open_result(catenary), open_result(again)
+    np.testing.assert_array_equal(a["tension_vector"].values, b["tension_vector"].values)
+    capsys.readouterr()
+    assert main(["run", "--resume", str(catenary), *QUIET]) == 0  # complete: nothing to do
+    assert "nothing to resume" in capsys.readouterr().err
+    cut = catenary.with_name("cut.nc")
+    shutil.copy(catenary, cut)
+    update_attributes(cut, {"status": "interrupted"})
+    assert main(["run", "--resume", str(cut), *QUIET]) == 2
+    assert "a run of lines without a buoy keeps no checkpoint" in capsys.readouterr().err
