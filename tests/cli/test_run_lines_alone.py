@@ -107,3 +107,11 @@ def test_a_lines_file_is_rerun_from_itself_and_not_resumed(catenary: Path, capsy
     update_attributes(cut, {"status": "interrupted"})
     assert main(["run", "--resume", str(cut), *QUIET]) == 2
     assert "a run of lines without a buoy keeps no checkpoint" in capsys.readouterr().err
+
+
+def test_a_sea_alone_is_refused_by_name(tmp_path: Path, capsys) -> None:
+    out = tmp_path / "sea.nc"
+    code = main(["run", "north_sea_jonswap_current", "--dt", "0.1 s", "--duration", "1 s",
+                 "-o", str(out), *QUIET])
+    assert code == 2 and not out.exists()
+    assert "lines: 'none': at least one line, or a buoy section" in capsys.readouterr().err

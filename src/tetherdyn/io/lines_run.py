@@ -36,6 +36,7 @@ from tetherdyn.coupling.options import CouplingOptions
 from tetherdyn.coupling.results import next_block_size, run_message
 from tetherdyn.coupling.scaffold import FIRST_BLOCK
 from tetherdyn.enums import LINE_STEP_OK, event_name
+from tetherdyn.errors import InputError
 from tetherdyn.io.mooring import Mooring
 from tetherdyn.model.case import Case
 from tetherdyn.model.compile import SolverSettings, compile_solver
@@ -112,10 +113,13 @@ def prepare_lines(case: Case, time_step: float) -> PreparedLines:
     Raises
     ------
     InputError
-        A line end the lines cannot drive alone (kind buoy).
+        No line, or a line end the lines cannot drive alone (kind buoy).
     ConvergenceError
         A line's statics did not converge (the message names the line).
     """
+    if not case.lines:
+        raise InputError("lines", "none", "at least one line, or a buoy section: the case is a "
+                         "sea alone, nothing to run (`tetherdyn waves` shows it)")
     m = Mooring.from_case(case, dt=time_step, on_failure="record")
     m.init(m.case_points())
     lines = case.lines
