@@ -115,3 +115,14 @@ def test_a_sea_alone_is_refused_by_name(tmp_path: Path, capsys) -> None:
                  "-o", str(out), *QUIET])
     assert code == 2 and not out.exists()
     assert "lines: 'none': at least one line, or a buoy section" in capsys.readouterr().err
+
+
+def test_the_fairlead_follows_the_ramped_sinusoid_of_the_case(catenary: Path) -> None:
+    # chain_catenary: x = -0 + R(t) 5 sin(2 pi t / 10), R = (1 - cos(pi t / 10)) / 2 (t < 10 s)
+    ds = open_result(catenary)
+    t = ds["shape_time"].values
+    x = ds["shape_position"].isel(leg=0, node=int(ds["leg_node_count"][0]) - 1,
+                                  component=0).values
+    ramp = 0.5 * (1.0 - np.cos(np.pi * t / 10.0))
+    # 1e-9 m: the end is put where the motion says, up to round-off
+    np.testing.assert_allclose(x, ramp * 5.0 * np.sin(2.0 * np.pi * t / 10.0), atol=1e-9)

@@ -10,11 +10,13 @@
 # coefficients (typical of studless chain on its nominal diameter), the mass per length (chosen
 # so that the submerged weight of a 0.09 m volume-equivalent diameter is the example's
 # 1000 N/m in 1025 kg/m^3 water with g = 9.81), the seabed stiffness and damping, and the
-# fairlead's surge motion (5 m, 10 s).
+# fairlead's surge motion (5 m, 10 s, ramped up over its first 10 s). `tetherdyn run
+# chain_catenary` runs the line alone (docs/outputs.md, "Lines without a buoy").
 name: chain_catenary
 description: >
   250 m chain (w = 1000 N/m, EA = 500 MN) from an anchor on the seabed at 100 m depth to a
-  fairlead 50 m below the surface and 220 m away, the fairlead surging 5 m at 10 s.
+  fairlead 50 m below the surface and 220 m away, the fairlead surging 5 m at 10 s after a
+  10 s ramp.
 units: SI
 
 environment:
@@ -51,6 +53,7 @@ lines:
       amplitude: [5, 0, 0]             # m (ASSUMED)
       period: 10 s                     # (ASSUMED)
       phase: 0
+      ramp: 10 s                       # amplitude ramped up from rest over 10 s (ASSUMED)
 
 solver:
   time_step: 0.1 s             # ASSUMED

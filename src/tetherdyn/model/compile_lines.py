@@ -286,7 +286,8 @@ def compile_end(spec: Any, case: Case, field: str) -> End:
         if isinstance(spec, AnchorEnd | FixedEndSpec):
             return FixedEnd(spec.position)
         if isinstance(spec, SinusoidalEnd):
-            return SinusoidalMotion(spec.center, spec.amplitude, spec.period, phase=spec.phase)
+            return SinusoidalMotion(spec.center, spec.amplitude, spec.period, phase=spec.phase,
+                                    ramp=spec.ramp)
         if isinstance(spec, TabulatedEnd):
             t, pos = spec.arrays()
             return TabulatedMotion(t, pos)

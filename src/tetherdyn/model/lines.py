@@ -198,7 +198,9 @@ class FixedEnd(Spec):
 
 
 class SinusoidalEnd(Spec):
-    """Prescribed harmonic motion center + amplitude * sin(2 pi t / period + phase)."""
+    """Prescribed harmonic motion center + R(t) amplitude sin(2 pi t / period + phase), with
+    the start ramp R = (1 - cos(pi t / ramp)) / 2 for t < ramp, else 1
+    (:class:`tetherdyn.cable.SinusoidalMotion`)."""
 
     kind: Literal["sinusoidal"]
     center: Point3 = Field(description="Mean position (x, y, z).")
@@ -206,7 +208,12 @@ class SinusoidalEnd(Spec):
     period: Positive[Time] = Field(description="Period of the motion.")
     phase: TurnAngle = Field(
         0.0, description="Phase (bare number: degrees); at t = 0 the end is at "
-                         "center + amplitude sin(phase), which statics uses.")
+                         "center + amplitude sin(phase) without a ramp (at center with one), "
+                         "which statics uses.")
+    ramp: Time = Field(
+        0.0, ge=0.0, description="Duration of the half-cosine start ramp of the amplitude; 0: "
+                                 "none (the motion starts at full speed). With phase 0 a ramp "
+                                 "starts the end from rest, without a jerk.")
 
 
 class TabulatedEnd(Spec):
