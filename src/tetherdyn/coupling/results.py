@@ -10,8 +10,8 @@ from numpy.typing import NDArray
 
 from tetherdyn.enums import Event, StepStatus, event_name
 
-__all__ = ["CHUNK_KEYS", "CORRECTOR_KIND", "EVENT_NAMES", "UNCONVERGED_KINDS", "CoupledEvent",
-           "CoupledRun", "add_shapes", "next_block_size", "run_message"]
+__all__ = ["CHUNK_KEYS", "CORRECTOR_KIND", "EVENT_NAMES", "RETRIED_KIND", "UNCONVERGED_KINDS",
+           "CoupledEvent", "CoupledRun", "add_shapes", "next_block_size", "run_message"]
 
 #: Event kind codes of the kernels -> names (generated from :class:`tetherdyn.enums.Event`).
 EVENT_NAMES = {int(kind): event_name(kind) for kind in Event}
@@ -24,6 +24,8 @@ _LINE_RESTART = event_name(Event.LINE_QUASI_STATIC_RESTART)
 UNCONVERGED_KINDS = (event_name(Event.COUPLING_NOT_CONVERGED), *_LINE_FAILED, _LINE_RESTART)
 #: The buoy's predictor-corrector at its pass limit in a sub-step (not in ``n_unconverged``).
 CORRECTOR_KIND = event_name(Event.BUOY_CORRECTOR_NOT_CONVERGED)
+#: A small-angle step retried from a fresh Jacobian (counted in ``n_retried``).
+RETRIED_KIND = event_name(Event.COUPLING_STEP_RETRIED)
 #: One-line text of each run status.
 _STATUS_TEXT = {StepStatus.OK: "completed", StepStatus.NON_FINITE: "non-finite buoy state",
                 StepStatus.SINGULAR: "singular mass matrix",

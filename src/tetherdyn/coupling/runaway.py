@@ -33,7 +33,8 @@ equilibrium, the bound is a small speed: motion beyond it is energy that grew wi
 
 The check runs on every block of output rows (:func:`first_runaway`); the run ends at the
 first row beyond the bound, which is kept with the rows before it, and the rows the block
-computed after it are dropped (loop status runaway; an event ``buoy_speed_runaway`` or
+computed after it are dropped, with their events and their steps in the run's counts of
+unconverged and retried steps (loop status runaway; an event ``buoy_speed_runaway`` or
 ``buoy_spin_runaway`` with that row's time and value).
 
 The linear-wave bound is the particle speed at the still-water level; with ``extrapolation``

@@ -51,10 +51,20 @@ from tetherdyn.coupling.checkpoint import (
 )
 from tetherdyn.coupling.event_tally import EventTally, event_capacity
 from tetherdyn.coupling.leg_list import leg_list
-from tetherdyn.coupling.records import K_NEV, K_STATUS, K_STEP, EventArrays, ShapeRows
+from tetherdyn.coupling.records import (
+    K_NBAD,
+    K_NEV,
+    K_NRETRY,
+    K_STATUS,
+    K_STEP,
+    EventArrays,
+    ShapeRows,
+)
 from tetherdyn.coupling.results import (
     CHUNK_KEYS,
     EVENT_NAMES,
+    RETRIED_KIND,
+    UNCONVERGED_KINDS,
     CoupledEvent,
     CoupledRun,
     add_shapes,
@@ -314,7 +324,9 @@ def run_blocks(step: BlockStep, loop: BlockLoop,
     The first block of a run from t = 0 also writes the initial state (one more row); a
     restarted run continues from its step ``counters[K_STEP]``. The run stops early when the
     kernel's status (``counters[K_STATUS]``) is not OK, or after a block whose motion is a
-    runaway (``loop.runaway``: the status becomes runaway, with its event). Each block logs its
+    runaway (``loop.runaway``: the status becomes runaway, with its event; the block's rows
+    after the runaway row are dropped, and so are their steps from the counts of unconverged
+    and retried steps, ``counters[K_NBAD]`` and ``counters[K_NRETRY]``). Each block logs its
     events into a fresh :class:`EventLog` it cannot overflow, with ``counters[K_NEV]`` reset
     first; they go to the block's chunk and to ``loop.tally``.
     """
@@ -337,7 +349,9 @@ def run_blocks(step: BlockStep, loop: BlockLoop,
             stop = _runaway_event(loop.runaway, chunk)
             if stop is not None:
                 # the run ends at the first runaway row: what follows is not the physics
-                nrow, nsrow, new_events = _cut_at(chunk, stop, shapes, nsrow, new_events)
+                nrow, nsrow, kept = _cut_at(chunk, stop, shapes, nsrow, new_events)
+                _uncount_dropped(counters, new_events, stop.time)
+                new_events = kept
                 counters[K_STATUS] = StepStatus.RUNAWAY
                 counters[K_STEP] = done + nrow - (1 if done == 0 else 0)
                 n_logged = len(new_events)
@@ -376,6 +390,23 @@ def _cut_at(chunk: dict, stop: CoupledEvent, shapes: ShapeRows, n_shapes: int,
         chunk[key] = chunk[key][:nrow]
     kept_shapes = int(np.searchsorted(shapes.time[:n_shapes], stop.time, side="right"))
     return nrow, kept_shapes, [e for e in events if e.time <= stop.time] + [stop]
+
+
+def _uncount_dropped(counters: NDArray[np.int64], events: list[CoupledEvent],
+                     t_stop: float) -> None:
+    """Take the steps after ``t_stop`` [s], cut from a block at its runaway row, out of the
+    kernel's running counts, so that the run's counts cover only the rows it keeps (those
+    of its chunks and its file).
+
+    The kernel counted every step of the block: ``counters[K_NBAD]`` once per step accepted
+    without convergence, which logs at least one event of :data:`~tetherdyn.coupling.results.
+    UNCONVERGED_KINDS` at its time, and ``counters[K_NRETRY]`` once per retried step, which
+    logs one ``coupling_step_retried``. ``events`` are the block's events before the cut (a
+    block's log holds them all, :func:`~tetherdyn.coupling.event_tally.event_capacity`).
+    """
+    dropped = [e for e in events if e.time > t_stop]
+    counters[K_NBAD] -= len({e.time for e in dropped if e.kind in UNCONVERGED_KINDS})
+    counters[K_NRETRY] -= sum(1 for e in dropped if e.kind == RETRIED_KIND)
 
 
 def summary_message(status: int, done: int, dt: float, n_bad: int, tally: EventTally,

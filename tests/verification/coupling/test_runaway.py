@@ -6,7 +6,9 @@ omega^2 = g k tanh(kh)), Fenton's FOURIER output for the stream-function wave (v
 5.3), and energy conservation of an undamped free decay (its speed cannot grow).
 """
 
+import json
 import math
+from collections import Counter
 
 import numpy as np
 import pytest
@@ -14,10 +16,14 @@ from scipy.optimize import brentq
 from tests._peers.coupling_cases import submerged_sphere
 
 from tetherdyn.buoy.rigid_body import I_R, I_V, I_W
-from tetherdyn.coupling import CoupledOptions, simulate_coupled
+from tetherdyn.coupling import CoupledOptions, run_coupled, simulate_coupled
+from tetherdyn.coupling.results import UNCONVERGED_KINDS
 from tetherdyn.coupling.runaway import MARGIN, fluid_speed_scale, runaway_bounds
 from tetherdyn.enums import StepStatus
 from tetherdyn.errors import InputError
+from tetherdyn.io.health import run_health
+from tetherdyn.io.netcdf import ResultWriter, open_result
+from tetherdyn.model.system import result_layout
 from tetherdyn.statics import solve_equilibrium
 from tetherdyn.waves import AiryWave, StreamFunctionWave, make_environment
 
@@ -94,6 +100,35 @@ def test_energy_growth_with_no_input_stops_the_run(offset_sphere):
     # step (dt 0.2 s) a factor 10 in speed takes ln 10 / ln 1.03 = 78 steps, 15.6 s, so a stop
     # before 8 s would be a false alarm on the decay's first oscillations
     assert para.time[-1] > 8.0 and speed.max() > 10.0 * lin_speed
+
+
+def test_counts_of_a_runaway_run_are_those_of_its_file(offset_sphere, tmp_path):
+    # One buoy-line iteration per step: every step is accepted unconverged, with a
+    # coupling_not_converged event. The runaway cuts its block after the runaway row, so the
+    # run's unconverged count and event counts must be those of the rows the file keeps, not
+    # of the block's steps after the cut (which the kernel also counted).
+    s, y0 = offset_sphere
+    options = CoupledOptions(substeps=20, shape_interval=8.0, force_interpolation="parabolic",
+                             coupling_max_iter=1)
+    path = tmp_path / "runaway.nc"
+    writer = ResultWriter(path, result_layout(s))
+    summary = run_coupled(s, 0.2, 60.0, options, initial=y0, on_chunk=writer.append)
+    health = run_health(summary)
+    writer.close("complete_unconverged", {"n_unconverged": health.n_unconverged})
+    assert summary.status == StepStatus.RUNAWAY
+    ds = open_result(path)
+    kinds = [str(k) for k in ds["event_kind"].values]
+    file_counts = Counter(kinds)
+    failed_at = {float(t) for t, k in zip(ds["event_time"].values, kinds, strict=True)
+                 if k in UNCONVERGED_KINDS}
+    # the cut is inside a block, after the run's first blocks (steps to drop exist)
+    assert ds.sizes["time"] - 1 == summary.n_steps and summary.n_steps > 100
+    assert ds["event_time"].values.max() == pytest.approx(float(ds["time"][-1]), abs=1e-9)
+    assert health.n_unconverged == len(failed_at) == summary.n_unconverged
+    assert ds.attrs["n_unconverged"] == len(failed_at)
+    assert dict(summary.event_counts) == dict(file_counts)
+    assert json.loads(ds.attrs["event_counts"]) == dict(file_counts)
+    assert file_counts["coupling_not_converged"] == len(failed_at)
 
 
 def test_no_check_runs_to_the_end(offset_sphere):
