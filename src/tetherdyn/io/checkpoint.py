@@ -88,7 +88,9 @@ class CheckpointSlots:
     Parameters
     ----------
     nc : netCDF4.Dataset
-        The file, open for writing.
+        The file, open for writing. The slots make netCDF4 calls of their own: they are used
+        inside the writer's methods, which hold the lock of every netCDF4 call
+        (:mod:`tetherdyn.io.netcdf_lock`).
     committed : int
         The slot committed so far (-1: none); a resumed file passes the slot it resumes
         from, committed again at the next commit.
@@ -175,7 +177,8 @@ class SavedCheckpoint:
 
 def read_checkpoint(nc: Any) -> SavedCheckpoint | None:
     """The checkpoint of an open result file whose records are all committed (see the module
-    notes), or ``None`` if the file has none."""
+    notes), or ``None`` if the file has none. Called with the lock of every netCDF4 call
+    held (the file opened by :func:`tetherdyn.io.stored_case.open_netcdf`)."""
     if GROUP not in nc.groups:
         return None
     g = nc.groups[GROUP]

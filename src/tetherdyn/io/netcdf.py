@@ -18,6 +18,10 @@ in the group ``checkpoint`` in the same two flushes (:mod:`tetherdyn.io.checkpoi
 status is still ``"running"`` comes from a run that did not end: it is reported with a warning
 and ``ds.attrs["status"] == "interrupted"``.
 
+Every netCDF4 call of the writer holds xarray's lock (:mod:`tetherdyn.io.netcdf_lock`), which
+is free between its calls: a run can write its file while other threads of the process read
+or write files through xarray.
+
 The writer adds no wall-clock time of its own: the same chunks and attributes give a
 byte-identical file (a run's attributes carry the date of its ``history`` line:
 :mod:`tetherdyn.io.provenance`).
@@ -36,6 +40,7 @@ from typing import Any
 import numpy as np
 
 from tetherdyn.io.checkpoint import CheckpointSlots, SavedCheckpoint
+from tetherdyn.io.netcdf_lock import locked, netcdf_file
 from tetherdyn.model.result import (
     COMPLETE,
     EVENT_COUNTS,
@@ -103,6 +108,7 @@ class ResultWriter:
     ...     simulate_coupled(system, dt, duration, on_chunk=w.append)
     """
 
+    @locked
     def __init__(self, path: str | Path, layout: ResultLayout,
                  attrs: Mapping[str, Any] | None = None, *, sync_interval: float = 0.0,
                  overwrite: bool = True) -> None:
@@ -133,6 +139,7 @@ class ResultWriter:
         self._sync(force=True)
 
     @classmethod
+    @locked
     def reopen(cls, path: str | Path, checkpoint: SavedCheckpoint) -> ResultWriter:
         """Open a result file to continue it from ``checkpoint`` (read by
         :func:`tetherdyn.io.checkpoint.read_checkpoint`): the records past the checkpoint's are
@@ -231,6 +238,7 @@ class ResultWriter:
 
     # -- public --------------------------------------------------------------------------
 
+    @locked
     def append_history(self, line: str) -> None:
         """Add ``line`` to the global attribute ``history`` (CF 2.6.2: a line per program that
         wrote the file, oldest first)."""
@@ -243,6 +251,7 @@ class ResultWriter:
         """Time records written so far."""
         return self._counts["time"]
 
+    @locked
     def append(self, chunk: Mapping[str, Any]) -> None:
         """Write one chunk of the coupled loop (keys of :data:`tetherdyn.model.result.CHUNK_KEYS`).
 
@@ -266,6 +275,7 @@ class ResultWriter:
             self._slots.write(checkpoint, {key: self._counts[dim] for dim, key in COUNTS.items()})
         self._sync()
 
+    @locked
     def close(self, status: str = COMPLETE, attrs: Mapping[str, Any] | None = None) -> None:
         """Set the final ``status`` (one of :data:`STATUSES` but ``running``) and the global
         attributes ``attrs`` (e.g. ``n_unconverged``), and close the file."""
@@ -384,9 +394,7 @@ def _load_live_copy(p: Path) -> Any:
 
 def update_attributes(path: str | Path, attrs: Mapping[str, Any]) -> None:
     """Set global attributes of a closed result file (a summary computed after its run)."""
-    import netCDF4
-
-    with netCDF4.Dataset(Path(path), "a") as nc:
+    with netcdf_file(path, "a") as nc:
         for key, value in attrs.items():
             nc.setncattr(key, value)
 

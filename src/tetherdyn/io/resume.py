@@ -32,6 +32,7 @@ import numpy as np
 from tetherdyn.io.case import load_case
 from tetherdyn.io.checkpoint import SavedCheckpoint, read_checkpoint
 from tetherdyn.io.errors import CaseError
+from tetherdyn.io.netcdf_lock import netcdf_file
 from tetherdyn.io.runner import CaseRun, _release, _run_locked, plan_time
 from tetherdyn.io.stored_case import case_from_text, case_text, open_netcdf
 from tetherdyn.model.case import Case
@@ -81,8 +82,7 @@ def inspect_result(path: str | Path) -> ResultInfo:
     if not p.is_file():
         what = "a directory, not a result file" if p.is_dir() else "file not found"
         raise CaseError([f"{p}: {what}"])
-    nc = open_netcdf(p)
-    try:
+    with open_netcdf(p) as nc:
         attrs = {k: nc.getncattr(k) for k in nc.ncattrs()}
         missing = [k for k in REQUIRED if k not in attrs]
         if missing:
@@ -92,8 +92,6 @@ def inspect_result(path: str | Path) -> ResultInfo:
             checkpoint = read_checkpoint(nc)
         except (KeyError, ValueError, TypeError, OSError) as exc:
             raise CaseError([f"{p}: its checkpoint cannot be read ({exc})"]) from None
-    finally:
-        nc.close()
     return ResultInfo(p, attrs, str(attrs["status"]), checkpoint)
 
 
@@ -159,8 +157,6 @@ class ResumePoint:
     def restart(self, keep: int) -> Any:
         """The :class:`tetherdyn.coupling.checkpoint.Restart` of the file: its checkpoint and
         the first and the last ``keep`` of the events before it."""
-        import netCDF4
-
         from tetherdyn.coupling.checkpoint import KernelCheckpoint, Restart
         from tetherdyn.coupling.results import CoupledEvent
         from tetherdyn.model.result import layout_from_json
@@ -171,7 +167,7 @@ class ResumePoint:
                else [*range(keep), *range(n - keep, n)])
         events: list[CoupledEvent] = []
         if idx:
-            with netCDF4.Dataset(self.info.path, "r") as nc:
+            with netcdf_file(self.info.path, "r") as nc:
                 legs = list(layout_from_json(str(nc.getncattr("layout"))).legs)
                 col = {k: nc.variables[f"event_{k}"][:n]
                        for k in ("time", "leg", "kind", "value", "message")}

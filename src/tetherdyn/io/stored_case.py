@@ -23,10 +23,13 @@ from __future__ import annotations
 
 import json
 import re
+from collections.abc import Iterator
+from contextlib import ExitStack, contextmanager
 from pathlib import Path
 from typing import Any
 
 from tetherdyn.io.errors import CaseError
+from tetherdyn.io.netcdf_lock import netcdf_file
 from tetherdyn.model.case import Case
 
 __all__ = ["case_from_text", "case_text", "is_result_file", "load_result_case",
@@ -124,24 +127,23 @@ def case_from_text(text: str, base_dir: str | Path | None = None,
     return c
 
 
-def open_netcdf(path: Path) -> Any:
-    """``path`` opened for reading with netCDF4; a :class:`CaseError` naming it if it is not a
-    NetCDF file."""
-    import netCDF4
-
-    try:
-        return netCDF4.Dataset(path, "r")
-    except OSError as exc:
-        raise CaseError([f"{path}: not a tetherdyn result file (not a NetCDF file: "
-                         f"{exc.strerror or exc})"]) from None
+@contextmanager
+def open_netcdf(path: Path) -> Iterator[Any]:
+    """``path`` open for reading with netCDF4 in the ``with`` block, which holds the lock of
+    every netCDF4 call (:func:`tetherdyn.io.netcdf_lock.netcdf_file`); a :class:`CaseError`
+    naming it if it is not a NetCDF file."""
+    with ExitStack() as stack:
+        try:
+            nc = stack.enter_context(netcdf_file(path, "r"))
+        except OSError as exc:
+            raise CaseError([f"{path}: not a tetherdyn result file (not a NetCDF file: "
+                             f"{exc.strerror or exc})"]) from None
+        yield nc
 
 
 def _attributes(path: Path) -> dict[str, Any]:
-    nc = open_netcdf(path)
-    try:
+    with open_netcdf(path) as nc:
         return {k: nc.getncattr(k) for k in nc.ncattrs()}
-    finally:
-        nc.close()
 
 
 def load_result_case(path: str | Path) -> Case:

@@ -34,6 +34,7 @@ from typing import Any
 
 import numpy as np
 
+from tetherdyn.io.netcdf_lock import locked
 from tetherdyn.studies.design import TABLE_DIM
 from tetherdyn.studies.plan import StudyPlan
 
@@ -97,6 +98,7 @@ class SweepWriter:
         Start of the summary statistics' window [s] (default: the whole run).
     """
 
+    @locked
     def __init__(self, path: str | Path, plan: StudyPlan,
                  statistics_start: float | None = None) -> None:
         import netCDF4
@@ -252,12 +254,22 @@ class SweepWriter:
             file: str = "") -> str:
         """Write one case: its result ``ds`` (``None``: it has none) and how it ended.
 
+        ``ds`` is read into memory first (a no-op for :func:`tetherdyn.io.netcdf.open_result`'s
+        Datasets): a file behind it is read by xarray under its own lock, which the writing
+        then holds (:mod:`tetherdyn.io.netcdf_lock`).
+
         Returns
         -------
         str
             The status recorded: ``status``, or ``failed`` when the result does not fit the
             sweep's shared coordinates (the reason is then the case's message).
         """
+        return self._add(index, None if ds is None else ds.load(), status, message, n_steps,
+                         file)
+
+    @locked
+    def _add(self, index: Sequence[int], ds: Any, status: str, message: str, n_steps: int,
+             file: str) -> str:
         idx = tuple(int(i) for i in index)
         if ds is not None:
             problem = self._shared_problem(ds)
@@ -282,6 +294,7 @@ class SweepWriter:
         nc.sync()
         return status
 
+    @locked
     def close(self, status: str, attrs: dict[str, Any] | None = None) -> None:
         """Set the sweep's ``status`` and counts, and close the file."""
         if self._nc is None:

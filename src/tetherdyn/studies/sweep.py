@@ -31,6 +31,7 @@ from pathlib import Path
 from typing import Any
 
 from tetherdyn.io.errors import CaseError
+from tetherdyn.io.netcdf_lock import netcdf_file
 from tetherdyn.studies.design import Design, Factor, parse_vary, read_table
 from tetherdyn.studies.keys import parse_key
 from tetherdyn.studies.plan import StudyPlan, base_case, case_data, plan_study
@@ -78,12 +79,10 @@ def _factors(vary: Iterable[str | Factor] | Mapping[str, Sequence[Any]],
 def _stored(path: Path) -> dict[str, Any] | None:
     """How the run of a result file ended (``status``, ``message``, ``n_steps``), ``None`` if
     there is no such file or it cannot be read."""
-    import netCDF4
-
     if not path.is_file():
         return None
     try:
-        with netCDF4.Dataset(path, "r") as nc:
+        with netcdf_file(path, "r") as nc:
             attrs = {k: nc.getncattr(k) for k in nc.ncattrs()}
     except (OSError, RuntimeError):
         return None
@@ -95,8 +94,6 @@ def _stored(path: Path) -> dict[str, Any] | None:
 def _check_output(out: Path, plan: StudyPlan, overwrite: bool) -> None:
     """A :class:`CaseError` if ``out`` may not be written: it is the case file, a folder, or
     an existing file that is not a sweep file (without ``overwrite``)."""
-    import netCDF4
-
     from tetherdyn.io.outputs import check_output, prepare_folder
 
     check_output(out, option="-o", overwrite=True, hint="--force",
@@ -107,7 +104,7 @@ def _check_output(out: Path, plan: StudyPlan, overwrite: bool) -> None:
         raise CaseError([f"-o: {out}: {folder} (the cases' files) is not a folder"])
     if out.exists() and not overwrite:
         try:
-            with netCDF4.Dataset(out, "r") as nc:
+            with netcdf_file(out, "r") as nc:
                 title = str(getattr(nc, "title", ""))
         except (OSError, RuntimeError):
             title = ""
