@@ -13,6 +13,12 @@ arguments' plain types first (falling back to the literal ones only where typing
 so each kernel is compiled once per argument layout. Branches on such a flag are then taken
 at run time, which costs nothing measurable against the work inside them.
 
+**Optimization level 1.** The kernels compile at LLVM level :data:`KERNEL_OPT` (Numba's
+default is 3) unless the environment sets ``NUMBA_OPT``: a fifth to a quarter less compile
+time, and the same machine results and speed on the package's scalar kernels (measured:
+benchmarks/README.md, "First run"). The level is set only while a tetherdyn kernel compiles;
+other Numba code in the process keeps its own.
+
 Set the documented environment variable ``NUMBA_DISABLE_JIT=1`` to run every kernel as plain
 Python (used in CI for coverage and to check that the kernels are valid Python).
 
@@ -26,9 +32,10 @@ live in that directory instead (give each checkout its own directory).
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import os
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any, TypeVar, cast
 
@@ -41,9 +48,37 @@ F = TypeVar("F", bound=Callable[..., Any])
 _CPUDispatcher: Any = resolve_dispatcher_from_str("cpu")
 
 
+#: LLVM optimization level of the IR passes that compile the kernels (``NUMBA_OPT``'s levels;
+#: Numba's default is 3), unless the environment sets ``NUMBA_OPT``. On the sphere case's
+#: coupled run and the catenary's line run, level 1 gives bit-for-bit the results and the
+#: run time of level 3 (the kernels are scalar loops: nothing for the vectorizers) and a
+#: quarter less compile time (benchmarks/README.md, "First run").
+KERNEL_OPT = 1
+
+
+@contextlib.contextmanager
+def _optimization_level(level: int) -> Iterator[None]:
+    """Numba's ``config.OPT`` set to ``level`` while a kernel (with its callees) compiles."""
+    saved = numba.config.OPT  # type: ignore[attr-defined]
+    numba.config.OPT = type(saved)(level)  # type: ignore[attr-defined]
+    try:
+        yield
+    finally:
+        numba.config.OPT = saved  # type: ignore[attr-defined]
+
+
 class KernelDispatcher(_CPUDispatcher):
     """Numba's CPU dispatcher, typing calls from compiled code with unliteral argument types
-    (see the module docstring)."""
+    and compiling at :data:`KERNEL_OPT` (see the module docstring)."""
+
+    def compile(self, sig: Any) -> Any:
+        # the NUMBA_ variables as the compiler reads them (it reloads them only when one changed,
+        # which would undo a level set before)
+        numba.core.config.reload_config()
+        if "NUMBA_OPT" in os.environ:
+            return super().compile(sig)
+        with _optimization_level(KERNEL_OPT):
+            return super().compile(sig)
 
     def get_call_template(self, args: Any, kws: Any) -> Any:
         plain = tuple(types.unliteral(a) for a in args)

@@ -55,3 +55,30 @@ def test_constants_do_not_multiply_compilations(tmp_path, monkeypatch) -> None:
     assert len(mod.middle.signatures) == 1
     assert len(mod.inner.signatures) == 1
     assert str(mod.inner.signatures[0]) == "(float64, bool, int64)"
+
+
+def test_kernels_compile_at_the_kernel_level_unless_numba_opt_is_set(tmp_path,
+                                                                     monkeypatch) -> None:
+    # KernelDispatcher compiles at KERNEL_OPT (a quarter less compile time, the same machine
+    # results on the package's kernels: benchmarks/README.md) and gives Numba's own level
+    # back afterwards; a user's NUMBA_OPT is left alone
+    from tetherdyn import _jit
+
+    seen: list[int] = []
+    base = _jit._CPUDispatcher.compile
+
+    def spy(self, sig):
+        seen.append(int(numba.config.OPT))
+        return base(self, sig)
+
+    monkeypatch.setattr(_jit._CPUDispatcher, "compile", spy)
+    monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path / "cache"))
+    before = int(numba.config.OPT)
+    monkeypatch.delenv("NUMBA_OPT", raising=False)
+    assert _load(tmp_path).outer(1.0) == 5.0
+    assert seen and set(seen) == {_jit.KERNEL_OPT}
+    assert int(numba.config.OPT) == before
+    seen.clear()
+    monkeypatch.setenv("NUMBA_OPT", "2")
+    assert _load(tmp_path).outer(2.0) == 8.0  # (2 + 1) + (2 - 2) + (2 + 3)
+    assert seen and set(seen) == {2}

@@ -40,23 +40,22 @@ class Kernel:
 
 
 #: Formulation (``solver.formulation``; ``lines`` for a case without a buoy) -> the kernels a
-#: run compiles, in call order:
-#: the line shooting of the initial statics (with the kernels it calls), then the coupled time
-#: loop. Compile times in CPU minutes (Numba compiles on one core, so about the wall time of
-#: an idle machine), measured on ``osu_sphere_test5`` with an empty ``NUMBA_CACHE_DIR``: the
-#: statics as ``prepare_run`` (72 CPU s, 3 warm), the whole ``tetherdyn run osu_sphere_test5
-#: --duration "1.98 s"`` (large angle 158 CPU s; with ``solver.formulation: small_angle``
-#: 185 CPU s; 8 warm), the loops being the difference.
+#: run compiles, in call order: the line shooting of the initial statics (with the kernels it
+#: calls), then the time loop. Compile times in CPU minutes (Numba compiles on one core, so
+#: about the wall time of an idle machine), measured with an empty ``NUMBA_CACHE_DIR`` at
+#: :data:`tetherdyn._jit.KERNEL_OPT` (benchmarks/README.md, "First run"): the statics as
+#: ``prepare_run`` of ``osu_sphere_test5`` (52 CPU s), the whole ``tetherdyn run
+#: osu_sphere_test5 --duration "1.98 s"`` (large angle 126 CPU s; with ``solver.formulation:
+#: small_angle`` 141 CPU s) and ``tetherdyn run chain_catenary --duration "1 s"`` (lines,
+#: 70 CPU s), the loops being the differences.
 KERNELS: dict[str, tuple[Kernel, ...]] = {
-    "large_angle": (Kernel("tetherdyn.cable.shooting", "solve_bvp", 1.15),
-                    Kernel("tetherdyn.coupling.kernel", "run_block", 1.35)),
-    "small_angle": (Kernel("tetherdyn.cable.shooting", "solve_bvp", 1.15),
+    "large_angle": (Kernel("tetherdyn.cable.shooting", "solve_bvp", 0.86),
+                    Kernel("tetherdyn.coupling.kernel", "run_block", 1.25)),
+    "small_angle": (Kernel("tetherdyn.cable.shooting", "solve_bvp", 0.86),
                     Kernel("tetherdyn.coupling.small_angle_kernel", "run_block_small_angle",
-                           1.8)),
-    # lines without a buoy (the Mooring's line step): ``tetherdyn run chain_catenary
-    # --duration "1 s"`` with an empty cache took 92 CPU s, the statics' solve_bvp included
-    "lines": (Kernel("tetherdyn.cable.shooting", "solve_bvp", 1.15),
-              Kernel("tetherdyn.cable.step", "line_step", 0.4)),
+                           1.5)),
+    "lines": (Kernel("tetherdyn.cable.shooting", "solve_bvp", 0.86),
+              Kernel("tetherdyn.cable.step", "line_step", 0.3)),
 }
 
 
