@@ -1,8 +1,10 @@
 """Cable solver benchmark: tetherdyn's direct integration side by side with MoorDyn v2.
 
-Run ``python benchmarks/bench_cable.py [--quick] [--jump-start]``. Three cases (see
-``tests/_peers/cable_peers.py``): a chain with most of its length on the seabed, a taut
-stiff synthetic line, and a three-leg chain mooring whose fairleads surge together.
+Run ``python benchmarks/bench_cable.py [--quick] [--jump-start] [--cases ...]``. The cases (see
+``tests/_peers/cable_peers.py``): a chain with most of its length on a soft seabed, a taut
+stiff synthetic line, a three-leg chain mooring whose fairleads surge together, and the chain
+catenary in 100 m of water alone and as a three-leg mooring, on MoorDyn's default seabed and
+on one 100 times softer (``*_soft``).
 
 **Start.** The fairleads start from rest at their mean position with a half-cosine ramp over the
 first period (``cable_peers.smooth_start``: position, velocity and acceleration continuous).
@@ -58,6 +60,7 @@ from tests._peers.cable_peers import (
     smooth_start,
     taut_case,
     three_leg_case,
+    three_leg_catenary_case,
 )
 
 HERE = Path(__file__).resolve().parent
@@ -287,6 +290,10 @@ def main(argv: list[str] | None = None) -> int:
                               (6, 0.8, nm), (11, 0.8, nm), (6, 0.8, bd), (11, 0.8, bd),
                               (6, 0.5, bd), (6, 0.6, bd), (6, 0.6, nm)],
                  [(41, 0.025, nm), (41, 0.05, nm)]),
+        "three_leg_catenary": (three_leg_catenary_case(), cat_md,
+                               (320 if not quick else 160, 0.2), cat_td, cat_ref),
+        "three_leg_catenary_soft": (three_leg_catenary_case(3e4, 3e3), cat_md,
+                                    (320 if not quick else 160, 0.2), cat_td, cat_ref),
         "three_leg": (start(three_leg_case()), chain_md[:5], (160, 0.2),
                       chain_td[:5] + [(21, 0.4, bd), (21, 0.2, bd), (41, 0.2, bd),
                                       (41, 0.1, bd), (21, 0.5, bd), (21, 0.6, bd)],

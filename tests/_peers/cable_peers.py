@@ -472,3 +472,18 @@ def catenary_case(kbot: float = 3.0e6, cbot: float = 3.0e5, contact: str = "noda
                 period=10.0, phase=0.0, depth=100.0, kbot=kbot, cbot=cbot, name="catenary",
                 ramp=10.0, contact=contact)
 
+
+def three_leg_catenary_case(kbot: float = 3.0e6, cbot: float = 3.0e5) -> Case:
+    """Three legs of :func:`catenary_case` 120 deg apart (anchors 220 m out in 100 m of water,
+    fairleads at the surface on a 10 m radius), about 71 m of each on the seabed (MoorDyn's
+    default constants unless given), the fairleads surging together 5 m at 10 s after a 10 s
+    half-cosine ramp: one leg pulled, two at +-120 deg."""
+    anchors, centers = [], []
+    for k in range(3):
+        a = 2 * math.pi * k / 3
+        ca, sa = math.cos(a), math.sin(a)
+        anchors.append([220.0 * ca, 220.0 * sa, -100.0])
+        centers.append([10.0 * ca, 10.0 * sa, 0.0])
+    return Case(CHAIN, anchors=np.array(anchors), centers=np.array(centers),
+                amplitude=np.array([5.0, 0.0, 0.0]), period=10.0, phase=0.0, depth=100.0,
+                kbot=kbot, cbot=cbot, name="three_leg_catenary", ramp=10.0, contact="nodal")
