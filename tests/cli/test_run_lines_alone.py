@@ -90,6 +90,7 @@ def test_the_summary_lists_the_tensions_and_no_motions(catenary: Path, capsys) -
     assert code == 0
     text = capsys.readouterr().out
     assert "tensions, statistics" in text and "motions" not in text
+    assert "steps a line did not converge" in text and "coupling" not in text
     header = out.with_suffix(".csv").read_text().splitlines()[0]
     assert header.startswith("time (s),") and "tension[chain,terminal] (N)" in header
 

@@ -200,6 +200,22 @@ class _Progress:
         self.progress.update(self.task, completed=min(float(t[-1]), self.clock.duration))
 
 
+def _health_rows(h: Any, *, coupled: bool) -> list[tuple[str, str]]:
+    """The rows of the solver-health table; lines alone (not ``coupled``) have no coupling
+    iteration."""
+    rows = [("status", str(h.status)), ("steps", str(h.n_steps)),
+            ("steps without coupling convergence" if coupled else
+             "steps a line did not converge", str(h.n_not_converged)),
+            ("line steps retried or failed (events)", str(h.n_line_failures))]
+    if coupled:
+        rows.append(("max coupling iterations", str(h.max_coupling_iterations)))
+    rows.append(("max line iterations", str(h.max_line_iterations)))
+    if coupled:
+        rows.append(("max coupling error", f"{h.max_coupling_error:.3g}"))
+    rows.append(("events", str(h.n_events)))
+    return rows
+
+
 def print_summary(ds: Any, *, start: float | None = None) -> None:
     """Statistics of motions and tensions, and the solver's health, as tables (stdout)."""
     from rich.console import Console
@@ -224,14 +240,8 @@ def print_summary(ds: Any, *, start: float | None = None) -> None:
     tab = Table(title="solver health", title_justify="left", show_header=False)
     tab.add_column("")
     tab.add_column("", justify="right")
-    for k, v in (("status", h.status), ("steps", h.n_steps),
-                 ("steps without coupling convergence", h.n_not_converged),
-                 ("line steps retried or failed (events)", h.n_line_failures),
-                 ("max coupling iterations", h.max_coupling_iterations),
-                 ("max line iterations", h.max_line_iterations),
-                 ("max coupling error", f"{h.max_coupling_error:.3g}"),
-                 ("events", h.n_events)):
-        tab.add_row(k, str(v))
+    for k, v in _health_rows(h, coupled="coupling_iterations" in ds.data_vars):
+        tab.add_row(k, v)
     for kind, n in h.events_by_kind.items():
         tab.add_row(f"  {kind}", str(n))
     con.print(tab)
