@@ -18,7 +18,7 @@ import pytest
 
 import tetherdyn
 from tetherdyn.cli.main import main
-from tetherdyn.io.netcdf import open_result, update_attributes
+from tetherdyn.io.netcdf import InterruptedResultWarning, open_result, update_attributes
 
 QUIET = ["--no-progress"]
 #: Irvine's worked example B: horizontal and vertical fairlead tension [N].
@@ -45,7 +45,9 @@ def test_the_file_starts_from_the_closed_form_catenary(catenary: Path) -> None:
     assert not {"position", "quaternion", "surge", "heave"} & set(ds.data_vars)
     fair = ds["tension_vector"].sel(end="terminal").isel(time=0, leg=0).values
     # 5e-4: the seabed is an elastic foundation (1 mm deep under the chain's weight), not the
-    # closed form's rigid bed; docs/examples.md gives about 1e-4 for the difference
+    # closed form's rigid bed, and the touchdown falls within a substep of the run's own
+    # layout (the run's t = 0 is measured 2.0e-4 off in H; `tetherdyn statics`, which refines
+    # its touchdown, 7e-5)
     assert fair[0] == pytest.approx(IRVINE_H, rel=5e-4)
     assert fair[2] == pytest.approx(IRVINE_V, rel=5e-4)
     assert ds.sizes["time"] == 21 and float(ds["time"][-1]) == pytest.approx(2.0)
@@ -60,9 +62,16 @@ def test_the_file_holds_the_mooring_apis_numbers_bit_for_bit(catenary: Path) -> 
     m.close()
     np.testing.assert_array_equal(ds["time"].values, api.time)
     np.testing.assert_array_equal(ds["tension"].values, api.tension)
+    # the file's tension_vector is the internal tension T: +T(0) at the start, T(L) at the
+    # terminal end, where the API gives the forces on the ends, +T(0) and -T(L)
+    vec = ds["tension_vector"].values
+    np.testing.assert_array_equal(vec[:, :, 0], api.end_force[:, :, 0])
+    np.testing.assert_array_equal(vec[:, :, 1], -api.end_force[:, :, 1])
 
 
-def test_a_line_held_still_stays_in_its_static_equilibrium(tmp_path: Path) -> None:
+def test_lines_held_still_stay_in_their_static_equilibrium(tmp_path: Path) -> None:
+    # a coupled point at its case position, and a vessel the host would move at its initial
+    # pose: without a host both stay where the case puts them
     case = tmp_path / "still.yaml"
     case.write_text("""\
 units: SI
@@ -70,17 +79,27 @@ environment: {depth: 100, water_density: 1025, gravity: 9.81}
 line_types:
   chain: {diameter: 0.09, mass_per_length: 77.7, cdn: 1.2, cdt: 0.4, can: 1.0,
           law: {kind: elastic, ea: 3.84e8}}
+vessels:
+  ship: {initial_pose: [0, 5, 0, 0, 0, 0]}
 lines:
   - {name: leg, line_type: chain, length: 120, n_points: 11,
      start: {kind: anchor, position: [-100, 0, -50]},
      end: {kind: coupled, point: fairlead, position: [0, 0, 0]}}
+  - {name: hawser, line_type: chain, length: 120, n_points: 7,
+     start: {kind: anchor, position: [100, 0, -50]},
+     end: {kind: vessel, vessel: ship, position: [0, -5, 0]}}
 solver: {time_step: 0.5, duration: 10}
 """)
     out = tmp_path / "still.nc"
     assert main(["run", str(case), "-o", str(out), *QUIET, "--no-summary"]) == 0
-    t = open_result(out)["tension"].values  # (time, leg, end)
-    # 1e-6 of the tension: the line's Newton tolerance on a state that should not move
+    ds = open_result(out)
+    t = ds["tension"].values  # (time, leg, end)
+    # 1e-6 of the tension: a state that should not move, which it does by about 1e-11 (the
+    # Newton iteration starts each step at the solution)
     np.testing.assert_allclose(t, np.broadcast_to(t[0], t.shape), rtol=1e-6)
+    # the vessel's point at its initial pose: (0, -5, 0) + (0, 5, 0)
+    np.testing.assert_allclose(ds["shape_position"].isel(leg=1, node=6).values,
+                               np.zeros((ds.sizes["shape_time"], 3)), atol=1e-9)
 
 
 def test_the_summary_lists_the_tensions_and_no_motions(catenary: Path, capsys) -> None:
@@ -127,3 +146,47 @@ def test_the_fairlead_follows_the_ramped_sinusoid_of_the_case(catenary: Path) ->
     ramp = 0.5 * (1.0 - np.cos(np.pi * t / 10.0))
     # 1e-9 m: the end is put where the motion says, up to round-off
     np.testing.assert_allclose(x, ramp * 5.0 * np.sin(2.0 * np.pi * t / 10.0), atol=1e-9)
+
+
+def test_an_interrupted_lines_run_keeps_its_steps_and_says_run_again(tmp_path: Path,
+                                                                     capsys) -> None:
+    from tetherdyn.cli.run import _report
+
+    out = tmp_path / "cut.nc"
+    blocks = []
+
+    def stop_in_second_block(chunk: dict) -> None:
+        blocks.append(chunk["time"].size)
+        if len(blocks) == 1:
+            raise KeyboardInterrupt  # as Ctrl-C after the first block is written
+
+    result = tetherdyn.run("chain_catenary", duration="2 s", output=out,
+                           on_chunk=stop_in_second_block)
+    assert result.status == "interrupted"
+    with pytest.warns(InterruptedResultWarning):
+        assert result.n_steps == open_result(out).sizes["time"] == blocks[0]
+    assert _report(result, out, None, False, False) == 130
+    err = capsys.readouterr().err
+    assert "a run of lines without a buoy is run again, not resumed" in err
+    assert "--resume" not in err
+
+
+def test_a_stop_between_two_steps_keeps_every_step_done(tmp_path: Path, monkeypatch) -> None:
+    # Ctrl-C (or SIGTERM) in the middle of a block: the steps the block completed are written
+    calls = []
+    step = tetherdyn.Mooring.step
+
+    def interrupted_at_the_eighth(self, *args, **kwargs):
+        calls.append(1)
+        if len(calls) == 8:
+            raise KeyboardInterrupt
+        return step(self, *args, **kwargs)
+
+    monkeypatch.setattr(tetherdyn.Mooring, "step", interrupted_at_the_eighth)
+    out = tmp_path / "cut.nc"
+    result = tetherdyn.run("chain_catenary", duration="2 s", output=out)
+    assert result.status == "interrupted"
+    with pytest.warns(InterruptedResultWarning):
+        ds = open_result(out)
+    assert ds.sizes["time"] == 8  # t = 0 and the 7 steps taken
+    np.testing.assert_array_equal(ds["time"].values, 0.1 * np.arange(8))  # k dt, as the run

@@ -488,9 +488,12 @@ def _report(result: Any, out: Path, csv_out: Path | None, force: bool, summary: 
     if result.status == INTERRUPTED:
         t = float(ds["time"][-1]) if "time" in ds and ds.sizes.get("time", 0) else 0.0
         code = exit_code(result.stop_signal)
+        from tetherdyn.io.lines_run import is_lines_run
+
+        again = ("a run of lines without a buoy is run again, not resumed"
+                 if is_lines_run(ds.attrs) else f"continue with tetherdyn run --resume {out}")
         echo_err(f"{out}: interrupted by {signal_label(code - 128)}: the {result.n_steps} "
-                 f"steps up to t = {t:.6g} s are kept (status interrupted; continue with "
-                 f"tetherdyn run --resume {out})"
+                 f"steps up to t = {t:.6g} s are kept (status interrupted; {again})"
                  + ("; the CSV was not written" if csv_out is not None else ""))
         return code
     if csv_out is not None:

@@ -22,9 +22,10 @@ fallback, as in a coupled run (:mod:`tetherdyn.io.health`).
 
 from __future__ import annotations
 
+import json
 import time as _time
 from collections import Counter
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -38,16 +39,26 @@ from tetherdyn.coupling.scaffold import FIRST_BLOCK
 from tetherdyn.enums import LINE_STEP_OK, event_name
 from tetherdyn.errors import InputError
 from tetherdyn.io.mooring import Mooring
+from tetherdyn.io.signals import StopRequested
 from tetherdyn.model.case import Case
 from tetherdyn.model.compile import SolverSettings, compile_solver
 from tetherdyn.model.result import ResultLayout
 
-__all__ = ["LinesSummary", "PreparedLines", "prepare_lines", "run_lines"]
+__all__ = ["LinesSummary", "PreparedLines", "is_lines_run", "prepare_lines", "run_lines"]
 
 #: Target wall time of a block [s], as the coupled loops' default.
 BLOCK_SECONDS = float(CouplingOptions.block_seconds)
 #: Line statuses of a valid step (converged, damped or lumped), as an array.
 _STEP_OK = np.array(LINE_STEP_OK, dtype=np.int32)
+
+
+def is_lines_run(attrs: Mapping[str, Any]) -> bool:
+    """Whether a result file's global attributes are those of a run of lines without a buoy
+    (its ``settings`` say ``"run": "lines"``)."""
+    try:
+        return json.loads(str(attrs.get("settings", "{}"))).get("run") == "lines"
+    except (ValueError, AttributeError):
+        return False
 
 
 @dataclass(frozen=True)
@@ -203,39 +214,66 @@ def run_lines(prep: PreparedLines, duration: float, shape_interval: float,
               on_chunk: Callable[[dict[str, Any]], None]) -> LinesSummary:
     """Step the lines of ``prep`` from t = 0 to ``duration`` [s], handing every block of steps
     to ``on_chunk`` (t = 0, the statics, is the first row); a line shape snapshot every
-    ``shape_interval`` [s] (at least every step), t = 0 included."""
+    ``shape_interval`` [s] (at least every step, a whole number of steps), t = 0 included.
+    Coupled points stay at the case's positions and vessels the host would move at their
+    ``initial_pose``. A stop signal or Ctrl-C during a block hands over the steps it has
+    completed before it propagates."""
     m, layout, dt = prep.mooring, prep.layout, prep.time_step
     n_total = int(round(duration / dt))
     shape_every = max(1, int(round(shape_interval / dt)))
-    counts: Counter[str] = Counter()
-    n_bad = done = 0
-    r, still = m.case_points(), np.zeros((len(m.points), 3))
-    block, size = _Block(1 + min(FIRST_BLOCK, n_total), layout.n_legs), FIRST_BLOCK
+    run = _Stepping(m, np.zeros((len(m.points), 3)), m.state().body_pose)
+    block = _Block(1 + min(FIRST_BLOCK, n_total), layout.n_legs)
     block.record(m, 0.0)
     block.shapes.append((0.0, _shape_columns(m, layout)))
     first = True
     while True:
         started = _time.perf_counter()
-        for _ in range(block.time.size - block.rows):
-            seen = len(m.events)
-            m.step(r, still, m.time, dt)
-            done += 1
-            t = done * dt
-            st, its, res = m.line_outcomes()
-            k = block.rows
-            block.record(m, t)
-            block.status[k], block.iterations[k], block.residual[k] = st, its, res
-            events = _step_events(m, seen, t, st, res)
-            block.events.extend(events)
-            counts.update(e["kind"] for e in events)
-            n_bad += int(not np.all(np.isin(st, _STEP_OK)))
-            if done % shape_every == 0 or done == n_total:
-                block.shapes.append((t, _shape_columns(m, layout)))
+        try:
+            for _ in range(block.time.size - block.rows):
+                run.step(block, dt, layout, shape_every)
+        except (KeyboardInterrupt, StopRequested):
+            if block.rows:
+                on_chunk(block.chunk(layout, first))
+            raise
+        elapsed = _time.perf_counter() - started
         on_chunk(block.chunk(layout, first))
         first = False
-        if done >= n_total:
+        if run.done >= n_total:
             break
-        size = next_block_size(_time.perf_counter() - started, max(block.rows, 1), BLOCK_SECONDS)
-        block = _Block(min(size, n_total - done), layout.n_legs)
-    message = run_message(0, done, dt, n_bad, [], "the line's Newton iteration", counts=counts)
-    return LinesSummary(0, message, done, n_bad, dict(counts))
+        size = next_block_size(elapsed, block.rows, BLOCK_SECONDS)
+        block = _Block(min(size, n_total - run.done), layout.n_legs)
+    message = run_message(0, run.done, dt, run.n_bad, [], "the line's Newton iteration",
+                          counts=run.counts)
+    return LinesSummary(0, message, run.done, run.n_bad, dict(run.counts))
+
+
+class _Stepping:
+    """The steps of a run of lines: the mooring, what holds its host's ends, the counts."""
+
+    def __init__(self, m: Mooring, still: NDArray[np.float64],
+                 pose: NDArray[np.float64]) -> None:
+        # coupled points at the case's positions and vessels the host would move at their
+        # initial poses, at rest
+        self.m, self.r, self.still, self.pose = m, m.case_points(), still, pose
+        self.counts: Counter[str] = Counter()
+        self.n_bad = self.done = 0
+
+    def step(self, block: _Block, dt: float, layout: ResultLayout, shape_every: int) -> None:
+        """One step of every line, recorded as the block's next row (its status and tensions
+        whole, or not at all)."""
+        m = self.m
+        seen = len(m.events)
+        m.step(self.r, self.still, m.time, dt, body_pose=self.pose)
+        self.done += 1
+        t = self.done * dt
+        st, its, res = m.line_outcomes()
+        events = _step_events(m, seen, t, st, res)
+        del m.events[seen:]  # kept in the blocks' events: the list stays short
+        k = block.rows
+        block.status[k], block.iterations[k], block.residual[k] = st, its, res
+        block.record(m, t)  # the row counts from here
+        block.events.extend(events)
+        if self.done % shape_every == 0:
+            block.shapes.append((t, _shape_columns(m, layout)))
+        self.counts.update(e["kind"] for e in events)
+        self.n_bad += int(not np.all(np.isin(st, _STEP_OK)))

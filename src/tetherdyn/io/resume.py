@@ -206,14 +206,6 @@ def _nothing_to_do(info: ResultInfo) -> CaseRun:
                    nothing_to_do=True)
 
 
-def _lines_alone(info: ResultInfo) -> bool:
-    """Whether the file is a run of lines without a buoy (its ``settings`` say ``run: lines``)."""
-    try:
-        return json.loads(str(info.attrs.get("settings", "{}"))).get("run") == "lines"
-    except (ValueError, AttributeError):
-        return False
-
-
 def check_resumable(info: ResultInfo) -> None:
     """CaseError unless the run of ``info`` can be resumed."""
     p = info.path
@@ -223,7 +215,9 @@ def check_resumable(info: ResultInfo) -> None:
                          "same step: run the case again with other settings"])
     if info.status not in (RUNNING, INTERRUPTED):
         raise CaseError([f"{p}: status {info.status!r}: not a run that can be resumed"])
-    if info.checkpoint is None and _lines_alone(info):
+    from tetherdyn.io.lines_run import is_lines_run
+
+    if info.checkpoint is None and is_lines_run(info.attrs):
         raise CaseError([f"{p}: a run of lines without a buoy keeps no checkpoint to resume "
                          "from: run the case again (the steps in the file are kept until "
                          "then)"])
