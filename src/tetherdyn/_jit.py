@@ -14,10 +14,13 @@ so each kernel is compiled once per argument layout. Branches on such a flag are
 at run time, which costs nothing measurable against the work inside them.
 
 **Optimization level 1.** The kernels compile at LLVM level :data:`KERNEL_OPT` (Numba's
-default is 3) unless the environment sets ``NUMBA_OPT``: a fifth to a quarter less compile
-time, and the same machine results and speed on the package's scalar kernels (measured:
-benchmarks/README.md, "First run"). The level is set only while a tetherdyn kernel compiles;
-other Numba code in the process keeps its own.
+default is 3) unless the environment sets ``NUMBA_OPT``: a fifth less compile time, and the
+same machine results and speed on the package's scalar kernels (measured:
+benchmarks/README.md, "First run"). The level is set only while a tetherdyn kernel compiles,
+under Numba's compiler lock; other Numba code in the process keeps its own. The level is part
+of the cache's fingerprint (Numba's own cache does not record it), so a changed ``NUMBA_OPT``
+recompiles. Numba versions that build their module pass managers once per process (the
+legacy pass manager) take the level in their function passes only.
 
 Set the documented environment variable ``NUMBA_DISABLE_JIT=1`` to run every kernel as plain
 Python (used in CI for coverage and to check that the kernels are valid Python).
@@ -41,6 +44,7 @@ from typing import Any, TypeVar, cast
 
 import numba
 from numba.core import errors, types
+from numba.core.compiler_lock import global_compiler_lock
 from numba.core.target_extension import resolve_dispatcher_from_str
 
 F = TypeVar("F", bound=Callable[..., Any])
@@ -52,7 +56,7 @@ _CPUDispatcher: Any = resolve_dispatcher_from_str("cpu")
 #: Numba's default is 3), unless the environment sets ``NUMBA_OPT``. On the sphere case's
 #: coupled run and the catenary's line run, level 1 gives bit-for-bit the results and the
 #: run time of level 3 (the kernels are scalar loops: nothing for the vectorizers) and a
-#: quarter less compile time (benchmarks/README.md, "First run").
+#: fifth less compile time (benchmarks/README.md, "First run").
 KERNEL_OPT = 1
 
 
@@ -72,13 +76,16 @@ class KernelDispatcher(_CPUDispatcher):
     and compiling at :data:`KERNEL_OPT` (see the module docstring)."""
 
     def compile(self, sig: Any) -> Any:
-        # the NUMBA_ variables as the compiler reads them (it reloads them only when one changed,
-        # which would undo a level set before)
-        numba.core.config.reload_config()
-        if "NUMBA_OPT" in os.environ:
-            return super().compile(sig)
-        with _optimization_level(KERNEL_OPT):
-            return super().compile(sig)
+        # under Numba's compiler lock (re-entrant: the callees compile inside it), so that no
+        # other thread's compilation sees or restores the level; first the NUMBA_ variables as
+        # the compiler reads them (it reloads them only when one changed, which would undo a
+        # level set before)
+        with global_compiler_lock:
+            numba.core.config.reload_config()
+            if "NUMBA_OPT" in os.environ:
+                return super().compile(sig)
+            with _optimization_level(KERNEL_OPT):
+                return super().compile(sig)
 
     def get_call_template(self, args: Any, kws: Any) -> Any:
         plain = tuple(types.unliteral(a) for a in args)
@@ -132,9 +139,12 @@ def _cache_root() -> Path:
 
 
 def _fingerprint() -> str:
-    """Hash of the names, sizes and contents of every module that defines kernels, and of the
-    leaf modules whose values kernels freeze in as constants (:data:`_FROZEN`)."""
+    """Hash of the optimization level, of the names, sizes and contents of every module that
+    defines kernels, and of the leaf modules whose values kernels freeze in as constants
+    (:data:`_FROZEN`)."""
     h = hashlib.sha1()
+    # the level the kernels compile at: Numba's cache index does not record it
+    h.update(f"opt:{os.environ.get('NUMBA_OPT', KERNEL_OPT)};".encode())
     for f in sorted(_PACKAGE.rglob("*.py")):
         text = f.read_bytes()
         if b"njit" in text or f.name in _FROZEN:

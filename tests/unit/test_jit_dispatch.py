@@ -59,26 +59,49 @@ def test_constants_do_not_multiply_compilations(tmp_path, monkeypatch) -> None:
 
 def test_kernels_compile_at_the_kernel_level_unless_numba_opt_is_set(tmp_path,
                                                                      monkeypatch) -> None:
-    # KernelDispatcher compiles at KERNEL_OPT (a quarter less compile time, the same machine
+    # KernelDispatcher compiles at KERNEL_OPT (a fifth less compile time, the same machine
     # results on the package's kernels: benchmarks/README.md) and gives Numba's own level
-    # back afterwards; a user's NUMBA_OPT is left alone
+    # back afterwards; a user's NUMBA_OPT is left alone. Observed where LLVM's passes are
+    # built: the level of the full module and function passes (the cheap pre-pass before
+    # reference pruning runs at Numba's own fixed level)
+    from numba.core import codegen
+
     from tetherdyn import _jit
 
-    seen: list[int] = []
-    base = _jit._CPUDispatcher.compile
+    if not hasattr(codegen.CPUCodegen, "_pass_builder"):
+        pytest.skip("this Numba builds its pass managers otherwise")
+    levels: list[int] = []
+    build = codegen.CPUCodegen._pass_builder
 
-    def spy(self, sig):
-        seen.append(int(numba.config.OPT))
-        return base(self, sig)
+    def spy(self, **kwargs):
+        if "opt" not in kwargs:  # the full passes take the configured level
+            levels.append(int(numba.config.OPT))
+        return build(self, **kwargs)
 
-    monkeypatch.setattr(_jit._CPUDispatcher, "compile", spy)
+    monkeypatch.setattr(codegen.CPUCodegen, "_pass_builder", spy)
+    monkeypatch.setattr(numba.config, "OPT", numba.config.OPT)  # restored after the test
     monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path / "cache"))
-    before = int(numba.config.OPT)
     monkeypatch.delenv("NUMBA_OPT", raising=False)
+    numba.core.config.reload_config()
+    before = int(numba.config.OPT)
     assert _load(tmp_path).outer(1.0) == 5.0
-    assert seen and set(seen) == {_jit.KERNEL_OPT}
+    assert levels and set(levels) == {_jit.KERNEL_OPT}
     assert int(numba.config.OPT) == before
-    seen.clear()
+    levels.clear()
     monkeypatch.setenv("NUMBA_OPT", "2")
+    monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path / "cache2"))  # not the level-1 code
+    numba.core.config.reload_config()  # the kernels' caches are set up as they are defined
     assert _load(tmp_path).outer(2.0) == 8.0  # (2 + 1) + (2 - 2) + (2 + 3)
-    assert seen and set(seen) == {2}
+    assert levels and set(levels) == {2}
+
+
+def test_the_optimization_level_is_part_of_the_cache_fingerprint(monkeypatch) -> None:
+    # Numba's cache index does not record the level: code compiled at another one must not load
+    from tetherdyn import _jit
+
+    monkeypatch.delenv("NUMBA_OPT", raising=False)
+    default = _jit._fingerprint()
+    monkeypatch.setenv("NUMBA_OPT", "3")
+    assert _jit._fingerprint() != default
+    monkeypatch.setenv("NUMBA_OPT", str(_jit.KERNEL_OPT))
+    assert _jit._fingerprint() == default
