@@ -59,6 +59,7 @@ def test_a_run_of_lines_alone_has_the_tensions_estimate(tmp_path: Path, capsys) 
     m.init(m.case_points())
     coarse = m.run(2.0).tension
     fine = ds["tension"].values[::2]
+    # rel 1e-12: the same numbers reduced in another order (norms of the file's vectors)
     assert ds.attrs["error_estimate_tension"] == pytest.approx(
         float(np.max(np.abs(fine - coarse))), rel=1e-12)
     assert ds.attrs["error_estimate_tension_relative"] == pytest.approx(

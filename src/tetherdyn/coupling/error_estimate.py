@@ -76,6 +76,8 @@ class ErrorEstimate:
         Last time the two runs share [s].
     coarse_status : int
         Status of the coarse run (0: complete; otherwise the comparison stops where it did).
+    buoy : bool
+        The runs have a buoy (false: lines alone, no position and rotation compared).
     """
 
     position: float
@@ -85,13 +87,14 @@ class ErrorEstimate:
     coarse_step: float
     compared_until: float
     coarse_status: int = 0
+    buoy: bool = True
 
     def describe(self) -> str:
         """One line for a run's summary (SI)."""
         rel = ("" if math.isnan(self.tension_relative)
                else f" ({100.0 * self.tension_relative:.3g} % of the largest)")
-        buoy = ("" if math.isnan(self.position) else f"position {self.position:.3g} m, "
-                f"rotation {math.degrees(self.rotation):.3g} deg, ")
+        buoy = (f"position {self.position:.3g} m, rotation {math.degrees(self.rotation):.3g} "
+                "deg, " if self.buoy else "")
         text = (f"error estimate (Richardson pair at dt = {self.coarse_step:.6g} s, up to "
                 f"t = {self.compared_until:.6g} s): {buoy}end tension {self.tension:.4g} N{rel}")
         if self.coarse_status != 0:
@@ -106,7 +109,7 @@ class ErrorEstimate:
                "error_estimate_tension": self.tension,
                "error_estimate_tension_relative": self.tension_relative,
                "error_estimate_coarse_step": self.coarse_step}
-        if math.isnan(self.position):
+        if not self.buoy:
             del out["error_estimate_position"], out["error_estimate_rotation"]
         return out
 
@@ -125,7 +128,9 @@ def richardson_pair(fine: RunArrays, coarse: CoarseRun | CoupledRun) -> ErrorEst
     f = slice(0, 2 * m - 1, 2)
     dpos = drot = math.nan  # lines without a buoy
     pf, qf, pc, qc = fine.position, fine.quaternion, coarse.position, coarse.quaternion
+    buoy = False
     if pf is not None and qf is not None and pc is not None and qc is not None:
+        buoy = True
         dpos = float(np.max(np.linalg.norm(pf[f] - pc[:m], axis=1)))
         drot = float(np.max(_rotation_angles(qf[f], qc[:m])))
     if fine.tension.shape[1]:
@@ -138,7 +143,7 @@ def richardson_pair(fine: RunArrays, coarse: CoarseRun | CoupledRun) -> ErrorEst
         dten, rel = 0.0, math.nan
     dt = float(fine.time[1] - fine.time[0]) if fine.time.size > 1 else math.nan
     return ErrorEstimate(dpos, drot, dten, rel, 2.0 * dt, float(coarse.time[m - 1]),
-                         int(coarse.status))
+                         int(coarse.status), buoy)
 
 
 # lint budget: the arguments of the run it repeats, passed through

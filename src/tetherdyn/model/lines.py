@@ -212,8 +212,9 @@ class SinusoidalEnd(Spec):
                          "which statics uses.")
     ramp: Time = Field(
         0.0, ge=0.0, description="Duration of the half-cosine start ramp of the amplitude; 0: "
-                                 "none (the motion starts at full speed). With phase 0 a ramp "
-                                 "starts the end from rest, without a jerk.")
+                                 "none (the motion starts at full speed). With phase 0 the "
+                                 "position, velocity and acceleration of a ramped end are "
+                                 "continuous at t = 0 (a start from rest).")
 
 
 class TabulatedEnd(Spec):

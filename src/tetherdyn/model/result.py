@@ -348,7 +348,11 @@ def derive_chunk(chunk: Mapping[str, Any], layout: ResultLayout,
     t = np.asarray(chunk["time"], dtype=np.float64).reshape(-1)
     n, nl = t.size, layout.n_legs
     out: dict[str, np.ndarray] = {"time": t}
-    if "position" in chunk:  # a run of lines alone has no buoy
+    if "position" in chunk or "quaternion" in chunk:  # a run of lines alone has neither
+        for name in ("position", "quaternion"):
+            if name not in chunk:
+                raise ValueError(f"chunk[{name!r}]: missing (a buoy's chunk has both "
+                                 "position and quaternion)")
         out.update(_buoy_series(chunk, n, reference_position))
     if "wave_elevation" in chunk:
         out["wave_elevation"] = np.asarray(chunk["wave_elevation"], np.float64).reshape(n)
