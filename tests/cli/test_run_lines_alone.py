@@ -18,6 +18,7 @@ import pytest
 
 import tetherdyn
 from tetherdyn.cli.main import main
+from tetherdyn.enums import LINE_STEP_OK
 from tetherdyn.io.netcdf import InterruptedResultWarning, open_result, update_attributes
 
 QUIET = ["--no-progress"]
@@ -190,3 +191,74 @@ def test_a_stop_between_two_steps_keeps_every_step_done(tmp_path: Path, monkeypa
         ds = open_result(out)
     assert ds.sizes["time"] == 8  # t = 0 and the 7 steps taken
     np.testing.assert_array_equal(ds["time"].values, 0.1 * np.arange(8))  # k dt, as the run
+
+
+MOORING = """\
+units: SI
+environment: {depth: 100, water_density: 1025, gravity: 9.81}
+line_types:
+  chain: {diameter: 0.09, mass_per_length: 77.7, cdn: 1.2, cdt: 0.4, can: 1.0,
+          law: {kind: elastic, ea: 3.84e8}}
+lines:
+  - {name: a, line_type: chain, length: 120, n_points: 11,
+     start: {kind: anchor, position: [-100, 0, -50]},
+     end: {kind: coupled, point: p, position: [0, 0, -10]}}
+  - {name: b, line_type: chain, length: 60, n_points: 7,
+     start: {kind: coupled, point: p, position: [0, 0, -10]},
+     end: {kind: sinusoidal, center: [40, 0, -5], amplitude: [2, 0, 0], period: 8 s,
+           ramp: 8 s}}
+  - {name: c, line_type: chain, length: 80, n_points: 5,
+     start: {kind: anchor, position: [0, -70, -50]},
+     end: {kind: force, force: [0, 0, 5000]}}
+solver: {time_step: 0.5, duration: 4%s}
+"""
+
+
+def test_several_lines_of_their_own_layouts_and_ends(tmp_path: Path) -> None:
+    case = tmp_path / "mooring.yaml"
+    case.write_text(MOORING % "")
+    out = tmp_path / "mooring.nc"
+    assert main(["run", str(case), "-o", str(out), *QUIET, "--no-summary"]) == 0
+    ds = open_result(out)
+    assert list(ds["leg_node_count"].values) == [11, 7, 5]
+    assert np.isnan(ds["node_arc_length"].values[2, 5:]).all()
+    assert np.isnan(ds["shape_position"].values[:, 1, 7:]).all()
+    # a force end: the line's tension there is the force applied (its boundary condition),
+    # to the line's Newton tolerance (1e-3 of the scaled residual)
+    np.testing.assert_allclose(ds["tension_vector"].sel(leg="c", end="terminal").values,
+                               np.broadcast_to([0.0, 0.0, 5000.0], (ds.sizes["time"], 3)),
+                               atol=5.0)
+    # the shared point p is held where the case puts it: the end of a and the start of b
+    p = ds["shape_position"].values
+    np.testing.assert_allclose(p[:, 0, 10], np.broadcast_to([0, 0, -10], (p.shape[0], 3)),
+                               atol=1e-9)
+    np.testing.assert_allclose(p[:, 1, 0], p[:, 0, 10], atol=1e-9)
+
+
+def test_unconverged_line_steps_are_counted_row_by_row(tmp_path: Path) -> None:
+    case = tmp_path / "tight.yaml"
+    # a Newton tolerance no step can meet in two iterations: every line step is unconverged
+    case.write_text(MOORING % ", tolerance: 1.0e-14, max_iterations: 2")
+    out = tmp_path / "tight.nc"
+    assert main(["run", str(case), "-o", str(out), *QUIET, "--no-summary"]) == 3
+    ds = open_result(out)
+    bad = ds["not_converged"].values.astype(bool)
+    status = ds["line_status"].values
+    failed = status != 0
+    # a row is unconverged where a line's step was not a valid one (converged, or converged
+    # by a fallback: damped or lumped)
+    valid = np.isin(status, [int(s) for s in LINE_STEP_OK])
+    np.testing.assert_array_equal(bad, ~valid.all(axis=1))
+    assert ds.attrs["status"] == "complete_unconverged"
+    assert int(ds.attrs["n_unconverged"]) == int(bad.sum()) > 0
+    # one event per line and step that did not converge, on that line, at that step's time
+    kinds = ds["event_kind"].values.astype(str)
+    assert set(kinds) <= {"line_no_convergence", "line_non_finite", "line_quasi_static_restart",
+                          "line_damped_step", "line_lumped_step"}
+    assert kinds.size == int(failed.sum())
+    rows = {(float(t), str(leg)) for t, leg in zip(ds["event_time"].values,
+                                                   ds["event_leg"].values, strict=True)}
+    legs = ds["leg"].values.astype(str)
+    expected = {(float(ds["time"][i]), legs[j]) for i, j in zip(*np.nonzero(failed),
+                                                               strict=True)}
+    assert rows == expected
