@@ -82,13 +82,17 @@ def test_refinement_reduces_the_error_whatever_the_seabed_stiffness(kbot) -> Non
     assert _clean(ref), ref.info
     times = np.arange(0.0, 20.0 + 1e-9, 0.4)
     t_ref = _tension(ref, times)
-    errs = []
+    errs, runs = [], []
     for n, dt in ladder:
         run = run_tetherdyn(case, n, dt, 20.0)
-        assert _clean(run), (n, dt, run.info)
+        runs.append(run)
         errs.append(float(np.max(np.abs(_tension(run, times) - t_ref)) / t_ref.max()))
     orders = [np.log2(errs[i] / errs[i + 1]) for i in range(len(errs) - 1)]
-    print(f"kBot {kbot:g} Pa/m: errors {errs}, observed orders {orders}")
+    # printed before the checks (`pytest -s`), so that a failing seabed shows its figures
+    print(f"kBot {kbot:g} Pa/m: errors {errs}, observed orders {orders}; "
+          + "; ".join(r.info["runs"][0]["message"] for r in runs))
+    for (n, dt), run in zip(ladder, runs, strict=True):
+        assert _clean(run), (n, dt, run.info)
     assert all(errs[i + 1] < errs[i] for i in range(len(errs) - 1)), errs
 
 
