@@ -35,11 +35,10 @@ def _coarse_run(prep: Any, dt: float, duration: float) -> Any:
     import numpy as np
 
     from tetherdyn.coupling.scaffold import collect_run
+    from tetherdyn.io.lines_run import PreparedLines, prepare_lines, run_lines
     from tetherdyn.model.simulation import coupled_runner
 
-    if hasattr(prep, "mooring"):  # lines alone (tetherdyn.io.lines_run)
-        from tetherdyn.io.lines_run import prepare_lines, run_lines
-
+    if isinstance(prep, PreparedLines):  # lines alone
         chunks: list[dict[str, Any]] = []
         coarse = prepare_lines(prep.mooring.case, dt)
         summ = run_lines(coarse, duration, duration, chunks.append)
