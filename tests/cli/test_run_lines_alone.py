@@ -22,6 +22,14 @@ from tetherdyn.enums import LINE_STEP_OK
 from tetherdyn.io.netcdf import InterruptedResultWarning, open_result, update_attributes
 
 QUIET = ["--no-progress"]
+#: The sea and the chain of the cases written here (SI).
+CHAIN = """\
+units: SI
+environment: {depth: 100, water_density: 1025, gravity: 9.81}
+line_types:
+  chain: {diameter: 0.09, mass_per_length: 77.7, cdn: 1.2, cdt: 0.4, can: 1.0,
+          law: {kind: elastic, ea: 3.84e8}}
+"""
 #: Irvine's worked example B: horizontal and vertical fairlead tension [N].
 IRVINE_H, IRVINE_V = 16955.52, 64768.75
 
@@ -74,12 +82,7 @@ def test_lines_held_still_stay_in_their_static_equilibrium(tmp_path: Path) -> No
     # a coupled point at its case position, and a vessel the host would move at its initial
     # pose: without a host both stay where the case puts them
     case = tmp_path / "still.yaml"
-    case.write_text("""\
-units: SI
-environment: {depth: 100, water_density: 1025, gravity: 9.81}
-line_types:
-  chain: {diameter: 0.09, mass_per_length: 77.7, cdn: 1.2, cdt: 0.4, can: 1.0,
-          law: {kind: elastic, ea: 3.84e8}}
+    case.write_text(CHAIN + """\
 vessels:
   ship: {initial_pose: [0, 5, 0, 0, 0, 0]}
 lines:
@@ -193,12 +196,7 @@ def test_a_stop_between_two_steps_keeps_every_step_done(tmp_path: Path, monkeypa
     np.testing.assert_array_equal(ds["time"].values, 0.1 * np.arange(8))  # k dt, as the run
 
 
-MOORING = """\
-units: SI
-environment: {depth: 100, water_density: 1025, gravity: 9.81}
-line_types:
-  chain: {diameter: 0.09, mass_per_length: 77.7, cdn: 1.2, cdt: 0.4, can: 1.0,
-          law: {kind: elastic, ea: 3.84e8}}
+MOORING = CHAIN + """\
 lines:
   - {name: a, line_type: chain, length: 120, n_points: 11,
      start: {kind: anchor, position: [-100, 0, -50]},
