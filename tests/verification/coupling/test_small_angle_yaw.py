@@ -38,11 +38,12 @@ DURATION = 40.0     # s simulated
 OMEGA0 = 1e-4       # rad/s, seeded yaw rate (body axis z')
 
 
-def _prepare(formulation: str) -> PreparedRun:
-    data = read_case_data(example_path(NAME))
+def _prepare(formulation: str, name: str = NAME) -> PreparedRun:
+    """The bundled case ``name`` with the wave ramp :data:`RAMP` and ``formulation``."""
+    data = read_case_data(example_path(name))
     data["environment"]["waves"]["ramp"] = f"{RAMP} s"
     data["solver"]["formulation"] = formulation
-    return prepare_run(validate_case(data, base_dir=example_path(NAME).parent))
+    return prepare_run(validate_case(data, base_dir=example_path(name).parent))
 
 
 def test_sphere_loads_and_mass_do_not_see_the_yaw() -> None:
@@ -77,15 +78,25 @@ def test_sphere_loads_and_mass_do_not_see_the_yaw() -> None:
     assert n_wet >= 6  # the premise: most of the sampled states are in the water
 
 
-def _seeded_run(formulation: str):
-    pr = _prepare(formulation)
+def _seeded_run(formulation: str, name: str = NAME, omega0: float = OMEGA0):
+    """``DURATION`` s of ``name`` from its static state with the spin rate ``omega0`` [rad/s]
+    about the body axis z' (at rest otherwise)."""
+    pr = _prepare(formulation, name)
     y0 = np.array(pr.initial.buoy_state, dtype=np.float64)
-    y0[10:13] = (0.0, 0.0, OMEGA0)  # omega' (body axes) at rest otherwise
+    y0[10:13] = (0.0, 0.0, omega0)  # omega' (body axes)
     simulate = simulate_small_angle if formulation == "small_angle" else simulate_coupled
     run = simulate(pr.system, pr.settings.time_step, DURATION,
                    replace(pr.options, shape_interval=DURATION), initial=y0)
     assert run.success and run.n_unconverged == 0, run.message
     return run
+
+
+def _stays_in_the_waves_plane(rv: np.ndarray, pos: np.ndarray, r_w: float) -> None:
+    """Sway below 1e-4 of the hull's radius ``r_w`` [m], roll below the rotation vector's
+    cross term of a yawed, pitching body, max|pitch| max|yaw| (the tests give the reasons)."""
+    assert np.max(np.abs(pos[:, 1])) < 1e-4 * r_w, np.max(np.abs(pos[:, 1]))
+    bound = np.max(np.abs(rv[:, 1])) * np.max(np.abs(rv[:, 2]))
+    assert np.max(np.abs(rv[:, 0])) < bound, (np.max(np.abs(rv[:, 0])), bound)
 
 
 # about 15 s warm (two 40 s runs of 606 steps): not marked slow
@@ -108,10 +119,7 @@ def test_seeded_yaw_turns_at_its_rate_in_the_head_sea(formulation: str) -> None:
     # allowed (measured 1e-6 r_w small angle, 1e-5 r_w large angle; 0.03 r_w by 40 s before
     # the fix). Roll: only the rotation vector's cross term theta_y theta_z / 2 of a yawed,
     # pitching body, bounded by max|pitch| max|yaw| (measured half of it in both loops)
-    r_w = 13.5 / 2 * 0.0254  # sphere radius [m] (case file)
-    assert np.max(np.abs(pos[:, 1])) < 1e-4 * r_w, np.max(np.abs(pos[:, 1]))
-    bound = np.max(np.abs(rv[:, 1])) * np.max(np.abs(rv[:, 2]))
-    assert np.max(np.abs(rv[:, 0])) < bound, (np.max(np.abs(rv[:, 0])), bound)
+    _stays_in_the_waves_plane(rv, pos, 13.5 / 2 * 0.0254)  # sphere radius [m] (case file)
 
 
 # The spar (OSU test 44): an elongated hull, transverse inertia 41 times the axial one. With
@@ -122,24 +130,10 @@ SPAR = "osu_spar_test44"
 SPAR_OMEGA0 = 1e-4  # rad/s, seeded spin rate (body axis z')
 
 
-def _seeded_spar(formulation: str):
-    data = read_case_data(example_path(SPAR))
-    data["environment"]["waves"]["ramp"] = f"{RAMP} s"
-    data["solver"]["formulation"] = formulation
-    pr = prepare_run(validate_case(data, base_dir=example_path(SPAR).parent))
-    y0 = np.array(pr.initial.buoy_state, dtype=np.float64)
-    y0[10:13] = (0.0, 0.0, SPAR_OMEGA0)
-    simulate = simulate_small_angle if formulation == "small_angle" else simulate_coupled
-    run = simulate(pr.system, pr.settings.time_step, DURATION,
-                   replace(pr.options, shape_interval=DURATION), initial=y0)
-    assert run.success and run.n_unconverged == 0, run.message
-    return run
-
-
 # about 10 s warm (two 40 s runs of 606 steps): not marked slow
 @pytest.mark.parametrize("formulation", ["small_angle", "large_angle"])
 def test_spar_seeded_yaw_turns_at_its_rate_in_the_head_sea(formulation: str) -> None:
-    run = _seeded_spar(formulation)
+    run = _seeded_run(formulation, SPAR, SPAR_OMEGA0)
     t, rv, pos = run.time, run.rotation_vector, run.position
     late = t >= DURATION - 15.0
     # the premise: the spar pitches as in the 99 s case (10 degrees)
@@ -154,7 +148,4 @@ def test_spar_seeded_yaw_turns_at_its_rate_in_the_head_sea(formulation: str) -> 
     # nothing leaves the waves' plane: sway below 1e-4 r_w (measured 6e-6 r_w in both), roll
     # below the rotation vector's cross term of a yawed, pitching body, as for the sphere
     # (measured 0.43 of the bound in both)
-    r_w = 6.35 / 2 * 0.0254  # spar radius [m] (case file)
-    assert np.max(np.abs(pos[:, 1])) < 1e-4 * r_w, np.max(np.abs(pos[:, 1]))
-    bound = np.max(np.abs(rv[:, 1])) * np.max(np.abs(rv[:, 2]))
-    assert np.max(np.abs(rv[:, 0])) < bound, (np.max(np.abs(rv[:, 0])), bound)
+    _stays_in_the_waves_plane(rv, pos, 6.35 / 2 * 0.0254)  # spar radius [m] (case file)
