@@ -19,11 +19,17 @@ from tetherdyn.io.netcdf import open_result
 from tetherdyn.model.simulation import prepare_run
 
 
-def test_error_estimate_is_written_and_is_the_pairs(tmp_path: Path, capsys) -> None:
-    data = yaml.safe_load(example_path("osu_sphere_test5").read_text())
+def _with_estimate(name: str, folder: Path) -> Path:
+    """The bundled case ``name`` with ``solver.error_estimate: true``, written into ``folder``."""
+    data = yaml.safe_load(example_path(name).read_text())
     data["solver"]["error_estimate"] = True
-    case = tmp_path / "s5.yaml"
+    case = folder / f"{name}.yaml"
     case.write_text(yaml.safe_dump(data, sort_keys=False))
+    return case
+
+
+def test_error_estimate_is_written_and_is_the_pairs(tmp_path: Path, capsys) -> None:
+    case = _with_estimate("osu_sphere_test5", tmp_path)
     out = tmp_path / "s5.nc"
     assert main(["run", str(case), "-o", str(out), "--duration", "1.32 s", "--no-progress"]) \
         == 0
@@ -43,10 +49,7 @@ def test_error_estimate_is_written_and_is_the_pairs(tmp_path: Path, capsys) -> N
 
 
 def test_a_run_of_lines_alone_has_the_tensions_estimate(tmp_path: Path, capsys) -> None:
-    data = yaml.safe_load(example_path("chain_catenary").read_text())
-    data["solver"]["error_estimate"] = True
-    case = tmp_path / "chain.yaml"
-    case.write_text(yaml.safe_dump(data, sort_keys=False))
+    case = _with_estimate("chain_catenary", tmp_path)
     out = tmp_path / "chain.nc"
     assert main(["run", str(case), "-o", str(out), "--duration", "2 s", "--no-progress",
                  "--no-summary"]) == 0

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import shutil
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -32,6 +33,15 @@ line_types:
 """
 #: Irvine's worked example B: horizontal and vertical fairlead tension [N].
 IRVINE_H, IRVINE_V = 16955.52, 64768.75
+
+
+def _run(folder: Path, text: str, stem: str, code: int = 0) -> Any:
+    """``tetherdyn run`` of the case ``text`` written to ``folder``; the exit code must be
+    ``code``; the result read back."""
+    case, out = folder / f"{stem}.yaml", folder / f"{stem}.nc"
+    case.write_text(text)
+    assert main(["run", str(case), "-o", str(out), *QUIET, "--no-summary"]) == code
+    return open_result(out)
 
 
 @pytest.fixture(scope="module")
@@ -81,8 +91,7 @@ def test_the_file_holds_the_mooring_apis_numbers_bit_for_bit(catenary: Path) -> 
 def test_lines_held_still_stay_in_their_static_equilibrium(tmp_path: Path) -> None:
     # a coupled point at its case position, and a vessel the host would move at its initial
     # pose: without a host both stay where the case puts them
-    case = tmp_path / "still.yaml"
-    case.write_text(CHAIN + """\
+    ds = _run(tmp_path, CHAIN + """\
 vessels:
   ship: {initial_pose: [0, 5, 0, 0, 0, 0]}
 lines:
@@ -93,10 +102,7 @@ lines:
      start: {kind: anchor, position: [100, 0, -50]},
      end: {kind: vessel, vessel: ship, position: [0, -5, 0]}}
 solver: {time_step: 0.5, duration: 10}
-""")
-    out = tmp_path / "still.nc"
-    assert main(["run", str(case), "-o", str(out), *QUIET, "--no-summary"]) == 0
-    ds = open_result(out)
+""", "still")
     t = ds["tension"].values  # (time, leg, end)
     # 1e-6 of the tension: a state that should not move, which it does by about 1e-11 (the
     # Newton iteration starts each step at the solution)
@@ -213,11 +219,7 @@ solver: {time_step: 0.5, duration: 4%s}
 
 
 def test_several_lines_of_their_own_layouts_and_ends(tmp_path: Path) -> None:
-    case = tmp_path / "mooring.yaml"
-    case.write_text(MOORING % "")
-    out = tmp_path / "mooring.nc"
-    assert main(["run", str(case), "-o", str(out), *QUIET, "--no-summary"]) == 0
-    ds = open_result(out)
+    ds = _run(tmp_path, MOORING % "", "mooring")
     assert list(ds["leg_node_count"].values) == [11, 7, 5]
     assert np.isnan(ds["node_arc_length"].values[2, 5:]).all()
     assert np.isnan(ds["shape_position"].values[:, 1, 7:]).all()
@@ -234,12 +236,8 @@ def test_several_lines_of_their_own_layouts_and_ends(tmp_path: Path) -> None:
 
 
 def test_unconverged_line_steps_are_counted_row_by_row(tmp_path: Path) -> None:
-    case = tmp_path / "tight.yaml"
     # a Newton tolerance no step can meet in two iterations: every line step is unconverged
-    case.write_text(MOORING % ", tolerance: 1.0e-14, max_iterations: 2")
-    out = tmp_path / "tight.nc"
-    assert main(["run", str(case), "-o", str(out), *QUIET, "--no-summary"]) == 3
-    ds = open_result(out)
+    ds = _run(tmp_path, MOORING % ", tolerance: 1.0e-14, max_iterations: 2", "tight", code=3)
     bad = ds["not_converged"].values.astype(bool)
     status = ds["line_status"].values
     failed = status != 0

@@ -506,13 +506,9 @@ def jacobian(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, a
             for i in range(6):
                 jac[i, k] = (r1[i] - r0[i]) / h
         return bad
-    # analytic: the unprojected residual (for the turning of B^T), the buoy's own terms ...
+    # analytic: the unprojected residual (for the turning of B^T), the buoy's own terms (its
+    # Newmark rates, loads, mass and attitude rates left in ws) ...
     _buoy_residual(bp, body, env, x, xn, vn, an, t1, dt, alpha, ws, r0)
-    v, a = ws.vel, ws.acc
-    gam = (1.0 - alpha) / alpha
-    newmark(x, xn, vn, an, adt, gam, v, a)
-    buoy_terms(bp, body, env, x, v, t1, ws)
-    attitude_rates_into(x, v, a, ws.vel_kin, ws.acc_kin)
     bm = np.empty((3, 3))
     rate_matrix_into(x, bm)
     _buoy_jacobian(bp, env, x, ws.vel_kin, t1, adt, ws.mass, jac, ws.rot, bm)
@@ -565,7 +561,7 @@ def jacobian(legs, n_legs, leg_att, anchors, bp, body, env, attach, x, xn, vn, a
                 jac[3 + r, c] -= ak_
                 jac[3 + r, 3 + c] -= -aks + fs
     _project_jacobian(x, jac, r0, r1)
-    _rate_jacobian(body, x, v, adt, ws.mass, ws.rot, jac)
+    _rate_jacobian(body, x, ws.vel, adt, ws.mass, ws.rot, jac)
     return bad
 
 

@@ -38,6 +38,7 @@ from tetherdyn.model.compile_lines import (
     BuoyAttachedEnd,
     CompiledLine,
     CoupledPointEnd,
+    OnVessel,
     VesselPathEnd,
     VesselPointEnd,
     compile_lines,
@@ -125,7 +126,7 @@ class MooringLines:
             on_body = [body[e.vessel] if isinstance(e, VesselPointEnd) else -1
                        for e in (cl.start, cl.end)]
             rests = tuple(np.array(e.rest, dtype=float)
-                          if isinstance(e, VesselPointEnd | VesselPathEnd)
+                          if isinstance(e, OnVessel)
                           else np.zeros(3) for e in (cl.start, cl.end))
             tabled = tuple(e.vessel if isinstance(e, VesselPathEnd) else ""
                            for e in (cl.start, cl.end))

@@ -20,6 +20,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from tetherdyn.io.errors import CaseError
+from tetherdyn.model.units import UNIT_SYSTEMS  # the unit systems a result is reported in
 
 __all__ = ["KILOGRAM_PER_SLUG", "METRE_PER_FOOT", "NEWTON_PER_POUND_FORCE", "UNIT_SYSTEMS",
            "US_UNITS", "case_unit_system", "in_units", "unit_system_option"]
@@ -30,8 +31,6 @@ METRE_PER_FOOT = 0.3048
 NEWTON_PER_POUND_FORCE = 4.4482216152605
 #: The slug [kg]: 1 lbf s^2/ft.
 KILOGRAM_PER_SLUG = NEWTON_PER_POUND_FORCE / METRE_PER_FOOT
-#: The unit systems a result is reported in.
-UNIT_SYSTEMS = ("SI", "US")
 
 #: SI units of the results (UDUNITS) -> (US unit, SI value of one US unit).
 US_UNITS: dict[str, tuple[str, float]] = {

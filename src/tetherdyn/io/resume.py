@@ -215,13 +215,13 @@ def check_resumable(info: ResultInfo) -> None:
                          "same step: run the case again with other settings"])
     if info.status not in (RUNNING, INTERRUPTED):
         raise CaseError([f"{p}: status {info.status!r}: not a run that can be resumed"])
-    from tetherdyn.io.lines_run import is_lines_run
-
-    if info.checkpoint is None and is_lines_run(info.attrs):
-        raise CaseError([f"{p}: a run of lines without a buoy keeps no checkpoint to resume "
-                         "from: run the case again (the steps in the file are kept until "
-                         "then)"])
     if info.checkpoint is None:
+        from tetherdyn.io.lines_run import is_lines_run
+
+        if is_lines_run(info.attrs):
+            raise CaseError([f"{p}: a run of lines without a buoy keeps no checkpoint to "
+                             "resume from: run the case again (the steps in the file are "
+                             "kept until then)"])
         raise CaseError([f"{p}: holds no checkpoint to resume from (the run stopped before "
                          "its first block of steps was committed, or the file was written by "
                          "a tetherdyn without --resume): run the case again"])

@@ -100,14 +100,11 @@ class CoupledPointEnd(ExternalEnd):
 
 
 @dataclass(frozen=True, eq=False)
-class VesselPointEnd(ExternalEnd):
-    """A line end on a vessel the host moves (``kind: vessel`` on a vessel without a table):
-    an :class:`~tetherdyn.cable.ExternalEnd` at its position at the vessel's initial pose.
+class OnVessel:
+    """Which point of which vessel a line end is (``kind: vessel``), for the ends below.
 
     Attributes
     ----------
-    position : ndarray
-        Global position at the initial pose [m], (3,).
     vessel : str
         The vessel's name in ``vessels``.
     rest : tuple of float
@@ -119,7 +116,15 @@ class VesselPointEnd(ExternalEnd):
 
 
 @dataclass(frozen=True, eq=False)
-class VesselPathEnd(TabulatedMotion):
+class VesselPointEnd(OnVessel, ExternalEnd):
+    """A line end on a vessel the host moves (``kind: vessel`` on a vessel without a table):
+    an :class:`~tetherdyn.cable.ExternalEnd` at its position at the vessel's initial pose
+    (``position``, global [m], (3,)), on the vessel's point :class:`OnVessel` names.
+    """
+
+
+@dataclass(frozen=True, eq=False)
+class VesselPathEnd(OnVessel, TabulatedMotion):
     """A line end on a vessel with a motion table (``kind: vessel``): a
     :class:`~tetherdyn.cable.TabulatedMotion` through the end's positions at the table's times
     and at every multiple of ``solver.time_step`` within them (for :meth:`position_at` and the
@@ -130,15 +135,8 @@ class VesselPathEnd(TabulatedMotion):
     Attributes
     ----------
     times, positions : ndarray
-        The sampled path [s], (n,), [m], (n, 3).
-    vessel : str
-        The vessel's name in ``vessels``.
-    rest : tuple of float
-        The end's position at the vessel's zero pose [m] (``kind: vessel``'s ``position``).
+        The sampled path [s], (n,), [m], (n, 3) (the vessel and its point: :class:`OnVessel`).
     """
-
-    vessel: str = ""
-    rest: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
 
 def hosted_vessel_names(case: Case) -> list[str]:

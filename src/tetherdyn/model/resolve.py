@@ -15,6 +15,7 @@ from typing import Any
 
 from pydantic import BaseModel
 
+from tetherdyn.model.environment import resolve_path
 from tetherdyn.model.units import Dimension, dimension_of
 
 
@@ -99,9 +100,8 @@ PATH_FIELDS = frozenset({"file", "cache_file"})
 
 def absolute_path(file: str, base_dir: Path) -> str:
     """``file`` made absolute against ``base_dir`` unless it is (``~`` expanded, symbolic links
-    resolved), as :func:`tetherdyn.model.environment.resolve_path` reads it."""
-    p = Path(file).expanduser()
-    return str((p if p.is_absolute() else base_dir / p).resolve())
+    resolved): :func:`tetherdyn.model.environment.resolve_path`, as a string."""
+    return str(resolve_path(file, {"base_dir": base_dir}))
 
 
 def as_case_file(spec: BaseModel, base_dir: str | Path | None = None) -> dict[str, Any]:

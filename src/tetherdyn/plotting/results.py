@@ -62,7 +62,7 @@ def plot_time_histories(ds: Any, path: str | Path, *, dpi: int = 110) -> Path:
         ax.plot(t, ds[name].values * scale, lw=1.0)
         ax.set_ylabel(f"{name} [{unit}]")
     if has_t:
-        units = ds["tension"].attrs.get("units", "N")
+        units = _units(ds, "tension") or "N"
         for ax, end in zip(axes[len(motions):], ("terminal", "start"), strict=True):
             for leg in ds["leg"].values:
                 ax.plot(t, ds["tension"].sel(leg=leg, end=end).values, lw=1.0, label=str(leg))
