@@ -12,6 +12,12 @@ line framework (click) turns a ``KeyboardInterrupt`` into "Aborted!" and exit co
 ``tetherdyn run`` answers with the file's status and exit code 128 + the signal's number (130
 for SIGINT, 143 for SIGTERM).
 
+A signal that arrives while Python runs Numba's or llvmlite's own code (importing Numba,
+loading cached machine code, a callback from LLVM) is not raised there: an exception inside
+the compiler can be swallowed by a ctypes callback (the stop is lost and the run goes on) or
+leave LLVM's objects half-built (a crash at the interpreter's exit). It is held and raised
+again a moment later (:data:`RETRY_S`), at the first point outside the compiler.
+
 The handlers are installed only in the main thread and only over the default ones (a program
 that set its own SIGTERM handler keeps it); they are restored when the outermost ``with`` ends.
 Nested ``stop_signals()`` share the outer guard.
@@ -19,6 +25,7 @@ Nested ``stop_signals()`` share the outer guard.
 
 from __future__ import annotations
 
+import _thread
 import contextlib
 import signal
 import threading
@@ -30,6 +37,22 @@ __all__ = ["StopRequested", "StopSignals", "exit_code", "signal_label", "stop_si
 
 #: The signals that stop a run.
 STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
+
+#: Packages inside whose code a stop signal is held: the compiler and its LLVM binding.
+COMPILER_PACKAGES = frozenset({"numba", "llvmlite"})
+
+#: Delay before a signal held inside the compiler is raised again [s].
+RETRY_S = 0.05
+
+
+def in_compiler(frame: FrameType | None) -> bool:
+    """Whether ``frame`` or a frame that called it runs code of :data:`COMPILER_PACKAGES`."""
+    while frame is not None:
+        name = frame.f_globals.get("__name__")
+        if isinstance(name, str) and name.partition(".")[0] in COMPILER_PACKAGES:
+            return True
+        frame = frame.f_back
+    return False
 
 
 def signal_label(signum: int) -> str:
@@ -79,16 +102,33 @@ class StopSignals:
         self._armed = True
         self._pending = False
         self._saved: dict[int, Any] = {}
+        self._retry: threading.Timer | None = None
 
     # -- handlers -----------------------------------------------------------------------
 
     def _handler(self, signum: int, frame: FrameType | None) -> None:
         if self.signum is None:
             self.signum = signum
-        if self._armed:
+        if self._armed and not in_compiler(frame):
             self._pending = False
             raise StopRequested(signum)
         self._pending = True
+        if self._armed:
+            self._raise_later(signum)
+
+    def _raise_later(self, signum: int) -> None:
+        """Deliver ``signum`` to this handler again after :data:`RETRY_S` (a signal held
+        inside the compiler)."""
+        if self._retry is not None:
+            return  # one is on its way
+        self._retry = threading.Timer(RETRY_S, self._redeliver, (signum,))
+        self._retry.daemon = True
+        self._retry.start()
+
+    def _redeliver(self, signum: int) -> None:
+        self._retry = None
+        if self._saved and self._pending:
+            _thread.interrupt_main(signal.Signals(signum))
 
     def install(self) -> None:
         """Install the handlers over the default ones (main thread only)."""
@@ -103,6 +143,8 @@ class StopSignals:
 
     def uninstall(self) -> None:
         """Restore the handlers found by :meth:`install`."""
+        if self._retry is not None:
+            self._retry.cancel()
         for sig, old in self._saved.items():
             signal.signal(sig, old if old is not None else signal.SIG_DFL)
         self._saved.clear()
