@@ -64,19 +64,24 @@ def test_catenary_on_moordyns_default_seabed_vs_moordyn(md_default_bed) -> None:
     assert err_fine < err_coarse
 
 
-STIFF_ROCK = pytest.param(3e8, marks=pytest.mark.xfail(
-    strict=True, reason="open: on a seabed of kBot 3e8 Pa/m the chain falling onto it at "
-    "15-16 s takes alpha = 1 retries and lumped-mass steps at n 81, dt 0.1 s"))
+#: (kBot [Pa/m], cBot [Pa s/m]) of the refinement test: MoorDyn's default pair and seabeds 100
+#: times softer (cBot scaled with it) and 100 times stiffer with MoorDyn's default damping. The
+#: damping ratio of a node on the bed, c / (2 sqrt(k m)) with k = kBot d, c = cBot d and the
+#: chain's 77.7 kg/m, is 0.29, 2.9 and 0.29.
+SEABEDS = [(3e4, 3e3), (3e6, 3e5), (3e8, 3e5)]
 
 
 @pytest.mark.slow  # twelve runs of 20 s
-@pytest.mark.parametrize("kbot", [3e4, 3e6, STIFF_ROCK])
-def test_refinement_reduces_the_error_whatever_the_seabed_stiffness(kbot) -> None:
+@pytest.mark.parametrize(("kbot", "cbot"), SEABEDS,
+                         ids=[f"kBot{k:.0e}-cBot{c:.0e}" for k, c in SEABEDS])
+def test_refinement_reduces_the_error_whatever_the_seabed_stiffness(kbot, cbot) -> None:
     # Self-convergence: halving dt and the interval (the layout's substeps follow dt) against
     # the run at half the finest step. Every run must be clean and the error must fall at every
     # refinement; the observed order is reported (BDF2 is second order in dt; the nodes landing
-    # on the seabed one by one cost some of it: measured 1.1-1.4 at kBot 3e4 Pa/m).
-    case = catenary_case(kbot, 0.1 * kbot)
+    # on the seabed one by one cost some of it: measured 0.6 and 1.6 on the softest seabed,
+    # 1.2 and 2.1 on MoorDyn's default, 1.5 and 1.7 on the stiffest; docs/theory/cable.md,
+    # section 13).
+    case = catenary_case(kbot, cbot)
     ladder = [(41, 0.2), (81, 0.1), (161, 0.05)]
     ref = run_tetherdyn(case, 161, 0.025, 20.0)
     assert _clean(ref), ref.info
@@ -89,11 +94,21 @@ def test_refinement_reduces_the_error_whatever_the_seabed_stiffness(kbot) -> Non
         errs.append(float(np.max(np.abs(_tension(run, times) - t_ref)) / t_ref.max()))
     orders = [np.log2(errs[i] / errs[i + 1]) for i in range(len(errs) - 1)]
     # printed before the checks (`pytest -s`), so that a failing seabed shows its figures
-    print(f"kBot {kbot:g} Pa/m: errors {errs}, observed orders {orders}; "
+    print(f"kBot {kbot:g} Pa/m, cBot {cbot:g} Pa s/m: errors {errs}, observed orders {orders}; "
           + "; ".join(r.info["runs"][0]["message"] for r in runs))
     for (n, dt), run in zip(ladder, runs, strict=True):
         assert _clean(run), (n, dt, run.info)
     assert all(errs[i + 1] < errs[i] for i in range(len(errs) - 1)), errs
+
+
+@pytest.mark.slow  # one run of 20 s on a stiff seabed
+@pytest.mark.xfail(strict=True, reason="open: on a seabed of kBot 3e8 Pa/m with cBot 3e7 Pa s/m "
+                   "(a node on it 29 times critically damped) the chain falling onto it at "
+                   "15-16 s takes alpha = 1 retries and lumped-mass steps at n 81, dt 0.1 s")
+def test_an_overdamped_rock_seabed_runs_clean() -> None:
+    run = run_tetherdyn(catenary_case(3e8, 3e7), 81, 0.1, 20.0)
+    print(run.info["runs"][0]["message"])
+    assert _clean(run), run.info
 
 
 @pytest.mark.slow  # three runs of 20 s, one at dt 0.025 s
