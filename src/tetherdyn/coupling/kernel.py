@@ -49,7 +49,7 @@ import numpy as np
 
 from tetherdyn._jit import njit
 from tetherdyn.buoy.rigid_body import I_P, I_R, I_V, I_W, N_STATE
-from tetherdyn.buoy.time_loop import HYDRO, buoy_rhs, buoy_step, make_workspace
+from tetherdyn.buoy.time_loop import ABM4, HYDRO, buoy_rhs, buoy_step, make_workspace
 from tetherdyn.cable.events import (
     EV_BUOY_CORRECTOR,
     EV_BUOY_NONFINITE,
@@ -493,6 +493,12 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
                 # scheme restarts (its history would straddle the profile's jump at t_n)
                 buoy_rhs(t_n, y, HYDRO, body, bp, env, attach, tt, tf, ws, f0)
                 fhist[0, :] = f0
+                taken = 0
+            elif scheme == ABM4:
+                # every other profile has a kink at t_n (its slope changes from step to step):
+                # a multistep history across it made ABM4 second order in the sub-step;
+                # restarted at t_n, as the thesis integrates the buoy over each step (3.7), it
+                # is third order with the Heun start (docs/theory/coupling.md)
                 taken = 0
             ps, bb, status = _integrate_buoy(y, t_n, dt, n_sub, scheme, rk4_start, btol, bmax,
                                              floor, body, bp, env, attach, tt, tf, ws, f0,
