@@ -76,6 +76,24 @@ def test_a_signal_held_in_the_compiler_waits_for_a_deferred_block() -> None:
         # raised as the deferred block ended, not later
 
 
+def test_a_second_signal_inside_the_compiler_stops_at_once(capsys) -> None:
+    # a first run compiles for minutes inside Numba: the first Ctrl-C says it is held, the
+    # second one stops there and then
+    def twice():
+        signal.raise_signal(signal.SIGINT)
+        for _ in range(1000):  # the first is handled (held) within these bytecodes
+            pass
+        signal.raise_signal(signal.SIGINT)
+        for _ in range(1000):
+            pass
+
+    inside = _compiler_function()
+    with stop_signals(), pytest.raises(StopRequested):
+        inside(twice)
+        pytest.fail("the second signal did not stop inside the compiler")
+    assert "received inside Numba's compiler" in capsys.readouterr().err
+
+
 def test_no_signal_arrives_after_the_guard_is_gone() -> None:
     inside = _compiler_function()
     with stop_signals():

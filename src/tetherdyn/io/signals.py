@@ -16,7 +16,10 @@ A signal that arrives while Python runs Numba's or llvmlite's own code (importin
 loading cached machine code, a callback from LLVM) is not raised there: an exception inside
 the compiler can be swallowed by a ctypes callback (the stop is lost and the run goes on) or
 leave LLVM's objects half-built (a crash at the interpreter's exit). It is held and raised
-again a moment later (:data:`RETRY_S`), at the first point outside the compiler.
+again a moment later (:data:`RETRY_S`), at the first point outside the compiler, with a line
+on stderr that says so: a first run compiles for minutes, all of it inside Numba. A second
+signal while one is held there stops at once, as before (the user insists; the small risk of
+a crash at exit is theirs).
 
 The handlers are installed only in the main thread and only over the default ones (a program
 that set its own SIGTERM handler keeps it); they are restored when the outermost ``with`` ends.
@@ -28,6 +31,7 @@ from __future__ import annotations
 import _thread
 import contextlib
 import signal
+import sys
 import threading
 from collections.abc import Iterator
 from types import FrameType
@@ -103,15 +107,22 @@ class StopSignals:
         self._pending = False
         self._saved: dict[int, Any] = {}
         self._retry: threading.Timer | None = None
+        self._redelivered = False
 
     # -- handlers -----------------------------------------------------------------------
 
     def _handler(self, signum: int, frame: FrameType | None) -> None:
+        again, self._redelivered = self._redelivered, False
         if self.signum is None:
             self.signum = signum
-        if self._armed and not in_compiler(frame):
+        insists = self._pending and not again  # a new signal while one is held
+        if self._armed and (insists or not in_compiler(frame)):
             self._pending = False
             raise StopRequested(signum)
+        if self._armed and not self._pending:
+            sys.stderr.write(f"tetherdyn: {signal_label(signum)} received inside Numba's "
+                             "compiler: stopping as soon as it returns (send it again to stop "
+                             "at once)\n")
         self._pending = True
         if self._armed:
             self._raise_later(signum)
@@ -128,6 +139,7 @@ class StopSignals:
     def _redeliver(self, signum: int) -> None:
         self._retry = None
         if self._saved and self._pending:
+            self._redelivered = True
             _thread.interrupt_main(signal.Signals(signum))
 
     def install(self) -> None:
