@@ -494,11 +494,12 @@ def run_block(legs, n_legs, leg_att, anchors, bp, body, env, ctrl_f, ctrl_i, flo
                 buoy_rhs(t_n, y, HYDRO, body, bp, env, attach, tt, tf, ws, f0)
                 fhist[0, :] = f0
                 taken = 0
-            elif scheme == ABM4:
+            elif scheme == ABM4 and n_legs > 0:
                 # every other profile has a kink at t_n (its slope changes from step to step):
                 # a multistep history across it made ABM4 second order in the sub-step;
                 # restarted at t_n, as the thesis integrates the buoy over each step (3.7), it
-                # is third order with the Heun start (docs/theory/coupling.md)
+                # is third order with the Heun start (docs/theory/coupling.md). A buoy without
+                # legs has no profile and keeps its history, as the buoy's own loop does.
                 taken = 0
             ps, bb, status = _integrate_buoy(y, t_n, dt, n_sub, scheme, rk4_start, btol, bmax,
                                              floor, body, bp, env, attach, tt, tf, ws, f0,
