@@ -14,12 +14,18 @@ short by a substep whose collocation stage equations had no solution, the sweeps
 Jacobian; then the CPU seconds per simulated second (best of two runs after a warm-up) and the
 steps that did not converge on the first try (``LineRun.step_status``, by
 :class:`tetherdyn.enums.LineStatus`).
+
+``--motions`` runs instead the same line on kBot 3e6 and 3e8 Pa/m under four other fairlead
+motions (surge amplitude 3, 5, 7 and 4 m at periods 10, 8, 12 and 14 s), n 41 at dt 0.2 and
+0.1 s, and prints the residual sweeps a step and the steps not clean for each, with the
+totals: how robust the counts above are to the motion (about 3 minutes).
 """
 
 from __future__ import annotations
 
 import argparse
 import collections
+import dataclasses
 import time
 from typing import Any
 
@@ -32,6 +38,8 @@ from tetherdyn.enums import LineStatus
 
 BEDS = (3.0e4, 3.0e6, 3.0e8)
 RUNS = ((41, 0.2), (41, 0.1))
+#: ``--motions``: (surge amplitude [m], period [s]) of the fairlead.
+MOTIONS = ((3.0, 10.0), (5.0, 8.0), (7.0, 12.0), (4.0, 14.0))
 
 
 def run(kbot: float, n_points: int, dt: float, duration: float) -> tuple[dict[str, Any], float]:
@@ -49,10 +57,37 @@ def run(kbot: float, n_points: int, dt: float, duration: float) -> tuple[dict[st
     return record, best / duration
 
 
+def motions(duration: float) -> None:
+    """The ``--motions`` table (module docstring)."""
+    print("| kBot [Pa/m] | amplitude [m] | period [s] | dt [s] | residual sweeps | "
+          "steps not clean |")
+    print("|---:|---:|---:|---:|---:|---:|")
+    sweeps = unclean = 0
+    for kbot in BEDS[1:]:
+        for amplitude, period in MOTIONS:
+            base = catenary_case(kbot, kbot / 10.0)
+            scale = amplitude / float(max(abs(base.amplitude)))
+            case = dataclasses.replace(base, amplitude=base.amplitude * scale, period=period)
+            for n_points, dt in RUNS:
+                r = run_tetherdyn(case, n_points, dt, duration).info["runs"][0]
+                status = r["step_status"][1:]
+                bad = int((status != 0).sum())
+                sweeps += r["sweeps"]["residual"]
+                unclean += bad
+                print(f"| {kbot:.0e} | {amplitude:g} | {period:g} | {dt} | "
+                      f"{r['sweeps']['residual'] / status.size:.1f} | {bad} |", flush=True)
+    print(f"\nIn all: {sweeps} residual sweeps, {unclean} steps not clean")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--duration", type=float, default=30.0, help="simulated seconds")
+    ap.add_argument("--motions", action="store_true",
+                    help="the robustness table over four other fairlead motions")
     a = ap.parse_args()
+    if a.motions:
+        motions(a.duration)
+        return
     print("| kBot [Pa/m] | n | dt [s] | Newton iterations | residual sweeps | of them "
           "failed | Jacobian sweeps | CPU s per s | steps not clean |")
     print("|---:|---:|---:|---:|---:|---:|---:|---:|---|")
