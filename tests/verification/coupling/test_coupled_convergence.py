@@ -33,6 +33,25 @@ def test_substep_doubling_changes_less_than_one_percent():
     assert np.max(np.abs(ta - tb)) < 0.01 * np.max(ta)
 
 
+@pytest.fixture(scope="module")
+def sphere_at_rest():
+    """The thesis's sphere and its static equilibrium."""
+    s = thesis_sphere()
+    eq = solve_equilibrium(s)
+    assert eq.converged
+    return s, eq
+
+
+def _position(sphere_at_rest, n, scheme, starter):
+    """The buoy's position over 70 steps with ``n`` sub-steps of ``scheme`` (every step
+    converged)."""
+    s, eq = sphere_at_rest
+    run = simulate_coupled(s, 0.066, 4.62, initial=eq,
+                           options=CoupledOptions(substeps=n, scheme=scheme, starter=starter))
+    assert run.success and run.n_unconverged == 0, run.message
+    return run.position
+
+
 #: (scheme, starter, formal order in the sub-step h): Heun (the trapezoidal rule) is second
 #: order; ABM4 is fourth order, but restarted at every cable step by three Heun steps (local
 #: error O(h^3), three per step at a fixed dt) it is third order.
@@ -41,7 +60,7 @@ SUBSTEP_ORDERS = [("heun", "heun", 2.0), ("abm4", "heun", 3.0)]
 
 @pytest.mark.parametrize(("scheme", "starter", "order"), SUBSTEP_ORDERS,
                          ids=[s for s, _, _ in SUBSTEP_ORDERS])
-def test_buoy_substeps_converge_at_the_schemes_order(scheme, starter, order):
+def test_buoy_substeps_converge_at_the_schemes_order(sphere_at_rest, scheme, starter, order):
     # The thesis's sphere over 70 steps: the buoy's position at N = 5, 10, 20, 40 sub-steps
     # against N = 160, largest difference over the run in units of the motion's range. The
     # tether force over a step is a profile with a kink at each time level; a multistep
@@ -49,36 +68,20 @@ def test_buoy_substeps_converge_at_the_schemes_order(scheme, starter, order):
     # Measured: Heun 2.01, 2.02, 2.07; ABM4 3.02, 3.02, 3.03. The reference's own error
     # (160 sub-steps) lowers the finest error by at most (1/4)^2 of it, raising the last order
     # by less than 0.1: 0.25 bounds that and the coupling's tolerance.
-    s = thesis_sphere()
-    eq = solve_equilibrium(s)
-
-    def position(n):
-        run = simulate_coupled(s, 0.066, 4.62, initial=eq,
-                               options=CoupledOptions(substeps=n, scheme=scheme, starter=starter))
-        assert run.success and run.n_unconverged == 0, run.message
-        return run.position
-
-    ref = position(160)
+    ref = _position(sphere_at_rest, 160, scheme, starter)
     span = np.max(np.ptp(ref, axis=0))
-    errs = [np.max(np.abs(position(n) - ref)) / span for n in (5, 10, 20, 40)]
+    errs = [np.max(np.abs(_position(sphere_at_rest, n, scheme, starter) - ref)) / span
+            for n in (5, 10, 20, 40)]
     orders = [float(np.log2(errs[i] / errs[i + 1])) for i in range(len(errs) - 1)]
     assert all(abs(p - order) < 0.25 for p in orders), (errs, orders)
 
 
-def test_abm4_with_the_rk4_start_is_more_accurate_than_with_heun():
+def test_abm4_with_the_rk4_start_is_more_accurate_than_with_heun(sphere_at_rest):
     # Started by RK4 (local error O(h^5)) ABM4 keeps its own accuracy: at 10 sub-steps the
     # error against 160 is 5e-8 of the range, against 6.6e-6 with the Heun start (measured);
     # 1/10 bounds it with a margin for the coupling tolerance that floors it.
-    s = thesis_sphere()
-    eq = solve_equilibrium(s)
-
-    def position(n, starter):
-        return simulate_coupled(s, 0.066, 4.62, initial=eq,
-                                options=CoupledOptions(substeps=n, scheme="abm4",
-                                                       starter=starter)).position
-
-    ref = position(160, "rk4")
+    ref = _position(sphere_at_rest, 160, "abm4", "rk4")
     span = np.max(np.ptp(ref, axis=0))
-    err_heun = np.max(np.abs(position(10, "heun") - ref)) / span
-    err_rk4 = np.max(np.abs(position(10, "rk4") - ref)) / span
+    err_heun = np.max(np.abs(_position(sphere_at_rest, 10, "abm4", "heun") - ref)) / span
+    err_rk4 = np.max(np.abs(_position(sphere_at_rest, 10, "abm4", "rk4") - ref)) / span
     assert err_rk4 < 0.1 * err_heun, (err_rk4, err_heun)
